@@ -1,0 +1,30 @@
+// Exact numbers: rationals are GMP's mpq_class. Parsing accepts integers, exact
+// decimals (with optional exponent: "0.1" is 1/10, "1e-20" is 1/10^20) and "p/q".
+#pragma once
+
+#include <gmpxx.h>
+
+#include <string>
+
+namespace grasp {
+
+using Rational = mpq_class;
+using Integer = mpz_class;
+
+// Parses s exactly; throws InputError(BadNumber) naming `what` on failure
+// (empty, garbage, "inf", "nan", zero denominator).
+Rational parse_rational(const std::string& s, const std::string& what = "number");
+
+// "p/q" or "p" (canonical form).
+std::string to_string(const Rational& q);
+
+// Nearest double (round to nearest; exact for dyadic rationals in range).
+double to_double(const Rational& q);
+
+// True when q = r^2 for a rational r; then r (>= 0) is stored in *root.
+bool rational_sqrt(const Rational& q, Rational* root);
+
+// Sign as -1, 0, +1.
+inline int sign(const Rational& q) { return sgn(q); }
+
+}  // namespace grasp

@@ -1,0 +1,199 @@
+#include "grasp/grasp.hpp"
+
+#include <cctype>
+
+#include "grasp/error.hpp"
+
+namespace grasp {
+
+Finger parse_finger(const std::string& spec, const Polygon& poly) {
+  auto colon = spec.find(':');
+  if (colon == std::string::npos)
+    throw InputError(ErrorCode::BadFinger, "finger '" + spec + "': expected EDGE:S, e.g. 0:1/2");
+  std::string e = spec.substr(0, colon), s = spec.substr(colon + 1);
+  if (e.empty() || e.size() > 18 || e.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError(ErrorCode::BadFinger, "finger '" + spec + "': edge index must be a non-negative integer");
+  std::size_t edge = std::stoull(e);
+  if (edge >= poly.size())
+    throw InputError(ErrorCode::BadFinger,
+                     "finger '" + spec + "': edge " + e + " does not exist (the polygon has edges 0.." +
+                         std::to_string(poly.size() - 1) + ")",
+                     {edge});
+  Rational q;
+  try {
+    q = parse_rational(s, "position s");
+  } catch (const InputError& err) {
+    throw InputError(ErrorCode::BadFinger, "finger '" + spec + "': " + err.what(), {edge});
+  }
+  if (q < 0 || q > 1)
+    throw InputError(ErrorCode::BadFinger, "finger '" + spec + "': s must lie in [0, 1]", {edge});
+  return Finger{edge, q};
+}
+
+Row finger_row(const Polygon& poly, const Finger& f) {
+  const Edge& e = poly.edge(f.edge);
+  return Row{e.nx, e.ny, e.m0 + f.s * e.len2};
+}
+
+Row vertex_row(const Polygon& poly, std::size_t v) {
+  const Edge& e = poly.edge(v / 2);
+  return Row{e.nx, e.ny, (v % 2) ? Rational(e.m0 + e.len2) : e.m0};
+}
+
+std::array<double, 3> finger_wrench_double(const Polygon& poly, const Finger& f) {
+  const Edge& e = poly.edge(f.edge);
+  double s = to_double(f.s);
+  return {e.unx, e.uny, e.l + s * (e.u - e.l)};
+}
+
+ClosureVerdict force_closure(const std::array<Row, 4>& r) {
+  ClosureVerdict v;
+  static const int others[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (int i = 0; i < 4; ++i) {
+    bool filt = false;
+    Sign s = det3_sign(r[others[i][0]], r[others[i][1]], r[others[i][2]], &filt);
+    if (i % 2) s = static_cast<Sign>(-to_int(s));
+    v.signs[i] = s;
+    v.filtered += filt ? 1 : 0;
+  }
+  v.force_closure = v.signs[0] != Sign::Zero && v.signs[0] == v.signs[1] && v.signs[1] == v.signs[2] &&
+                    v.signs[2] == v.signs[3];
+  v.sigma = v.force_closure ? to_int(v.signs[0]) : 0;
+  return v;
+}
+
+ClosureVerdict force_closure(const Polygon& poly, const Grasp& g) {
+  std::array<Row, 4> r;
+  for (int j = 0; j < 4; ++j) r[j] = finger_row(poly, g[j]);
+  return force_closure(r);
+}
+
+bool force_closure_naive_double(const Polygon& poly, const Grasp& g) {
+  std::array<std::array<double, 3>, 4> w;
+  for (int j = 0; j < 4; ++j) w[j] = finger_wrench_double(poly, g[j]);
+  auto det = [](const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c) {
+    return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+           a[2] * (b[0] * c[1] - b[1] * c[0]);
+  };
+  double d[4] = {det(w[1], w[2], w[3]), -det(w[0], w[2], w[3]), det(w[0], w[1], w[3]), -det(w[0], w[1], w[2])};
+  bool pos = d[0] > 0 && d[1] > 0 && d[2] > 0 && d[3] > 0;
+  bool neg = d[0] < 0 && d[1] < 0 && d[2] < 0 && d[3] < 0;
+  return pos || neg;
+}
+
+namespace {
+
+Row cross(const Row& a, const Row& b) {
+  return Row{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+Interval edge_length(const Polygon& poly, std::size_t edge, unsigned long prec) {
+  const Edge& e = poly.edge(edge);
+  return e.rational_length ? Interval(e.len, prec) : sqrt(Interval(e.len2, prec));
+}
+
+}  // namespace
+
+GraspQuality evaluate_grasp(const Polygon& poly, const Grasp& g, unsigned long prec) {
+  GraspQuality q;
+  q.fingers = g;
+  q.precision = prec;
+  for (int j = 0; j < 4; ++j) {
+    q.rows[j] = finger_row(poly, g[j]);
+    q.points[j] = poly.point(g[j].edge, g[j].s);
+    q.wrenches[j] = finger_wrench_double(poly, g[j]);
+  }
+  static const int others[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (int i = 0; i < 4; ++i)
+    q.det[i] = det3(q.rows[others[i][0]], q.rows[others[i][1]], q.rows[others[i][2]]);
+  q.closure = force_closure(q.rows);
+  q.mw = Interval(0L, prec);
+  q.mf = Interval(0L, prec);
+  for (int i = 0; i < 4; ++i) {
+    q.mw_facet[i] = Interval(0L, prec);
+    q.mf_facet[i] = Interval(0L, prec);
+  }
+  if (!q.closure.force_closure) return q;
+
+  const std::size_t nv = 2 * poly.size();
+  std::vector<Row> vrow(nv);
+  std::vector<Interval> vlen;
+  vlen.reserve(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    vrow[v] = vertex_row(poly, v);
+    vlen.push_back(edge_length(poly, v / 2, prec));
+  }
+  const Interval rho2(poly.rho2(), prec);
+  q.exact = poly.rational_normal();
+  for (int i = 0; i < 4; ++i) {
+    const int a = others[i][0], b = others[i][1], c = others[i][2];
+    const Row ab = cross(q.rows[a], q.rows[b]), bc = cross(q.rows[b], q.rows[c]), ca = cross(q.rows[c], q.rows[a]);
+    const int sd = sgn(q.det[i]);
+    const Rational absdet = abs(q.det[i]);
+    if (q.exact) {
+      const Edge &ea = poly.edge(g[a].edge), &eb = poly.edge(g[b].edge), &ec = poly.edge(g[c].edge);
+      Row K;
+      for (int k = 0; k < 3; ++k) K[k] = ec.len * ab[k] + ea.len * bc[k] + eb.len * ca[k];
+      q.mw_facet_sq[i] = q.det[i] * q.det[i] / (K[0] * K[0] + K[1] * K[1] + poly.rho2() * K[2] * K[2]);
+      Rational best;
+      std::size_t arg = 0;
+      for (std::size_t v = 0; v < nv; ++v) {
+        const Edge& ev = poly.edge(v / 2);
+        Rational val = -sd * (K[0] * vrow[v][0] + K[1] * vrow[v][1] + K[2] * vrow[v][2]) / ev.len;
+        if (v == 0 || val > best) {
+          best = val;
+          arg = v;
+        }
+      }
+      q.mf_facet_exact[i] = absdet / best;
+      q.mf_vertex[i] = arg;
+      q.mw_facet[i] = sqrt(Interval(q.mw_facet_sq[i], prec));
+      q.mf_facet[i] = Interval(q.mf_facet_exact[i], prec);
+    } else {
+      const Interval La = edge_length(poly, g[a].edge, prec), Lb = edge_length(poly, g[b].edge, prec),
+                     Lc = edge_length(poly, g[c].edge, prec);
+      std::array<Interval, 3> K;
+      for (int k = 0; k < 3; ++k)
+        K[k] = Lc * Interval(ab[k], prec) + La * Interval(bc[k], prec) + Lb * Interval(ca[k], prec);
+      const Interval D(absdet, prec);
+      q.mw_facet[i] = D / sqrt(K[0] * K[0] + K[1] * K[1] + rho2 * K[2] * K[2]);
+      Interval best(prec);
+      double best_mid = 0;
+      for (std::size_t v = 0; v < nv; ++v) {
+        Interval val = (K[0] * Interval(vrow[v][0], prec) + K[1] * Interval(vrow[v][1], prec) +
+                        K[2] * Interval(vrow[v][2], prec)) /
+                       vlen[v];
+        if (sd > 0) val = -val;
+        if (v == 0) {
+          best = val;
+          best_mid = val.mid();
+          q.mf_vertex[i] = 0;
+        } else {
+          best = max(best, val);
+          if (val.mid() > best_mid) {
+            best_mid = val.mid();
+            q.mf_vertex[i] = v;
+          }
+        }
+      }
+      q.mf_facet[i] = D / best;
+    }
+  }
+  q.mw = q.mw_facet[0];
+  q.mf = q.mf_facet[0];
+  for (int i = 1; i < 4; ++i) {
+    q.mw = min(q.mw, q.mw_facet[i]);
+    q.mf = min(q.mf, q.mf_facet[i]);
+  }
+  if (q.exact) {
+    q.mw_sq = q.mw_facet_sq[0];
+    q.mf_exact = q.mf_facet_exact[0];
+    for (int i = 1; i < 4; ++i) {
+      if (q.mw_facet_sq[i] < q.mw_sq) q.mw_sq = q.mw_facet_sq[i];
+      if (q.mf_facet_exact[i] < q.mf_exact) q.mf_exact = q.mf_facet_exact[i];
+    }
+  }
+  return q;
+}
+
+}  // namespace grasp

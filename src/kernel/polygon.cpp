@@ -1,0 +1,172 @@
+#include "grasp/polygon.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grasp/error.hpp"
+
+namespace grasp {
+
+namespace {
+
+std::string vtx(std::size_t i) { return "vertex " + std::to_string(i); }
+
+Rational cross3(const Point& o, const Point& a, const Point& b) {
+  return cross(a.x - o.x, a.y - o.y, b.x - o.x, b.y - o.y);
+}
+
+}  // namespace
+
+const char* error_code_name(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::FileNotFound: return "file-not-found";
+    case ErrorCode::EmptyInput: return "empty-input";
+    case ErrorCode::TooFewVertices: return "too-few-vertices";
+    case ErrorCode::BadNumber: return "bad-number";
+    case ErrorCode::BadSyntax: return "bad-syntax";
+    case ErrorCode::RepeatedVertex: return "repeated-vertex";
+    case ErrorCode::ZeroLengthEdge: return "zero-length-edge";
+    case ErrorCode::OverlappingEdges: return "overlapping-edges";
+    case ErrorCode::SelfIntersection: return "self-intersection";
+    case ErrorCode::ZeroArea: return "zero-area";
+    case ErrorCode::BadFinger: return "bad-finger";
+    case ErrorCode::BadOption: return "bad-option";
+  }
+  return "unknown";
+}
+
+Polygon Polygon::from_vertices(std::vector<Point> v) {
+  Polygon P;
+  const std::size_t n0 = v.size();
+  if (n0 == 0) throw InputError(ErrorCode::EmptyInput, "polygon has no vertices");
+  if (n0 < 3)
+    throw InputError(ErrorCode::TooFewVertices,
+                     "polygon has " + std::to_string(n0) + " vertices; at least 3 are needed");
+  for (std::size_t i = 0; i < n0; ++i) {
+    std::size_t j = (i + 1) % n0;
+    if (v[i] == v[j])
+      throw InputError(ErrorCode::ZeroLengthEdge,
+                       "zero-length edge: " + vtx(i) + " and " + vtx(j) + " coincide" +
+                           (j == 0 ? " (do not repeat the first vertex at the end)" : ""),
+                       {i, j});
+  }
+  {
+    std::vector<std::size_t> idx(n0);
+    for (std::size_t i = 0; i < n0; ++i) idx[i] = i;
+    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+      return v[a].x < v[b].x || (v[a].x == v[b].x && (v[a].y < v[b].y || (v[a].y == v[b].y && a < b)));
+    });
+    for (std::size_t k = 0; k + 1 < n0; ++k)
+      if (v[idx[k]] == v[idx[k + 1]])
+        throw InputError(ErrorCode::RepeatedVertex,
+                         "repeated vertex: " + vtx(idx[k]) + " and " + vtx(idx[k + 1]) + " coincide",
+                         {idx[k], idx[k + 1]});
+  }
+  {
+    bool all_collinear = true;
+    for (std::size_t i = 2; i < n0 && all_collinear; ++i)
+      if (cross3(v[0], v[1], v[i]) != 0) all_collinear = false;
+    if (all_collinear) throw InputError(ErrorCode::ZeroArea, "polygon has zero area: all vertices are collinear");
+  }
+  // Merge consecutive collinear vertices (v_i strictly between its neighbours);
+  // reject fold-backs (v_i collinear but not between: the edges overlap).
+  std::vector<std::size_t> orig(n0);
+  for (std::size_t i = 0; i < n0; ++i) orig[i] = i;
+  for (bool changed = true; changed;) {
+    changed = false;
+    const std::size_t n = v.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point& a = v[(i + n - 1) % n];
+      const Point& b = v[i];
+      const Point& c = v[(i + 1) % n];
+      if (cross3(a, b, c) != 0) continue;
+      Rational dot = (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y);
+      if (dot < 0)
+        throw InputError(ErrorCode::OverlappingEdges,
+                         "overlapping edges: the polygon folds back at " + vtx(orig[i]), {orig[i]});
+      P.warnings_.push_back("merged collinear " + vtx(orig[i]) + " (" + to_string(b.x) + ", " +
+                            to_string(b.y) + ") into the edge through its neighbours");
+      v.erase(v.begin() + static_cast<std::ptrdiff_t>(i));
+      orig.erase(orig.begin() + static_cast<std::ptrdiff_t>(i));
+      changed = true;
+      break;
+    }
+  }
+  if (v.size() < 3)
+    throw InputError(ErrorCode::TooFewVertices, "fewer than 3 vertices remain after merging collinear ones");
+  if (!is_simple_exact(v))
+    throw InputError(ErrorCode::SelfIntersection, "polygon is not simple: two of its edges cross or touch");
+
+  const std::size_t n = v.size();
+  Rational a2 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& p = v[i];
+    const Point& q = v[(i + 1) % n];
+    a2 += cross(p.x, p.y, q.x, q.y);
+  }
+  if (a2 == 0) throw InputError(ErrorCode::ZeroArea, "polygon has zero area");
+  if (a2 < 0) {
+    std::reverse(v.begin(), v.end());
+    std::reverse(orig.begin(), orig.end());
+    P.reversed_ = true;
+    P.warnings_.push_back("input is clockwise; vertices reversed to counter-clockwise order");
+  }
+  P.v_ = std::move(v);
+  P.input_index_ = std::move(orig);
+
+  // Mass properties (MATH.md §1), exact.
+  Rational A2 = 0, cx = 0, cy = 0, J = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& p = P.v_[i];
+    const Point& q = P.v_[(i + 1) % n];
+    Rational cr = cross(p.x, p.y, q.x, q.y);
+    A2 += cr;
+    cx += (p.x + q.x) * cr;
+    cy += (p.y + q.y) * cr;
+    J += cr * (p.x * p.x + p.x * q.x + q.x * q.x + p.y * p.y + p.y * q.y + q.y * q.y);
+  }
+  P.area_ = A2 / 2;
+  P.c_.x = cx / (3 * A2);
+  P.c_.y = cy / (3 * A2);
+  J /= 12;
+  P.j_ = J - P.area_ * (P.c_.x * P.c_.x + P.c_.y * P.c_.y);
+  P.rho2_ = P.j_ / P.area_;
+  P.rho_d_ = P.rho(128).mid();
+
+  P.rational_normal_ = true;
+  P.e_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Edge& e = P.e_[i];
+    e.a = P.v_[i];
+    e.b = P.v_[(i + 1) % n];
+    e.dx = e.b.x - e.a.x;
+    e.dy = e.b.y - e.a.y;
+    e.nx = -e.dy;
+    e.ny = e.dx;
+    e.len2 = e.dx * e.dx + e.dy * e.dy;
+    e.rational_length = rational_sqrt(e.len2, &e.len);
+    if (!e.rational_length) {
+      e.len = 0;
+      P.rational_normal_ = false;
+    }
+    e.m0 = cross(e.a.x - P.c_.x, e.a.y - P.c_.y, e.nx, e.ny);
+    Interval L = e.rational_length ? Interval(e.len, 128) : sqrt(Interval(e.len2, 128));
+    Interval rho = P.rho(128);
+    e.L = L.mid();
+    e.unx = (Interval(e.nx, 128) / L).mid();
+    e.uny = (Interval(e.ny, 128) / L).mid();
+    Interval l = Interval(e.m0, 128) / (L * rho);
+    e.l = l.mid();
+    e.u = (l + L / rho).mid();
+  }
+  return P;
+}
+
+Interval Polygon::rho(unsigned long prec) const { return sqrt(Interval(rho2_, prec)); }
+
+Point Polygon::point(std::size_t i, const Rational& s) const {
+  const Edge& e = e_.at(i);
+  return Point{e.a.x + s * e.dx, e.a.y + s * e.dy};
+}
+
+}  // namespace grasp
