@@ -9,6 +9,7 @@
 
 #include "grasp/grasp.hpp"
 #include "grasp/interval.hpp"
+#include "grasp/optimize.hpp"
 #include "grasp/polygon.hpp"
 
 namespace grasp::cli {
@@ -49,5 +50,11 @@ std::string fmt_enclosure(const Interval& x, int digits = 17);
 void write_file_atomic(const std::string& path, const std::string& content);
 
 json polygon_json(const Polygon& poly);
+
+// The optimizer's result and certificate as JSON (cmd_optimize.cpp); shared with
+// the commands that run optimizers in bulk.
+json result_json(const Polygon& poly, const OptimizeResult& r);
+json certificate_json(const Polygon& poly, const OptimizeResult& r);
+void result_text(const Polygon& poly, const OptimizeResult& r, const std::string& path);
 
 }  // namespace grasp::cli

@@ -1,0 +1,23 @@
+// Private interface between the optimizer dispatcher and the method files.
+#pragma once
+
+#include "grasp/optimize.hpp"
+
+namespace grasp::detail {
+
+// M_w (issue 3): src/optimize/mw_*.cpp
+OptimizeResult optimize_mw_discrete(const Polygon& poly, const OptimizeOptions& o);
+OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o);
+OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o);
+
+// M_f (issue 4): src/optimize/mf_*.cpp
+OptimizeResult optimize_mf_discrete(const Polygon& poly, const OptimizeOptions& o);
+OptimizeResult optimize_mf_global(const Polygon& poly, const OptimizeOptions& o);
+OptimizeResult optimize_mf_complex(const Polygon& poly, const OptimizeOptions& o);
+
+// Fills the fields every method shares, from result.fingers: quality (exact
+// evaluation), value, assignment (canonical order: the fingers are sorted by edge,
+// then s), sign_pattern, active_facets, fingers_at_vertices.
+void finish_result(const Polygon& poly, const OptimizeOptions& o, OptimizeResult& r);
+
+}  // namespace grasp::detail

@@ -1,0 +1,62 @@
+#include <algorithm>
+
+#include "grasp/error.hpp"
+#include "optimize/internal.hpp"
+
+namespace grasp {
+
+std::vector<Assignment> all_assignments(std::size_t n) {
+  std::vector<Assignment> out;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a; b < n; ++b)
+      for (std::size_t c = b; c < n; ++c)
+        for (std::size_t d = c; d < n; ++d) {
+          if (a == c || b == d) continue;  // an edge three times
+          out.push_back(Assignment{{a, b, c, d}});
+        }
+  return out;
+}
+
+OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
+  if (o.metric == Metric::W) {
+    if (o.method == "discrete") return detail::optimize_mw_discrete(poly, o);
+    if (o.method == "paper") return detail::optimize_mw_paper(poly, o);
+    if (o.method == "global") return detail::optimize_mw_global(poly, o);
+    throw InputError(ErrorCode::BadOption, "unknown method '" + o.method + "' for --metric w (discrete, paper, global)");
+  }
+  if (o.method == "discrete") return detail::optimize_mf_discrete(poly, o);
+  if (o.method == "global") return detail::optimize_mf_global(poly, o);
+  if (o.method == "complex") return detail::optimize_mf_complex(poly, o);
+  throw InputError(ErrorCode::BadOption, "unknown method '" + o.method + "' for --metric f (discrete, global, complex)");
+}
+
+namespace detail {
+
+void finish_result(const Polygon& poly, const OptimizeOptions& o, OptimizeResult& r) {
+  r.metric = o.metric;
+  r.method = o.method;
+  std::sort(r.fingers.begin(), r.fingers.end(), [](const Finger& a, const Finger& b) {
+    return a.edge < b.edge || (a.edge == b.edge && a.s < b.s);
+  });
+  for (int j = 0; j < 4; ++j) r.assignment.edges[j] = r.fingers[j].edge;
+  r.quality = evaluate_grasp(poly, r.fingers, o.precision);
+  r.found = r.quality.closure.force_closure;
+  r.sign_pattern = r.quality.closure.sigma;
+  r.value = o.metric == Metric::W ? r.quality.mw_double() : r.quality.mf_double();
+  r.active_facets.clear();
+  r.fingers_at_vertices.clear();
+  for (int j = 0; j < 4; ++j)
+    if (r.fingers[j].s == 0 || r.fingers[j].s == 1) r.fingers_at_vertices.push_back(j);
+  if (!r.found) return;
+  // Active facets: those within a relative 1e3 * rel_accuracy of the minimum. The
+  // optimum is known to rel_accuracy only, so an exact tie test would be wrong for
+  // a rational approximation of an irrational optimum; this is a classification.
+  for (int i = 0; i < 4; ++i) {
+    const double fi = o.metric == Metric::W ? r.quality.mw_facet[i].mid() : r.quality.mf_facet[i].mid();
+    if (fi <= r.value * (1 + 1e3 * o.rel_accuracy)) r.active_facets.push_back(i);
+  }
+  if (o.metric == Metric::W) r.type = static_cast<int>(r.active_facets.size());
+}
+
+}  // namespace detail
+}  // namespace grasp
