@@ -3,6 +3,7 @@ include(GoogleTest)
 file(GLOB GRASP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(grasp_tests ${GRASP_TEST_SOURCES})
 target_link_libraries(grasp_tests PRIVATE grasp_kernel ${GRASP_CLI_LIBS} nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(grasp_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/bench)
 target_compile_definitions(grasp_tests PRIVATE
   GRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRASP_EXE="$<TARGET_FILE:grasp>")
 add_dependencies(grasp_tests grasp)

@@ -1,0 +1,12 @@
+# Google Benchmark programs (not part of ctest): one executable per bench_*.cpp.
+find_package(benchmark REQUIRED)
+file(GLOB GRASP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${GRASP_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/bench)
+  target_link_libraries(${name} PRIVATE grasp_kernel ${GRASP_CLI_LIBS} benchmark::benchmark)
+  if(TARGET grasp_certify)
+    target_link_libraries(${name} PRIVATE grasp_certify)
+  endif()
+endforeach()
