@@ -1,0 +1,50 @@
+// grasp generate-exactness POLY... --outdir DIR
+#include <filesystem>
+#include <iostream>
+
+#include "cli/cli.hpp"
+#include "grasp/error.hpp"
+#include "grasp/generate.hpp"
+
+namespace grasp::cli {
+namespace {
+
+int run(const std::vector<std::string>& args) {
+  po::options_description opts("grasp generate-exactness options");
+  opts.add_options()("polygons", po::value<std::vector<std::string>>()->required()->multitoken(), "polygon files")(
+      "outdir", po::value<std::string>()->required(), "folder for the case files and index.tsv (created)")(
+      "strip", po::value<std::string>()->default_value(""),
+      "prefix removed from the polygon paths recorded in the cases")("quiet,q", "print nothing but errors");
+  po::positional_options_description pos;
+  pos.add("polygons", -1);
+  po::variables_map vm;
+  if (!parse_options(args, "grasp generate-exactness POLY... --outdir DIR [--strip PREFIX]", opts, pos, vm)) return 0;
+  const std::string strip = vm["strip"].as<std::string>();
+  std::vector<std::pair<std::string, Polygon>> polys;
+  for (const auto& p : vm["polygons"].as<std::vector<std::string>>()) {
+    std::string name = p;
+    if (!strip.empty() && name.rfind(strip, 0) == 0) name = name.substr(strip.size());
+    polys.emplace_back(name, load(p, true));
+  }
+  std::vector<ExactnessCase> cases = make_exactness_cases(polys);
+  namespace fs = std::filesystem;
+  const fs::path dir = vm["outdir"].as<std::string>();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir)) throw InputError(ErrorCode::FileNotFound, "cannot create folder '" + dir.string() + "'");
+  std::size_t disagree = 0;
+  for (const auto& c : cases) {
+    write_file_atomic((dir / (c.name + ".json")).string(), exactness_case_json(c));
+    disagree += c.naive_double != c.force_closure;
+  }
+  write_file_atomic((dir / "index.tsv").string(), exactness_index_tsv(cases));
+  if (!vm.count("quiet"))
+    std::cout << "grasp generate-exactness: " << cases.size() << " cases from " << polys.size() << " polygons in "
+              << dir.string() << "; the naive double test is wrong on " << disagree << "\n";
+  return 0;
+}
+
+Registration reg({"generate-exactness", "grasps on and next to the force-closure boundary, with exact verdicts", run});
+
+}  // namespace
+}  // namespace grasp::cli

@@ -1,0 +1,174 @@
+// The exactness cases: grasps on the force-closure boundary and 10^-k next to it,
+// with the exact verdict and the naive double verdict (datasets/exactness).
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "grasp/generate.hpp"
+#include "grasp/grasp.hpp"
+
+namespace grasp {
+
+namespace {
+
+const int kNudges[] = {10, 20, 30};
+
+Rational pow10_inv(int k) {
+  mpz_class d;
+  mpz_ui_pow_ui(d.get_mpz_t(), 10, static_cast<unsigned long>(k));
+  return Rational(mpz_class(1), d);
+}
+
+std::string signs_string(const ClosureVerdict& v) {
+  std::string s;
+  for (Sign x : v.signs) s += x == Sign::Positive ? '+' : (x == Sign::Negative ? '-' : '0');
+  return s;
+}
+
+// det'_i for the grasp (rows of the fingers other than i, in increasing order).
+Rational facet_det(const std::array<Row, 4>& r, int i) {
+  static const int others[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  return det3(r[others[i][0]], r[others[i][1]], r[others[i][2]]);
+}
+
+// The first force-closure grasp in a fixed order: edges e0 <= e1 <= e2 <= e3, each at
+// most twice; a finger alone on its edge at s = 1/2, two on one edge at 1/4 and 3/4.
+bool base_grasp(const Polygon& P, Grasp* g) {
+  const std::size_t n = P.size();
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a; b < n; ++b)
+      for (std::size_t c = b; c < n; ++c)
+        for (std::size_t d = c; d < n; ++d) {
+          if (a == c || b == d) continue;
+          std::array<std::size_t, 4> e{a, b, c, d};
+          Grasp G;
+          for (int j = 0; j < 4; ++j) {
+            bool before = j > 0 && e[j - 1] == e[j];
+            bool after = j < 3 && e[j + 1] == e[j];
+            G[j] = Finger{e[j], before ? Rational(3, 4) : (after ? Rational(1, 4) : Rational(1, 2))};
+          }
+          if (force_closure(P, G).force_closure) {
+            *g = G;
+            return true;
+          }
+        }
+  return false;
+}
+
+ExactnessCase make_case(const std::string& pname, const Polygon& P, const Grasp& g, int j, int i,
+                        const Rational& sstar, int k, int sign) {
+  ExactnessCase c;
+  c.polygon_name = pname;
+  c.vertices = P.vertices();
+  Grasp G = g;
+  G[j].s = sstar;
+  if (k > 0) G[j].s += sign * pow10_inv(k);
+  for (int m = 0; m < 4; ++m) {
+    c.edges[m] = G[m].edge;
+    c.s[m] = G[m].s;
+  }
+  c.moved_finger = j;
+  c.zero_facet = i;
+  c.boundary_s = sstar;
+  c.nudge_exponent = k;
+  c.nudge_sign = k > 0 ? sign : 0;
+  std::string stem = pname;
+  auto slash = stem.find_last_of('/');
+  if (slash != std::string::npos) stem = stem.substr(slash + 1);
+  auto dot = stem.find_last_of('.');
+  if (dot != std::string::npos) stem = stem.substr(0, dot);
+  c.name = stem + "_f" + std::to_string(j) + "_D" + std::to_string(i) + "_" +
+           (k == 0 ? std::string("exact") : (sign > 0 ? "plus" : "minus") + std::to_string(k));
+  c.construction = "base grasp of the first force-closure assignment (s = 1/2, or 1/4 and 3/4 on a shared edge); "
+                   "finger " + std::to_string(j) + " moved to the exact s* where D_" + std::to_string(i) + " = 0" +
+                   (k == 0 ? std::string("") : std::string(", then s = s* ") + (sign > 0 ? "+ " : "- ") + "10^-" + std::to_string(k));
+  ClosureVerdict v = force_closure(P, G);
+  c.force_closure = v.force_closure;
+  c.signs = signs_string(v);
+  c.naive_double = force_closure_naive_double(P, G);
+  return c;
+}
+
+}  // namespace
+
+std::vector<ExactnessCase> make_exactness_cases(const std::vector<std::pair<std::string, Polygon>>& polys) {
+  std::vector<ExactnessCase> out;
+  for (const auto& [pname, P] : polys) {
+    Grasp g;
+    if (!base_grasp(P, &g)) continue;
+    std::array<Row, 4> rows;
+    for (int m = 0; m < 4; ++m) rows[m] = finger_row(P, g[m]);
+    const int sigma = force_closure(rows).sigma;
+    // The first (finger j, facet i) whose boundary s* lies strictly inside (0, 1) and
+    // where the other three facets keep the sign pattern: a true boundary point.
+    bool done = false;
+    for (int j = 0; j < 4 && !done; ++j)
+      for (int i = 0; i < 4 && !done; ++i) {
+        if (i == j) continue;
+        std::array<Row, 4> r0 = rows, r1 = rows;
+        r0[j] = finger_row(P, Finger{g[j].edge, Rational(0)});
+        r1[j] = finger_row(P, Finger{g[j].edge, Rational(1)});
+        const Rational d0 = facet_det(r0, i), d1 = facet_det(r1, i);
+        if (d0 == d1) continue;
+        const Rational sstar = d0 / (d0 - d1);
+        if (sstar <= 0 || sstar >= 1) continue;
+        std::array<Row, 4> rs = rows;
+        rs[j] = finger_row(P, Finger{g[j].edge, sstar});
+        if (facet_det(rs, i) != 0) throw std::logic_error("exactness: D_i(s*) != 0");
+        ClosureVerdict v = force_closure(rs);
+        bool others_keep = true;
+        for (int m = 0; m < 4; ++m)
+          if (m != i && to_int(v.signs[m]) != sigma) others_keep = false;
+        if (!others_keep) continue;
+        out.push_back(make_case(pname, P, g, j, i, sstar, 0, 0));
+        for (int k : kNudges)
+          for (int sign : {+1, -1}) {
+            Rational s = sstar + sign * pow10_inv(k);
+            if (s < 0 || s > 1) continue;
+            out.push_back(make_case(pname, P, g, j, i, sstar, k, sign));
+          }
+        done = true;
+      }
+  }
+  return out;
+}
+
+std::string exactness_case_json(const ExactnessCase& c) {
+  using json = nlohmann::ordered_json;
+  json v = json::array();
+  for (const Point& p : c.vertices) v.push_back(json::array({to_string(p.x), to_string(p.y)}));
+  json f = json::array();
+  std::string args;
+  for (int m = 0; m < 4; ++m) {
+    f.push_back(json{{"edge", c.edges[m]}, {"s", to_string(c.s[m])}});
+    args += (m ? " " : "") + std::string("--finger ") + std::to_string(c.edges[m]) + ":" + to_string(c.s[m]);
+  }
+  std::string nudge = c.nudge_exponent == 0 ? "0" : std::string(c.nudge_sign > 0 ? "+" : "-") + "1e-" + std::to_string(c.nudge_exponent);
+  json out{{"format", "grasp-exactness-case-1"},
+           {"name", c.name},
+           {"polygon_source", c.polygon_name},
+           {"vertices", v},
+           {"fingers", f},
+           {"eval_args", args},
+           {"construction",
+            {{"moved_finger", c.moved_finger},
+             {"zero_facet", c.zero_facet},
+             {"boundary_s", to_string(c.boundary_s)},
+             {"nudge", nudge},
+             {"how", c.construction}}},
+           {"expected", {{"force_closure", c.force_closure}, {"signs", c.signs}}},
+           {"naive_double", {{"force_closure", c.naive_double}, {"agrees", c.naive_double == c.force_closure}}}};
+  return out.dump(1) + "\n";
+}
+
+std::string exactness_index_tsv(const std::vector<ExactnessCase>& cases) {
+  std::ostringstream s;
+  s << "case\tpolygon\tnudge\tforce_closure\tsigns\tnaive_double\tnaive_agrees\n";
+  for (const auto& c : cases) {
+    std::string nudge = c.nudge_exponent == 0 ? "0" : std::string(c.nudge_sign > 0 ? "+" : "-") + "1e-" + std::to_string(c.nudge_exponent);
+    s << c.name << "\t" << c.polygon_name << "\t" << nudge << "\t" << (c.force_closure ? "yes" : "no") << "\t" << c.signs
+      << "\t" << (c.naive_double ? "yes" : "no") << "\t" << (c.naive_double == c.force_closure ? "yes" : "NO") << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace grasp
