@@ -31,24 +31,28 @@ Rational facet_det(const std::array<Row, 4>& r, int i) {
 }
 
 // The first force-closure grasp in a fixed order: edges e0 <= e1 <= e2 <= e3, each at
-// most twice; a finger alone on its edge at s = 1/2, two on one edge at 1/4 and 3/4.
+// most twice, then positions s_j in {1/2, 1/4, 3/4} (finger 0 varying fastest), two
+// fingers on one edge with s_a < s_b.
 bool base_grasp(const Polygon& P, Grasp* g) {
   const std::size_t n = P.size();
+  const Rational grid[3] = {Rational(1, 2), Rational(1, 4), Rational(3, 4)};
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = a; b < n; ++b)
       for (std::size_t c = b; c < n; ++c)
         for (std::size_t d = c; d < n; ++d) {
           if (a == c || b == d) continue;
-          std::array<std::size_t, 4> e{a, b, c, d};
-          Grasp G;
-          for (int j = 0; j < 4; ++j) {
-            bool before = j > 0 && e[j - 1] == e[j];
-            bool after = j < 3 && e[j + 1] == e[j];
-            G[j] = Finger{e[j], before ? Rational(3, 4) : (after ? Rational(1, 4) : Rational(1, 2))};
-          }
-          if (force_closure(P, G).force_closure) {
-            *g = G;
-            return true;
+          const std::array<std::size_t, 4> e{a, b, c, d};
+          for (int code = 0; code < 81; ++code) {
+            Grasp G;
+            bool ok = true;
+            for (int j = 0, k = code; j < 4; ++j, k /= 3) {
+              G[j] = Finger{e[j], grid[k % 3]};
+              if (j > 0 && e[j - 1] == e[j] && !(G[j - 1].s < G[j].s)) ok = false;
+            }
+            if (ok && force_closure(P, G).force_closure) {
+              *g = G;
+              return true;
+            }
           }
         }
   return false;
@@ -78,7 +82,7 @@ ExactnessCase make_case(const std::string& pname, const Polygon& P, const Grasp&
   if (dot != std::string::npos) stem = stem.substr(0, dot);
   c.name = stem + "_f" + std::to_string(j) + "_D" + std::to_string(i) + "_" +
            (k == 0 ? std::string("exact") : (sign > 0 ? "plus" : "minus") + std::to_string(k));
-  c.construction = "base grasp of the first force-closure assignment (s = 1/2, or 1/4 and 3/4 on a shared edge); "
+  c.construction = "base grasp: the first force-closure grasp with s in {1/2, 1/4, 3/4}; "
                    "finger " + std::to_string(j) + " moved to the exact s* where D_" + std::to_string(i) + " = 0" +
                    (k == 0 ? std::string("") : std::string(", then s = s* ") + (sign > 0 ? "+ " : "- ") + "10^-" + std::to_string(k));
   ClosureVerdict v = force_closure(P, G);
@@ -92,7 +96,9 @@ ExactnessCase make_case(const std::string& pname, const Polygon& P, const Grasp&
 
 std::vector<ExactnessCase> make_exactness_cases(const std::vector<std::pair<std::string, Polygon>>& polys) {
   std::vector<ExactnessCase> out;
-  for (const auto& [pname, P] : polys) {
+  for (std::size_t pi = 0; pi < polys.size(); ++pi) {
+    const std::string& pname = polys[pi].first;
+    const Polygon& P = polys[pi].second;
     Grasp g;
     if (!base_grasp(P, &g)) continue;
     std::array<Row, 4> rows;
@@ -100,9 +106,14 @@ std::vector<ExactnessCase> make_exactness_cases(const std::vector<std::pair<std:
     const int sigma = force_closure(rows).sigma;
     // The first (finger j, facet i) whose boundary s* lies strictly inside (0, 1) and
     // where the other three facets keep the sign pattern: a true boundary point.
+    // A second pass, for symmetric polygons where several D_i vanish together,
+    // accepts the first s* inside (0, 1) whatever the other signs.
     bool done = false;
-    for (int j = 0; j < 4 && !done; ++j)
-      for (int i = 0; i < 4 && !done; ++i) {
+    for (int pass = 0; pass < 2 && !done; ++pass)
+    // The search starts at finger pi mod 4, so that the cases move different fingers.
+    for (int jj = 0; jj < 4 && !done; ++jj)
+      for (int ii = 0; ii < 4 && !done; ++ii) {
+        const int j = static_cast<int>((jj + pi) % 4), i = static_cast<int>((ii + pi + 1) % 4);
         if (i == j) continue;
         std::array<Row, 4> r0 = rows, r1 = rows;
         r0[j] = finger_row(P, Finger{g[j].edge, Rational(0)});
@@ -118,7 +129,7 @@ std::vector<ExactnessCase> make_exactness_cases(const std::vector<std::pair<std:
         bool others_keep = true;
         for (int m = 0; m < 4; ++m)
           if (m != i && to_int(v.signs[m]) != sigma) others_keep = false;
-        if (!others_keep) continue;
+        if (!others_keep && pass == 0) continue;
         out.push_back(make_case(pname, P, g, j, i, sstar, 0, 0));
         for (int k : kNudges)
           for (int sign : {+1, -1}) {
