@@ -218,10 +218,21 @@ std::string wrench_panels(const Polygon& P, const std::vector<Evaluated>& ev, do
     s += svg::line(F.X(-1.25), F.Y(0), F.X(1.25), F.Y(0), "axis", "stroke:#b0b0b0");
     s += svg::line(F.X(0), F.Y(-1.25), F.X(0), F.Y(1.25), "axis", "stroke:#b0b0b0");
     s += svg::circle(F.X(0), F.Y(0), F.kx, "unit-circle", "fill:none;stroke:#c8c8c8;stroke-dasharray:3,3");
+    // Parallel edges share a normal: one label "i,j" for them.
+    std::vector<bool> labelled(n, false);
     for (std::size_t i = 0; i < n; ++i) {
       const Edge& e = P.edge(i);
       s += svg::circle(F.X(e.unx), F.Y(e.uny), 2.5, "edge-normal", "fill:#7a7a7a");
-      s += svg::text(F.X(1.12 * e.unx), F.Y(1.12 * e.uny) + 4, std::to_string(i), "font-size:10px;fill:#6a7a8a", "middle");
+      if (labelled[i]) continue;
+      std::string label = std::to_string(i);
+      for (std::size_t k = i + 1; k < n; ++k) {
+        const Edge& f = P.edge(k);
+        if (!labelled[k] && e.nx * f.ny == e.ny * f.nx && e.nx * f.nx + e.ny * f.ny > 0) {
+          labelled[k] = true;
+          label += "," + std::to_string(k);
+        }
+      }
+      s += svg::text(F.X(1.12 * e.unx), F.Y(1.12 * e.uny) + 4, label, "font-size:10px;fill:#6a7a8a", "middle");
     }
     if (fc) {
       for (std::size_t i = 0; i < n; ++i) {
