@@ -15,8 +15,8 @@ static void usage(std::ostream& os) {
   std::sort(cmds.begin(), cmds.end(), [](const cli::Command& a, const cli::Command& b) {
     return std::strcmp(a.name, b.name) < 0;
   });
-  for (const auto& c : cmds) os << "  " << c.name << std::string(14 - std::min<size_t>(13, std::strlen(c.name)), ' ') << c.summary << "\n";
-  os << "\nexit status: 0 success, 1 a computed 'no' (where a command documents it), 2 bad input\n";
+  for (const auto& c : cmds) os << "  " << c.name << std::string(20 - std::min<size_t>(19, std::strlen(c.name)), ' ') << c.summary << "\n";
+  os << "\nexit status: 0 success, 1 a computed 'no' (where a command documents it), 2 bad input, 3 internal error\n";
 }
 
 int main(int argc, char** argv) {
