@@ -82,6 +82,32 @@ inline Rational det_sarrus(const Row& a, const Row& b, const Row& c) {
          a[0] * b[2] * c[1] - a[1] * b[0] * c[2];
 }
 
+// Mass properties by a triangle fan from the origin (a different formula from the
+// kernel's shoelace sums): triangle (0, a, b) has signed area cross(a, b)/2, centroid
+// (a + b)/3 and second moment about the origin A/6 (|a|^2 + |b|^2 + a.b).
+struct Mass {
+  Rational A, cx, cy, J, rho2;
+};
+inline Mass indep_mass(const std::vector<Point>& v) {
+  Mass m;
+  Rational Mx = 0, My = 0, JO = 0;
+  m.A = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Point& a = v[i];
+    const Point& b = v[(i + 1) % v.size()];
+    Rational At = (a.x * b.y - a.y * b.x) / 2;
+    m.A += At;
+    Mx += At * (a.x + b.x) / 3;
+    My += At * (a.y + b.y) / 3;
+    JO += At / 6 * (a.x * a.x + a.y * a.y + b.x * b.x + b.y * b.y + a.x * b.x + a.y * b.y);
+  }
+  m.cx = Mx / m.A;
+  m.cy = My / m.A;
+  m.J = JO - m.A * (m.cx * m.cx + m.cy * m.cy);
+  m.rho2 = m.J / m.A;
+  return m;
+}
+
 // The row (N.x, N.y, M) of a finger on edge e of the vertex list v at parameter s,
 // with the torque origin o: N = (-d.y, d.x) and M = cross(p - o, N), which for this N
 // equals (p - o) . d.
