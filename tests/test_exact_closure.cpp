@@ -105,7 +105,9 @@ TEST(ExactClosure, NearDegenerateGraspsWhereDoublesFail) {
         ASSERT_GE(gn[j].s, 0);
         ASSERT_LE(gn[j].s, 1);
         for (int k = 0; k < 4; ++k) {
-          if (ds[k] != 0) ASSERT_GT(abs(ds[k]), eps * abs(beta[k]));
+          if (ds[k] != 0) {
+            ASSERT_GT(abs(ds[k]), eps * abs(beta[k]));
+          }
         }
         const bool expected = expect_fc[e];
         auto verdict = grasp::force_closure(P, gn);
