@@ -99,7 +99,7 @@ int run(const std::vector<std::string>& args) {
   opts.add_options()("polygon", po::value<std::string>()->required(), "polygon file (text or JSON)")(
       "finger", po::value<std::vector<std::string>>()->required()->composing(),
       "a finger EDGE:S (S a decimal or p/q in [0,1]); give exactly four")(
-      "precision", po::value<unsigned long>()->default_value(kDefaultPrecision),
+      "precision", po::value<std::string>()->default_value(std::to_string(kDefaultPrecision)),
       "MPFR precision in bits for the enclosures (32..65536)")("json", "print JSON instead of text");
   po::positional_options_description pos;
   pos.add("polygon", 1);
@@ -107,7 +107,12 @@ int run(const std::vector<std::string>& args) {
   if (!parse_options(args, "grasp eval POLY --finger i:s --finger i:s --finger i:s --finger i:s [--json]",
                      opts, pos, vm))
     return 0;
-  const unsigned long prec = vm["precision"].as<unsigned long>();
+  // Read as text: an unsigned option would accept "-N" and wrap it modulo 2^64.
+  std::string ptext = vm["precision"].as<std::string>();
+  if (!ptext.empty() && ptext[0] == '+') ptext = ptext.substr(1);
+  if (ptext.empty() || ptext.size() > 9 || ptext.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError(ErrorCode::BadOption, "--precision must lie in 32..65536");
+  const unsigned long prec = std::stoul(ptext);
   if (prec < 32 || prec > 65536) throw InputError(ErrorCode::BadOption, "--precision must lie in 32..65536");
   Polygon P = load(vm["polygon"].as<std::string>(), vm.count("json") > 0);
   const auto& specs = vm["finger"].as<std::vector<std::string>>();
