@@ -25,7 +25,17 @@ json eval_json(const Polygon& P, const GraspQuality& q) {
   const bool fc = q.closure.force_closure;
   json facets = json::array();
   for (int i = 0; i < 4; ++i) {
-    json f{{"facet", i}, {"det", exact(q.det[i])}};
+    // Every key is present (null where it does not apply), so that each path listed under
+    // "exactness" names a key of the output.
+    json f{{"facet", i},
+           {"det", exact(q.det[i])},
+           {"mw_distance", nullptr},
+           {"mw_distance_enclosure", nullptr},
+           {"mf_ratio", nullptr},
+           {"mf_ratio_enclosure", nullptr},
+           {"mf_vertex_wrench", nullptr},
+           {"mw_distance_squared_exact", nullptr},
+           {"mf_ratio_exact", nullptr}};
     if (fc) {
       f["mw_distance"] = q.mw_facet[i].mid();
       f["mw_distance_enclosure"] = enclosure(q.mw_facet[i]);
