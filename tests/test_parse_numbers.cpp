@@ -1,0 +1,168 @@
+// Item 7 of issue 2: exact decimal and p/q parsing, in plain text and JSON polygon files.
+#include "test_util.hpp"
+
+namespace {
+
+using namespace gt;
+using grasp::parse_rational;
+
+Rational pow10(unsigned long e) {
+  mpz_class p;
+  mpz_ui_pow_ui(p.get_mpz_t(), 10, e);
+  return Rational(p);
+}
+
+TEST(ParseNumbers, ExactDecimals) {
+  EXPECT_EQ(parse_rational("0.1"), q(1, 10));
+  EXPECT_NE(parse_rational("0.1"), Rational(0.1));  // not the double 0.1000000000000000055...
+  EXPECT_EQ(parse_rational("1e-20"), 1 / pow10(20));
+  EXPECT_EQ(parse_rational("-3/6"), q(-1, 2));
+  EXPECT_EQ(parse_rational("+.5"), q(1, 2));
+  EXPECT_EQ(parse_rational("-.25"), q(-1, 4));
+  EXPECT_EQ(parse_rational("5."), 5);
+  EXPECT_EQ(parse_rational("007"), 7);
+  EXPECT_EQ(parse_rational("-0"), 0);
+  EXPECT_EQ(parse_rational("0.000"), 0);
+  EXPECT_EQ(parse_rational("1E3"), 1000);
+  EXPECT_EQ(parse_rational("1e+3"), 1000);
+  EXPECT_EQ(parse_rational("1.25e2"), 125);
+  EXPECT_EQ(parse_rational("12.5e-1"), q(5, 4));
+  EXPECT_EQ(parse_rational("-2.5E-3"), q(-1, 400));
+  EXPECT_EQ(parse_rational("3.14159"), q(314159, 100000));
+  EXPECT_EQ(parse_rational("+3/4"), q(3, 4));
+  EXPECT_EQ(parse_rational("0/5"), 0);
+  EXPECT_EQ(parse_rational("10/4"), q(5, 2));
+  EXPECT_EQ(parse_rational("007/014"), q(1, 2));
+  EXPECT_EQ(parse_rational("123456789012345678901234567890/3"), Rational(mpz_class("41152263004115226300411522630")));
+  // The results are canonical: equal values print alike.
+  EXPECT_EQ(grasp::to_string(parse_rational("10/4")), "5/2");
+  EXPECT_EQ(grasp::to_string(parse_rational("-0.50")), "-1/2");
+  EXPECT_EQ(grasp::to_string(parse_rational("2e1")), "20");
+  // A long decimal is still exact: 0.(299 zeros)1 = 10^-300.
+  EXPECT_EQ(parse_rational("0." + std::string(299, '0') + "1"), 1 / pow10(300));
+  // The exponent bound is 10000 (inclusive): 10^10000 exactly.
+  EXPECT_EQ(parse_rational("1e10000"), pow10(10000));
+  EXPECT_EQ(parse_rational("1e-10000"), 1 / pow10(10000));
+}
+
+TEST(ParseNumbers, Rejections) {
+  for (const char* bad : {"", ".", "+", "-", "e5", "1e", "1e+", "1e-", "abc", "inf", "-inf", "nan", "NaN", "Infinity",
+                          "0x10", "1/0", "-1/0", "1/-2", "1/2/3", "1//2", "/2", "1/", "--1", "+-1", "1 2", " 1",
+                          "1 ", "1,5", "1.5/2", "1/2.5", "1e99999999", "1e-99999999", "1e10001", "1.2.3", "1e2.5",
+                          "\xc2\xbd"}) {
+    try {
+      parse_rational(bad, "coordinate");
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const grasp::InputError& e) {
+      EXPECT_EQ(e.code(), grasp::ErrorCode::BadNumber) << bad;
+      const std::string m = e.what();
+      EXPECT_NE(m.find("invalid coordinate '" + std::string(bad) + "'"), std::string::npos) << m;
+    }
+  }
+  try {
+    parse_rational("1/0");
+  } catch (const grasp::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("zero denominator"), std::string::npos);
+  }
+  try {
+    parse_rational("1e123456");
+  } catch (const grasp::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("exponent out of range"), std::string::npos);
+  }
+}
+
+TEST(ParseNumbers, ToDoubleRoundsToNearest) {
+  EXPECT_EQ(grasp::to_double(q(1, 10)), 0.1);
+  EXPECT_EQ(grasp::to_double(q(1, 3)), 1.0 / 3);
+  EXPECT_EQ(grasp::to_double(q(-2, 3)), -2.0 / 3);
+  EXPECT_EQ(grasp::to_double(parse_rational("1e-20")), 1e-20);
+  EXPECT_EQ(grasp::to_double(parse_rational("123456789.123456789")), 123456789.123456789);
+  // 2^53 + 1 is halfway between 2^53 and 2^53 + 2: ties to even, 2^53.
+  EXPECT_EQ(grasp::to_double(Rational(mpz_class("9007199254740993"))), 9007199254740992.0);
+  // Just above the halfway point rounds up (truncation would give 2^53).
+  EXPECT_EQ(grasp::to_double(Rational(mpz_class("9007199254740993")) + q(1, 1000)), 9007199254740994.0);
+}
+
+TEST(ParseNumbers, RationalSqrt) {
+  Rational r;
+  EXPECT_TRUE(grasp::rational_sqrt(q(9, 4), &r));
+  EXPECT_EQ(r, q(3, 2));
+  EXPECT_TRUE(grasp::rational_sqrt(q(18, 8), &r));  // 9/4 once canonical
+  EXPECT_EQ(r, q(3, 2));
+  EXPECT_TRUE(grasp::rational_sqrt(0, &r));
+  EXPECT_EQ(r, 0);
+  EXPECT_FALSE(grasp::rational_sqrt(2, &r));
+  EXPECT_FALSE(grasp::rational_sqrt(q(1, 2), &r));
+  EXPECT_FALSE(grasp::rational_sqrt(-4, &r));
+  EXPECT_TRUE(grasp::rational_sqrt(25, nullptr));
+}
+
+TEST(ParseNumbers, TextFilesReadExactly) {
+  auto v = grasp::parse_vertices_text(
+      "# header\r\n0.1, 0.2\r\n\t1e-20\t-3/6  # comment\n  +.5 ,7\n\n12345678901234567890123 1/3\n");
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_EQ(v[0].x, q(1, 10));
+  EXPECT_EQ(v[0].y, q(1, 5));
+  EXPECT_EQ(v[1].x, 1 / pow10(20));
+  EXPECT_EQ(v[1].y, q(-1, 2));
+  EXPECT_EQ(v[2].x, q(1, 2));
+  EXPECT_EQ(v[2].y, 7);
+  EXPECT_EQ(v[3].x, Rational(mpz_class("12345678901234567890123")));
+  EXPECT_EQ(v[3].y, q(1, 3));
+}
+
+// The JSON reader keeps the source text of every number (a SAX handler receives the
+// lexeme), so 0.1 is 1/10, not the double nearest to it, and integers beyond 64 bits stay
+// exact. Strings may hold any accepted number form.
+TEST(ParseNumbers, JsonNumbersReadExactly) {
+  auto v = grasp::parse_vertices_json(
+      "{\"name\": \"x\", \"vertices\": [[0.1, 0.2], [1e-20, -0.5], [3, -7], [\"1/3\", \"+.5\"], "
+      "[12345678901234567890123, 1E2], [-0.0, 18446744073709551615], [2.5e-1, 1e-400]], \"extra\": {\"a\": [1]}}");
+  ASSERT_EQ(v.size(), 7u);
+  EXPECT_EQ(v[0].x, q(1, 10));
+  EXPECT_EQ(v[0].y, q(1, 5));
+  EXPECT_EQ(v[1].x, 1 / pow10(20));
+  EXPECT_EQ(v[1].y, q(-1, 2));
+  EXPECT_EQ(v[2].x, 3);
+  EXPECT_EQ(v[2].y, -7);
+  EXPECT_EQ(v[3].x, q(1, 3));
+  EXPECT_EQ(v[3].y, q(1, 2));
+  EXPECT_EQ(v[4].x, Rational(mpz_class("12345678901234567890123")));
+  EXPECT_EQ(v[4].y, 100);
+  EXPECT_EQ(v[5].x, 0);
+  EXPECT_EQ(v[5].y, Rational(mpz_class("18446744073709551615")));
+  EXPECT_EQ(v[6].x, q(1, 4));
+  EXPECT_EQ(v[6].y, 1 / pow10(400));  // underflows a double, exact here
+}
+
+TEST(ParseNumbers, JsonRejections) {
+  struct Bad {
+    const char* text;
+    grasp::ErrorCode code;
+    const char* message;
+  };
+  const Bad cases[] = {
+      {"{\"vertices\": [[0, 0], [1, 0]", grasp::ErrorCode::BadSyntax, "invalid JSON"},
+      {"{\"vertices\": [[01, 0]]}", grasp::ErrorCode::BadSyntax, "invalid JSON"},  // leading zero
+      {"{\"vertices\": [[.5, 0]]}", grasp::ErrorCode::BadSyntax, "invalid JSON"},
+      {"{\"vertices\": [[NaN, 0]]}", grasp::ErrorCode::BadSyntax, "invalid JSON"},
+      {"[[0, 0], [1, 0], [0, 1]]", grasp::ErrorCode::BadSyntax, "\"vertices\" array"},
+      {"{\"vertices\": 3}", grasp::ErrorCode::BadSyntax, "\"vertices\" array"},
+      {"{\"vertices\": [[0, 0, 0]]}", grasp::ErrorCode::BadSyntax, "vertices[0]: expected [x, y]"},
+      {"{\"vertices\": [[0, 0], [true, 0]]}", grasp::ErrorCode::BadSyntax, "vertices[1]: expected [x, y]"},
+      {"{\"vertices\": [[0, null]]}", grasp::ErrorCode::BadSyntax, "vertices[0]: expected [x, y]"},
+      {"{\"vertices\": [[0, \"inf\"]]}", grasp::ErrorCode::BadNumber, "vertices[0]: invalid y 'inf'"},
+      {"{\"vertices\": [[0, 0], [\"1e99999999\", 0]]}", grasp::ErrorCode::BadNumber, "exponent out of range"},
+  };
+  for (const auto& c : cases) {
+    try {
+      grasp::parse_vertices_json(c.text);
+      ADD_FAILURE() << "accepted " << c.text;
+    } catch (const grasp::InputError& e) {
+      EXPECT_EQ(e.code(), c.code) << c.text << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << c.text << ": " << e.what();
+    }
+  }
+}
+
+}  // namespace
