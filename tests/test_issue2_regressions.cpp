@@ -47,4 +47,56 @@ TEST(Issue2Regression, EvalJsonHasEveryFacetKeyListedUnderExactness) {
   }
 }
 
+// nlohmann's parser converts every JSON number to a double and rejects the ones beyond
+// the double range ("number overflow"), so {"vertices": [[1e400, 0], ...]} was reported as
+// "invalid JSON" although it is valid JSON, 1e400 is within the reader's exponent bound
+// (10^10000), the plain-text reader accepts it, and numbers are documented to be read
+// exactly. Bare numbers are now read from their source text without any double.
+TEST(Issue2Regression, JsonNumbersBeyondTheDoubleRangeAreReadExactly) {
+  mpz_class p400;
+  mpz_ui_pow_ui(p400.get_mpz_t(), 10, 400);
+  auto v = grasp::parse_vertices_json("{\"vertices\": [[0, 0], [1e400, 0], [0, -2.5E+400], [1" +
+                                      std::string(400, '0') + ", 1e-400]]}");
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_EQ(v[1].x, Rational(p400));
+  EXPECT_EQ(v[2].y, Rational(-5 * p400 / 2));
+  EXPECT_EQ(v[3].x, Rational(p400));  // "1" followed by 400 zeros
+  EXPECT_EQ(v[3].y, Rational(mpz_class(1), p400));
+  // An exponent beyond the bound is the same bad number as in a text file.
+  try {
+    grasp::parse_vertices_json("{\"vertices\": [[0, 0], [1e99999999, 0], [0, 1]]}");
+    ADD_FAILURE() << "accepted 1e99999999";
+  } catch (const grasp::InputError& e) {
+    EXPECT_EQ(e.code(), grasp::ErrorCode::BadNumber) << e.what();
+    EXPECT_NE(std::string(e.what()).find("vertices[1]: invalid x '1e99999999': exponent out of range"),
+              std::string::npos)
+        << e.what();
+  }
+  // Invalid JSON is still invalid JSON, at the same byte offsets of the input as before.
+  const std::pair<const char*, const char*> bad[] = {
+      {"{\"vertices\": [[0, 0], [1, 0],", "near byte 30"},
+      {"{\"vertices\": [[01, 0]]}", "near byte 17"},
+      {"{\"vertices\": [[0, 0], [1.5, 2.25], [3, x]]}", "near byte 40"},
+      {"{\"vertices\": [[1, 2] [3, 4]]}", "near byte 22"},
+      {"{\"vertices\": [[-, 0]]}", "invalid JSON"},
+      {"{\"vertices\": [[1., 0]]}", "invalid JSON"},
+      {"{\"vertices\": [[1e, 0]]}", "invalid JSON"},
+      {"{\"vertices\": [[-01, 0]]}", "invalid JSON"},
+      {"{\"vertices\": [[1-2, 0]]}", "invalid JSON"},
+      {"{\"vertices\": [[+1, 0]]}", "invalid JSON"}};
+  for (const auto& b : bad) {
+    try {
+      grasp::parse_vertices_json(b.first);
+      ADD_FAILURE() << "accepted " << b.first;
+    } catch (const grasp::InputError& e) {
+      EXPECT_EQ(e.code(), grasp::ErrorCode::BadSyntax) << b.first << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(b.second), std::string::npos) << b.first << ": " << e.what();
+    }
+  }
+  // Strings are left alone, escapes included; digits inside them are not numbers.
+  auto w = grasp::parse_vertices_json("{\"a\\\"1\": \"2 \\\\\", \"vertices\": [[\"1/3\", 0]], \"b\": [1, 2]}");
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].x, q(1, 3));
+}
+
 }  // namespace

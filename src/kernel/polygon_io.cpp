@@ -39,8 +39,14 @@ class ExactSax {
   bool end_object() { return close(); }
   bool start_array(std::size_t) { return open(json::array()); }
   bool end_array() { return close(); }
+  // Byte offsets of the quotes that quote_numbers() inserted, to report input offsets.
+  const std::vector<std::size_t>* inserted = nullptr;
+
   bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception&) {
-    throw InputError(ErrorCode::BadSyntax, "invalid JSON near byte " + std::to_string(pos));
+    std::size_t shift = 0;
+    if (inserted)
+      while (shift < inserted->size() && (*inserted)[shift] < pos) ++shift;
+    throw InputError(ErrorCode::BadSyntax, "invalid JSON near byte " + std::to_string(pos - shift));
   }
 
  private:
@@ -76,6 +82,81 @@ class ExactSax {
   }
 };
 
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// Length of the longest JSON number (-?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?) at
+// text[i], or 0 when none starts there.
+std::size_t json_number_length(const std::string& t, std::size_t i) {
+  std::size_t j = i;
+  const std::size_t n = t.size();
+  if (j < n && t[j] == '-') ++j;
+  if (j < n && t[j] == '0') {
+    ++j;
+  } else if (j < n && is_digit(t[j])) {
+    while (j < n && is_digit(t[j])) ++j;
+  } else {
+    return 0;
+  }
+  if (j + 1 < n && t[j] == '.' && is_digit(t[j + 1])) {
+    j += 2;
+    while (j < n && is_digit(t[j])) ++j;
+  }
+  if (j < n && (t[j] == 'e' || t[j] == 'E')) {
+    std::size_t k = j + 1;
+    if (k < n && (t[k] == '+' || t[k] == '-')) ++k;
+    if (k < n && is_digit(t[k])) {
+      while (k < n && is_digit(t[k])) ++k;
+      j = k;
+    }
+  }
+  return j - i;
+}
+
+// nlohmann's parser turns every number into a double first and rejects those beyond the
+// double range, so bare numbers are rewritten as strings holding their lexeme before
+// parsing: no number goes through a double. Only well-formed JSON numbers are quoted; any
+// other character is left for the parser to reject (a malformed number such as "01" or
+// "1." leaves an adjacent value or a stray character, which stays invalid JSON). The
+// offsets of the inserted quotes (in the output) are recorded.
+std::string quote_numbers(const std::string& t, std::vector<std::size_t>* inserted) {
+  std::string out;
+  out.reserve(t.size() + t.size() / 4);
+  bool in_string = false;
+  for (std::size_t i = 0; i < t.size();) {
+    const char c = t[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < t.size()) {
+        out += t[i + 1];
+        i += 2;
+        continue;
+      }
+      if (c == '"') in_string = false;
+      ++i;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+      out += c;
+      ++i;
+      continue;
+    }
+    const std::size_t len = (c == '-' || is_digit(c)) ? json_number_length(t, i) : 0;
+    if (len == 0) {
+      out += c;
+      ++i;
+      continue;
+    }
+    inserted->push_back(out.size());
+    out += '"';
+    out.append(t, i, len);
+    inserted->push_back(out.size());
+    out += '"';
+    i += len;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<Point> parse_vertices_text(const std::string& text) {
@@ -108,8 +189,11 @@ std::vector<Point> parse_vertices_text(const std::string& text) {
 }
 
 std::vector<Point> parse_vertices_json(const std::string& text) {
+  std::vector<std::size_t> inserted;
+  const std::string quoted = quote_numbers(text, &inserted);
   ExactSax sax;
-  nlohmann::json::sax_parse(text, &sax);
+  sax.inserted = &inserted;
+  nlohmann::json::sax_parse(quoted, &sax);
   const auto& root = sax.root;
   if (!root.is_object() || !root.contains("vertices") || !root["vertices"].is_array())
     throw InputError(ErrorCode::BadSyntax, "JSON polygon must be an object with a \"vertices\" array");
