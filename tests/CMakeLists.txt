@@ -7,4 +7,8 @@ target_link_libraries(grasp_tests PRIVATE grasp_kernel GTest::gtest_main nlohman
 target_compile_definitions(grasp_tests PRIVATE
   GRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRASP_EXE="$<TARGET_FILE:grasp>")
 add_dependencies(grasp_tests grasp)
+# The bad-input cases are test parameters read from the manifest: rebuild (and so
+# re-discover the tests) when it changes.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.cpp PROPERTIES
+  OBJECT_DEPENDS ${PROJECT_SOURCE_DIR}/datasets/bad/expected.tsv)
 gtest_discover_tests(grasp_tests DISCOVERY_TIMEOUT 60)
