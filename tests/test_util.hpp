@@ -280,10 +280,19 @@ inline Grasp random_grasp(std::mt19937& rng, std::size_t n) {
 }
 
 // ---- files and the command line ----------------------------------------------
+// Temporary files, unique per process, removed when the test program exits.
 inline std::string temp_path(const std::string& name) {
+  static struct Registry {
+    std::vector<std::string> paths;
+    ~Registry() {
+      for (const auto& p : paths) std::remove(p.c_str());
+    }
+  } registry;
   static int counter = 0;
-  return ::testing::TempDir() + "grasp_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++) + "_" +
-         name;
+  std::string p = ::testing::TempDir() + "grasp_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++) +
+                  "_" + name;
+  registry.paths.push_back(p);
+  return p;
 }
 
 inline std::string write_temp(const std::string& name, const std::string& content) {
