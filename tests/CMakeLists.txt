@@ -2,9 +2,15 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB GRASP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(grasp_tests ${GRASP_TEST_SOURCES})
-target_link_libraries(grasp_tests PRIVATE grasp_kernel ${GRASP_CLI_LIBS} nlohmann_json::nlohmann_json GTest::gtest_main)
+# CGAL is used by one test translation unit only (the convex-hull cross-check).
+target_link_libraries(grasp_tests PRIVATE grasp_kernel ${GRASP_CLI_LIBS} nlohmann_json::nlohmann_json CGAL::CGAL
+                                          GTest::gtest_main)
 target_include_directories(grasp_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/bench)
 target_compile_definitions(grasp_tests PRIVATE
   GRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRASP_EXE="$<TARGET_FILE:grasp>")
 add_dependencies(grasp_tests grasp)
+# The bad-input cases are test parameters read from the manifest: rebuild (and so
+# re-discover the tests) when it changes.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.cpp PROPERTIES
+  OBJECT_DEPENDS ${PROJECT_SOURCE_DIR}/datasets/bad/expected.tsv)
 gtest_discover_tests(grasp_tests DISCOVERY_TIMEOUT 60)

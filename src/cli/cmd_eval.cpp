@@ -25,7 +25,17 @@ json eval_json(const Polygon& P, const GraspQuality& q) {
   const bool fc = q.closure.force_closure;
   json facets = json::array();
   for (int i = 0; i < 4; ++i) {
-    json f{{"facet", i}, {"det", exact(q.det[i])}};
+    // Every key is present (null where it does not apply), so that each path listed under
+    // "exactness" names a key of the output.
+    json f{{"facet", i},
+           {"det", exact(q.det[i])},
+           {"mw_distance", nullptr},
+           {"mw_distance_enclosure", nullptr},
+           {"mf_ratio", nullptr},
+           {"mf_ratio_enclosure", nullptr},
+           {"mf_vertex_wrench", nullptr},
+           {"mw_distance_squared_exact", nullptr},
+           {"mf_ratio_exact", nullptr}};
     if (fc) {
       f["mw_distance"] = q.mw_facet[i].mid();
       f["mw_distance_enclosure"] = enclosure(q.mw_facet[i]);
@@ -99,7 +109,7 @@ int run(const std::vector<std::string>& args) {
   opts.add_options()("polygon", po::value<std::string>()->required(), "polygon file (text or JSON)")(
       "finger", po::value<std::vector<std::string>>()->required()->composing(),
       "a finger EDGE:S (S a decimal or p/q in [0,1]); give exactly four")(
-      "precision", po::value<unsigned long>()->default_value(kDefaultPrecision),
+      "precision", po::value<std::string>()->default_value(std::to_string(kDefaultPrecision)),
       "MPFR precision in bits for the enclosures (32..65536)")("json", "print JSON instead of text");
   po::positional_options_description pos;
   pos.add("polygon", 1);
@@ -107,7 +117,12 @@ int run(const std::vector<std::string>& args) {
   if (!parse_options(args, "grasp eval POLY --finger i:s --finger i:s --finger i:s --finger i:s [--json]",
                      opts, pos, vm))
     return 0;
-  const unsigned long prec = vm["precision"].as<unsigned long>();
+  // Read as text: an unsigned option would accept "-N" and wrap it modulo 2^64.
+  std::string ptext = vm["precision"].as<std::string>();
+  if (!ptext.empty() && ptext[0] == '+') ptext = ptext.substr(1);
+  if (ptext.empty() || ptext.size() > 9 || ptext.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError(ErrorCode::BadOption, "--precision must lie in 32..65536");
+  const unsigned long prec = std::stoul(ptext);
   if (prec < 32 || prec > 65536) throw InputError(ErrorCode::BadOption, "--precision must lie in 32..65536");
   Polygon P = load(vm["polygon"].as<std::string>(), vm.count("json") > 0);
   const auto& specs = vm["finger"].as<std::vector<std::string>>();
