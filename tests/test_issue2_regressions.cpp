@@ -100,3 +100,39 @@ TEST(Issue2Regression, JsonNumbersBeyondTheDoubleRangeAreReadExactly) {
 }
 
 }  // namespace
+
+namespace {
+
+// The issue says a clockwise input is reversed "and the output says so": eval --json
+// carried no such field (only info --json did).
+TEST(Issue2Regression, EvalJsonSaysTheInputWasReversed) {
+  const std::string cw = gt::write_temp("cw_square.txt", "0 0\n0 1\n1 1\n1 0\n");
+  gt::CliResult r = gt::run_cli("eval --json " + gt::shell_quote(cw) +
+                                " --finger 0:1/2 --finger 1:1/2 --finger 2:1/2 --finger 3:1/2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto out = nlohmann::json::parse(r.out);
+  EXPECT_EQ(out.at("reversed"), true);
+  ASSERT_EQ(out.at("warnings").size(), 1u);
+  EXPECT_NE(out["warnings"][0].get<std::string>().find("clockwise"), std::string::npos);
+}
+
+// A directory was reported as "no such file".
+TEST(Issue2Regression, DirectoryIsNamedAsSuch) {
+  try {
+    grasp::read_vertices(GRASP_SOURCE_DIR "/datasets");
+    FAIL() << "a directory was accepted";
+  } catch (const grasp::InputError& e) {
+    EXPECT_EQ(e.code(), grasp::ErrorCode::FileNotFound);
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+}
+
+// p/q was capped at 100000 digits but a plain decimal was not.
+TEST(Issue2Regression, LongDecimalsAreRejected) {
+  const std::string big(100001, '7');
+  EXPECT_THROW(grasp::parse_rational(big), grasp::InputError);
+  EXPECT_THROW(grasp::parse_rational("0." + big), grasp::InputError);
+  EXPECT_EQ(grasp::parse_rational(std::string(1000, '9')), grasp::Rational(grasp::Integer(std::string(1000, '9'))));
+}
+
+}  // namespace

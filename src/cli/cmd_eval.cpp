@@ -49,7 +49,11 @@ json eval_json(const Polygon& P, const GraspQuality& q) {
     }
     facets.push_back(f);
   }
+  json warnings = json::array();
+  for (const auto& w : P.warnings()) warnings.push_back(w);
   json out{{"polygon", polygon_json(P)},
+           {"reversed", P.reversed()},
+           {"warnings", warnings},
            {"rational_normal", P.rational_normal()},
            {"fingers", fingers},
            {"force_closure", fc},

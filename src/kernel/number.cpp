@@ -48,6 +48,7 @@ Rational parse_decimal(const std::string& s, const std::string& what) {
     if (eneg) exp10 = -exp10;
   }
   if (i != s.size()) bad(s, what, "not a finite decimal or p/q");
+  if (intpart.size() + frac.size() > 100000) bad(s, what, "too many digits");
   Integer num(intpart.empty() && frac.empty() ? std::string("0") : intpart + frac, 10);
   exp10 -= static_cast<long>(frac.size());
   Integer p10;

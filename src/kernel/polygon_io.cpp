@@ -216,6 +216,8 @@ std::vector<Point> parse_vertices_json(const std::string& text) {
 
 std::vector<Point> read_vertices(const std::string& path) {
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(ErrorCode::FileNotFound, "cannot read polygon file '" + path + "': it is a directory");
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(ErrorCode::FileNotFound, "cannot read polygon file '" + path + "': no such file");
   std::ifstream f(path, std::ios::binary);
