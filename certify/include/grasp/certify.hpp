@@ -1,0 +1,58 @@
+// grasp_certify: the independent checker of `grasp-certificate-1` files
+// (docs/CERTIFICATE.md). It trusts only the kernel's Polygon/Rational/Interval types,
+// GMP, MPFR/MPFI and its own code in certify/; it never calls the kernel's grasp
+// evaluation nor any optimizer.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "grasp/number.hpp"
+#include "grasp/polygon.hpp"
+
+namespace grasp::certify {
+
+struct Result {
+  bool certified = false;
+  std::string check;  // the first failed check (empty when certified): format, polygon,
+                      // metric, fingers, force-closure, quality, assignments, proof, coverage
+  std::string data;   // what failed, with its numbers
+  bool have_interval = false;  // lo, hi, epsilon were read
+  Rational lo, hi, epsilon;    // as claimed; the certified interval is [lo, hi + epsilon)
+  std::size_t assignments_checked = 0;  // (assignment, pattern) pairs examined
+  std::size_t refuted_by_cheap_bound = 0, refuted_by_proof = 0;
+  double seconds = 0;
+
+  std::string summary() const;  // "CERTIFIED [lo, hi+epsilon) gap epsilon" or "REJECTED: check: data"
+  std::string json() const;     // the `grasp certify --json` object
+};
+
+// Check a certificate. A file that cannot be read, is not JSON or does not have the
+// documented shape throws InputError (exit 2 on the command line); every other
+// failure is a REJECTED result.
+Result certify_file(const std::string& path);
+Result certify_text(const std::string& json_text);
+
+// The cheap bounds of docs/CERTIFICATE.md at level k > 0 for metric 'w' or 'f',
+// as the checker applies them. refutes(edges) is true only when it is proved that no
+// grasp on these edges (either sign pattern) reaches quality k. Optimizers may use it
+// to decide which assignments need a listed proof.
+class CheapBounds {
+ public:
+  CheapBounds(const Polygon& poly, char metric, const Rational& k);
+  bool refutes(const std::array<std::size_t, 4>& edges) const;
+
+ private:
+  std::size_t n_;
+  std::vector<int> rank_;         // angular rank of each edge's normal direction
+  std::vector<signed char> turn_; // [p*n+q] sign of cross(N_p, N_q)
+  std::vector<char> bad_;         // [p*n+q] force-plane bound refutes chord p->q
+  std::vector<char> u_low_, l_low_;  // torque bound refutes on this edge's side
+};
+
+// Every canonical assignment: non-decreasing edges, none more than twice.
+std::vector<std::array<std::size_t, 4>> canonical_assignments(std::size_t n);
+
+}  // namespace grasp::certify

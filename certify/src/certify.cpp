@@ -1,0 +1,364 @@
+// The checks of docs/CERTIFICATE.md, in order; the first failure is the verdict.
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "certificate.hpp"
+#include "grasp/certify.hpp"
+#include "grasp/error.hpp"
+#include "numeric.hpp"
+
+namespace grasp::certify {
+namespace {
+
+struct Reject {  // thrown inside the checker, caught by certify_text
+  std::string check, data;
+};
+[[noreturn]] void reject(const std::string& check, const std::string& data) { throw Reject{check, data}; }
+
+std::string str(const Rational& q) { return q.get_str(); }
+std::string num(double d) {
+  std::ostringstream s;
+  s.precision(17);
+  s << d;
+  return s.str();
+}
+std::string edges_str(const Edges& e) {
+  return "[" + std::to_string(e[0]) + "," + std::to_string(e[1]) + "," + std::to_string(e[2]) + "," +
+         std::to_string(e[3]) + "]";
+}
+template <class T>
+std::string encl(const T& x) {
+  if constexpr (std::is_same_v<T, DI>) return "[" + num(x.lo) + ", " + num(x.hi) + "]";
+  else return "[" + x.lower_string(17) + ", " + x.upper_string(17) + "]";
+}
+
+// ---- quality of the certificate's grasp ----------------------------------
+// With det_i, K_i at the fingers and sgn_i det_i > 0 (force closure):
+//   M_w >= q  iff  for all i:       det_i^2 - q^2 (K_x^2 + K_y^2 + rho^2 K_z^2) >= 0   (q >= 0)
+//   M_w <= q  iff  for some i:      ... <= 0
+//   M_f >= q  iff  for all i, v:    sgn_i det_i L_v + q sgn_i K_i . r_v >= 0
+//   M_f <= q  iff  for some i, v:   ... <= 0
+// Returns, for (quality >= lo, quality <= hi), 1 (holds), 0 (fails) or -1 (undecided).
+template <class T>
+std::pair<int, int> quality_tests(const Field<T>& F, const Edges& ed, const std::array<Rational, 4>& s, bool mw,
+                                  int sigma, const Rational& lo, const Rational& hi) {
+  const Facets<T> fc = facets(F, ed, true);
+  std::array<T, 4> st;
+  for (int j = 0; j < 4; ++j) st[j] = F.of(s[j]);
+  const T qlo = F.of(lo), qhi = F.of(hi);
+  bool lo_all = true, lo_fail = false, hi_some = false, hi_all_fail = true;
+  auto judge = [&](const T& elo, const T& ehi) {
+    lo_all = lo_all && ge0(elo);
+    lo_fail = lo_fail || lt0(elo);
+    hi_some = hi_some || le0(ehi);
+    hi_all_fail = hi_all_fail && gt0(ehi);
+  };
+  for (int i = 0; i < 4; ++i) {
+    const T d = at(fc.det[i], st), kx = at(fc.K[i][0], st), ky = at(fc.K[i][1], st), kz = at(fc.K[i][2], st);
+    const T sg = F.of(facet_sign(sigma, i));
+    if (mw) {
+      const T n2 = kx * kx + ky * ky + F.rho2 * kz * kz;
+      judge(d * d - qlo * qlo * n2, d * d - qhi * qhi * n2);
+    } else {
+      for (std::size_t v = 0; v < 2 * F.e.size(); ++v) {
+        const auto& e = F.e[v / 2];
+        const T Mv = (v % 2) ? T(e.m0 + e.len2) : e.m0;
+        const T kr = sg * (kx * e.nx + ky * e.ny + kz * Mv), base = sg * d * e.L;
+        judge(base + qlo * kr, base + qhi * kr);
+      }
+    }
+  }
+  return {lo_all ? 1 : (lo_fail ? 0 : -1), hi_some ? 1 : (hi_all_fail ? 0 : -1)};
+}
+
+// An enclosure of the quality itself, for messages only.
+std::string quality_text(const Polygon& P, const Edges& ed, const std::array<Rational, 4>& s, bool mw, int sigma) {
+  const Field<Interval> F(P, 0, 128);
+  const Facets<Interval> fc = facets(F, ed, true);
+  std::array<Interval, 4> st;
+  for (int j = 0; j < 4; ++j) st[j] = F.of(s[j]);
+  Interval q(128);
+  for (int i = 0; i < 4; ++i) {
+    const Interval d = abs(at(fc.det[i], st)), kx = at(fc.K[i][0], st), ky = at(fc.K[i][1], st),
+                   kz = at(fc.K[i][2], st);
+    Interval f(128);
+    if (mw) {
+      f = d / sqrt(kx * kx + ky * ky + F.rho2 * kz * kz);
+    } else {
+      Interval worst(128);
+      for (std::size_t v = 0; v < 2 * F.e.size(); ++v) {
+        const auto& e = F.e[v / 2];
+        const Interval Mv = (v % 2) ? e.m0 + e.len2 : e.m0;
+        const Interval r = F.of(-facet_sign(sigma, i)) * (kx * e.nx + ky * e.ny + kz * Mv) / e.L;
+        worst = v ? max(worst, r) : r;
+      }
+      f = d / worst;
+    }
+    q = i ? min(q, f) : f;
+  }
+  return std::string(mw ? "M_w" : "M_f") + " in " + encl(q);
+}
+
+// ---- proofs ------------------------------------------------------------------
+struct Box {
+  std::array<Rational, 4> lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
+  std::string str() const {
+    std::string r;
+    for (int j = 0; j < 4; ++j) r += (j ? " x [" : "[") + certify::str(lo[j]) + ", " + certify::str(hi[j]) + "]";
+    return r;
+  }
+};
+
+// max over the box of the leaf's affine function g (docs/CERTIFICATE.md, leaf semantics)
+template <class T>
+T leaf_max(const Field<T>& F, const Facets<T>& fc, int sigma, const Node& leaf, const Box& box) {
+  Aff<T> g;
+  if (leaf.mw_leaf) {
+    for (int i = 0; i < 4; ++i) {
+      const T mu = F.of(leaf.mu[i]);
+      const T b = -(F.k * mu);
+      axpy(g, F.of(facet_sign(sigma, i)) * mu, fc.det[i]);
+      axpy(g, b * F.of(leaf.v[i][0]), fc.K[i][0]);
+      axpy(g, b * F.of(leaf.v[i][1]), fc.K[i][1]);
+      axpy(g, b * F.rho * F.of(leaf.v[i][2]), fc.K[i][2]);
+    }
+  } else {
+    for (const Lambda& l : leaf.lambda) {
+      const auto& e = F.e[l.vertex / 2];
+      const T c = F.of(facet_sign(sigma, int(l.facet))) * F.of(l.weight);
+      const T ck = c * F.k / e.L;
+      axpy(g, c, fc.det[l.facet]);
+      axpy(g, ck * e.nx, fc.K[l.facet][0]);
+      axpy(g, ck * e.ny, fc.K[l.facet][1]);
+      axpy(g, ck * ((l.vertex % 2) ? T(e.m0 + e.len2) : e.m0), fc.K[l.facet][2]);
+    }
+  }
+  std::array<T, 4> lo, hi;
+  for (int j = 0; j < 4; ++j) {
+    lo[j] = F.of(box.lo[j]);
+    hi[j] = F.of(box.hi[j]);
+  }
+  return box_max(g, lo, hi);
+}
+
+struct Prover {
+  const Fields& fs;
+  bool mw;
+  std::size_t nvert;
+  Edges ed;
+  int sigma;
+  Facets<DI> fd;
+
+  // Empty when the subtree refutes level k on the box, else why not.
+  std::string verify(const Node& nd, Box& box) const {
+    if (nd.split) {
+      const std::size_t f = nd.finger;
+      if (f > 3) return "split on finger " + std::to_string(f) + " (fingers are 0..3)";
+      if (nd.at < box.lo[f] || nd.at > box.hi[f])
+        return "split of finger " + std::to_string(f) + " at " + str(nd.at) + " outside the box " + box.str();
+      const Rational old_lo = box.lo[f], old_hi = box.hi[f];
+      box.hi[f] = nd.at;
+      std::string why = verify(*nd.low, box);
+      box.hi[f] = old_hi;
+      if (!why.empty()) return why;
+      box.lo[f] = nd.at;
+      why = verify(*nd.high, box);
+      box.lo[f] = old_lo;
+      return why;
+    }
+    if (nd.mw_leaf != mw) return std::string("an ") + (mw ? "M_f" : "M_w") + " leaf in an " + (mw ? "M_w" : "M_f") + " certificate";
+    const std::string where = "leaf on box " + box.str() + ": ";
+    if (mw) {
+      for (int i = 0; i < 4; ++i) {
+        if (nd.mu[i] < 0) return where + "mu[" + std::to_string(i) + "] = " + str(nd.mu[i]) + " < 0";
+        const auto& v = nd.v[i];
+        if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 1) return where + "|v[" + std::to_string(i) + "]| > 1";
+      }
+    } else {
+      for (const Lambda& l : nd.lambda) {
+        if (l.facet > 3 || l.vertex >= nvert)
+          return where + "lambda (facet " + std::to_string(l.facet) + ", vertex " + std::to_string(l.vertex) +
+                 ") out of range";
+        if (l.weight < 0) return where + "weight " + str(l.weight) + " < 0";
+      }
+    }
+    const DI d = leaf_max(fs.di, fd, sigma, nd, box);
+    if (lt0(d)) return "";
+    if (ge0(d)) return where + "max of g in " + encl(d) + " is not < 0";
+    std::string last;
+    for (int l = 0; l < kLevels; ++l) {
+      const Field<Interval>& F = fs.mpfi(l);
+      const Interval x = leaf_max(F, facets(F, ed, true), sigma, nd, box);
+      if (lt0(x)) return "";
+      last = encl(x);
+      if (ge0(x)) break;
+    }
+    return where + "max of g in " + last + " is not < 0";
+  }
+};
+
+// ---- the checks ----------------------------------------------------------------
+void run_checks(const Certificate& c, Result& r) {
+  // polygon: valid and stored exactly as given
+  std::unique_ptr<Polygon> poly;
+  try {
+    poly = std::make_unique<Polygon>(Polygon::from_vertices(c.vertices));
+  } catch (const InputError& e) {
+    reject("polygon", e.what());
+  }
+  const Polygon& P = *poly;
+  if (P.reversed()) reject("polygon", "vertices are clockwise; validation would reverse them");
+  if (P.vertices() != c.vertices)
+    reject("polygon", "validation merges collinear vertices: " + std::to_string(c.vertices.size()) + " given, " +
+                          std::to_string(P.size()) + " stored");
+  const std::size_t n = P.size();
+
+  if (c.metric != "w" && c.metric != "f") reject("metric", "unknown metric '" + c.metric + "' (w or f)");
+  const bool mw = c.metric == "w";
+
+  if (c.fingers.size() != 4) reject("fingers", std::to_string(c.fingers.size()) + " fingers, 4 needed");
+  Edges ge;
+  std::array<Rational, 4> gs;
+  for (int j = 0; j < 4; ++j) {
+    ge[j] = c.fingers[j].first;
+    gs[j] = c.fingers[j].second;
+    if (ge[j] >= n) reject("fingers", "finger " + std::to_string(j) + ": edge " + std::to_string(ge[j]) + " >= " + std::to_string(n));
+    if (gs[j] < 0 || gs[j] > 1) reject("fingers", "finger " + std::to_string(j) + ": s = " + str(gs[j]) + " not in [0, 1]");
+  }
+
+  // force closure, exactly: the four sgn_i det'_i share one non-zero sign
+  {
+    const Field<Rational> X(P, 0);
+    const Facets<Rational> fc = facets(X, ge, false);
+    std::string signs;
+    int s0 = 0;
+    bool fc_ok = true;
+    for (int i = 0; i < 4; ++i) {
+      const int si = facet_sign(1, i) * sgn(at(fc.det[i], gs));
+      signs += si > 0 ? '+' : (si < 0 ? '-' : '0');
+      if (i == 0) s0 = si;
+      fc_ok = fc_ok && si != 0 && si == s0;
+    }
+    if (!fc_ok) reject("force-closure", "signs of (-1)^i det'_i are " + signs);
+    const int sigma = s0;
+
+    // quality
+    if (c.lo < 0) reject("quality", "lo = " + str(c.lo) + " < 0");
+    if (c.lo > c.hi) reject("quality", "lo = " + str(c.lo) + " > hi = " + str(c.hi));
+    if (c.epsilon < 0) reject("quality", "epsilon = " + str(c.epsilon) + " < 0");
+    std::pair<int, int> t{-1, -1};
+    if (P.rational_normal()) {
+      t = quality_tests(Field<Rational>(P, 0), ge, gs, mw, sigma, c.lo, c.hi);
+    } else {
+      for (int l = 0; l < kLevels && (t.first < 0 || t.second < 0); ++l)
+        t = quality_tests(Field<Interval>(P, 0, 128ul << l), ge, gs, mw, sigma, c.lo, c.hi);
+    }
+    const std::string qt = quality_text(P, ge, gs, mw, sigma);
+    if (t.first == 0) reject("quality", qt + " is below lo = " + str(c.lo));
+    if (t.second == 0) reject("quality", qt + " is above hi = " + str(c.hi));
+    if (t.first < 0 || t.second < 0)
+      reject("quality", qt + ": comparison with [lo, hi] undecided at 4096 bits");
+  }
+
+  // listed assignments: canonical, each (edges, pattern) at most once
+  std::map<std::pair<Edges, int>, const Listed*> listed;
+  for (std::size_t t = 0; t < c.assignments.size(); ++t) {
+    const Listed& l = c.assignments[t];
+    const std::string w = "assignments[" + std::to_string(t) + "] " + edges_str(l.edges);
+    for (int j = 0; j < 4; ++j)
+      if (l.edges[j] >= n) reject("assignments", w + ": edge " + std::to_string(l.edges[j]) + " >= " + std::to_string(n));
+    for (int j = 0; j < 3; ++j)
+      if (l.edges[j] > l.edges[j + 1]) reject("assignments", w + ": edges not non-decreasing");
+    if (l.edges[0] == l.edges[2] || l.edges[1] == l.edges[3]) reject("assignments", w + ": an edge three times");
+    if (!listed.emplace(std::make_pair(l.edges, l.sigma), &l).second)
+      reject("assignments", w + " pattern " + (l.sigma > 0 ? "+" : "-") + " listed twice");
+  }
+
+  // every assignment and pattern refuted at k = hi + epsilon
+  const Rational k = c.hi + c.epsilon;
+  const Fields fs(P, k);
+  const CheapBounds cheap(P, mw ? 'w' : 'f', k);
+  for (const Edges& ed : canonical_assignments(n)) {
+    int cheap_known = -1;  // computed on demand
+    for (int sigma : {1, -1}) {
+      ++r.assignments_checked;
+      const std::string w = edges_str(ed) + " pattern " + (sigma > 0 ? "+" : "-");
+      auto it = listed.find({ed, sigma});
+      if (it != listed.end()) {
+        Prover pr{fs, mw, 2 * n, ed, sigma, facets(fs.di, ed, true)};
+        Box box;
+        const std::string why = pr.verify(it->second->proof, box);
+        if (!why.empty()) reject("proof", w + ": " + why);
+        ++r.refuted_by_proof;
+        continue;
+      }
+      if (cheap_known < 0) cheap_known = cheap.refutes(ed) ? 1 : 0;
+      if (!cheap_known)
+        reject("coverage", w + ": not listed, and the cheap bounds do not refute k = " + str(k));
+      ++r.refuted_by_cheap_bound;
+    }
+  }
+}
+
+}  // namespace
+
+Result certify_text(const std::string& text) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Result r;
+  Certificate c;
+  std::string format;
+  try {
+    if (!parse_certificate(text, &c, &format)) reject("format", "unknown format " + format + " (expected " + kFormat + ")");
+    r.have_interval = true;
+    r.lo = c.lo;
+    r.hi = c.hi;
+    r.epsilon = c.epsilon;
+    run_checks(c, r);
+    r.certified = true;
+  } catch (const Reject& e) {
+    r.check = e.check;
+    r.data = e.data;
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+Result certify_file(const std::string& path) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(ErrorCode::FileNotFound, "cannot read certificate '" + path + "'");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  Result r = certify_text(ss.str());
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+std::string Result::summary() const {
+  if (!certified) return "REJECTED: " + check + ": " + data;
+  return "CERTIFIED [" + str(lo) + ", " + str(Rational(hi + epsilon)) + ") gap " + str(epsilon);
+}
+
+std::string Result::json() const {
+  nlohmann::ordered_json j;
+  j["verdict"] = certified ? "CERTIFIED" : "REJECTED";
+  j["check"] = certified ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(check);
+  if (!certified) j["data"] = data;
+  if (have_interval) {
+    j["interval"] = {{"lo", str(lo)}, {"hi", str(Rational(hi + epsilon))}};
+    j["epsilon"] = str(epsilon);
+  } else {
+    j["interval"] = nullptr;
+    j["epsilon"] = nullptr;
+  }
+  j["assignments_checked"] = assignments_checked;
+  j["refuted_by_cheap_bound"] = refuted_by_cheap_bound;
+  j["refuted_by_proof"] = refuted_by_proof;
+  j["seconds"] = seconds;
+  return j.dump(2);
+}
+
+}  // namespace grasp::certify

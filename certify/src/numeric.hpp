@@ -1,0 +1,219 @@
+// Numbers for the checker: one template code path evaluated in three arithmetics.
+//   Rational  exact (force closure; quality on rational-normal polygons),
+//   DI        double intervals widened by one ulp after every rounded operation
+//             (the cheap filter: IEEE binary64, any rounding mode, no contraction),
+//   Interval  MPFI at 128, 256, ..., 4096 bits (the fallback when DI cannot decide).
+// The wrench algebra of MATH.md §2-§4 is written once, over Field<T>.
+#pragma once
+
+#include <mpfr.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <type_traits>
+#include <vector>
+
+#include "grasp/interval.hpp"
+#include "grasp/number.hpp"
+#include "grasp/polygon.hpp"
+
+namespace grasp::certify {
+
+// ---- double intervals -----------------------------------------------------
+struct DI {
+  double lo = 0, hi = 0;
+};
+constexpr double kInf = std::numeric_limits<double>::infinity();
+inline double dn(double x) { return std::nextafter(x, -kInf); }
+inline double up(double x) { return std::nextafter(x, kInf); }
+inline DI make_di(const Rational& q) {  // exact outward bounds through MPFR
+  mpfr_t f;
+  mpfr_init2(f, 53);
+  mpfr_set_q(f, q.get_mpq_t(), MPFR_RNDD);
+  double lo = mpfr_get_d(f, MPFR_RNDD);
+  mpfr_set_q(f, q.get_mpq_t(), MPFR_RNDU);
+  double hi = mpfr_get_d(f, MPFR_RNDU);
+  mpfr_clear(f);
+  return {lo, hi};
+}
+// Endpoints satisfy lo < +inf and hi > -inf, so sums never form inf - inf.
+inline DI operator+(DI a, DI b) { return {dn(a.lo + b.lo), up(a.hi + b.hi)}; }
+inline DI operator-(DI a, DI b) { return {dn(a.lo - b.hi), up(a.hi - b.lo)}; }
+inline DI operator-(DI a) { return {-a.hi, -a.lo}; }
+inline DI operator*(DI a, DI b) {
+  const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+  double lo = p[0], hi = p[0];
+  for (double x : p) {
+    if (std::isnan(x)) return {-kInf, kInf};  // 0 * inf
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  return {dn(lo), up(hi)};
+}
+inline DI operator/(DI a, DI b) {  // only positive divisors occur (edge lengths)
+  if (!(b.lo > 0)) return {-kInf, kInf};
+  const double p[4] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
+  double lo = p[0], hi = p[0];
+  for (double x : p) {
+    if (std::isnan(x)) return {-kInf, kInf};
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  return {dn(lo), up(hi)};
+}
+inline DI sqrt(DI a) { return {dn(std::sqrt(std::max(a.lo, 0.0))), up(std::sqrt(a.hi))}; }
+inline DI max(DI a, DI b) { return {std::max(a.lo, b.lo), std::max(a.hi, b.hi)}; }
+inline DI min(DI a, DI b) { return {std::min(a.lo, b.lo), std::min(a.hi, b.hi)}; }
+
+// ---- certain signs (false when undecided) -----------------------------------
+inline bool lt0(const DI& x) { return x.hi < 0; }
+inline bool le0(const DI& x) { return x.hi <= 0; }
+inline bool gt0(const DI& x) { return x.lo > 0; }
+inline bool ge0(const DI& x) { return x.lo >= 0; }
+inline bool lt0(const Interval& x) { return x.negative(); }
+inline bool le0(const Interval& x) { return x.upper() <= 0; }
+inline bool gt0(const Interval& x) { return x.positive(); }
+inline bool ge0(const Interval& x) { return x.lower() >= 0; }
+inline bool lt0(const Rational& x) { return sgn(x) < 0; }
+inline bool le0(const Rational& x) { return sgn(x) <= 0; }
+inline bool gt0(const Rational& x) { return sgn(x) > 0; }
+inline bool ge0(const Rational& x) { return sgn(x) >= 0; }
+
+// ---- the polygon's numbers in one arithmetic --------------------------------
+template <class T>
+struct EdgeNums {
+  T nx, ny, m0, len2, L;  // N = (nx, ny), M(s) = m0 + s len2, L = |N|
+};
+
+template <class T>
+struct Field {
+  unsigned long prec = 0;  // Interval only
+  std::vector<EdgeNums<T>> e;
+  T rho2, rho, k;  // rho is unset for T = Rational (it is irrational in general)
+
+  T of(const Rational& q) const {
+    if constexpr (std::is_same_v<T, DI>) return make_di(q);
+    else if constexpr (std::is_same_v<T, Interval>) return Interval(q, prec);
+    else return q;
+  }
+  // For T = Rational, L is meaningful only for edges of rational length.
+  Field(const Polygon& P, const Rational& level, unsigned long precision = 0) : prec(precision) {
+    for (const Edge& d : P.edges()) {
+      T L = of(d.len);
+      if constexpr (!std::is_same_v<T, Rational>)
+        if (!d.rational_length) L = sqrt(of(d.len2));
+      e.push_back({of(d.nx), of(d.ny), of(d.m0), of(d.len2), L});
+    }
+    rho2 = of(P.rho2());
+    if constexpr (!std::is_same_v<T, Rational>) rho = sqrt(rho2);
+    k = of(level);
+  }
+};
+
+// The DI field and, built on demand, the MPFI fields at 128 << level bits.
+constexpr int kLevels = 6;  // 128 ... 4096 bits
+struct Fields {
+  const Polygon& P;
+  Rational k;
+  Field<DI> di;
+  mutable std::array<std::unique_ptr<Field<Interval>>, kLevels> mp;
+  Fields(const Polygon& poly, const Rational& level) : P(poly), k(level), di(poly, level) {}
+  const Field<Interval>& mpfi(int level) const {
+    if (!mp[level]) mp[level] = std::make_unique<Field<Interval>>(P, k, 128ul << level);
+    return *mp[level];
+  }
+};
+
+// Is expr(F) < 0? Tried in DI, then MPFI at doubling precision; stops as soon as
+// the sign is known. An expression that stays undecided at 4096 bits counts as "no".
+template <class Expr>
+bool surely_negative(const Fields& fs, Expr expr) {
+  const DI d = expr(fs.di);
+  if (lt0(d)) return true;
+  if (ge0(d)) return false;
+  for (int l = 0; l < kLevels; ++l) {
+    const Interval x = expr(fs.mpfi(l));
+    if (lt0(x)) return true;
+    if (ge0(x)) return false;
+  }
+  return false;
+}
+
+// ---- facets of four fingers, affine in s = (s_0..s_3) -----------------------
+template <class T>
+using Aff = std::array<T, 5>;  // c[0] + sum_j c[1 + j] s_j
+using Edges = std::array<std::size_t, 4>;
+constexpr int kOthers[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+
+template <class T>
+void axpy(Aff<T>& y, const typename Aff<T>::value_type& a, const Aff<T>& x) {  // y += a x
+  for (int j = 0; j < 5; ++j) y[j] = y[j] + a * x[j];
+}
+
+template <class T>
+struct Facets {
+  std::array<Aff<T>, 4> det;                   // det'_i = det(r_a, r_b, r_c), a < b < c != i
+  std::array<std::array<Aff<T>, 3>, 4> K;      // K_i = L_c r_a x r_b + L_a r_b x r_c + L_b r_c x r_a
+};
+
+// Rows r_j = (N_x, N_y, M_j), M_j = m0 + s_j L^2. det(r_a, r_b, r_c) is linear in the
+// M's: M_a cr(b,c) + M_b cr(c,a) + M_c cr(a,b) with cr(p,q) = N_p x N_q; and
+// r_p x r_q = (N_py M_q - M_p N_qy, M_p N_qx - N_px M_q, cr(p,q)).
+template <class T>
+Facets<T> facets(const Field<T>& F, const Edges& ed, bool with_K) {
+  std::array<Aff<T>, 4> M;  // (every arithmetic default-constructs zeros)
+  for (int j = 0; j < 4; ++j) {
+    M[j][0] = F.e[ed[j]].m0;
+    M[j][1 + j] = F.e[ed[j]].len2;
+  }
+  auto cr = [&](int p, int q) -> T {
+    const auto &P = F.e[ed[p]], &Q = F.e[ed[q]];
+    return P.nx * Q.ny - P.ny * Q.nx;
+  };
+  auto cross = [&](int p, int q) {
+    const auto &P = F.e[ed[p]], &Q = F.e[ed[q]];
+    std::array<Aff<T>, 3> r;
+    axpy(r[0], P.ny, M[q]);
+    axpy(r[0], -Q.ny, M[p]);
+    axpy(r[1], Q.nx, M[p]);
+    axpy(r[1], -P.nx, M[q]);
+    r[2][0] = cr(p, q);
+    return r;
+  };
+  Facets<T> f;
+  for (int i = 0; i < 4; ++i) {
+    const int a = kOthers[i][0], b = kOthers[i][1], c = kOthers[i][2];
+    axpy(f.det[i], cr(b, c), M[a]);
+    axpy(f.det[i], cr(c, a), M[b]);
+    axpy(f.det[i], cr(a, b), M[c]);
+    if (!with_K) continue;
+    const auto ab = cross(a, b), bc = cross(b, c), ca = cross(c, a);
+    for (int x = 0; x < 3; ++x) {
+      axpy(f.K[i][x], F.e[ed[c]].L, ab[x]);
+      axpy(f.K[i][x], F.e[ed[a]].L, bc[x]);
+      axpy(f.K[i][x], F.e[ed[b]].L, ca[x]);
+    }
+  }
+  return f;
+}
+
+template <class T>
+T at(const Aff<T>& g, const std::array<T, 4>& s) {
+  T r = g[0];
+  for (int j = 0; j < 4; ++j) r = r + g[1 + j] * s[j];
+  return r;
+}
+
+// Maximum of an affine function over the box lo <= s <= hi (an enclosure of it).
+template <class T>
+T box_max(const Aff<T>& g, const std::array<T, 4>& lo, const std::array<T, 4>& hi) {
+  T r = g[0];
+  for (int j = 0; j < 4; ++j) r = r + max(g[1 + j] * lo[j], g[1 + j] * hi[j]);
+  return r;
+}
+
+inline int facet_sign(int sigma, int i) { return (i % 2) ? -sigma : sigma; }  // sgn_i
+
+}  // namespace grasp::certify
