@@ -351,4 +351,27 @@ inline std::vector<Point> pts(const std::vector<std::pair<Rational, Rational>>& 
   return out;
 }
 
+// The hand-derived optima (see test_certify.cpp): unit square and 2 x 1 rectangle, M_w.
+inline Spec square_mw() {  // derivation in test_certify.cpp
+  Spec sp;
+  sp.vertices = pts({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  sp.metric = 'w';
+  sp.fingers = {{{0, 1}, {1, 0}, {2, 1}, {3, 0}}};
+  sp.lo = Rational(46291004988, 100000000000);  // sqrt(3/14) = 0.46291004988627573...
+  sp.hi = Rational(46291004989, 100000000000);
+  sp.epsilon = Rational(1, 1000);
+  return sp;
+}
+
+inline Spec rectangle_mw() {
+  Spec sp;
+  sp.vertices = pts({{0, 0}, {2, 0}, {2, 1}, {0, 1}});
+  sp.metric = 'w';
+  sp.fingers = {{{0, Rational(3, 4)}, {1, 0}, {2, Rational(3, 4)}, {3, 0}}};
+  sp.lo = Rational(42008402520, 100000000000);  // sqrt(3/17) = 0.42008402520840...
+  sp.hi = Rational(42008402521, 100000000000);
+  sp.epsilon = Rational(1, 1000);
+  return sp;
+}
+
 }  // namespace testkit

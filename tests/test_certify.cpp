@@ -32,28 +32,6 @@ namespace {
 // with b at its largest, b = 1/(2 rho), the best long-edge torque is a = b, i.e. the
 // long-edge fingers at distance 1/2 from the centre line: s = 3/4 on edges 0 and 2, and
 // M_w^2 = b^2 / (4 b^2 + 1) with b^2 = 3 / (a_len^2 + b_len^2) -> 3 b^2 / (a^2 + 13 b^2) = 3/17.
-Spec square_mw() {
-  Spec sp;
-  sp.vertices = pts({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
-  sp.metric = 'w';
-  sp.fingers = {{{0, 1}, {1, 0}, {2, 1}, {3, 0}}};
-  sp.lo = Rational(46291004988, 100000000000);  // sqrt(3/14) = 0.46291004988627573...
-  sp.hi = Rational(46291004989, 100000000000);
-  sp.epsilon = Rational(1, 1000);
-  return sp;
-}
-
-Spec rectangle_mw() {
-  Spec sp;
-  sp.vertices = pts({{0, 0}, {2, 0}, {2, 1}, {0, 1}});
-  sp.metric = 'w';
-  sp.fingers = {{{0, Rational(3, 4)}, {1, 0}, {2, Rational(3, 4)}, {3, 0}}};
-  sp.lo = Rational(42008402520, 100000000000);  // sqrt(3/17) = 0.42008402520840...
-  sp.hi = Rational(42008402521, 100000000000);
-  sp.epsilon = Rational(1, 1000);
-  return sp;
-}
-
 const json& square_certificate() {
   static const json j = build_certificate(square_mw());
   return j;

@@ -151,9 +151,10 @@ struct Prover {
   Edges ed;
   int sigma;
   Facets<DI> fd;
+  Result& r;  // counters
 
   // Empty when the subtree refutes level k on the box, else why not.
-  std::string verify(const Node& nd, Box& box) const {
+  std::string verify(const Node& nd, Box& box) {
     if (nd.split) {
       const std::size_t f = nd.finger;
       if (f > 3) return "split on finger " + std::to_string(f) + " (fingers are 0..3)";
@@ -185,9 +186,11 @@ struct Prover {
         if (l.weight < 0) return where + "weight " + str(l.weight) + " < 0";
       }
     }
+    ++r.leaves;
     const DI d = leaf_max(fs.di, fd, sigma, nd, box);
     if (lt0(d)) return "";
     if (ge0(d)) return where + "max of g in " + encl(d) + " is not < 0";
+    ++r.interval_fallbacks;
     std::string last;
     for (int l = 0; l < kLevels; ++l) {
       const Field<Interval>& F = fs.mpfi(l);
@@ -288,7 +291,7 @@ void run_checks(const Certificate& c, Result& r) {
       const std::string w = edges_str(ed) + " pattern " + (sigma > 0 ? "+" : "-");
       auto it = listed.find({ed, sigma});
       if (it != listed.end()) {
-        Prover pr{fs, mw, 2 * n, ed, sigma, facets(fs.di, ed, true)};
+        Prover pr{fs, mw, 2 * n, ed, sigma, facets(fs.di, ed, true), r};
         Box box;
         const std::string why = pr.verify(it->second->proof, box);
         if (!why.empty()) reject("proof", w + ": " + why);
@@ -357,6 +360,8 @@ std::string Result::json() const {
   j["assignments_checked"] = assignments_checked;
   j["refuted_by_cheap_bound"] = refuted_by_cheap_bound;
   j["refuted_by_proof"] = refuted_by_proof;
+  j["leaves"] = leaves;
+  j["interval_fallbacks"] = interval_fallbacks;
   j["seconds"] = seconds;
   return j.dump(2);
 }

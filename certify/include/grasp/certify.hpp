@@ -23,6 +23,8 @@ struct Result {
   Rational lo, hi, epsilon;    // as claimed; the certified interval is [lo, hi + epsilon)
   std::size_t assignments_checked = 0;  // (assignment, pattern) pairs examined
   std::size_t refuted_by_cheap_bound = 0, refuted_by_proof = 0;
+  std::size_t leaves = 0;              // proof leaves evaluated
+  std::size_t interval_fallbacks = 0;  // leaves the double filter left to MPFI
   double seconds = 0;
 
   std::string summary() const;  // "CERTIFIED [lo, hi+epsilon) gap epsilon" or "REJECTED: check: data"
