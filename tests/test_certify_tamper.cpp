@@ -227,8 +227,9 @@ TEST(CertifyMalformed, ShapeErrorsThrow) {
   throws(edited([](json& j) { j["assignments"][0]["proof"]["mu"].erase(0); }));
   throws(edited([](json& j) { j["assignments"][0]["proof"]["split"] = {{"finger", 0}, {"at", "1/2"}}; }));
   throws(edited([](json& j) {
-    json deep = j["assignments"][0]["proof"];
-    for (int d = 0; d < 250; ++d) deep = json{{"split", {{"finger", 0}, {"at", "1"}}}, {"low", deep}, {"high", deep}};
+    const json leaf = j["assignments"][0]["proof"];
+    json deep = leaf;
+    for (int d = 0; d < 250; ++d) deep = json{{"split", {{"finger", 0}, {"at", "1"}}}, {"low", deep}, {"high", leaf}};
     j["assignments"][0]["proof"] = deep;
   }));
   EXPECT_THROW(grasp::certify::certify_file("/nonexistent/certificate.json"), grasp::InputError);
