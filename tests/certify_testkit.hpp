@@ -176,9 +176,10 @@ inline double solve_game(const std::vector<std::array<double, 16>>& H, std::vect
   }
   std::vector<double> y(m, 0);
   for (std::size_t r = 0; r < rows; ++r)
-    if (basis[r] < m) y[basis[r]] = T[r][cols];
+    if (basis[r] < m) y[basis[r]] = std::max(0.0, T[r][cols]);  // drift can make it < 0
   double sum = 0;
   for (double x : y) sum += x;
+  if (!(sum > 0)) return INFINITY;
   for (double& x : y) x /= sum;
   *y_out = y;
   double val = -INFINITY;  // recompute the game value for the normalised y
@@ -256,8 +257,11 @@ struct ProofBuilder {
     double scale = 0;
     for (const auto& h : H)
       for (double x : h) scale = std::max(scale, std::fabs(x));
+    if (!(scale > 0)) return nullptr;
+    for (auto& h : H)
+      for (double& x : h) x /= scale;  // entries in [-1, 1]: a well-conditioned game
     std::vector<double> y;
-    const double val = solve_game(H, &y);
+    const double val = solve_game(H, &y) * scale;
     if (!(val < -1e-7 * scale)) return nullptr;
     ++leaves;
     const double ymax = *std::max_element(y.begin(), y.end());
