@@ -288,19 +288,19 @@ void run_checks(const Certificate& c, Result& r) {
     int cheap_known = -1;  // computed on demand
     for (int sigma : {1, -1}) {
       ++r.assignments_checked;
-      const std::string w = edges_str(ed) + " pattern " + (sigma > 0 ? "+" : "-");
+      auto w = [&] { return edges_str(ed) + " pattern " + (sigma > 0 ? "+" : "-"); };
       auto it = listed.find({ed, sigma});
       if (it != listed.end()) {
         Prover pr{fs, mw, 2 * n, ed, sigma, facets(fs.di, ed, true), r};
         Box box;
         const std::string why = pr.verify(it->second->proof, box);
-        if (!why.empty()) reject("proof", w + ": " + why);
+        if (!why.empty()) reject("proof", w() + ": " + why);
         ++r.refuted_by_proof;
         continue;
       }
       if (cheap_known < 0) cheap_known = cheap.refutes(ed) ? 1 : 0;
       if (!cheap_known)
-        reject("coverage", w + ": not listed, and the cheap bounds do not refute k = " + str(k));
+        reject("coverage", w() + ": not listed, and the cheap bounds do not refute k = " + str(k));
       ++r.refuted_by_cheap_bound;
     }
   }

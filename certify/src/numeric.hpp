@@ -10,6 +10,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <type_traits>
@@ -26,8 +28,17 @@ struct DI {
   double lo = 0, hi = 0;
 };
 constexpr double kInf = std::numeric_limits<double>::infinity();
-inline double dn(double x) { return std::nextafter(x, -kInf); }
-inline double up(double x) { return std::nextafter(x, kInf); }
+// The next double above x, as std::nextafter(x, +inf) but inlined (x not NaN).
+inline double up(double x) {
+  if (x == kInf) return x;
+  if (x == 0) return std::numeric_limits<double>::denorm_min();
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  b = x > 0 ? b + 1 : b - 1;  // the magnitude grows for x > 0, shrinks for x < 0
+  std::memcpy(&x, &b, sizeof b);
+  return x;
+}
+inline double dn(double x) { return -up(-x); }
 inline DI make_di(const Rational& q) {  // exact outward bounds through MPFR
   mpfr_t f;
   mpfr_init2(f, 53);
