@@ -37,11 +37,6 @@ const json& square_certificate() {
   return j;
 }
 
-std::string check_of(const json& j) {
-  const Result r = certify(j);
-  return r.certified ? "CERTIFIED" : r.check;
-}
-
 double grid_best(const Spec& sp, const Edges& ed) {
   const Model M(Polygon::from_vertices(sp.vertices));
   double best = -1;
