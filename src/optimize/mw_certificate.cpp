@@ -1,0 +1,258 @@
+#include "optimize/mw_certificate.hpp"
+
+#include <cmath>
+
+namespace grasp::detail::mw {
+namespace {
+
+Rational floor_q(const Rational& q) {
+  Integer f;
+  mpz_fdiv_q(f.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
+  return Rational(f);
+}
+
+// The rational with the smallest denominator in [a, b], 0 <= a <= b.
+Rational simplest_in(const Rational& a, const Rational& b, int depth = 0) {
+  const Rational fl = floor_q(a);
+  if (fl == a) return a;
+  if (fl + 1 <= b || depth > 200) return fl + 1;
+  Rational inner = simplest_in(1 / (b - fl), 1 / (a - fl), depth + 1);
+  return fl + 1 / inner;
+}
+
+// x rounded to a multiple of 2^-60 (|x| <= 2).
+Rational dyadic60(double x) {
+  const double y = std::ldexp(x, 60);
+  Rational q(Integer(static_cast<long>(std::llround(y))), Integer(1));
+  q /= Rational(Integer(1) << 60);
+  q.canonicalize();
+  return q;
+}
+
+}  // namespace
+
+Rational rational_s(double s) {
+  if (!(s > 0)) return Rational(0);
+  if (!(s < 1)) return Rational(1);
+  const double tol = std::ldexp(1.0, -56);
+  Rational lo(std::max(0.0, s - tol)), hi(std::min(1.0, s + tol));
+  Rational q = simplest_in(lo, hi);
+  q.canonicalize();
+  return q;
+}
+
+Grasp rational_grasp(const Polygon& P, const Assignment& a, const Vec4& s, unsigned long prec) {
+  Grasp g, snapped;
+  bool differs = false;
+  for (int j = 0; j < 4; ++j) {
+    g[j] = Finger{a.edges[j], rational_s(s[j])};
+    const double t = s[j] < 1e-9 ? 0.0 : (s[j] > 1 - 1e-9 ? 1.0 : s[j]);
+    snapped[j] = Finger{a.edges[j], rational_s(t)};
+    differs = differs || snapped[j].s != g[j].s;
+  }
+  if (!differs) return g;
+  const GraspQuality q1 = evaluate_grasp(P, g, prec), q2 = evaluate_grasp(P, snapped, prec);
+  if (!q2.closure.force_closure) return g;
+  if (!q1.closure.force_closure) return snapped;
+  if (q1.exact && q2.exact) return q2.mw_sq >= q1.mw_sq ? snapped : g;
+  return q2.mw.mid() >= q1.mw.mid() ? snapped : g;
+}
+
+LeafChecker::LeafChecker(const Polygon& P, const Assignment& a, int sigma, unsigned long prec)
+    : prec_(prec), rho_(P.rho(prec)) {
+  std::array<Rational, 4> nx, ny, m0, l2;
+  std::array<Interval, 4> L;
+  std::array<double, 4> Ld;
+  for (int j = 0; j < 4; ++j) {
+    const Edge& e = P.edge(a.edges[j]);
+    nx[j] = e.nx;
+    ny[j] = e.ny;
+    m0[j] = e.m0;
+    l2[j] = e.len2;
+    L[j] = e.rational_length ? Interval(e.len, prec) : sqrt(Interval(e.len2, prec));
+    Ld[j] = e.L;
+  }
+  const Interval zero(0L, prec);
+  for (int i = 0; i < 4; ++i) {
+    const int A = kOthers[i][0], B = kOthers[i][1], C = kOthers[i][2];
+    const int sg = ((i % 2) ? -1 : 1) * sigma;
+    // det'_i(s) = det(r_A, r_B, r_C) with third column m0 + s L^2; the coefficient
+    // of s_j is L_j^2 times the cofactor of that entry.
+    auto det3q = [](const Rational& a1, const Rational& a2, const Rational& a3, const Rational& b1,
+                    const Rational& b2, const Rational& b3, const Rational& c1, const Rational& c2,
+                    const Rational& c3) -> Rational {
+      return a1 * (b2 * c3 - b3 * c2) - a2 * (b1 * c3 - b3 * c1) + a3 * (b1 * c2 - b2 * c1);
+    };
+    std::array<Rational, 5> d;
+    for (auto& x : d) x = 0;
+    d[0] = det3q(nx[A], ny[A], m0[A], nx[B], ny[B], m0[B], nx[C], ny[C], m0[C]);
+    d[1 + A] = l2[A] * (nx[B] * ny[C] - ny[B] * nx[C]);
+    d[1 + B] = -l2[B] * (nx[A] * ny[C] - ny[A] * nx[C]);
+    d[1 + C] = l2[C] * (nx[A] * ny[B] - ny[A] * nx[B]);
+    for (auto& x : d) x *= sg;
+    det_[i] = d;
+    // K_i = L_C r_A x r_B + L_A r_B x r_C + L_B r_C x r_A; each cross product is
+    // affine in s: (x, y, z) of r_P x r_Q with M = m0 + s L^2.
+    for (int c = 0; c < 3; ++c)
+      for (int t = 0; t < 5; ++t) K_[i][c][t] = zero;
+    auto add_cross = [&](int Pp, int Qq, const Interval& Lw) {
+      std::array<std::array<Rational, 5>, 3> cr;
+      for (auto& row : cr)
+        for (auto& x : row) x = 0;
+      // x = Ny_P M_Q - M_P Ny_Q ; y = M_P Nx_Q - Nx_P M_Q ; z = Nx_P Ny_Q - Ny_P Nx_Q
+      cr[0][0] = ny[Pp] * m0[Qq] - m0[Pp] * ny[Qq];
+      cr[0][1 + Qq] += ny[Pp] * l2[Qq];
+      cr[0][1 + Pp] -= l2[Pp] * ny[Qq];
+      cr[1][0] = m0[Pp] * nx[Qq] - nx[Pp] * m0[Qq];
+      cr[1][1 + Pp] += l2[Pp] * nx[Qq];
+      cr[1][1 + Qq] -= nx[Pp] * l2[Qq];
+      cr[2][0] = nx[Pp] * ny[Qq] - ny[Pp] * nx[Qq];
+      for (int c = 0; c < 3; ++c)
+        for (int t = 0; t < 5; ++t)
+          if (cr[c][t] != 0) K_[i][c][t] += Lw * Interval(cr[c][t], prec);
+    };
+    add_cross(A, B, L[C]);
+    add_cross(B, C, L[A]);
+    add_cross(C, A, L[B]);
+    facet_scale_[i] = P.rho_double() * Ld[A] * Ld[B] * Ld[C];
+  }
+}
+
+Interval LeafChecker::leaf_max(const ProofNode& leaf, const std::array<Rational, 4>& lo,
+                               const std::array<Rational, 4>& hi, const Interval& k) const {
+  std::array<Interval, 5> coef;
+  for (auto& c : coef) c = Interval(0L, prec_);
+  for (int i = 0; i < 4; ++i) {
+    if (leaf.mu[i] == 0) continue;
+    const Interval mu(leaf.mu[i], prec_);
+    const Interval vx(leaf.v[i][0], prec_), vy(leaf.v[i][1], prec_), vz(leaf.v[i][2], prec_);
+    const Interval rvz = rho_ * vz;
+    for (int t = 0; t < 5; ++t) {
+      Interval term = Interval(det_[i][t], prec_) - k * (vx * K_[i][0][t] + vy * K_[i][1][t] + rvz * K_[i][2][t]);
+      coef[t] += mu * term;
+    }
+  }
+  Interval m = coef[0];
+  for (int j = 0; j < 4; ++j) m += max(coef[1 + j] * Interval(lo[j], prec_), coef[1 + j] * Interval(hi[j], prec_));
+  return m;
+}
+
+double LeafChecker::scale(const ProofNode& leaf, double k) const {
+  double sum = 0;
+  for (int i = 0; i < 4; ++i) {
+    const double mu = to_double(leaf.mu[i]);
+    if (mu == 0) continue;
+    double d = std::fabs(to_double(det_[i][0]));
+    double kk[3];
+    for (int c = 0; c < 3; ++c) kk[c] = K_[i][c][0].mid();
+    for (int t = 1; t < 5; ++t) {
+      d += 0.5 * std::fabs(to_double(det_[i][t]));
+      for (int c = 0; c < 3; ++c) kk[c] += 0.5 * K_[i][c][t].mid();
+    }
+    const double r = rho_.mid();
+    sum += mu * (d + k * std::sqrt(kk[0] * kk[0] + kk[1] * kk[1] + r * r * kk[2] * kk[2]));
+  }
+  return sum;
+}
+
+ProofNode LeafChecker::make_leaf(const Dual& d) const {
+  ProofNode n;
+  double mu[4], mx = 0;
+  for (int i = 0; i < 4; ++i) {
+    mu[i] = d.lambda[i] > 0 ? d.lambda[i] / facet_scale_[i] : 0.0;
+    mx = std::max(mx, mu[i]);
+  }
+  for (int i = 0; i < 4; ++i) {
+    n.mu[i] = mx > 0 ? dyadic60(mu[i] / mx) : Rational(0);
+    if (n.mu[i] < 0) n.mu[i] = 0;
+    std::array<Rational, 3> v;
+    for (int c = 0; c < 3; ++c) v[c] = dyadic60(d.v[i][c]);
+    const Rational shrink(Integer((Integer(1) << 52) - 1), Integer(Integer(1) << 52));
+    for (int it = 0; it < 64 && v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 1; ++it)
+      for (auto& x : v) x *= shrink;
+    n.v[i] = v;
+  }
+  return n;
+}
+
+namespace {
+
+struct Prover {
+  const Problem& p;
+  const LeafChecker& chk;
+  Interval K;
+  double Kd;
+  ProveStats& st;
+  Vec4* better;
+  bool found_better = false;
+
+  std::shared_ptr<ProofNode> node(const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi, int depth) {
+    Box fb;
+    for (int j = 0; j < 4; ++j) {
+      fb.lo[j] = to_double(lo[j]);
+      fb.hi[j] = to_double(hi[j]);
+    }
+    // First the solver in its pruning mode: it refutes K directly when that is
+    // easy, and otherwise optimises the box (its polished KKT multipliers are
+    // the tight ones) while testing every dual against K. Then a pure
+    // fixed-level refutation. Each candidate leaf is verified in MPFI.
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      SolveOptions so;
+      so.prune_level = Kd;
+      so.refute_margin = Kd * std::ldexp(1.0, -40);
+      so.refute_only = attempt == 1;
+      so.max_steps = 600;
+      SolveResult r = solve(p, fb, so);
+      ++st.solves;
+      if (r.lower > Kd) {
+        if (better) *better = r.s;
+        found_better = true;
+        return nullptr;
+      }
+      if (!r.pruned) continue;
+      auto leaf = std::make_shared<ProofNode>(chk.make_leaf(r.dual));
+      const Interval m = chk.leaf_max(*leaf, lo, hi, K);
+      if (m.upper() < -std::ldexp(chk.scale(*leaf, Kd), -44)) {
+        ++st.leaves;
+        return leaf;
+      }
+    }
+    if (depth == 0) {
+      ++st.failures;
+      return nullptr;
+    }
+    int j = 0;
+    for (int c = 1; c < 4; ++c)
+      if (hi[c] - lo[c] > hi[j] - lo[j]) j = c;
+    auto split = std::make_shared<ProofNode>();
+    split->split_finger = j;
+    split->split_at = (lo[j] + hi[j]) / 2;
+    std::array<Rational, 4> h1 = hi, l2 = lo;
+    h1[j] = split->split_at;
+    l2[j] = split->split_at;
+    std::shared_ptr<ProofNode> a = node(lo, h1, depth - 1);
+    if (!a) return nullptr;
+    std::shared_ptr<ProofNode> b = node(l2, hi, depth - 1);
+    if (!b) return nullptr;
+    // ProofNode owns its children through unique_ptr: move the subtrees in.
+    split->low = std::make_unique<ProofNode>(std::move(*a));
+    split->high = std::make_unique<ProofNode>(std::move(*b));
+    ++st.splits;
+    return split;
+  }
+};
+
+}  // namespace
+
+std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, double Kd, int max_depth,
+                                 ProveStats& st, Vec4* better) {
+  Prover pr{p, chk, Interval(K, 256), Kd, st, better};
+  std::array<Rational, 4> lo, hi;
+  for (int j = 0; j < 4; ++j) {
+    lo[j] = 0;
+    hi[j] = 1;
+  }
+  return pr.node(lo, hi, max_depth);
+}
+
+}  // namespace grasp::detail::mw

@@ -1,0 +1,52 @@
+// M_w certificate leaves (docs/CERTIFICATE.md): building proof trees from the
+// solver's multipliers and verifying every leaf rigorously (exact rationals for the
+// polygon data, MPFI for the edge lengths and rho) before it is emitted.
+#pragma once
+
+#include <memory>
+
+#include "grasp/optimize.hpp"
+#include "optimize/mw_problem.hpp"
+
+namespace grasp::detail::mw {
+
+// The simplest rational within 2^-56 of s, clamped to [0, 1] (s = 0 and s = 1 stay exact).
+Rational rational_s(double s);
+
+// The float optimum s of an assignment as exact fingers: rational_s of each
+// coordinate, or the same with coordinates within 1e-9 of 0 or 1 moved there,
+// whichever has the larger exact M_w (the kernel decides, not a float).
+Grasp rational_grasp(const Polygon& P, const Assignment& a, const Vec4& s, unsigned long prec);
+
+// Exact data of one assignment and pattern for leaf checks.
+class LeafChecker {
+ public:
+  LeafChecker(const Polygon& P, const Assignment& a, int sigma, unsigned long prec);
+  // Upper bound (rounded up) of max over the box of the leaf function g(s) at level k.
+  Interval leaf_max(const ProofNode& leaf, const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi,
+                    const Interval& k) const;
+  // A rough positive scale of the terms of g (a double), for relative margins.
+  double scale(const ProofNode& leaf, double k) const;
+  // Converts float multipliers in wrench space (mw_problem.hpp) to a leaf: mu_i is
+  // lambda_i / (rho L_a L_b L_c), v_i rounded to rationals with v_i . v_i <= 1 exactly.
+  ProofNode make_leaf(const Dual& d) const;
+
+ private:
+  unsigned long prec_;
+  Interval rho_;
+  std::array<std::array<Rational, 5>, 4> det_;               // sgn_i det'_i(s): constant, then d/ds_j
+  std::array<std::array<std::array<Interval, 5>, 3>, 4> K_;  // K_i(s) components, same layout
+  std::array<double, 4> facet_scale_;                        // rho L_a L_b L_c (double)
+};
+
+struct ProveStats {
+  std::size_t leaves = 0, splits = 0, solves = 0, failures = 0;
+};
+
+// A proof tree that refutes level K (as a rational and a double) for the assignment
+// and pattern on the whole box [0,1]^4, or nullptr if none was found within
+// max_depth splits. *better receives a point of quality > K if the solver met one.
+std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, double Kd,
+                                 int max_depth, ProveStats& st, Vec4* better = nullptr);
+
+}  // namespace grasp::detail::mw

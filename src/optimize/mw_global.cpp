@@ -1,0 +1,151 @@
+// --method global for M_w: the optimum over every edge assignment and both sign
+// patterns, by branch and bound over assignments (docs/MW.md).
+//
+//  1. The cheap bounds of MATH.md §7 (force-plane quadrilateral distance, torque
+//     range) for every canonical assignment; assignments in decreasing bound order.
+//  2. For each assignment and pattern whose cheap bound beats the incumbent: the
+//     solver of mw_solver.cpp at the incumbent's level. It either refutes the level
+//     with an affine Lagrangian bound (pruned) or optimises the assignment to the
+//     requested relative accuracy (quasi-concavity: its local optimum is global).
+//     Once the bound of the next assignment is below the incumbent, every remaining
+//     assignment is pruned.
+//  3. The best float optimum is rounded to rational s and evaluated exactly.
+//  4. With certificates: level K = hi + epsilon, and a verified proof tree for
+//     every assignment and pattern whose cheap bound is not below K.
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+
+#include "optimize/internal.hpp"
+#include "optimize/mw_certificate.hpp"
+#include "optimize/mw_problem.hpp"
+
+namespace grasp::detail {
+
+namespace {
+
+using namespace mw;
+
+bool has_repeated_edge(const Assignment& a) {
+  return a.edges[0] == a.edges[1] || a.edges[1] == a.edges[2] || a.edges[2] == a.edges[3];
+}
+
+// epsilon ~ 1e-10 * value, rounded up to three significant decimal digits.
+Rational choose_epsilon(double value) {
+  const double e = std::max(value, 1e-300) * 1e-10;
+  const int p = static_cast<int>(std::floor(std::log10(e))) - 2;
+  const double m = std::ceil(e / std::pow(10.0, p) * (1 + 1e-12));
+  Integer ten_p;
+  mpz_ui_pow_ui(ten_p.get_mpz_t(), 10, static_cast<unsigned long>(std::abs(p)));
+  Rational q = p >= 0 ? Rational(Integer(static_cast<long>(m)) * ten_p) : Rational(Integer(static_cast<long>(m)), ten_p);
+  q.canonicalize();
+  return q;
+}
+
+}  // namespace
+
+OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  OptimizeResult r;
+  const FastPolygon F(poly);
+  const std::vector<Assignment> as = all_assignments(poly.size());
+  r.assignments = as.size();
+
+  std::vector<std::pair<double, std::size_t>> order;
+  order.reserve(as.size());
+  for (std::size_t k = 0; k < as.size(); ++k) {
+    const double b = cheap_bound(F, as[k]);
+    if (b > 0) order.push_back({b, k});
+  }
+  std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+
+  const Box box;
+  double best = 0;
+  Vec4 best_s{};
+  std::size_t best_a = 0, refuted = 0, optimised = 0, unresolved = 0;
+  int best_sigma = 0;
+  std::size_t pos = 0;
+  for (; pos < order.size(); ++pos) {
+    if (order[pos].first <= best) break;
+    const Assignment& a = as[order[pos].second];
+    // Swapping two fingers on one edge maps one sign pattern onto the other, so with
+    // a repeated edge one pattern has the same optimum as the other.
+    const int npat = has_repeated_edge(a) ? 1 : 2;
+    for (int pi = 0; pi < npat; ++pi) {
+      const int sigma = pi == 0 ? 1 : -1;
+      const Problem p = make_problem(F, a, sigma);
+      SolveOptions so;
+      so.rel_tol = 0.1 * o.rel_accuracy;
+      so.prune_level = best > 0 ? best : -1;
+      SolveResult res = solve(p, box, so);
+      ++r.evaluations;
+      if (res.pruned) {
+        ++refuted;
+        continue;
+      }
+      ++optimised;
+      if (res.lower > best) {
+        best = res.lower;
+        best_s = res.s;
+        best_a = order[pos].second;
+        best_sigma = sigma;
+      }
+      if (!res.converged && res.upper > best * (1 + o.rel_accuracy)) ++unresolved;
+    }
+  }
+  r.pruned = as.size() - pos;  // refuted by the cheap bounds alone
+
+  if (best_sigma == 0) {
+    // No force-closure grasp at all (cannot happen for a simple polygon, whose
+    // optimum is positive, but keep the result well formed).
+    r.found = false;
+    r.notes.push_back("no force-closure grasp found");
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  }
+  const Assignment& ba = as[best_a];
+  r.fingers = rational_grasp(poly, ba, best_s, o.precision);
+  finish_result(poly, o, r);
+  {
+    std::ostringstream os;
+    os << "per-pattern problems: " << refuted << " refuted by a Lagrangian bound, " << optimised << " optimised";
+    r.notes.push_back(os.str());
+  }
+  if (unresolved)
+    r.notes.push_back(std::to_string(unresolved) + " problem(s) ended with a gap above the requested accuracy");
+
+  if (o.certificate && r.found) {
+    const Rational hi = r.quality.mw.upper_rational();
+    r.cert_epsilon = choose_epsilon(r.value);
+    const Rational K = hi + r.cert_epsilon;
+    const double Kd = to_double(K);
+    ProveStats st;
+    std::size_t proofs = 0;
+    for (std::size_t k = 0; k < as.size(); ++k) {
+      if (cheap_bound(F, as[k]) < Kd * (1 - 1e-9)) continue;
+      for (int sigma : {1, -1}) {
+        const Problem p = make_problem(F, as[k], sigma);
+        const LeafChecker chk(poly, as[k], sigma, o.precision);
+        Vec4 better{};
+        auto proof = prove(p, chk, K, Kd, 10, st, &better);
+        if (!proof) {
+          std::ostringstream os;
+          os << "certificate: could not refute level " << Kd << " on assignment [" << as[k].edges[0] << ", "
+             << as[k].edges[1] << ", " << as[k].edges[2] << ", " << as[k].edges[3] << "] pattern "
+             << (sigma > 0 ? "+" : "-");
+          throw std::runtime_error(os.str());
+        }
+        r.certificates.push_back(AssignmentCertificate{as[k], sigma, proof});
+        ++proofs;
+      }
+    }
+    std::ostringstream os;
+    os << "certificate: " << proofs << " proofs, " << st.leaves << " leaves, " << st.splits << " splits, epsilon "
+       << to_string(r.cert_epsilon);
+    r.notes.push_back(os.str());
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace grasp::detail

@@ -1,0 +1,118 @@
+#include "optimize/mw_problem.hpp"
+
+#include <algorithm>
+
+namespace grasp::detail::mw {
+
+double force_plane_bound(const FastPolygon& F, const Assignment& a) {
+  // The normals are unit vectors: conv is bounded by the chords between angularly
+  // consecutive distinct normals, at distance cos(gap / 2) from the origin; the
+  // origin is interior iff every gap is < pi.
+  double ang[4];
+  for (int j = 0; j < 4; ++j) ang[j] = std::atan2(F.ny[a.edges[j]], F.nx[a.edges[j]]);
+  std::sort(ang, ang + 4);
+  double dist = kInf, maxgap = 0;
+  for (int j = 0; j < 4; ++j) {
+    const double gap = j < 3 ? ang[j + 1] - ang[j] : ang[0] + 2 * M_PI - ang[3];
+    if (gap < 1e-15) continue;  // a repeated normal
+    maxgap = std::max(maxgap, gap);
+    dist = std::min(dist, std::cos(gap / 2));
+  }
+  return maxgap >= M_PI ? 0.0 : dist;
+}
+
+double torque_bound(const FastPolygon& F, const Assignment& a) {
+  double mu = -kInf, ml = kInf;
+  for (int j = 0; j < 4; ++j) {
+    mu = std::max(mu, F.u[a.edges[j]]);
+    ml = std::min(ml, F.l[a.edges[j]]);
+  }
+  return std::min(mu, -ml);
+}
+
+Problem make_problem(const FastPolygon& F, const Assignment& a, int sigma) {
+  Problem p;
+  p.as = a;
+  p.sigma = sigma;
+  double nx[4], ny[4], l[4], w[4];
+  for (int j = 0; j < 4; ++j) {
+    const std::size_t e = a.edges[j];
+    nx[j] = F.nx[e];
+    ny[j] = F.ny[e];
+    l[j] = F.l[e];
+    w[j] = F.u[e] - F.l[e];
+  }
+  auto cr = [&](int x, int y) { return nx[x] * ny[y] - ny[x] * nx[y]; };
+  for (int i = 0; i < 4; ++i) {
+    const int A = kOthers[i][0], B = kOthers[i][1], C = kOthers[i][2];
+    // D_i = t_A (n_B x n_C) + t_B (n_C x n_A) + t_C (n_A x n_B)
+    // N_i.x = t_A (n_C.y - n_B.y) + t_B (n_A.y - n_C.y) + t_C (n_B.y - n_A.y)
+    // N_i.y = t_A (n_B.x - n_C.x) + t_B (n_C.x - n_A.x) + t_C (n_A.x - n_B.x)
+    const int idx[3] = {A, B, C};
+    const double dc[3] = {cr(B, C), cr(C, A), cr(A, B)};
+    const double xc[3] = {ny[C] - ny[B], ny[A] - ny[C], ny[B] - ny[A]};
+    const double yc[3] = {nx[B] - nx[C], nx[C] - nx[A], nx[A] - nx[B]};
+    const double sg = ((i % 2) ? -1.0 : 1.0) * sigma;
+    Aff d, x, y;
+    for (int r = 0; r < 3; ++r) {
+      const int j = idx[r];
+      d.c += l[j] * dc[r];
+      d.g[j] = w[j] * dc[r];
+      x.c += l[j] * xc[r];
+      x.g[j] = w[j] * xc[r];
+      y.c += l[j] * yc[r];
+      y.g[j] = w[j] * yc[r];
+    }
+    d.c *= sg;
+    for (double& g : d.g) g *= sg;
+    p.num[i] = d;
+    p.Nx[i] = x;
+    p.Ny[i] = y;
+    p.Nz[i] = dc[0] + dc[1] + dc[2];
+  }
+  return p;
+}
+
+void dual_affine(const Problem& p, const Dual& d, Aff& A, Aff& B) {
+  A = Aff{};
+  B = Aff{};
+  for (int i = 0; i < 4; ++i) {
+    const double lam = d.lambda[i];
+    if (lam == 0) continue;
+    A.c += lam * p.num[i].c;
+    B.c += lam * (d.v[i][0] * p.Nx[i].c + d.v[i][1] * p.Ny[i].c + d.v[i][2] * p.Nz[i]);
+    for (int j = 0; j < 4; ++j) {
+      A.g[j] += lam * p.num[i].g[j];
+      B.g[j] += lam * (d.v[i][0] * p.Nx[i].g[j] + d.v[i][1] * p.Ny[i].g[j]);
+    }
+  }
+}
+
+double dual_upper_bound(const Aff& A, const Aff& B, const Box& box) {
+  // k_opt <= k for every k with phi(k) < 0 (for k <= k_opt some s has h_k(s) >= 0).
+  // Newton from the left on the convex piecewise-linear phi: each step solves the
+  // active piece A(x) - k B(x) = 0 at the maximising vertex x; the iterates
+  // increase and stay at or below the smallest root (at most 16 pieces). The
+  // result is confirmed by phi < 0 just beyond it: phi may touch 0 and rise again.
+  double k = 0;
+  if (dual_phi(A, B, box, 0) < 0) return 0;
+  for (int it = 0; it < 40; ++it) {
+    Aff h;
+    h.c = A.c - k * B.c;
+    for (int j = 0; j < 4; ++j) h.g[j] = A.g[j] - k * B.g[j];
+    Vec4 x;
+    aff_max(h, box, &x);
+    const double a = A(x), b = B(x);
+    if (b <= 0) return kInf;
+    const double kn = a / b;
+    if (!(kn > k)) break;
+    k = kn;
+  }
+  for (double rel = 1e-15; rel < 1e-9; rel *= 4) {
+    const double u = k * (1 + rel) + 1e-300;
+    if (dual_phi(A, B, box, u) < 0) return u;
+  }
+  return kInf;
+}
+
+}  // namespace grasp::detail::mw

@@ -1,0 +1,126 @@
+// Shared machinery of the M_w optimizers (issue 3): the facet data of one edge
+// assignment and sign pattern as affine functions of the finger parameters s, the
+// cheap upper bounds of MATH.md §7, Lagrangian (dual) upper bounds, and the
+// per-assignment solver used by --method global. Floats only: every reported grasp
+// is re-evaluated exactly by the kernel, every certificate leaf is verified in MPFI
+// (mw_certificate.cpp).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "grasp/optimize.hpp"
+#include "optimize/fast_eval.hpp"
+
+namespace grasp::detail::mw {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Facet i is opposite finger i; its fingers in increasing order.
+inline constexpr int kOthers[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+
+using Vec4 = std::array<double, 4>;
+
+// c + g . s
+struct Aff {
+  double c = 0;
+  Vec4 g{};
+  double operator()(const Vec4& s) const { return c + g[0] * s[0] + g[1] * s[1] + g[2] * s[2] + g[3] * s[3]; }
+};
+
+// A box of finger parameters s (lo_j < hi_j).
+struct Box {
+  Vec4 lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
+};
+
+// Maximum of an affine function over a box, and the maximising vertex.
+inline double aff_max(const Aff& a, const Box& b, Vec4* arg = nullptr) {
+  double m = a.c;
+  for (int j = 0; j < 4; ++j) {
+    const double x = a.g[j] > 0 ? b.hi[j] : b.lo[j];
+    m += a.g[j] * x;
+    if (arg) (*arg)[j] = x;
+  }
+  return m;
+}
+
+// The cheap bounds of MATH.md §7 (pattern independent). force_plane_bound: the
+// distance from the origin to the boundary of conv(n_0..n_3), 0 unless the normals
+// positively span the plane. torque_bound: min(max_i u_i, -min_i l_i).
+double force_plane_bound(const FastPolygon& F, const Assignment& a);
+double torque_bound(const FastPolygon& F, const Assignment& a);
+inline double cheap_bound(const FastPolygon& F, const Assignment& a) {
+  return std::min(force_plane_bound(F, a), torque_bound(F, a));
+}
+
+// One assignment and sign pattern sigma, in wrench space with t_j = l_j + s_j (u_j - l_j):
+//   num_i(s) = sigma (-1)^i D_i(s)   (affine)
+//   N_i(s)   = (Nx_i(s), Ny_i(s), Nz_i)   (x, y affine; z = n_a x n_b + n_b x n_c + n_c x n_a constant)
+// The grasp is force closure with this pattern iff every num_i > 0, and then its
+// M_w is min_i num_i / ||N_i||.
+struct Problem {
+  Assignment as;
+  int sigma = 1;
+  std::array<Aff, 4> num, Nx, Ny;
+  Vec4 Nz{};
+};
+Problem make_problem(const FastPolygon& F, const Assignment& a, int sigma);
+
+inline double facet_norm(const Problem& p, int i, const Vec4& s) {
+  const double x = p.Nx[i](s), y = p.Ny[i](s);
+  return std::sqrt(x * x + y * y + p.Nz[i] * p.Nz[i]);
+}
+inline double facet_value(const Problem& p, int i, const Vec4& s) { return p.num[i](s) / facet_norm(p, i, s); }
+// min_i num_i / ||N_i||: the M_w of s when positive (closure with this pattern).
+inline double quality(const Problem& p, const Vec4& s) {
+  double m = kInf;
+  for (int i = 0; i < 4; ++i) m = std::min(m, facet_value(p, i, s));
+  return m;
+}
+
+// Lagrangian upper bound (MATH.md §7): weights lambda_i >= 0 and unit vectors v_i.
+// Every s of quality >= k satisfies h_k(s) = sum_i lambda_i (num_i(s) - k v_i . N_i(s)) >= 0,
+// and h_k = A - k B with A, B affine.
+struct Dual {
+  Vec4 lambda{};
+  std::array<std::array<double, 3>, 4> v{};
+};
+void dual_affine(const Problem& p, const Dual& d, Aff& A, Aff& B);
+// phi(k) = max over the box of h_k.
+inline double dual_phi(const Aff& A, const Aff& B, const Box& box, double k) {
+  Aff h;
+  h.c = A.c - k * B.c;
+  for (int j = 0; j < 4; ++j) h.g[j] = A.g[j] - k * B.g[j];
+  return aff_max(h, box);
+}
+// The smallest k >= 0 with phi(k) <= 0 (phi is convex piecewise linear): an upper
+// bound on the quality of every grasp in the box with this pattern. 0 when phi(0) < 0
+// (no closure with this pattern in the box); +inf when phi stays positive.
+double dual_upper_bound(const Aff& A, const Aff& B, const Box& box);
+
+// The per-assignment solver (--method global). The problem max_s min_i num_i/||N_i||
+// over a box is quasi-concave (MATH.md §6); the solver is a Dinkelbach-type iteration
+// whose inner problem max_{s,z} z s.t. w_i (num_i(s) - k ||N_i(s)||) >= z is concave
+// and solved by a log-barrier Newton method. Every iterate gives a primal value (a
+// grasp) and, from the barrier multipliers, a dual bound; the solver stops when
+// they meet, or when the dual bound refutes the prune level.
+struct SolveOptions {
+  double prune_level = -1;  // > 0: stop as soon as phi(prune_level) < -refute_margin
+  double refute_margin = 0;  // absolute
+  bool refute_only = false;  // never switch from refuting to optimising
+  double rel_tol = 1e-13;   // stop when upper - lower <= rel_tol * lower
+  int max_steps = 400;
+};
+struct SolveResult {
+  bool pruned = false;     // the dual refuted prune_level
+  bool converged = false;  // upper - lower <= rel_tol * lower
+  double lower = -kInf;    // best primal value, attained at s
+  Vec4 s{};
+  double upper = kInf;     // best dual upper bound (from `dual`)
+  Dual dual;               // multipliers of the last refutation / best bound
+  int steps = 0;
+};
+SolveResult solve(const Problem& p, const Box& box, const SolveOptions& o);
+
+}  // namespace grasp::detail::mw
