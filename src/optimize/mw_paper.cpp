@@ -285,11 +285,27 @@ class PaperSearch {
         }
         return nr > 0;
       }
-      s = warm;
-      s[U[0]] = x;
-      if (!solve_equal(s, U + 1, m - 1, A)) return false;
-      warm = s;
-      return true;
+      // Newton from the previous curve point and from a few fixed starts; the
+      // curve may have several branches: keep the best closure point.
+      bool ok = false;
+      double bestf = -kInf;
+      for (int start = 0; start < 4; ++start) {
+        Vec4 t = warm;
+        if (start > 0) {
+          const double c = start == 1 ? 0.5 : (start == 2 ? 0.2 : 0.8);
+          for (int r = 1; r < m; ++r) t[U[r]] = (r % 2) ? c : 1 - c;
+        }
+        t[U[0]] = x;
+        if (!solve_equal(t, U + 1, m - 1, A)) continue;
+        const double q = quality(p_, t);
+        if (!ok || q > bestf) {
+          ok = true;
+          bestf = q;
+          s = t;
+        }
+      }
+      if (ok) warm = s;
+      return ok;
     };
     // The value along the curve: the active facets' common value, -inf off closure.
     auto phi = [&](double x) {
