@@ -31,10 +31,10 @@ Rational dyadic60(double x) {
 
 }  // namespace
 
-Rational rational_s(double s) {
+Rational rational_s(double s, int bits) {
   if (!(s > 0)) return Rational(0);
   if (!(s < 1)) return Rational(1);
-  const double tol = std::ldexp(1.0, -56);
+  const double tol = std::ldexp(1.0, -bits);
   Rational lo(std::max(0.0, s - tol)), hi(std::min(1.0, s + tol));
   Rational q = simplest_in(lo, hi);
   q.canonicalize();
@@ -42,20 +42,32 @@ Rational rational_s(double s) {
 }
 
 Grasp rational_grasp(const Polygon& P, const Assignment& a, const Vec4& s, unsigned long prec) {
-  Grasp g, snapped;
-  bool differs = false;
-  for (int j = 0; j < 4; ++j) {
-    g[j] = Finger{a.edges[j], rational_s(s[j])};
-    const double t = s[j] < 1e-9 ? 0.0 : (s[j] > 1 - 1e-9 ? 1.0 : s[j]);
-    snapped[j] = Finger{a.edges[j], rational_s(t)};
-    differs = differs || snapped[j].s != g[j].s;
-  }
-  if (!differs) return g;
-  const GraspQuality q1 = evaluate_grasp(P, g, prec), q2 = evaluate_grasp(P, snapped, prec);
-  if (!q2.closure.force_closure) return g;
-  if (!q1.closure.force_closure) return snapped;
-  if (q1.exact && q2.exact) return q2.mw_sq >= q1.mw_sq ? snapped : g;
-  return q2.mw.mid() >= q1.mw.mid() ? snapped : g;
+  // Candidates from coarse to fine; a later one replaces the current choice only
+  // when its exact quality is strictly larger. So an exactly optimal simple rational
+  // (say s = 1/4) wins over a long one within 2^-56 of the float optimum.
+  Grasp best{};
+  GraspQuality bq;
+  bool have = false;
+  for (int snap = 1; snap >= 0; --snap)
+    for (int bits : {30, 40, 56}) {
+      Grasp g;
+      for (int j = 0; j < 4; ++j) {
+        const double t = snap ? (s[j] < 1e-9 ? 0.0 : (s[j] > 1 - 1e-9 ? 1.0 : s[j])) : s[j];
+        g[j] = Finger{a.edges[j], rational_s(t, bits)};
+      }
+      GraspQuality q = evaluate_grasp(P, g, prec);
+      if (!q.closure.force_closure) continue;
+      bool better = !have;
+      if (have) better = q.exact && bq.exact ? q.mw_sq > bq.mw_sq : q.mw.mid() > bq.mw.mid();
+      if (better) {
+        best = g;
+        bq = std::move(q);
+        have = true;
+      }
+    }
+  if (!have)
+    for (int j = 0; j < 4; ++j) best[j] = Finger{a.edges[j], rational_s(s[j], 56)};
+  return best;
 }
 
 LeafChecker::LeafChecker(const Polygon& P, const Assignment& a, int sigma, unsigned long prec)

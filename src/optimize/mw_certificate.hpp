@@ -10,12 +10,13 @@
 
 namespace grasp::detail::mw {
 
-// The simplest rational within 2^-56 of s, clamped to [0, 1] (s = 0 and s = 1 stay exact).
-Rational rational_s(double s);
+// The simplest rational within 2^-bits of s, clamped to [0, 1] (0 and 1 stay exact).
+Rational rational_s(double s, int bits = 56);
 
-// The float optimum s of an assignment as exact fingers: rational_s of each
-// coordinate, or the same with coordinates within 1e-9 of 0 or 1 moved there,
-// whichever has the larger exact M_w (the kernel decides, not a float).
+// The float optimum s of an assignment as exact fingers: the simplest rationals
+// within 2^-30, 2^-40 or 2^-56 of s, each also with coordinates within 1e-9 of 0 or
+// 1 moved there; the candidate with the largest exact M_w wins (the kernel decides,
+// not a float), the coarsest on ties.
 Grasp rational_grasp(const Polygon& P, const Assignment& a, const Vec4& s, unsigned long prec);
 
 // Exact data of one assignment and pattern for leaf checks.
