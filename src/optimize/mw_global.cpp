@@ -64,6 +64,12 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   Vec4 best_s{};
   std::size_t best_a = 0, refuted = 0, optimised = 0, unresolved = 0;
   int best_sigma = 0;
+  struct Near {
+    double value;
+    std::size_t a;
+    int sigma;
+  };
+  std::vector<Near> near;  // optimised problems: candidates for ties with the optimum
   std::size_t pos = 0;
   for (; pos < order.size(); ++pos) {
     if (order[pos].first <= best) break;
@@ -84,6 +90,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
         continue;
       }
       ++optimised;
+      near.push_back({res.lower, order[pos].second, sigma});
       if (res.lower > best) {
         best = res.lower;
         best_s = res.s;
@@ -102,6 +109,24 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
     r.notes.push_back("no force-closure grasp found");
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
+  }
+  {
+    // Among the optimal grasps (every problem whose optimum is within the accuracy
+    // of the best) prefer one with the most facets tied: the paper's type.
+    const Problem p = make_problem(F, as[best_a], best_sigma);
+    int ties = 0;
+    for (int i = 0; i < 4; ++i) ties += facet_value(p, i, best_s) <= best * (1 + 1e-9);
+    for (const Near& c : near) {
+      if (c.value < best * (1 - o.rel_accuracy)) continue;
+      Vec4 s;
+      const int t = most_tied_optimum(make_problem(F, as[c.a], c.sigma), best, &s);
+      if (t > ties) {
+        ties = t;
+        best_s = s;
+        best_a = c.a;
+        best_sigma = c.sigma;
+      }
+    }
   }
   const Assignment& ba = as[best_a];
   r.fingers = rational_grasp(poly, ba, best_s, o.precision);

@@ -90,6 +90,8 @@ class PaperSearch {
   Vec4 best_s{};
   int best_type = 0, best_mask = 0;
   std::size_t candidates = 0;
+  double tie_target = -1;  // > 0: keep the most tied candidate of quality >= tie_target (1 - 1e-12)
+  int best_ties = 0;
 
   void run() {
     type1();
@@ -132,6 +134,19 @@ class PaperSearch {
     for (int i = 0; i < 4; ++i)
       if (!in(mask, i) && f[i] < fa * (1 - 1e-9)) return;
     const double q = std::min(std::min(f[0], f[1]), std::min(f[2], f[3]));
+    if (tie_target > 0) {
+      if (q < tie_target * (1 - 1e-12)) return;
+      int ties = 0;
+      for (int i = 0; i < 4; ++i) ties += f[i] <= q * (1 + 1e-9);
+      if (ties > best_ties || (ties == best_ties && q > best)) {
+        best_ties = ties;
+        best = q;
+        best_s = s;
+        best_mask = mask;
+        best_type = ties;
+      }
+      return;
+    }
     if (q > best) {
       best = q;
       best_s = s;
@@ -469,6 +484,17 @@ class PaperSearch {
 
 }  // namespace
 
+namespace mw {
+int most_tied_optimum(const Problem& p, double target, Vec4* s) {
+  PaperSearch ps(p);
+  ps.tie_target = target;
+  ps.run();
+  if (ps.best_ties == 0) return 0;
+  *s = ps.best_s;
+  return ps.best_ties;
+}
+}  // namespace mw
+
 OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   OptimizeResult r;
@@ -485,6 +511,12 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
   Vec4 best_s{};
   std::size_t best_a = 0, pos = 0;
   int best_type = 0, best_mask = 0;
+  struct Near {
+    double value;
+    std::size_t a;
+    int sigma;
+  };
+  std::vector<Near> near;
   for (; pos < order.size(); ++pos) {
     if (order[pos].first <= best) break;
     const Assignment& a = as[order[pos].second];
@@ -496,6 +528,7 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
       ps.best = best;
       ps.run();
       r.evaluations += ps.candidates;
+      if (ps.best_type > 0) near.push_back({ps.best, order[pos].second, sigma});
       if (ps.best > best) {
         best = ps.best;
         best_s = ps.best_s;
@@ -506,6 +539,21 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
     }
   }
   r.pruned = as.size() - pos;
+  if (best_type > 0) {
+    // The paper's type: the most facets tied over all optimal grasps.
+    int ties = 0;
+    for (const Near& c : near) {
+      if (c.value < best * (1 - 1e-12)) continue;
+      Vec4 s;
+      const int t = most_tied_optimum(make_problem(F, as[c.a], c.sigma), best, &s);
+      if (t > ties) {
+        ties = t;
+        best_s = s;
+        best_a = c.a;
+        best_type = t;
+      }
+    }
+  }
   if (best_type == 0) {
     r.found = false;
     r.notes.push_back("no hypothesis verified");

@@ -123,4 +123,11 @@ struct SolveResult {
 };
 SolveResult solve(const Problem& p, const Box& box, const SolveOptions& o);
 
+// The paper's type is the largest number of facets tied at the optimum over all
+// optimal grasps (a triangle's optimum, for one, is not unique). mw_paper.cpp: the
+// paper's hypotheses on one problem; among candidates of quality >= target (1 - 1e-12)
+// the one with the most facets within 1e-9 of its quality wins (then the larger
+// quality). Returns that number of facets and the grasp in *s, or 0.
+int most_tied_optimum(const Problem& p, double target, Vec4* s);
+
 }  // namespace grasp::detail::mw
