@@ -70,6 +70,14 @@ Grasp rational_grasp(const Polygon& P, const Assignment& a, const Vec4& s, unsig
   return best;
 }
 
+const Grasp& better_grasp(const Polygon& P, const Grasp& a, const Grasp& b, unsigned long prec) {
+  const GraspQuality qa = evaluate_grasp(P, a, prec), qb = evaluate_grasp(P, b, prec);
+  if (!qb.closure.force_closure) return a;
+  if (!qa.closure.force_closure) return b;
+  if (qa.exact && qb.exact) return qb.mw_sq > qa.mw_sq ? b : a;
+  return qb.mw.mid() > qa.mw.mid() ? b : a;
+}
+
 LeafChecker::LeafChecker(const Polygon& P, const Assignment& a, int sigma, unsigned long prec)
     : prec_(prec), rho_(P.rho(prec)) {
   std::array<Rational, 4> nx, ny, m0, l2;

@@ -19,6 +19,9 @@ Rational rational_s(double s, int bits = 56);
 // not a float), the coarsest on ties.
 Grasp rational_grasp(const Polygon& P, const Assignment& a, const Vec4& s, unsigned long prec);
 
+// The better of two grasps by exact M_w (the kernel decides); `a` on ties.
+const Grasp& better_grasp(const Polygon& P, const Grasp& a, const Grasp& b, unsigned long prec);
+
 // Exact data of one assignment and pattern for leaf checks.
 class LeafChecker {
  public:

@@ -110,11 +110,15 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   }
+  // The paper's type is the most facets tied over all optimal grasps (a triangle's
+  // optimum, for one, is not unique): search every problem whose optimum is within
+  // the accuracy of the best. The reported grasp is the one with the best exact
+  // quality, the tied one on exact ties; its own active facets may be fewer.
+  int ties = 0;
+  Vec4 tied_s = best_s;
+  std::size_t tied_a = best_a;
   {
-    // Among the optimal grasps (every problem whose optimum is within the accuracy
-    // of the best) prefer one with the most facets tied: the paper's type.
     const Problem p = make_problem(F, as[best_a], best_sigma);
-    int ties = 0;
     for (int i = 0; i < 4; ++i) ties += facet_value(p, i, best_s) <= best * (1 + 1e-9);
     for (const Near& c : near) {
       if (c.value < best * (1 - o.rel_accuracy)) continue;
@@ -122,15 +126,16 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
       const int t = most_tied_optimum(make_problem(F, as[c.a], c.sigma), best, &s);
       if (t > ties) {
         ties = t;
-        best_s = s;
-        best_a = c.a;
-        best_sigma = c.sigma;
+        tied_s = s;
+        tied_a = c.a;
       }
     }
   }
-  const Assignment& ba = as[best_a];
-  r.fingers = rational_grasp(poly, ba, best_s, o.precision);
+  const Grasp plain = rational_grasp(poly, as[best_a], best_s, o.precision);
+  const Grasp tied = rational_grasp(poly, as[tied_a], tied_s, o.precision);
+  r.fingers = better_grasp(poly, tied, plain, o.precision);
   finish_result(poly, o, r);
+  r.type = std::max(r.type, ties);
   {
     std::ostringstream os;
     os << "per-pattern problems: " << refuted << " refuted by a Lagrangian bound, " << optimised << " optimised";

@@ -539,29 +539,32 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
     }
   }
   r.pruned = as.size() - pos;
-  if (best_type > 0) {
-    // The paper's type: the most facets tied over all optimal grasps.
-    int ties = 0;
-    for (const Near& c : near) {
-      if (c.value < best * (1 - 1e-12)) continue;
-      Vec4 s;
-      const int t = most_tied_optimum(make_problem(F, as[c.a], c.sigma), best, &s);
-      if (t > ties) {
-        ties = t;
-        best_s = s;
-        best_a = c.a;
-        best_type = t;
-      }
+  // The paper's type: the most facets tied over all optimal grasps; the reported
+  // grasp is the one with the best exact quality (see mw_global.cpp).
+  int ties = 0;
+  Vec4 tied_s = best_s;
+  std::size_t tied_a = best_a;
+  for (const Near& c : near) {
+    if (best_type == 0 || c.value < best * (1 - 1e-12)) continue;
+    Vec4 s;
+    const int t = most_tied_optimum(make_problem(F, as[c.a], c.sigma), best, &s);
+    if (t > ties) {
+      ties = t;
+      tied_s = s;
+      tied_a = c.a;
     }
   }
   if (best_type == 0) {
     r.found = false;
     r.notes.push_back("no hypothesis verified");
   } else {
-    r.fingers = rational_grasp(poly, as[best_a], best_s, o.precision);
+    const Grasp plain = rational_grasp(poly, as[best_a], best_s, o.precision);
+    const Grasp tied = rational_grasp(poly, as[tied_a], tied_s, o.precision);
+    r.fingers = better_grasp(poly, tied, plain, o.precision);
     finish_result(poly, o, r);
+    r.type = std::max(r.type, ties);
     std::ostringstream os;
-    os << "best hypothesis: type " << best_type << ", active facets";
+    os << "best hypothesis: " << best_type << " facets tied, active facets";
     for (int i = 0; i < 4; ++i)
       if ((best_mask >> i) & 1) os << " " << i;
     os << " (in the assignment's finger order)";

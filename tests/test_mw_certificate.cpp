@@ -1,0 +1,282 @@
+// M_w certificates of --method global (issue 3), checked by a verifier written here
+// from docs/CERTIFICATE.md alone: it shares nothing with the optimizer but the
+// kernel's polygon, rows and exact determinants. Leaf functions are affine, so their
+// maximum over a box is the maximum over its 16 corners, each evaluated from the
+// kernel's finger rows with MPFI for the edge lengths and rho.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "mw_test_util.hpp"
+#include "polygons.hpp"
+
+using namespace grasp;
+using json = nlohmann::json;
+
+namespace {
+
+constexpr int kOthers[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+
+Rational q(const json& j) { return parse_rational(j.get<std::string>()); }
+
+std::string run_cmd(const std::string& cmd, int* status) {
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  *status = pclose(p);
+  return out;
+}
+
+std::string write_polygon(const Polygon& P, const std::string& name) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream f(path);
+  for (const Point& v : P.vertices()) f << to_string(v.x) << " " << to_string(v.y) << "\n";
+  return path;
+}
+
+json make_certificate(const std::string& poly_path, const std::string& tag) {
+  const std::string cert = ::testing::TempDir() + "/" + tag + ".cert.json";
+  int st = 0;
+  run_cmd(std::string(GRASP_EXE) + " optimize " + poly_path + " --certificate " + cert + " > /dev/null 2>&1", &st);
+  EXPECT_EQ(st, 0);
+  std::ifstream f(cert);
+  json j;
+  f >> j;
+  return j;
+}
+
+// Cheap bounds, formulated independently: the hull edges of the distinct unit normals
+// are the pairs with every normal on one side; the origin must be strictly inside.
+double force_plane_bound(const Polygon& P, const std::array<std::size_t, 4>& e) {
+  std::vector<std::pair<double, double>> n;
+  for (std::size_t j : e) {
+    const auto& E = P.edge(j);
+    bool dup = false;
+    for (const auto& m : n) dup = dup || (std::fabs(m.first - E.unx) < 1e-12 && std::fabs(m.second - E.uny) < 1e-12);
+    if (!dup) n.push_back({E.unx, E.uny});
+  }
+  if (n.size() < 3) return 0;
+  double best = 1e300;
+  for (std::size_t a = 0; a < n.size(); ++a)
+    for (std::size_t b = 0; b < n.size(); ++b) {
+      if (a == b) continue;
+      const double dx = n[b].first - n[a].first, dy = n[b].second - n[a].second;
+      bool hull = true;
+      for (std::size_t c = 0; c < n.size(); ++c)
+        if (c != a && c != b && dx * (n[c].second - n[a].second) - dy * (n[c].first - n[a].first) < 0) hull = false;
+      if (!hull) continue;
+      const double side = dx * (0 - n[a].second) - dy * (0 - n[a].first);  // origin
+      if (side <= 0) return 0;
+      best = std::min(best, side / std::hypot(dx, dy));
+    }
+  return best;
+}
+double torque_bound(const Polygon& P, const std::array<std::size_t, 4>& e) {
+  double mu = -1e300, ml = 1e300;
+  for (std::size_t j : e) {
+    mu = std::max(mu, P.edge(j).u);
+    ml = std::min(ml, P.edge(j).l);
+  }
+  return std::min(mu, -ml);
+}
+
+struct Verifier {
+  const Polygon& P;
+  std::array<std::size_t, 4> edges;
+  int sigma;
+  Interval K, rho;
+  std::array<Interval, 4> L;
+  std::string error;
+
+  bool leaf(const json& node, const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi) {
+    if (!node.contains("mu") || !node.contains("v") || node["mu"].size() != 4 || node["v"].size() != 4) {
+      error = "malformed leaf";
+      return false;
+    }
+    std::array<Rational, 4> mu;
+    std::array<std::array<Rational, 3>, 4> v;
+    for (int i = 0; i < 4; ++i) {
+      mu[i] = q(node["mu"][i]);
+      if (mu[i] < 0) {
+        error = "negative mu";
+        return false;
+      }
+      for (int c = 0; c < 3; ++c) v[i][c] = q(node["v"][i][c]);
+      if (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2] > 1) {
+        error = "|v| > 1";
+        return false;
+      }
+    }
+    for (int corner = 0; corner < 16; ++corner) {
+      std::array<Row, 4> r;
+      for (int j = 0; j < 4; ++j) r[j] = finger_row(P, Finger{edges[j], (corner >> j) & 1 ? hi[j] : lo[j]});
+      Interval g(0L, 256);
+      for (int i = 0; i < 4; ++i) {
+        if (mu[i] == 0) continue;
+        const int a = kOthers[i][0], b = kOthers[i][1], c = kOthers[i][2];
+        const Rational det = det3(r[a], r[b], r[c]);
+        auto cr = [&](const Row& x, const Row& y, int k) {
+          const Row z{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+          return Interval(z[k], 256);
+        };
+        std::array<Interval, 3> Kv;
+        for (int k = 0; k < 3; ++k) Kv[k] = L[c] * cr(r[a], r[b], k) + L[a] * cr(r[b], r[c], k) + L[b] * cr(r[c], r[a], k);
+        const int sg = sigma * ((i % 2) ? -1 : 1);
+        const Interval term = Interval(Rational(sg * det), 256) -
+                              K * (Interval(v[i][0], 256) * Kv[0] + Interval(v[i][1], 256) * Kv[1] +
+                                   rho * Interval(v[i][2], 256) * Kv[2]);
+        g += Interval(mu[i], 256) * term;
+      }
+      if (!g.negative()) {
+        error = "leaf function not negative at a corner";
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool tree(const json& node, std::array<Rational, 4> lo, std::array<Rational, 4> hi) {
+    if (node.contains("split")) {
+      const int j = node["split"]["finger"].get<int>();
+      const Rational at = q(node["split"]["at"]);
+      if (j < 0 || j > 3 || !(at > lo[j] && at < hi[j])) {
+        error = "bad split";
+        return false;
+      }
+      std::array<Rational, 4> h1 = hi, l2 = lo;
+      h1[j] = at;
+      l2[j] = at;
+      return tree(node["low"], lo, h1) && tree(node["high"], l2, hi);
+    }
+    return leaf(node, lo, hi);
+  }
+};
+
+// "" when the certificate holds for polygon P, else the first failure.
+std::string verify(const json& c) {
+  if (c.value("format", "") != "grasp-certificate-1") return "format";
+  std::vector<Point> v;
+  for (const auto& p : c["vertices"]) v.push_back(Point{q(p[0]), q(p[1])});
+  const Polygon P = Polygon::from_vertices(v);
+  if (P.vertices() != v) return "vertices not stored unchanged";
+  if (c["metric"] != "w") return "metric";
+  Grasp G;
+  if (c["fingers"].size() != 4) return "fingers";
+  for (int j = 0; j < 4; ++j) {
+    G[j] = Finger{c["fingers"][j]["edge"].get<std::size_t>(), q(c["fingers"][j]["s"])};
+    if (G[j].edge >= P.size() || G[j].s < 0 || G[j].s > 1) return "finger out of range";
+  }
+  const GraspQuality gq = evaluate_grasp(P, G, 256);
+  if (!gq.closure.force_closure) return "not force closure";
+  const Rational lo = q(c["quality"]["lo"]), hi = q(c["quality"]["hi"]), eps = q(c["epsilon"]);
+  if (gq.mw.lower_rational() < lo || gq.mw.upper_rational() > hi || lo > hi || eps < 0) return "quality";
+  const Rational K = hi + eps;
+  const double Kd = to_double(K);
+  std::map<std::pair<std::array<std::size_t, 4>, int>, const json*> listed;
+  for (const auto& a : c["assignments"]) {
+    std::array<std::size_t, 4> e;
+    for (int j = 0; j < 4; ++j) e[j] = a["edges"][j].get<std::size_t>();
+    const int sg = a["pattern"] == "+" ? 1 : -1;
+    bool canonical = true;
+    for (int j = 0; j < 3; ++j) canonical = canonical && e[j] <= e[j + 1];
+    canonical = canonical && e[0] != e[2] && e[1] != e[3] && e[3] < P.size();
+    if (!canonical) return "non-canonical assignment";
+    if (!listed.insert({{e, sg}, &a["proof"]}).second) return "assignment listed twice";
+  }
+  for (const Assignment& a : all_assignments(P.size()))
+    for (int sg : {1, -1}) {
+      auto it = listed.find({a.edges, sg});
+      if (it == listed.end()) {
+        const double b = std::min(force_plane_bound(P, a.edges), torque_bound(P, a.edges));
+        if (!(b < Kd * (1 - 1e-9))) return "assignment not refuted by the cheap bound and not listed";
+        continue;
+      }
+      Verifier vf{P, a.edges, sg, Interval(K, 256), P.rho(256), {Interval(256), Interval(256), Interval(256), Interval(256)}, ""};
+      for (int j = 0; j < 4; ++j) {
+        const Edge& E = P.edge(a.edges[j]);
+        vf.L[j] = E.rational_length ? Interval(E.len, 256) : sqrt(Interval(E.len2, 256));
+      }
+      std::array<Rational, 4> l0, h0;
+      for (int j = 0; j < 4; ++j) {
+        l0[j] = 0;
+        h0[j] = 1;
+      }
+      if (!vf.tree(*it->second, l0, h0)) return "proof: " + vf.error;
+    }
+  return "";
+}
+
+std::vector<std::pair<std::string, std::string>> cases() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const char* f : {"square.txt", "triangle_3_4_5.txt", "triangle_isosceles.txt", "l_shape.txt", "u_shape.txt",
+                        "star_5.txt", "nonconvex_7.txt"})
+    out.push_back({mwtest::shape(f), f});
+  out.push_back({write_polygon(grasp::testing::star_polygon(10, 1), "star10.txt"), "star10"});
+  out.push_back({write_polygon(grasp::testing::star_polygon(12, 3), "star12.txt"), "star12"});
+  return out;
+}
+
+}  // namespace
+
+TEST(MwCertificate, IndependentVerifierAccepts) {
+  for (const auto& [path, tag] : cases()) {
+    SCOPED_TRACE(tag);
+    const json c = make_certificate(path, tag);
+    ASSERT_TRUE(c.contains("assignments"));
+    EXPECT_EQ(verify(c), "");
+    // epsilon is about 1e-10 of the value
+    const double e = to_double(q(c["epsilon"])), hi = to_double(q(c["quality"]["hi"]));
+    EXPECT_GT(e, 0.99e-10 * hi);
+    EXPECT_LT(e, 1.02e-10 * hi);
+    // the optimum's own assignment needs (and has) a proof
+    std::array<std::size_t, 4> e0;
+    for (int j = 0; j < 4; ++j) e0[j] = c["fingers"][j]["edge"].get<std::size_t>();
+    std::sort(e0.begin(), e0.end());
+    bool found = false;
+    for (const auto& a : c["assignments"]) {
+      std::array<std::size_t, 4> e1;
+      for (int j = 0; j < 4; ++j) e1[j] = a["edges"][j].get<std::size_t>();
+      found = found || e1 == e0;
+    }
+    EXPECT_TRUE(found);
+  }
+}
+
+TEST(MwCertificate, IndependentVerifierRejectsTampering) {
+  const json c = make_certificate(mwtest::shape("l_shape.txt"), "tamper");
+  ASSERT_EQ(verify(c), "");
+  ASSERT_FALSE(c["assignments"].empty());
+  {  // a proof removed: its assignment's cheap bound is not below K
+    json t = c;
+    t["assignments"].erase(t["assignments"].begin());
+    EXPECT_NE(verify(t), "");
+  }
+  {  // a leaf's v made longer than 1
+    json t = c;
+    json* node = &t["assignments"][0]["proof"];
+    while (node->contains("split")) node = &(*node)["low"];
+    (*node)["v"][0] = json::array({"1", "1", "0"});
+    EXPECT_NE(verify(t), "");
+  }
+  {  // a leaf's multipliers replaced: facet 0 alone does not refute the level
+    json t = c;
+    json* node = &t["assignments"][0]["proof"];
+    while (node->contains("split")) node = &(*node)["low"];
+    (*node)["mu"] = json::array({"1", "0", "0", "0"});
+    EXPECT_NE(verify(t), "");
+  }
+  {  // no gap at all and a level below the optimum: the claimed hi is wrong
+    json t = c;
+    t["quality"]["hi"] = t["quality"]["lo"];
+    t["quality"]["lo"] = "0";
+    EXPECT_NE(verify(t), "");
+  }
+}
