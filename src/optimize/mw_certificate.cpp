@@ -41,41 +41,102 @@ Rational rational_s(double s, int bits) {
   return q;
 }
 
+namespace {
+
+// M_w of a grasp for comparisons: exact squared value on rational-normal polygons,
+// else an MPFI enclosure (cheaper than evaluate_grasp, which also computes M_f).
+struct MwValue {
+  bool closure = false, exact = false;
+  Rational sq;
+  Interval mw;
+};
+
+MwValue mw_value(const Polygon& P, const Grasp& g, unsigned long prec) {
+  MwValue v;
+  std::array<Row, 4> r;
+  for (int j = 0; j < 4; ++j) r[j] = finger_row(P, g[j]);
+  v.closure = force_closure(r).force_closure;
+  if (!v.closure) return v;
+  v.exact = P.rational_normal();
+  auto cross = [](const Row& x, const Row& y) -> Row {
+    return Row{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+  };
+  const Interval rho2(P.rho2(), prec);
+  bool first = true;
+  for (int i = 0; i < 4; ++i) {
+    const int a = kOthers[i][0], b = kOthers[i][1], c = kOthers[i][2];
+    const Rational det = det3(r[a], r[b], r[c]);
+    const Row ab = cross(r[a], r[b]), bc = cross(r[b], r[c]), ca = cross(r[c], r[a]);
+    const Edge &ea = P.edge(g[a].edge), &eb = P.edge(g[b].edge), &ec = P.edge(g[c].edge);
+    if (v.exact) {
+      Row K;
+      for (int k = 0; k < 3; ++k) K[k] = ec.len * ab[k] + ea.len * bc[k] + eb.len * ca[k];
+      const Rational sq = det * det / (K[0] * K[0] + K[1] * K[1] + P.rho2() * K[2] * K[2]);
+      if (first || sq < v.sq) v.sq = sq;
+    } else {
+      auto len = [&](const Edge& e) { return sqrt(Interval(e.len2, prec)); };
+      const Interval La = len(ea), Lb = len(eb), Lc = len(ec);
+      std::array<Interval, 3> K;
+      for (int k = 0; k < 3; ++k)
+        K[k] = Lc * Interval(ab[k], prec) + La * Interval(bc[k], prec) + Lb * Interval(ca[k], prec);
+      const Interval d = abs(Interval(det, prec)) / sqrt(K[0] * K[0] + K[1] * K[1] + rho2 * K[2] * K[2]);
+      v.mw = first ? d : min(v.mw, d);
+    }
+    first = false;
+  }
+  return v;
+}
+
+// b strictly better than a
+bool mw_better(const MwValue& b, const MwValue& a) {
+  if (!b.closure) return false;
+  if (!a.closure) return true;
+  if (a.exact && b.exact) return b.sq > a.sq;
+  return b.mw.mid() > a.mw.mid();
+}
+
+}  // namespace
+
 Grasp rational_grasp(const Polygon& P, const Assignment& a, const Vec4& s, unsigned long prec) {
   // Candidates from coarse to fine; a later one replaces the current choice only
   // when its exact quality is strictly larger. So an exactly optimal simple rational
   // (say s = 1/4) wins over a long one within 2^-56 of the float optimum.
-  Grasp best{};
-  GraspQuality bq;
-  bool have = false;
-  for (int snap = 1; snap >= 0; --snap)
-    for (int bits : {30, 40, 56}) {
+  bool near_bound = false;
+  for (double x : s) near_bound = near_bound || (x > 0 && x < 1e-9) || (x < 1 && x > 1 - 1e-9);
+  std::vector<Grasp> cand;
+  for (int snap = near_bound ? 1 : 0; snap >= 0; --snap)
+    for (int bits : {30, 56}) {
       Grasp g;
       for (int j = 0; j < 4; ++j) {
         const double t = snap ? (s[j] < 1e-9 ? 0.0 : (s[j] > 1 - 1e-9 ? 1.0 : s[j])) : s[j];
         g[j] = Finger{a.edges[j], rational_s(t, bits)};
       }
-      GraspQuality q = evaluate_grasp(P, g, prec);
-      if (!q.closure.force_closure) continue;
-      bool better = !have;
-      if (have) better = q.exact && bq.exact ? q.mw_sq > bq.mw_sq : q.mw.mid() > bq.mw.mid();
-      if (better) {
-        best = g;
-        bq = std::move(q);
-        have = true;
-      }
+      bool dup = false;
+      for (const Grasp& h : cand)
+        dup = dup || (h[0].s == g[0].s && h[1].s == g[1].s && h[2].s == g[2].s && h[3].s == g[3].s);
+      if (!dup) cand.push_back(g);
     }
-  if (!have)
-    for (int j = 0; j < 4; ++j) best[j] = Finger{a.edges[j], rational_s(s[j], 56)};
+  if (cand.size() == 1) return cand[0];
+  Grasp best = cand.back();
+  MwValue bq;
+  bool have = false;
+  for (const Grasp& g : cand) {
+    MwValue q = mw_value(P, g, prec);
+    if (!q.closure) continue;
+    if (!have || mw_better(q, bq)) {
+      best = g;
+      bq = std::move(q);
+      have = true;
+    }
+  }
   return best;
 }
 
 const Grasp& better_grasp(const Polygon& P, const Grasp& a, const Grasp& b, unsigned long prec) {
-  const GraspQuality qa = evaluate_grasp(P, a, prec), qb = evaluate_grasp(P, b, prec);
-  if (!qb.closure.force_closure) return a;
-  if (!qa.closure.force_closure) return b;
-  if (qa.exact && qb.exact) return qb.mw_sq > qa.mw_sq ? b : a;
-  return qb.mw.mid() > qa.mw.mid() ? b : a;
+  if (a[0].s == b[0].s && a[1].s == b[1].s && a[2].s == b[2].s && a[3].s == b[3].s && a[0].edge == b[0].edge &&
+      a[1].edge == b[1].edge && a[2].edge == b[2].edge && a[3].edge == b[3].edge)
+    return a;
+  return mw_better(mw_value(P, b, prec), mw_value(P, a, prec)) ? b : a;
 }
 
 LeafChecker::LeafChecker(const Polygon& P, const Assignment& a, int sigma, unsigned long prec)

@@ -14,7 +14,7 @@ namespace grasp::detail::mw {
 Rational rational_s(double s, int bits = 56);
 
 // The float optimum s of an assignment as exact fingers: the simplest rationals
-// within 2^-30, 2^-40 or 2^-56 of s, each also with coordinates within 1e-9 of 0 or
+// within 2^-30 or 2^-56 of s, each also with coordinates within 1e-9 of 0 or
 // 1 moved there; the candidate with the largest exact M_w wins (the kernel decides,
 // not a float), the coarsest on ties.
 Grasp rational_grasp(const Polygon& P, const Assignment& a, const Vec4& s, unsigned long prec);

@@ -68,6 +68,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
     double value;
     std::size_t a;
     int sigma;
+    Vec4 s;
   };
   std::vector<Near> near;  // optimised problems: candidates for ties with the optimum
   std::size_t pos = 0;
@@ -90,7 +91,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
         continue;
       }
       ++optimised;
-      near.push_back({res.lower, order[pos].second, sigma});
+      near.push_back({res.lower, order[pos].second, sigma, res.s});
       if (res.lower > best) {
         best = res.lower;
         best_s = res.s;
@@ -122,8 +123,13 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
     for (int i = 0; i < 4; ++i) ties += facet_value(p, i, best_s) <= best * (1 + 1e-9);
     for (const Near& c : near) {
       if (c.value < best * (1 - o.rel_accuracy)) continue;
-      Vec4 s;
-      const int t = most_tied_optimum(make_problem(F, as[c.a], c.sigma), best, &s);
+      const Problem pc = make_problem(F, as[c.a], c.sigma);
+      Vec4 s = c.s;
+      int t = 0;
+      if (maybe_degenerate(pc, c.s, best))
+        t = most_tied_optimum(pc, best, &s);
+      else  // locally unique: its own ties are final
+        for (int i = 0; i < 4; ++i) t += facet_value(pc, i, c.s) <= best * (1 + 1e-9);
       if (t > ties) {
         ties = t;
         tied_s = s;

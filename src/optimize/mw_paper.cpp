@@ -515,6 +515,7 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
     double value;
     std::size_t a;
     int sigma;
+    Vec4 s;
   };
   std::vector<Near> near;
   for (; pos < order.size(); ++pos) {
@@ -528,7 +529,7 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
       ps.best = best;
       ps.run();
       r.evaluations += ps.candidates;
-      if (ps.best_type > 0) near.push_back({ps.best, order[pos].second, sigma});
+      if (ps.best_type > 0) near.push_back({ps.best, order[pos].second, sigma, ps.best_s});
       if (ps.best > best) {
         best = ps.best;
         best_s = ps.best_s;
@@ -546,8 +547,13 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
   std::size_t tied_a = best_a;
   for (const Near& c : near) {
     if (best_type == 0 || c.value < best * (1 - 1e-12)) continue;
-    Vec4 s;
-    const int t = most_tied_optimum(make_problem(F, as[c.a], c.sigma), best, &s);
+    const Problem pc = make_problem(F, as[c.a], c.sigma);
+    Vec4 s = c.s;
+    int t = 0;
+    if (maybe_degenerate(pc, c.s, best))
+      t = most_tied_optimum(pc, best, &s);
+    else  // locally unique: its own ties are final
+      for (int i = 0; i < 4; ++i) t += facet_value(pc, i, c.s) <= best * (1 + 1e-9);
     if (t > ties) {
       ties = t;
       tied_s = s;

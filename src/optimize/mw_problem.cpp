@@ -115,4 +115,27 @@ double dual_upper_bound(const Aff& A, const Aff& B, const Box& box) {
   return kInf;
 }
 
+bool maybe_degenerate(const Problem& p, const Vec4& s, double best) {
+  int active[4], na = 0;
+  for (int i = 0; i < 4; ++i)
+    if (facet_value(p, i, s) <= best * (1 + 1e-9)) active[na++] = i;
+  if (na <= 1) return true;
+  for (int r = 0; r < na; ++r)
+    if (std::fabs(p.Nz[active[r]]) < 1e-12) return true;
+  for (int j = 0; j < 4; ++j) {
+    if (s[j] < 1e-9 || s[j] > 1 - 1e-9) continue;
+    bool flat = true;
+    for (int r = 0; r < na && flat; ++r) {
+      const int i = active[r];
+      const double nx = p.Nx[i](s), ny = p.Ny[i](s), nz = p.Nz[i];
+      const double nn = std::sqrt(nx * nx + ny * ny + nz * nz);
+      const double dn = (nx * p.Nx[i].g[j] + ny * p.Ny[i].g[j]) / nn;
+      const double g = (p.num[i].g[j] * nn - p.num[i](s) * dn) / (nn * nn);
+      flat = std::fabs(g) < 1e-9;
+    }
+    if (flat) return true;
+  }
+  return false;
+}
+
 }  // namespace grasp::detail::mw

@@ -130,4 +130,11 @@ SolveResult solve(const Problem& p, const Box& box, const SolveOptions& o);
 // quality). Returns that number of facets and the grasp in *s, or 0.
 int most_tied_optimum(const Problem& p, double target, Vec4* s);
 
+// Whether an optimum s of value `best` may be one of many (then other optimal
+// grasps may tie more facets): a single active facet, an active vertical facet (two
+// equal normals among its fingers: its value does not depend on the torques), or a
+// coordinate strictly inside the box along which no active facet changes. Otherwise
+// the optimum is locally unique and its ties are the type.
+bool maybe_degenerate(const Problem& p, const Vec4& s, double best);
+
 }  // namespace grasp::detail::mw
