@@ -98,7 +98,23 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
         best_a = order[pos].second;
         best_sigma = sigma;
       }
-      if (!res.converged && res.upper > best * (1 + o.rel_accuracy)) ++unresolved;
+      if (!res.converged && res.upper > best * (1 + o.rel_accuracy)) {
+        // Not closed: try to refute a level just above the incumbent outright.
+        SolveOptions ro = so;
+        ro.prune_level = best * (1 + o.rel_accuracy);
+        ro.refute_only = true;
+        ro.max_steps = 1000;
+        const SolveResult q = solve(p, box, ro);
+        ++r.evaluations;
+        if (q.lower > best) {
+          best = q.lower;
+          best_s = q.s;
+          best_a = order[pos].second;
+          best_sigma = sigma;
+          near.push_back({q.lower, order[pos].second, sigma, q.s});
+        }
+        if (!q.pruned) ++unresolved;
+      }
     }
   }
   r.pruned = as.size() - pos;  // refuted by the cheap bounds alone

@@ -115,6 +115,90 @@ double dual_upper_bound(const Aff& A, const Aff& B, const Box& box) {
   return kInf;
 }
 
+double lp_dual(const Problem& p, const Box& box, const Vec4& s, double k, Dual* d) {
+  Dual v;
+  Vec4 c, w;
+  for (int j = 0; j < 4; ++j) {
+    c[j] = 0.5 * (box.lo[j] + box.hi[j]);
+    w[j] = 0.5 * (box.hi[j] - box.lo[j]);
+  }
+  double a[4], g[4][4];  // h_i = a_i + g_i . (s' - c)
+  for (int i = 0; i < 4; ++i) {
+    const double nx = p.Nx[i](s), ny = p.Ny[i](s), nz = p.Nz[i];
+    const double nn = std::sqrt(nx * nx + ny * ny + nz * nz);
+    v.v[i] = {nx / nn, ny / nn, nz / nn};
+    a[i] = p.num[i](c) - k * (v.v[i][0] * p.Nx[i](c) + v.v[i][1] * p.Ny[i](c) + v.v[i][2] * nz);
+    for (int j = 0; j < 4; ++j) g[i][j] = p.num[i].g[j] - k * (v.v[i][0] * p.Nx[i].g[j] + v.v[i][1] * p.Ny[i].g[j]);
+  }
+  auto phi = [&](const double* l) {
+    double f = 0;
+    for (int i = 0; i < 4; ++i) f += l[i] * a[i];
+    for (int j = 0; j < 4; ++j) {
+      double gj = 0;
+      for (int i = 0; i < 4; ++i) gj += l[i] * g[i][j];
+      f += w[j] * std::fabs(gj);
+    }
+    return f;
+  };
+  // hyperplanes in lambda space: e_i . lambda = 0 (h < 4) and g_.j . lambda = 0
+  double H[8][4];
+  int nh = 0;
+  for (int i = 0; i < 4; ++i, ++nh)
+    for (int q = 0; q < 4; ++q) H[nh][q] = q == i;
+  for (int j = 0; j < 4; ++j) {
+    if (w[j] == 0) continue;
+    for (int i = 0; i < 4; ++i) H[nh][i] = g[i][j];
+    ++nh;
+  }
+  double best = kInf, bl[4] = {0.25, 0.25, 0.25, 0.25};
+  for (int x = 0; x < nh; ++x)
+    for (int y = x + 1; y < nh; ++y)
+      for (int z = y + 1; z < nh; ++z) {
+        double M[4][5];
+        const int rows[3] = {x, y, z};
+        for (int r = 0; r < 3; ++r) {
+          for (int q = 0; q < 4; ++q) M[r][q] = H[rows[r]][q];
+          M[r][4] = 0;
+        }
+        for (int q = 0; q < 4; ++q) M[3][q] = 1;
+        M[3][4] = 1;
+        // Gaussian elimination with partial pivoting
+        bool ok = true;
+        for (int col = 0; col < 4 && ok; ++col) {
+          int piv = col;
+          for (int r = col + 1; r < 4; ++r)
+            if (std::fabs(M[r][col]) > std::fabs(M[piv][col])) piv = r;
+          if (std::fabs(M[piv][col]) < 1e-14) {
+            ok = false;
+            break;
+          }
+          for (int q = 0; q < 5; ++q) std::swap(M[col][q], M[piv][q]);
+          for (int r = 0; r < 4; ++r) {
+            if (r == col) continue;
+            const double f = M[r][col] / M[col][col];
+            for (int q = col; q < 5; ++q) M[r][q] -= f * M[col][q];
+          }
+        }
+        if (!ok) continue;
+        double l[4];
+        bool feasible = true;
+        for (int q = 0; q < 4; ++q) {
+          l[q] = M[q][4] / M[q][q];
+          if (l[q] < -1e-12) feasible = false;
+          l[q] = std::max(l[q], 0.0);
+        }
+        if (!feasible) continue;
+        const double f = phi(l);
+        if (f < best) {
+          best = f;
+          for (int q = 0; q < 4; ++q) bl[q] = l[q];
+        }
+      }
+  for (int q = 0; q < 4; ++q) v.lambda[q] = bl[q];
+  if (d) *d = v;
+  return best;
+}
+
 bool maybe_degenerate(const Problem& p, const Vec4& s, double best) {
   int active[4], na = 0;
   for (int i = 0; i < 4; ++i)

@@ -99,6 +99,13 @@ inline double dual_phi(const Aff& A, const Aff& B, const Box& box, double k) {
 // (no closure with this pattern in the box); +inf when phi stays positive.
 double dual_upper_bound(const Aff& A, const Aff& B, const Box& box);
 
+// The best weights for fixed v_i = N_i(s)/||N_i(s)|| at level k: lambda on the simplex
+// minimising phi(k) (a small LP: phi is convex piecewise linear in lambda, so the
+// minimum is at a vertex of the arrangement of lambda_i = 0 and of the planes where a
+// box coordinate's coefficient vanishes; they are enumerated). Returns that phi(k).
+// Tight at an optimum s whose multipliers are not unique (a singular KKT system).
+double lp_dual(const Problem& p, const Box& box, const Vec4& s, double k, Dual* d);
+
 // The per-assignment solver (--method global). The problem max_s min_i num_i/||N_i||
 // over a box is quasi-concave (MATH.md §6); the solver is a Dinkelbach-type iteration
 // whose inner problem max_{s,z} z s.t. w_i (num_i(s) - k ||N_i(s)||) >= z is concave

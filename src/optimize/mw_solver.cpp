@@ -474,6 +474,33 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
       return res;
     }
     if (!centred) continue;
+    if (bar.mu <= 1e-6 && res.lower > 0) {
+      // End game: the best multipliers for the normals at the best point (or, when
+      // refuting, at the barrier point), at the level to be certified. This closes
+      // problems whose KKT multipliers are not unique, where the polish fails.
+      const double lev = fixed ? o.prune_level : res.lower * (1 + 0.5 * o.rel_tol);
+      Dual d;
+      const double ph = lp_dual(p, box, fixed ? bar.x.s : res.s, lev, &d);
+      if (ph < 0) {
+        Aff A, B;
+        dual_affine(p, d, A, B);
+        if (dual_phi(A, B, box, lev) < 0) {
+          if (lev < res.upper) {
+            res.upper = lev;
+            res.dual = d;
+          }
+          if (refuting && dual_phi(A, B, box, o.prune_level) < -o.refute_margin) {
+            res.dual = d;
+            res.pruned = true;
+            return res;
+          }
+          if (!fixed && done()) {
+            res.converged = true;
+            return res;
+          }
+        }
+      }
+    }
     if (!fixed && bar.mu <= 1e-4) {
       // Active-set guess from the barrier point, then Newton on the KKT system.
       Dual d = bar.dual();
