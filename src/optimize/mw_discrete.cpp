@@ -84,15 +84,22 @@ OptimizeResult optimize_mw_discrete(const Polygon& poly, const OptimizeOptions& 
   OptimizeResult r;
   const FastPolygon F(poly);
   const auto cand = candidates(poly, F, o.resolution);
-  const std::vector<Assignment> as = all_assignments(poly.size());
-  r.assignments = as.size();
+  r.assignments = mw::assignment_count(poly.size());
   double best = 0;
   Grasp bestg;
   bool found = false;
-  for (const Assignment& a : as) {
-    if (mw::force_plane_bound(F, a) <= 0) {  // normals do not positively span the force plane
+  std::vector<double> angle(poly.size());
+  for (std::size_t e = 0; e < poly.size(); ++e) angle[e] = std::atan2(F.ny[e], F.nx[e]);
+  mw::for_each_assignment(poly.size(), [&](const Assignment& a) {
+    // skip edges whose normals do not positively span the force plane (the largest
+    // angular gap between them is at least pi)
+    double ang[4];
+    for (int j = 0; j < 4; ++j) ang[j] = angle[a.edges[j]];
+    std::sort(ang, ang + 4);
+    const double maxgap = std::max({ang[1] - ang[0], ang[2] - ang[1], ang[3] - ang[2], ang[0] + 2 * M_PI - ang[3]});
+    if (maxgap >= M_PI) {
       ++r.pruned;
-      continue;
+      return;
     }
     const auto &c0 = cand[a.edges[0]], &c1 = cand[a.edges[1]], &c2 = cand[a.edges[2]], &c3 = cand[a.edges[3]];
     const bool same01 = a.edges[0] == a.edges[1], same12 = a.edges[1] == a.edges[2], same23 = a.edges[2] == a.edges[3];
@@ -135,7 +142,7 @@ OptimizeResult optimize_mw_discrete(const Polygon& poly, const OptimizeOptions& 
         }
       }
     }
-  }
+  });
   if (found) {
     r.fingers = bestg;
     finish_result(poly, o, r);

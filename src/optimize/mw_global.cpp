@@ -48,33 +48,27 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   const auto t0 = std::chrono::steady_clock::now();
   OptimizeResult r;
   const FastPolygon F(poly);
-  const std::vector<Assignment> as = all_assignments(poly.size());
-  r.assignments = as.size();
-
-  std::vector<std::pair<double, std::size_t>> order;
-  order.reserve(as.size());
-  for (std::size_t k = 0; k < as.size(); ++k) {
-    const double b = cheap_bound(F, as[k]);
-    if (b > 0) order.push_back({b, k});
-  }
-  std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  r.assignments = assignment_count(poly.size());
+  const CheapBounds cheap(F);
+  const std::vector<Candidate> order = cheap.sorted_candidates();
 
   const Box box;
   double best = 0;
   Vec4 best_s{};
-  std::size_t best_a = 0, refuted = 0, optimised = 0, unresolved = 0;
+  Assignment best_a;
+  std::size_t refuted = 0, optimised = 0, unresolved = 0;
   int best_sigma = 0;
   struct Near {
     double value;
-    std::size_t a;
+    Assignment a;
     int sigma;
     Vec4 s;
   };
   std::vector<Near> near;  // optimised problems: candidates for ties with the optimum
   std::size_t pos = 0;
   for (; pos < order.size(); ++pos) {
-    if (order[pos].first <= best) break;
-    const Assignment& a = as[order[pos].second];
+    if (order[pos].bound <= best) break;
+    const Assignment a = order[pos].assignment();
     // Swapping two fingers on one edge maps one sign pattern onto the other, so with
     // a repeated edge one pattern has the same optimum as the other.
     const int npat = has_repeated_edge(a) ? 1 : 2;
@@ -91,11 +85,11 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
         continue;
       }
       ++optimised;
-      near.push_back({res.lower, order[pos].second, sigma, res.s});
+      near.push_back({res.lower, a, sigma, res.s});
       if (res.lower > best) {
         best = res.lower;
         best_s = res.s;
-        best_a = order[pos].second;
+        best_a = a;
         best_sigma = sigma;
       }
       if (!res.converged && res.upper > best * (1 + o.rel_accuracy)) {
@@ -109,15 +103,15 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
         if (q.lower > best) {
           best = q.lower;
           best_s = q.s;
-          best_a = order[pos].second;
+          best_a = a;
           best_sigma = sigma;
-          near.push_back({q.lower, order[pos].second, sigma, q.s});
+          near.push_back({q.lower, a, sigma, q.s});
         }
         if (!q.pruned) ++unresolved;
       }
     }
   }
-  r.pruned = as.size() - pos;  // refuted by the cheap bounds alone
+  r.pruned = r.assignments - pos;  // refuted by the cheap bounds alone
 
   if (best_sigma == 0) {
     // No force-closure grasp at all (cannot happen for a simple polygon, whose
@@ -133,13 +127,13 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   // quality, the tied one on exact ties; its own active facets may be fewer.
   int ties = 0;
   Vec4 tied_s = best_s;
-  std::size_t tied_a = best_a;
+  Assignment tied_a = best_a;
   {
-    const Problem p = make_problem(F, as[best_a], best_sigma);
+    const Problem p = make_problem(F, best_a, best_sigma);
     for (int i = 0; i < 4; ++i) ties += facet_value(p, i, best_s) <= best * (1 + 1e-9);
     for (const Near& c : near) {
       if (c.value < best * (1 - o.rel_accuracy)) continue;
-      const Problem pc = make_problem(F, as[c.a], c.sigma);
+      const Problem pc = make_problem(F, c.a, c.sigma);
       Vec4 s = c.s;
       int t = 0;
       if (maybe_degenerate(pc, c.s, best))
@@ -153,8 +147,8 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
       }
     }
   }
-  const Grasp plain = rational_grasp(poly, as[best_a], best_s, o.precision);
-  const Grasp tied = rational_grasp(poly, as[tied_a], tied_s, o.precision);
+  const Grasp plain = rational_grasp(poly, best_a, best_s, o.precision);
+  const Grasp tied = rational_grasp(poly, tied_a, tied_s, o.precision);
   r.fingers = better_grasp(poly, tied, plain, o.precision);
   finish_result(poly, o, r);
   r.type = std::max(r.type, ties);
@@ -173,24 +167,23 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
     const double Kd = to_double(K);
     ProveStats st;
     std::size_t proofs = 0;
-    for (std::size_t k = 0; k < as.size(); ++k) {
-      if (cheap_bound(F, as[k]) < Kd * (1 - 1e-9)) continue;
+    for_each_assignment(poly.size(), [&](const Assignment& a) {
+      if (cheap(a) < Kd * (1 - 1e-9)) return;
       for (int sigma : {1, -1}) {
-        const Problem p = make_problem(F, as[k], sigma);
-        const LeafChecker chk(poly, as[k], sigma, o.precision);
+        const Problem p = make_problem(F, a, sigma);
+        const LeafChecker chk(poly, a, sigma, o.precision);
         Vec4 better{};
         auto proof = prove(p, chk, K, Kd, 10, st, &better);
         if (!proof) {
           std::ostringstream os;
-          os << "certificate: could not refute level " << Kd << " on assignment [" << as[k].edges[0] << ", "
-             << as[k].edges[1] << ", " << as[k].edges[2] << ", " << as[k].edges[3] << "] pattern "
-             << (sigma > 0 ? "+" : "-");
+          os << "certificate: could not refute level " << Kd << " on assignment [" << a.edges[0] << ", " << a.edges[1]
+             << ", " << a.edges[2] << ", " << a.edges[3] << "] pattern " << (sigma > 0 ? "+" : "-");
           throw std::runtime_error(os.str());
         }
-        r.certificates.push_back(AssignmentCertificate{as[k], sigma, proof});
+        r.certificates.push_back(AssignmentCertificate{a, sigma, proof});
         ++proofs;
       }
-    }
+    });
     std::ostringstream os;
     os << "certificate: " << proofs << " proofs, " << st.leaves << " leaves, " << st.splits << " splits, epsilon "
        << to_string(r.cert_epsilon);

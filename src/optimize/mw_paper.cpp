@@ -499,28 +499,24 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
   const auto t0 = std::chrono::steady_clock::now();
   OptimizeResult r;
   const FastPolygon F(poly);
-  const std::vector<Assignment> as = all_assignments(poly.size());
-  r.assignments = as.size();
-  std::vector<std::pair<double, std::size_t>> order;
-  for (std::size_t k = 0; k < as.size(); ++k) {
-    const double b = cheap_bound(F, as[k]);
-    if (b > 0) order.push_back({b, k});
-  }
-  std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  r.assignments = assignment_count(poly.size());
+  const CheapBounds cheap(F);
+  const std::vector<Candidate> order = cheap.sorted_candidates();
   double best = 0;
   Vec4 best_s{};
-  std::size_t best_a = 0, pos = 0;
+  Assignment best_a;
+  std::size_t pos = 0;
   int best_type = 0, best_mask = 0;
   struct Near {
     double value;
-    std::size_t a;
+    Assignment a;
     int sigma;
     Vec4 s;
   };
   std::vector<Near> near;
   for (; pos < order.size(); ++pos) {
-    if (order[pos].first <= best) break;
-    const Assignment& a = as[order[pos].second];
+    if (order[pos].bound <= best) break;
+    const Assignment a = order[pos].assignment();
     const bool repeated = a.edges[0] == a.edges[1] || a.edges[1] == a.edges[2] || a.edges[2] == a.edges[3];
     for (int sigma : {1, -1}) {
       if (repeated && sigma < 0) continue;
@@ -529,25 +525,25 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
       ps.best = best;
       ps.run();
       r.evaluations += ps.candidates;
-      if (ps.best_type > 0) near.push_back({ps.best, order[pos].second, sigma, ps.best_s});
+      if (ps.best_type > 0) near.push_back({ps.best, a, sigma, ps.best_s});
       if (ps.best > best) {
         best = ps.best;
         best_s = ps.best_s;
-        best_a = order[pos].second;
+        best_a = a;
         best_type = ps.best_type;
         best_mask = ps.best_mask;
       }
     }
   }
-  r.pruned = as.size() - pos;
+  r.pruned = r.assignments - pos;
   // The paper's type: the most facets tied over all optimal grasps; the reported
   // grasp is the one with the best exact quality (see mw_global.cpp).
   int ties = 0;
   Vec4 tied_s = best_s;
-  std::size_t tied_a = best_a;
+  Assignment tied_a = best_a;
   for (const Near& c : near) {
     if (best_type == 0 || c.value < best * (1 - 1e-12)) continue;
-    const Problem pc = make_problem(F, as[c.a], c.sigma);
+    const Problem pc = make_problem(F, c.a, c.sigma);
     Vec4 s = c.s;
     int t = 0;
     if (maybe_degenerate(pc, c.s, best))
@@ -564,8 +560,8 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
     r.found = false;
     r.notes.push_back("no hypothesis verified");
   } else {
-    const Grasp plain = rational_grasp(poly, as[best_a], best_s, o.precision);
-    const Grasp tied = rational_grasp(poly, as[tied_a], tied_s, o.precision);
+    const Grasp plain = rational_grasp(poly, best_a, best_s, o.precision);
+    const Grasp tied = rational_grasp(poly, tied_a, tied_s, o.precision);
     r.fingers = better_grasp(poly, tied, plain, o.precision);
     finish_result(poly, o, r);
     r.type = std::max(r.type, ties);

@@ -1,24 +1,57 @@
 #include "optimize/mw_problem.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace grasp::detail::mw {
 
-double force_plane_bound(const FastPolygon& F, const Assignment& a) {
-  // The normals are unit vectors: conv is bounded by the chords between angularly
-  // consecutive distinct normals, at distance cos(gap / 2) from the origin; the
-  // origin is interior iff every gap is < pi.
-  double ang[4];
-  for (int j = 0; j < 4; ++j) ang[j] = std::atan2(F.ny[a.edges[j]], F.nx[a.edges[j]]);
+namespace {
+
+// The normals are unit vectors: conv is bounded by the chords between angularly
+// consecutive distinct normals, at distance cos(gap / 2) from the origin; the origin
+// is interior iff every gap is < pi.
+double plane_bound_from_angles(double* ang) {
   std::sort(ang, ang + 4);
-  double dist = kInf, maxgap = 0;
+  double maxgap = 0;
   for (int j = 0; j < 4; ++j) {
     const double gap = j < 3 ? ang[j + 1] - ang[j] : ang[0] + 2 * M_PI - ang[3];
-    if (gap < 1e-15) continue;  // a repeated normal
-    maxgap = std::max(maxgap, gap);
-    dist = std::min(dist, std::cos(gap / 2));
+    maxgap = std::max(maxgap, gap);  // a repeated normal gives gap 0
   }
-  return maxgap >= M_PI ? 0.0 : dist;
+  // the nearest chord spans the largest gap: cos is decreasing on [0, pi]
+  return maxgap >= M_PI ? 0.0 : std::cos(maxgap / 2);
+}
+
+}  // namespace
+
+double force_plane_bound(const FastPolygon& F, const Assignment& a) {
+  double ang[4];
+  for (int j = 0; j < 4; ++j) ang[j] = std::atan2(F.ny[a.edges[j]], F.nx[a.edges[j]]);
+  return plane_bound_from_angles(ang);
+}
+
+CheapBounds::CheapBounds(const FastPolygon& F) : F_(F) {
+  for (std::size_t e = 0; e < F.n; ++e) angle_.push_back(std::atan2(F.ny[e], F.nx[e]));
+}
+
+std::vector<Candidate> CheapBounds::sorted_candidates() const {
+  if (F_.n > 65535) throw std::length_error("polygon too large for the M_w optimizers");
+  std::vector<Candidate> out;
+  for_each_assignment(F_.n, [&](const Assignment& a) {
+    const double b = (*this)(a);
+    if (b > 0)
+      out.push_back(Candidate{b, {static_cast<std::uint16_t>(a.edges[0]), static_cast<std::uint16_t>(a.edges[1]),
+                                  static_cast<std::uint16_t>(a.edges[2]), static_cast<std::uint16_t>(a.edges[3])}});
+  });
+  std::sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) { return x.bound > y.bound; });
+  return out;
+}
+
+double CheapBounds::operator()(const Assignment& a) const {
+  const double tb = torque_bound(F_, a);
+  if (!(tb > 0)) return tb;
+  double ang[4];
+  for (int j = 0; j < 4; ++j) ang[j] = angle_[a.edges[j]];
+  return std::min(plane_bound_from_angles(ang), tb);
 }
 
 double torque_bound(const FastPolygon& F, const Assignment& a) {
