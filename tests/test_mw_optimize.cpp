@@ -307,3 +307,44 @@ TEST(MwOptimize, GlobalCountsAndResolutionMonotone) {
   EXPECT_GT(g.seconds, 0.0);
   for (int K : {10, 25, 50, 100}) EXPECT_GE(g.quality.mw.upper(), run(P, "discrete", K).quality.mw.lower()) << K;
 }
+
+// The discrete method's inner loop (facet of fingers 0-2 hoisted, early exit once a
+// facet is not farther than the best) finds what plain fast_mw over every placement
+// finds. Candidates rebuilt here from the definition (rational-normal polygons: exact
+// arc lengths).
+TEST(MwOptimize, DiscreteEqualsBruteForceFastEval) {
+  for (const char* f : {"l_shape.txt", "u_shape.txt", "triangle_3_4_5.txt"})
+    for (int K : {7, 12}) {
+      SCOPED_TRACE(std::string(f) + " K=" + std::to_string(K));
+      const Polygon P = load_polygon(shape(f));
+      ASSERT_TRUE(P.rational_normal());
+      const std::size_t n = P.size();
+      Rational per = 0;
+      std::vector<Rational> start(n);
+      for (std::size_t j = 0; j < n; ++j) {
+        start[j] = per;
+        per += P.edge(j).len;
+      }
+      std::vector<std::vector<Rational>> cand(n, std::vector<Rational>{Rational(0), Rational(1)});
+      for (int k = 0; k < K; ++k) {
+        const Rational arc = per * k / K;
+        for (std::size_t j = 0; j < n; ++j)
+          if (arc >= start[j] && arc < start[j] + P.edge(j).len) cand[j].push_back((arc - start[j]) / P.edge(j).len);
+      }
+      const detail::FastPolygon F(P);
+      double best = 0;
+      for (const Assignment& a : all_assignments(n)) {
+        const auto &c0 = cand[a.edges[0]], &c1 = cand[a.edges[1]], &c2 = cand[a.edges[2]], &c3 = cand[a.edges[3]];
+        for (const Rational& s0 : c0)
+          for (const Rational& s1 : c1)
+            for (const Rational& s2 : c2)
+              for (const Rational& s3 : c3) {
+                const std::array<detail::W3, 4> w{F.wrench(a.edges[0], to_double(s0)), F.wrench(a.edges[1], to_double(s1)),
+                                                  F.wrench(a.edges[2], to_double(s2)), F.wrench(a.edges[3], to_double(s3))};
+                best = std::max(best, detail::fast_mw(w));
+              }
+      }
+      const OptimizeResult r = run(P, "discrete", K);
+      EXPECT_NEAR(r.value, best, 1e-12 * best);
+    }
+}

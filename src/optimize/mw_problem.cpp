@@ -36,6 +36,7 @@ CheapBounds::CheapBounds(const FastPolygon& F) : F_(F) {
 std::vector<Candidate> CheapBounds::sorted_candidates() const {
   if (F_.n > 65535) throw std::length_error("polygon too large for the M_w optimizers");
   std::vector<Candidate> out;
+  out.reserve(assignment_count(F_.n) / 2);  // about half positively span the plane
   for_each_assignment(F_.n, [&](const Assignment& a) {
     const double b = (*this)(a);
     if (b > 0)
