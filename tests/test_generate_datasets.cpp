@@ -43,8 +43,11 @@ TEST(DatasetShapes, LoadCleanlyAndRationalNormalAsClaimed) {
   for (const auto& f : files) {
     names.insert(f.filename().string());
     Polygon P = load_polygon(f.string());
-    EXPECT_TRUE(P.warnings().empty()) << f;
     const std::string text = read_file(f.string());
+    // A file may be given clockwise on purpose (it then says so); nothing else may warn.
+    const bool clockwise = text.find("given clockwise") != std::string::npos;
+    EXPECT_EQ(P.reversed(), clockwise) << f;
+    EXPECT_EQ(P.warnings().size(), clockwise ? 1u : 0u) << f;
     const bool claim_yes = text.find("# rational-normal: yes") != std::string::npos;
     const bool claim_no = text.find("# rational-normal: no") != std::string::npos;
     ASSERT_TRUE(claim_yes != claim_no) << f << " must say '# rational-normal: yes' or 'no'";
