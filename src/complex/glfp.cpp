@@ -1,0 +1,83 @@
+#include "complex/glfp.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace grasp::mf {
+
+void level_rows(const AssignData<double>& D, int sigma, double k, const std::array<double, 4>& scale,
+                std::vector<Aff<double>>& rows) {
+  const std::size_t nv = D.Kw[0].size();
+  rows.resize(4 * nv);
+  for (int i = 0; i < 4; ++i) {
+    const double f = facet_sign(sigma, i) / scale[i];
+    const Aff<double>& d = D.det[i];
+    for (std::size_t v = 0; v < nv; ++v) {
+      const Aff<double>& kw = D.Kw[i][v];
+      Aff<double>& o = rows[i * nv + v];
+      for (int c = 0; c < 5; ++c) o.c[c] = f * (d.c[c] + k * kw.c[c]);
+    }
+  }
+}
+
+std::array<double, 4> facet_scales(const AssignData<double>& D, int sigma, const S4& s) {
+  std::array<double, 4> G, A;
+  mf_value(D, sigma, s, &G, &A);
+  std::array<double, 4> sc;
+  for (int i = 0; i < 4; ++i) {
+    double mx = 0;
+    for (int c = 0; c < 5; ++c) mx = std::max(mx, std::fabs(D.det[i].c[c]));
+    sc[i] = G[i] > 1e-9 * mx ? G[i] : (mx > 0 ? mx : 1.0);
+  }
+  return sc;
+}
+
+std::array<int, 4> corner_near(const S4& s) {
+  return {s[0] >= 0.5, s[1] >= 0.5, s[2] >= 0.5, s[3] >= 0.5};
+}
+
+static const std::array<double, 4> kLo{0, 0, 0, 0}, kHi{1, 1, 1, 1};
+
+LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const S4& hint) {
+  LevelTest t;
+  std::vector<Aff<double>> rows;
+  level_rows(D, sigma, k, facet_scales(D, sigma, hint), rows);
+  t.lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(hint), nullptr, true, 1e-12);
+  t.z = t.lp.z;
+  t.s = t.lp.s;
+  for (auto& v : t.s) v = std::min(1.0, std::max(0.0, v));
+  t.feasible = (t.lp.status == LpStatus::StoppedAbove || t.lp.status == LpStatus::Optimal) && t.lp.z > 1e-12;
+  return t;
+}
+
+GlfpResult solve_glfp(const AssignData<double>& D, int sigma, const S4& s0, double rel_acc, int max_iter) {
+  GlfpResult r;
+  r.s = s0;
+  r.value = mf_value(D, sigma, s0);
+  if (!(r.value > 0)) return r;
+  r.found = true;
+  std::vector<Aff<double>> rows;
+  for (int it = 0; it < max_iter; ++it) {
+    const std::array<double, 4> sc = facet_scales(D, sigma, r.s);
+    level_rows(D, sigma, r.value, sc, rows);
+    LpResult<double> lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(r.s));
+    ++r.lps;
+    r.last_lp = lp;
+    r.last_level = r.value;
+    r.last_scale = sc;
+    if (lp.status != LpStatus::Optimal) break;
+    S4 s = lp.s;
+    for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
+    const double val = mf_value(D, sigma, s);
+    const bool improved = val > r.value;
+    if (improved) {
+      r.value = val;
+      r.s = s;
+    }
+    // z estimates (lambda* - lambda) in the normalised rows
+    if (!improved || lp.z <= rel_acc * 0.1 * r.value) break;
+  }
+  return r;
+}
+
+}  // namespace grasp::mf

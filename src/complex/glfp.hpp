@@ -1,0 +1,50 @@
+// The generalized linear-fractional program of one assignment and sign pattern
+// (MATH.md §6), in floats: LP feasibility at a level and a Dinkelbach-type
+// (Crouzeix-Ferland-Schaible) iteration. Never a final verdict: results are
+// re-evaluated exactly (finish_result) or verified (parametric.hpp, certificates).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "complex/mf_data.hpp"
+#include "complex/small_lp.hpp"
+
+namespace grasp::mf {
+
+using S4 = std::array<double, 4>;
+
+// Rows f_iv(s; k) / c_i (row index i * 2n + v), c_i > 0 per-facet scales.
+void level_rows(const AssignData<double>& D, int sigma, double k, const std::array<double, 4>& scale,
+                std::vector<Aff<double>>& rows);
+
+// Per-facet scales: the denominators max_v g_iv at s (or 1 where not positive).
+std::array<double, 4> facet_scales(const AssignData<double>& D, int sigma, const S4& s);
+
+struct LevelTest {
+  bool feasible = false;  // some s in the box has f_iv(s; k) > 0 for all i, v (float)
+  S4 s{};
+  double z = 0;
+  LpResult<double> lp;
+};
+// Is there s with M_f(s) > k on this assignment and pattern? (Stops at the first
+// strictly feasible vertex.)
+LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const S4& hint);
+
+struct GlfpResult {
+  bool found = false;
+  double value = 0;
+  S4 s{};
+  int lps = 0;
+  LpResult<double> last_lp;  // the final LP (its basis describes the optimum)
+  double last_level = 0;
+  std::array<double, 4> last_scale{};
+};
+
+// Maximises M_f over the box from a start point with M_f(s0) > 0.
+GlfpResult solve_glfp(const AssignData<double>& D, int sigma, const S4& s0, double rel_acc, int max_iter = 80);
+
+// A starting corner for the LP near s.
+std::array<int, 4> corner_near(const S4& s);
+
+}  // namespace grasp::mf

@@ -1,0 +1,236 @@
+#include "complex/mf_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace grasp::mf {
+
+MfPolygon make_mf_polygon(const Polygon& P, const Point* origin) {
+  MfPolygon M;
+  M.n = P.size();
+  M.rational_normal = P.rational_normal();
+  const Point c = P.centroid();
+  for (std::size_t j = 0; j < M.n; ++j) {
+    const Edge& e = P.edge(j);
+    Rational m0 = e.m0;
+    if (origin) m0 += grasp::cross(Rational(c.x - origin->x), Rational(c.y - origin->y), e.nx, e.ny);  // cross(a - o, N) = cross(a - c, N) + cross(c - o, N)
+    M.R.push_back(Row{e.nx, e.ny, m0});
+    M.len2.push_back(e.len2);
+    if (e.rational_length) {
+      M.L.push_back(e.len);
+    } else {
+      Interval L = sqrt(Interval(e.len2, 256));
+      M.L.push_back(L.lower_rational());
+    }
+    M.Rd.push_back({to_double(e.nx), to_double(e.ny), to_double(m0)});
+    M.len2d.push_back(to_double(e.len2));
+    M.Ld.push_back(e.L);
+    M.ux.push_back(e.unx);
+    M.uy.push_back(e.uny);
+  }
+  for (std::size_t v = 0; v < 2 * M.n; ++v) {
+    const std::size_t j = v / 2;
+    Row r = M.R[j];
+    if (v % 2) r[2] += M.len2[j];
+    M.vrow.push_back(r);
+    M.w.push_back({r[0] / M.L[j], r[1] / M.L[j], r[2] / M.L[j]});
+    const double Lj = M.Ld[j];
+    M.wd.push_back({M.ux[j], M.uy[j], to_double(r[2]) / Lj});
+  }
+  // direction classes: same unit normal iff N_a, N_b are positive multiples
+  M.dir_class.assign(M.n, -1);
+  int cls = 0;
+  for (std::size_t a = 0; a < M.n; ++a) {
+    if (M.dir_class[a] >= 0) continue;
+    M.dir_class[a] = cls;
+    for (std::size_t b = a + 1; b < M.n; ++b)
+      if (M.dir_class[b] < 0 && grasp::cross(M.R[a][0], M.R[a][1], M.R[b][0], M.R[b][1]) == 0 &&
+          M.R[a][0] * M.R[b][0] + M.R[a][1] * M.R[b][1] > 0)
+        M.dir_class[b] = cls;
+    ++cls;
+  }
+  M.tau_plus = -std::numeric_limits<double>::infinity();
+  M.tau_minus = -std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < M.n; ++j) {
+    M.tau_lo.push_back(M.wd[2 * j][2]);
+    M.tau_hi.push_back(M.wd[2 * j + 1][2]);
+    M.tau_plus = std::max(M.tau_plus, M.tau_hi[j]);
+    M.tau_minus = std::max(M.tau_minus, -M.tau_lo[j]);
+  }
+  std::vector<std::size_t> idx(M.n);
+  std::iota(idx.begin(), idx.end(), 0);
+  std::vector<double> ang(M.n);
+  for (std::size_t j = 0; j < M.n; ++j) ang[j] = std::atan2(-M.uy[j], -M.ux[j]);
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return ang[a] < ang[b]; });
+  for (std::size_t k : idx) {
+    M.adv_angle.push_back(ang[k]);
+    M.adv_edge.push_back(k);
+  }
+  return M;
+}
+
+namespace {
+
+template <class T, class Get>
+AssignData<T> build(const MfPolygon& M, const Assignment& A, Get get) {
+  AssignData<T> D;
+  D.A = A;
+  std::array<AffVec<T>, 4> r;
+  std::array<T, 4> L;
+  for (int j = 0; j < 4; ++j) {
+    const std::size_t e = A.edges[j];
+    T nx, ny, m0, l2, len;
+    get(e, nx, ny, m0, l2, len);
+    r[j] = {Aff<T>::constant(nx), Aff<T>::constant(ny), Aff<T>::variable(j, l2, m0)};
+    L[j] = len;
+  }
+  const std::size_t nv = 2 * M.n;
+  for (int i = 0; i < 4; ++i) {
+    const int a = kOthers[i][0], b = kOthers[i][1], c = kOthers[i][2];
+    D.det[i] = dot(r[a], cross(r[b], r[c]));
+    const AffVec<T> ab = cross(r[a], r[b]), bc = cross(r[b], r[c]), ca = cross(r[c], r[a]);
+    for (int k = 0; k < 3; ++k) D.K[i][k] = ab[k] * L[c] + bc[k] * L[a] + ca[k] * L[b];
+    D.Kw[i].resize(nv);
+  }
+  return D;
+}
+
+}  // namespace
+
+AssignData<double> build_double(const MfPolygon& M, const Assignment& A) {
+  AssignData<double> D = build<double>(M, A, [&](std::size_t e, double& nx, double& ny, double& m0, double& l2, double& len) {
+    nx = M.Rd[e][0];
+    ny = M.Rd[e][1];
+    m0 = M.Rd[e][2];
+    l2 = M.len2d[e];
+    len = M.Ld[e];
+  });
+  const std::size_t nv = 2 * M.n;
+  for (int i = 0; i < 4; ++i) {
+    const AffVec<double>& K = D.K[i];
+    for (std::size_t v = 0; v < nv; ++v) {
+      const auto& w = M.wd[v];
+      Aff<double>& o = D.Kw[i][v];
+      for (int k = 0; k < 5; ++k) o.c[k] = K[0].c[k] * w[0] + K[1].c[k] * w[1] + K[2].c[k] * w[2];
+    }
+  }
+  return D;
+}
+
+AssignData<Rational> build_exact(const MfPolygon& M, const Assignment& A, bool with_kw) {
+  AssignData<Rational> D =
+      build<Rational>(M, A, [&](std::size_t e, Rational& nx, Rational& ny, Rational& m0, Rational& l2, Rational& len) {
+        nx = M.R[e][0];
+        ny = M.R[e][1];
+        m0 = M.R[e][2];
+        l2 = M.len2[e];
+        len = M.L[e];
+      });
+  const std::size_t nv = 2 * M.n;
+  for (int i = 0; i < 4; ++i) {
+    if (!with_kw) {
+      D.Kw[i].clear();
+      continue;
+    }
+    for (std::size_t v = 0; v < nv; ++v) D.Kw[i][v] = dot_const(D.K[i], M.w[v]);
+  }
+  return D;
+}
+
+std::array<FacetCross, 4> facet_crosses(const MfPolygon& M, const Assignment& A) {
+  std::array<AffVec<Rational>, 4> r;
+  for (int j = 0; j < 4; ++j) {
+    const std::size_t e = A.edges[j];
+    r[j] = {Aff<Rational>::constant(M.R[e][0]), Aff<Rational>::constant(M.R[e][1]),
+            Aff<Rational>::variable(j, M.len2[e], M.R[e][2])};
+  }
+  std::array<FacetCross, 4> out;
+  for (int i = 0; i < 4; ++i) {
+    FacetCross& f = out[i];
+    f.a = kOthers[i][0];
+    f.b = kOthers[i][1];
+    f.c = kOthers[i][2];
+    f.ab = cross(r[f.a], r[f.b]);
+    f.bc = cross(r[f.b], r[f.c]);
+    f.ca = cross(r[f.c], r[f.a]);
+  }
+  return out;
+}
+
+std::vector<int> search_patterns(const Assignment& A) {
+  for (int j = 0; j < 3; ++j)
+    if (A.edges[j] == A.edges[j + 1]) return {+1};
+  return {+1, -1};
+}
+
+double mf_value(const AssignData<double>& D, int sigma, const std::array<double, 4>& s, std::array<double, 4>* G,
+                std::array<double, 4>* Anum) {
+  double m = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    const double sg = facet_sign(sigma, i);
+    const double a = sg * D.det[i](s);
+    double g = -std::numeric_limits<double>::infinity();
+    for (const auto& kw : D.Kw[i]) g = std::max(g, -sg * kw(s));
+    if (G) (*G)[i] = g;
+    if (Anum) (*Anum)[i] = a;
+    if (!(a > 0) || !(g > 0)) {
+      m = 0;
+      continue;
+    }
+    m = std::min(m, a / g);
+  }
+  return m;
+}
+
+CheapBound cheap_bound(const MfPolygon& M, const Assignment& A) {
+  CheapBound b;
+  // torque projection
+  double umax = -std::numeric_limits<double>::infinity(), lmin = std::numeric_limits<double>::infinity();
+  for (std::size_t e : A.edges) {
+    umax = std::max(umax, M.tau_hi[e]);
+    lmin = std::min(lmin, M.tau_lo[e]);
+  }
+  b.torque = std::max(0.0, std::min(umax / M.tau_minus, -lmin / M.tau_plus));
+  // force plane: distinct normals sorted by angle
+  std::array<std::size_t, 4> e = A.edges;
+  std::array<double, 4> ang;
+  int k = 0;
+  for (int j = 0; j < 4; ++j) {
+    bool dup = false;
+    for (int q = 0; q < j; ++q) dup = dup || M.dir_class[e[q]] == M.dir_class[e[j]];
+    if (dup) continue;
+    e[k] = e[j];
+    ang[k] = std::atan2(M.uy[e[j]], M.ux[e[j]]);
+    ++k;
+  }
+  if (k < 3) return b.force = 0, b;
+  std::array<int, 4> ord{0, 1, 2, 3};
+  for (int x = 1; x < k; ++x)  // insertion sort of at most four angles
+    for (int y = x; y > 0 && ang[ord[y]] < ang[ord[y - 1]]; --y) std::swap(ord[y], ord[y - 1]);
+  double best = std::numeric_limits<double>::infinity();
+  for (int q = 0; q < k; ++q) {
+    const std::size_t p = e[ord[q]], pp = e[ord[(q + 1) % k]];
+    const double px = M.ux[p], py = M.uy[p], qx = M.ux[pp], qy = M.uy[pp];
+    const double cr = px * qy - py * qx;  // > 0 iff the angular gap is < pi
+    if (!(cr > 0)) return b.force = 0, b;
+    const double hx = px + qx, hy = py + qy;
+    // max_j (p + p') . (-n_j): the adversary direction nearest to the angle of h
+    const double th = std::atan2(hy, hx);
+    auto it = std::lower_bound(M.adv_angle.begin(), M.adv_angle.end(), th);
+    double hmax = -std::numeric_limits<double>::infinity();
+    for (int side = 0; side < 2; ++side) {
+      std::size_t pos = (it == M.adv_angle.end() ? 0 : static_cast<std::size_t>(it - M.adv_angle.begin()));
+      if (side) pos = (pos + M.n - 1) % M.n;
+      const std::size_t j = M.adv_edge[pos];
+      hmax = std::max(hmax, -(hx * M.ux[j] + hy * M.uy[j]));
+    }
+    const double num = 1 + px * qx + py * qy;
+    best = std::min(best, num / hmax);
+  }
+  b.force = best;
+  return b;
+}
+
+}  // namespace grasp::mf

@@ -1,0 +1,205 @@
+// Certificate data for M_f (docs/CERTIFICATE.md, docs/MF.md §Certificates).
+//
+// Level k = hi + epsilon, hi the upper end of the reported grasp's M_f enclosure.
+// Every assignment whose cheap bound min(B_F, B_T) (docs/MF.md) is not below k by
+// a safe margin gets, for both patterns, a proof: the LP at level k over the box
+// is infeasible, and its optimal dual is a Farkas combination g(s) =
+// sum lambda_{i,v} sgn_i (det'_i(s) + k K_i(s) . r_v / L_v) with max over the box < 0.
+// Each leaf is verified before it is emitted: exactly on rational-normal polygons,
+// in MPFI (outward rounding, the polygon's true lengths) otherwise. A leaf that
+// fails is replaced by a split of the box (halving the widest finger range).
+#include <cmath>
+#include <memory>
+
+#include "complex/glfp.hpp"
+#include "complex/small_lp.hpp"
+#include "optimize/internal.hpp"
+#include "optimize/mf_internal.hpp"
+
+namespace grasp::detail {
+
+namespace {
+
+using Box = std::array<Rational, 4>;
+
+struct Prover {
+  const Polygon& P;
+  const mf::MfPolygon& M;
+  const Assignment& A;
+  int sigma;
+  Rational k;
+  double kd;
+  unsigned long prec;
+  const mf::AssignData<double>& D;
+  const mf::AssignData<Rational>* E;            // exact data (rational-normal), else null
+  std::array<mf::FacetCross, 4> X;              // for the interval check
+  std::array<mf::Aff<Rational>, 4> det;
+  bool have_cross = false;
+  std::size_t leaves = 0, splits = 0;
+
+  std::size_t nv() const { return 2 * M.n; }
+
+  // Rigorous max over the box of g for the given weights; true when < 0.
+  bool verify(const std::vector<ProofNode::Weight>& wts, const Box& lo, const Box& hi) {
+    if (M.rational_normal) {
+      mf::Aff<Rational> g;
+      for (const auto& w : wts) {
+        const Rational sg(mf::facet_sign(sigma, w.facet));
+        g += (E->det[w.facet] + E->Kw[w.facet][w.vertex] * k) * (sg * w.weight);
+      }
+      return g.max_over_box(lo, hi) < 0;
+    }
+    if (!have_cross) {
+      X = mf::facet_crosses(M, A);
+      const auto Ed = mf::build_exact(M, A, false);
+      det = Ed.det;
+      have_cross = true;
+    }
+    std::array<Interval, 4> Lf;
+    for (int j = 0; j < 4; ++j) {
+      const Edge& e = P.edge(A.edges[j]);
+      Lf[j] = e.rational_length ? Interval(e.len, prec) : sqrt(Interval(e.len2, prec));
+    }
+    std::array<Interval, 5> g;
+    for (auto& x : g) x = Interval(0L, prec);
+    const Interval kk(k, prec);
+    for (const auto& w : wts) {
+      const mf::FacetCross& f = X[w.facet];
+      const std::size_t v = w.vertex;
+      const Edge& ev = P.edge(v / 2);
+      const Interval Lv = ev.rational_length ? Interval(ev.len, prec) : sqrt(Interval(ev.len2, prec));
+      const Row& rv = M.vrow[v];
+      const Interval coef(Rational(mf::facet_sign(sigma, w.facet)) * w.weight, prec);
+      for (int c = 0; c < 5; ++c) {
+        Interval kw(0L, prec);
+        for (int q = 0; q < 3; ++q) {
+          Interval Kq = Interval(f.ab[q].c[c], prec) * Lf[f.c] + Interval(f.bc[q].c[c], prec) * Lf[f.a] +
+                        Interval(f.ca[q].c[c], prec) * Lf[f.b];
+          kw += Kq * Interval(rv[q], prec);
+        }
+        kw /= Lv;
+        g[c] += coef * (Interval(det[w.facet].c[c], prec) + kk * kw);
+      }
+    }
+    // max over the box of c4 + sum c_j s_j, bounded above
+    Interval m = g[4];
+    for (int j = 0; j < 4; ++j) m += max(g[j] * Interval(lo[j], prec), g[j] * Interval(hi[j], prec));
+    return m.negative();
+  }
+
+  std::shared_ptr<ProofNode> leaf_from_lp(const Box& lo, const Box& hi) {
+    std::array<double, 4> lod, hid, mid;
+    for (int j = 0; j < 4; ++j) {
+      lod[j] = to_double(lo[j]);
+      hid[j] = to_double(hi[j]);
+      mid[j] = 0.5 * (lod[j] + hid[j]);
+    }
+    const std::array<double, 4> sc = mf::facet_scales(D, sigma, mid);
+    std::vector<mf::Aff<double>> rows;
+    mf::level_rows(D, sigma, kd, sc, rows);
+    const int m = static_cast<int>(rows.size());
+    auto lp = mf::SmallLp<double>::solve(rows, lod, hid, mf::corner_near(mid));
+    if (lp.status != mf::LpStatus::Optimal || !(lp.z < 0)) return nullptr;
+    std::vector<ProofNode::Weight> wts;
+    for (int c = 0; c < 5; ++c) {
+      const int q = lp.basis[c];
+      if (q >= m || !(lp.y[c] > 0)) continue;
+      const int i = q / static_cast<int>(nv());
+      wts.push_back({i, static_cast<std::size_t>(q % nv()), Rational(lp.y[c] / sc[i])});
+    }
+    if (!wts.empty() && verify(wts, lo, hi)) return make_leaf(std::move(wts));
+    if (M.rational_normal) {
+      // exact LP at level k, warm-started from the float basis
+      const std::size_t n4 = 4 * nv();
+      std::vector<mf::Aff<Rational>> er(n4);
+      for (int i = 0; i < 4; ++i) {
+        const Rational sg(mf::facet_sign(sigma, i));
+        for (std::size_t v = 0; v < nv(); ++v) er[i * nv() + v] = (E->det[i] + E->Kw[i][v] * k) * sg;
+      }
+      auto el = mf::SmallLp<Rational>::solve(er, lo, hi, mf::corner_near(mid), &lp.basis, false, Rational(0), 5000);
+      if (el.status == mf::LpStatus::Optimal && el.z < 0) {
+        std::vector<ProofNode::Weight> ew;
+        for (int c = 0; c < 5; ++c) {
+          const int q = el.basis[c];
+          if (q >= static_cast<int>(n4) || !(el.y[c] > 0)) continue;
+          ew.push_back({q / static_cast<int>(nv()), static_cast<std::size_t>(q % nv()), el.y[c]});
+        }
+        if (!ew.empty() && verify(ew, lo, hi)) return make_leaf(std::move(ew));
+      }
+    }
+    return nullptr;
+  }
+
+  std::shared_ptr<ProofNode> make_leaf(std::vector<ProofNode::Weight> w) {
+    auto n = std::make_shared<ProofNode>();
+    n->lambda = std::move(w);
+    ++leaves;
+    return n;
+  }
+
+  std::shared_ptr<ProofNode> prove(const Box& lo, const Box& hi, int depth) {
+    if (auto l = leaf_from_lp(lo, hi)) return l;
+    if (depth >= 12) return nullptr;
+    int j = 0;
+    for (int q = 1; q < 4; ++q)
+      if (hi[q] - lo[q] > hi[j] - lo[j]) j = q;
+    const Rational at = (lo[j] + hi[j]) / 2;
+    Box h1 = hi, l2 = lo;
+    h1[j] = at;
+    l2[j] = at;
+    auto a = prove(lo, h1, depth + 1);
+    if (!a) return nullptr;
+    auto b = prove(l2, hi, depth + 1);
+    if (!b) return nullptr;
+    auto n = std::make_shared<ProofNode>();
+    n->split_finger = j;
+    n->split_at = at;
+    // ProofNode holds unique_ptr children: move the trees in
+    n->low = std::make_unique<ProofNode>(std::move(*a));
+    n->high = std::make_unique<ProofNode>(std::move(*b));
+    ++splits;
+    return n;
+  }
+};
+
+}  // namespace
+
+void mf_certificates(const Polygon& P, const mf::MfPolygon& M, const OptimizeOptions& o, OptimizeResult& r) {
+  r.certificates.clear();
+  if (!r.found) return;
+  const Rational hi = r.quality.mf.upper_rational();
+  // epsilon: 2^-64 hi when the optimum is known exactly (the fingers are within
+  // 2^-110 of it), else 2^-30 hi (the float search is good to ~1e-14 relative).
+  const unsigned shift = r.has_algebraic ? 64 : 30;
+  Rational eps = hi / Rational(Integer(1) << shift);
+  r.cert_epsilon = eps;
+  const Rational k = hi + eps;
+  const double kd = to_double(k);
+  std::size_t listed = 0, failed = 0, leaves = 0, splits = 0;
+  for (const Assignment& A : all_assignments(P.size())) {
+    if (mf::cheap_bound(M, A).value() < kd * (1 - 1e-6)) continue;  // refuted by the cheap bound
+    const mf::AssignData<double> D = mf::build_double(M, A);
+    std::unique_ptr<mf::AssignData<Rational>> E;
+    if (M.rational_normal) E = std::make_unique<mf::AssignData<Rational>>(mf::build_exact(M, A));
+    for (int sigma : {+1, -1}) {
+      Prover pr{P, M, A, sigma, k, kd, o.precision, D, E.get(), {}, {}, false, 0, 0};
+      auto proof = pr.prove({0, 0, 0, 0}, {1, 1, 1, 1}, 0);
+      leaves += pr.leaves;
+      splits += pr.splits;
+      if (!proof) {
+        ++failed;
+        continue;
+      }
+      r.certificates.push_back(AssignmentCertificate{A, sigma, proof});
+      ++listed;
+    }
+  }
+  r.notes.push_back("certificate: level hi + epsilon, epsilon = hi * 2^-" + std::to_string(shift) + "; " +
+                    std::to_string(listed) + " assignment/pattern proofs (" + std::to_string(leaves) + " leaves, " +
+                    std::to_string(splits) + " splits), every other assignment refuted by the cheap bounds");
+  if (failed)
+    r.notes.push_back("certificate INCOMPLETE: " + std::to_string(failed) +
+                      " assignment/pattern(s) could not be refuted at level hi + epsilon");
+}
+
+}  // namespace grasp::detail

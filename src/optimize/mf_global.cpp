@@ -1,0 +1,199 @@
+// M_f, method global: per assignment and sign pattern the generalized
+// linear-fractional program of MATH.md §6, by branch and bound over the
+// assignments (docs/MF.md):
+//  1. the cheap bounds B_F (force plane) and B_T (torque axis) of every
+//     assignment; assignments are visited in decreasing bound order and the
+//     search stops when the bound falls below the incumbent;
+//  2. per pattern, an LP feasibility test at the incumbent level (is there any s
+//     with M_f(s) > incumbent?) prunes the rest;
+//  3. survivors are solved by the Dinkelbach-type iteration (glfp.hpp).
+// On a rational-normal polygon the best candidates are then solved exactly
+// (parametric.hpp): the optimum is reported as an algebraic number.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "grasp/error.hpp"
+#include "optimize/internal.hpp"
+#include "optimize/mf_common.hpp"
+#include "optimize/mf_internal.hpp"
+
+namespace grasp::detail {
+
+MfExact mf_exact_optimum(const mf::MfPolygon& M, const MfCandidate& c) {
+  MfExact e;
+  e.A = c.A;
+  e.sigma = c.sigma;
+  const mf::AssignData<Rational> D = mf::build_exact(M, c.A);
+  const std::size_t nv = 2 * M.n;
+  std::vector<mf::ParamRow> rows(4 * nv);
+  std::vector<mf::Aff<Rational>> positive(4);
+  for (int i = 0; i < 4; ++i) {
+    const Rational sg(mf::facet_sign(c.sigma, i));
+    positive[i] = D.det[i] * sg;
+    for (std::size_t v = 0; v < nv; ++v) {
+      rows[i * nv + v].p = positive[i];
+      rows[i * nv + v].q = D.Kw[i][v] * sg;
+    }
+  }
+  e.param = mf::solve_parametric(rows, positive, c.value, &c.basis);
+  e.ok = e.param.ok;
+  return e;
+}
+
+void set_algebraic(OptimizeResult& r, const mf::Algebraic& root) {
+  r.has_algebraic = true;
+  r.algebraic_coeffs = root.integer_coeffs();
+  if (root.is_rational) {
+    Rational w(1);
+    w /= Rational(Integer(1) << 110);
+    r.iso_lo = root.value - w;
+    r.iso_hi = root.value + w;
+  } else {
+    r.iso_lo = root.lo;
+    r.iso_hi = root.hi;
+  }
+}
+
+MfTheoryCheck mf_theory_check(const mf::MfPolygon& M, const MfExact& e) {
+  MfTheoryCheck t;
+  const int m = static_cast<int>(8 * M.n);
+  const std::size_t nv = 2 * M.n;
+  for (int q : e.param.active) {
+    if (q >= m) {
+      const int j = (q - m) / 2;
+      if (std::find(t.fingers_at_vertices.begin(), t.fingers_at_vertices.end(), j) == t.fingers_at_vertices.end())
+        t.fingers_at_vertices.push_back(j);
+    } else {
+      t.active_vertices[q / nv].push_back(q % nv);
+    }
+  }
+  std::sort(t.fingers_at_vertices.begin(), t.fingers_at_vertices.end());
+  t.interior = t.fingers_at_vertices.empty();
+  for (int i = 0; i < 4; ++i) {
+    if (!t.active_vertices[i].empty()) ++t.active_facet_count;
+    std::vector<int> classes;
+    for (std::size_t v : t.active_vertices[i]) classes.push_back(M.dir_class[v / 2]);
+    std::sort(classes.begin(), classes.end());
+    classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
+    if (classes.size() >= 2) t.on_skeleton = true;
+  }
+  t.theorem5_ok = !t.interior || t.active_facet_count == 4;
+  t.theorem6_ok = !t.interior || t.on_skeleton;
+  t.text = std::string(t.interior ? "interior" : "on the boundary of P") + ", " + std::to_string(t.active_facet_count) +
+           " facet(s) active, " + (t.on_skeleton ? "on" : "not on") + " the skeleton of C";
+  return t;
+}
+
+MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, const Point* origin) {
+  Stopwatch sw;
+  MfGlobalDetail out;
+  OptimizeResult& r = out.result;
+  const mf::MfPolygon M = mf::make_mf_polygon(P, origin);
+  const bool exact_mode = P.rational_normal();
+  const auto all = all_assignments(P.size());
+  std::vector<double> bound(all.size());
+  for (std::size_t a = 0; a < all.size(); ++a) bound[a] = mf::cheap_bound(M, all[a]).value();
+  std::vector<std::size_t> order(all.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return bound[x] > bound[y]; });
+
+  const double rel = o.rel_accuracy;
+  // In exact mode near-ties are solved too (their exact values are compared).
+  const double tie = exact_mode ? 1e-9 : 0.0;
+  double inc = 0;
+  MfCandidate best;
+  std::vector<MfCandidate> cands;
+  std::size_t lps = 0, pruned = 0;
+  const mf::S4 center{0.5, 0.5, 0.5, 0.5};
+  for (std::size_t oi = 0; oi < order.size(); ++oi) {
+    const std::size_t a = order[oi];
+    // prune below this level: the incumbent (plus the accuracy), or in exact mode
+    // a little below it so that near-ties are solved and compared exactly
+    const double level = exact_mode ? inc * (1 - tie) : inc * (1 + rel);
+    if (inc > 0 && bound[a] <= level) {
+      pruned += order.size() - oi;
+      break;
+    }
+    const Assignment& A = all[a];
+    const mf::AssignData<double> D = mf::build_double(M, A);
+    bool solved = false;
+    for (int sigma : mf::search_patterns(A)) {
+      mf::LevelTest t = mf::level_feasible(D, sigma, level, center);
+      ++lps;
+      if (!t.feasible) continue;
+      mf::GlfpResult g = mf::solve_glfp(D, sigma, t.s, rel);
+      lps += g.lps;
+      if (!g.found) continue;
+      solved = true;
+      if (g.value >= inc * (1 - 1e-9)) {
+        MfCandidate c{A, sigma, g.value, g.s, g.last_lp.basis};
+        cands.push_back(c);
+      }
+      if (g.value > inc) {
+        inc = g.value;
+        best = cands.back();
+      }
+    }
+    if (!solved) ++pruned;
+  }
+  r.assignments = all.size();
+  r.pruned = pruned;
+  r.evaluations = lps;
+  if (inc <= 0) {
+    r.fingers = fingers_from(all.front(), std::array<double, 4>{0, 0, 0, 0});
+    finish_result(P, o, r);
+    r.notes.push_back("no force-closure grasp exists");
+    r.seconds = sw.seconds();
+    return out;
+  }
+  for (const auto& c : cands)
+    if (c.value >= inc * (1 - 1e-9)) out.candidates.push_back(c);
+  std::sort(out.candidates.begin(), out.candidates.end(),
+            [](const MfCandidate& x, const MfCandidate& y) { return x.value > y.value; });
+  r.fingers = fingers_from(best.A, best.s);
+
+  if (exact_mode) {
+    // exact optima of the near-best candidates; the largest wins (exact comparison)
+    bool have = false;
+    std::size_t failed = 0;
+    for (const auto& c : out.candidates) {
+      MfExact e = mf_exact_optimum(M, c);
+      if (!e.ok) {
+        ++failed;
+        continue;
+      }
+      if (!have || mf::compare(e.param.root, out.optimum.param.root) > 0) {
+        out.optimum = e;
+        have = true;
+      }
+    }
+    if (have) {
+      out.exact = true;
+      r.fingers = fingers_from(out.optimum.A, out.optimum.param.point);
+      set_algebraic(r, out.optimum.param.root);
+      if (failed)
+        r.notes.push_back(std::to_string(failed) + " near-tied candidate(s) could not be solved exactly");
+    } else {
+      r.notes.push_back("the exact solution failed; the float optimum is reported");
+    }
+  }
+  finish_result(P, o, r);
+  if (out.exact) {
+    r.notes.push_back(std::string("exact optimum (rational-normal polygon): ") +
+                      (out.optimum.param.root.is_rational ? "a rational number" : "an algebraic number") +
+                      "; the fingers are a rational point within 2^-110 of the optimal point");
+  } else if (!P.rational_normal()) {
+    r.notes.push_back("polygon is not rational-normal: the optimum is a float (relative accuracy " +
+                      std::to_string(rel) + "); the quality enclosure of the reported grasp is rigorous");
+  }
+  if (o.certificate) mf_certificates(P, M, o, r);
+  r.seconds = sw.seconds();
+  return out;
+}
+
+OptimizeResult optimize_mf_global(const Polygon& P, const OptimizeOptions& o) {
+  return mf_global_detail(P, o).result;
+}
+
+}  // namespace grasp::detail
