@@ -81,3 +81,76 @@ GlfpResult solve_glfp(const AssignData<double>& D, int sigma, const S4& s0, doub
 }
 
 }  // namespace grasp::mf
+
+namespace grasp::mf {
+
+double param_value(const std::vector<FRow>& rows, const S4& s) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const auto& r : rows) {
+    const double p = r.p(s), q = r.q(s);
+    double scale = 0;
+    for (int c = 0; c < 5; ++c) scale = std::max(scale, std::fabs(r.p.c[c]));
+    if (q < -1e-14 * scale) {
+      m = std::min(m, p / -q);
+    } else if (p < -1e-12 * scale) {
+      return 0;
+    }
+  }
+  return std::isfinite(m) ? std::max(m, 0.0) : 0.0;
+}
+
+namespace {
+void param_rows(const std::vector<FRow>& rows, double k, const S4& s, std::vector<Aff<double>>& out) {
+  out.resize(rows.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const double q = -rows[r].q(s);
+    double sc = 0;
+    for (int c = 0; c < 5; ++c) sc = std::max(sc, std::fabs(rows[r].p.c[c] + k * rows[r].q.c[c]));
+    if (q > 1e-9 * sc) sc = q;
+    if (!(sc > 0)) sc = 1;
+    for (int c = 0; c < 5; ++c) out[r].c[c] = (rows[r].p.c[c] + k * rows[r].q.c[c]) / sc;
+  }
+}
+}  // namespace
+
+GlfpResult solve_param_glfp(const std::vector<FRow>& rows, const S4& s0, double rel_acc, double above, int max_iter) {
+  GlfpResult r;
+  r.s = s0;
+  r.value = param_value(rows, s0);
+  std::vector<Aff<double>> lr;
+  if (r.value < above) {
+    param_rows(rows, above, s0, lr);
+    LpResult<double> lp = SmallLp<double>::solve(lr, kLo, kHi, corner_near(s0), nullptr, true, 1e-12);
+    ++r.lps;
+    if (lp.status != LpStatus::StoppedAbove && !(lp.status == LpStatus::Optimal && lp.z > 1e-12)) return r;
+    S4 s = lp.s;
+    for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
+    const double val = param_value(rows, s);
+    if (val > r.value) {
+      r.value = val;
+      r.s = s;
+    }
+  }
+  if (!(r.value > 0)) return r;
+  r.found = true;
+  for (int it = 0; it < max_iter; ++it) {
+    param_rows(rows, r.value, r.s, lr);
+    LpResult<double> lp = SmallLp<double>::solve(lr, kLo, kHi, corner_near(r.s));
+    ++r.lps;
+    r.last_lp = lp;
+    r.last_level = r.value;
+    if (lp.status != LpStatus::Optimal) break;
+    S4 s = lp.s;
+    for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
+    const double val = param_value(rows, s);
+    const bool improved = val > r.value;
+    if (improved) {
+      r.value = val;
+      r.s = s;
+    }
+    if (!improved || lp.z <= rel_acc * 0.1 * r.value) break;
+  }
+  return r;
+}
+
+}  // namespace grasp::mf

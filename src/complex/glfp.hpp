@@ -48,3 +48,20 @@ GlfpResult solve_glfp(const AssignData<double>& D, int sigma, const S4& s0, doub
 std::array<int, 4> corner_near(const S4& s);
 
 }  // namespace grasp::mf
+
+namespace grasp::mf {
+
+// A generic program: rows f_r(s; k) = p_r(s) + k q_r(s) >= 0 (ratio rows have q < 0
+// where they bind; rows with q = 0 are plain constraints, e.g. cell walls).
+struct FRow {
+  Aff<double> p, q;
+};
+// The value at s: min over rows with q_r(s) < 0 of p_r / -q_r, or 0 when a row with
+// q_r(s) >= 0 has p_r(s) < 0 (s outside the region), beyond a relative tolerance.
+double param_value(const std::vector<FRow>& rows, const S4& s);
+// Dinkelbach-type maximisation from s0 (param_value(s0) > 0). When above > 0 and
+// the optimum cannot exceed it (LP at that level infeasible), returns found = false.
+GlfpResult solve_param_glfp(const std::vector<FRow>& rows, const S4& s0, double rel_acc, double above = 0,
+                            int max_iter = 80);
+
+}  // namespace grasp::mf

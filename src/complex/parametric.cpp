@@ -129,6 +129,18 @@ int sign_at(const Poly& q, const Algebraic& al) {
   return s != 2 ? s : al.sign_at(q);
 }
 
+// Divides out the rational roots of al.p other than al (keeps the interval).
+void strip_rational_factors(Algebraic& al) {
+  if (al.is_rational) return;
+  for (Algebraic r : real_roots(al.p)) {
+    if (compare(r, al) == 0) continue;
+    if (!r.detect_rational(256)) continue;
+    Poly q, rem;
+    Poly::divmod(al.p, Poly({-r.value, Rational(1)}), q, rem);
+    if (rem.zero()) al.p = q.monic();
+  }
+}
+
 // Poly of an affine-in-k row coefficient: p + k q
 Poly lin(const Rational& p, const Rational& q) { return Poly({p, q}); }
 
@@ -225,6 +237,7 @@ ParamOutcome solve_parametric(const std::vector<ParamRow>& rows, const std::vect
       good = sign_at(G, al) * sD > 0;
     }
     if (good) {
+      strip_rational_factors(al);
       out.ok = true;
       out.root = al;
       out.basis = basis;

@@ -1,0 +1,280 @@
+// grasp mf-complex POLY --edges a,b,c,d [--pattern +|-] [--json] [--svg FILE] [--no-faces]
+// The M_f cell complex of one assignment and sign pattern (issue 4): the four
+// power diagrams, the cells with their labels, exact H-representations and
+// interior points, adjacency and the skeleton.
+#include <algorithm>
+#include <iostream>
+#include <sstream>
+
+#include "cli/cli.hpp"
+#include "cli/mf_svg.hpp"
+#include "complex/cell_complex.hpp"
+#include "grasp/error.hpp"
+
+namespace grasp::cli {
+
+// Shared with grasp mf-curve: --edges and --pattern parsing.
+Assignment parse_edges(const std::string& spec, const Polygon& P) {
+  std::vector<std::size_t> e;
+  std::stringstream ss(spec);
+  std::string tok;
+  while (std::getline(ss, tok, ',')) {
+    if (tok.empty() || tok.find_first_not_of("0123456789") != std::string::npos || tok.size() > 9)
+      throw InputError(ErrorCode::BadOption, "--edges: '" + spec + "' is not four comma-separated edge indices");
+    e.push_back(std::stoul(tok));
+  }
+  if (e.size() != 4) throw InputError(ErrorCode::BadOption, "--edges needs exactly four edge indices");
+  std::sort(e.begin(), e.end());
+  for (std::size_t x : e)
+    if (x >= P.size())
+      throw InputError(ErrorCode::BadOption, "--edges: edge " + std::to_string(x) + " does not exist (0.." +
+                                                 std::to_string(P.size() - 1) + ")");
+  if (e[0] == e[2] || e[1] == e[3])
+    throw InputError(ErrorCode::BadOption, "--edges: an edge may carry at most two fingers");
+  Assignment A;
+  for (int j = 0; j < 4; ++j) A.edges[j] = e[j];
+  return A;
+}
+
+int parse_pattern(const std::string& p) {
+  if (p == "+") return +1;
+  if (p == "-") return -1;
+  throw InputError(ErrorCode::BadOption, "--pattern must be + or -");
+}
+
+json aff_json(const mf::Aff<Rational>& f) {
+  return json{{"coefficients", json::array({exact(f.c[0]), exact(f.c[1]), exact(f.c[2]), exact(f.c[3])})},
+              {"constant", exact(f.c[4])}};
+}
+
+json q4_json(const mf::Q4& q) { return json::array({exact(q[0]), exact(q[1]), exact(q[2]), exact(q[3])}); }
+
+json halfspace_json(const mf::HalfSpace& h) {
+  json j = aff_json(h.f);
+  j["kind"] = mf::hkind_name(h.kind);
+  if (h.kind == mf::HKind::Wall) {
+    j["facet"] = h.index;
+    j["between"] = json::array({h.v, h.w});
+  } else if (h.kind == mf::HKind::Closure) {
+    j["facet"] = h.index;
+  } else {
+    j["finger"] = h.index;
+  }
+  return j;
+}
+
+namespace {
+
+json complex_json(const Polygon& P, const mf::CellComplex& X, bool faces) {
+  json diagrams = json::array();
+  for (const auto& F : X.diagrams) {
+    json sites = json::array();
+    json hidden = json::array();
+    for (const auto& s : F.pd.sites) {
+      const bool meets = std::binary_search(F.meets_P.begin(), F.meets_P.end(), s.v);
+      sites.push_back(json{{"vertex", s.v},
+                           {"edge", s.v / 2},
+                           {"end", s.v % 2},
+                           {"site", json::array({exact(s.x), exact(s.y)})},
+                           {"weight", exact(s.weight)},
+                           {"hidden", s.hidden},
+                           {"duplicate_of", s.duplicate_of >= 0 ? json(s.duplicate_of) : json(nullptr)},
+                           {"same_function_as", F.same_as[s.v] >= 0 ? json(F.same_as[s.v]) : json(nullptr)},
+                           {"neighbours", s.neighbours},
+                           {"meets_P", meets}});
+      if (s.hidden || s.duplicate_of >= 0 || F.same_as[s.v] >= 0) hidden.push_back(s.v);
+    }
+    json fingers = json::array();
+    for (int k = 0; k < 3; ++k) fingers.push_back(mf::kOthers[F.facet][k]);
+    diagrams.push_back(json{{"facet", F.facet},
+                            {"fingers", fingers},
+                            {"sign", F.sign},
+                            {"C", exact(F.C)},
+                            {"H", json::array({aff_json(F.H[0]), aff_json(F.H[1])})},
+                            {"triangulation_dimension", F.pd.dimension},
+                            {"empty_cells", hidden},
+                            {"sites_meeting_P", F.meets_P},
+                            {"sites", sites}});
+  }
+  json cells = json::array();
+  for (std::size_t c = 0; c < X.cells.size(); ++c) {
+    const mf::Cell& C = X.cells[c];
+    json H = json::array();
+    if (faces)
+      for (int t : C.facets) H.push_back(halfspace_json(C.H[t]));
+    else
+      for (const auto& h : C.H) H.push_back(halfspace_json(h));
+    json cj{{"id", c},
+            {"labels", C.label},
+            {"interior_point", q4_json(C.interior)},
+            {"interior_depth", exact(C.depth)},
+            {faces ? "H" : "H_with_redundancy", H}};
+    if (faces) {
+      cj["vertices"] = C.vertices;
+      cj["neighbours"] = C.neighbours;
+    }
+    cells.push_back(cj);
+  }
+  json Pj = json::array();
+  for (const auto& h : X.P) Pj.push_back(halfspace_json(h));
+  json out{{"polygon", polygon_json(P)},
+           {"rational_normal", X.exact},
+           {"assignment", X.A.edges},
+           {"pattern", X.sigma > 0 ? "+" : "-"},
+           {"space", "s = (s_0..s_3), finger j at v_e + s_j d_e on edge e = assignment[j]"},
+           {"P", {{"empty", X.P_empty},
+                  {"H", Pj},
+                  {"interior_point", X.P_empty ? json(nullptr) : q4_json(X.P_interior)}}},
+           {"diagrams", diagrams},
+           {"cells", cells},
+           {"lps", X.lps}};
+  if (faces && !X.P_empty) {
+    json pv = json::array();
+    for (const auto& v : X.P_vertices) pv.push_back(q4_json(v));
+    out["P"]["vertices"] = pv;
+    json vs = json::array();
+    for (const auto& v : X.vertices) vs.push_back(q4_json(v));
+    json fs = json::array();
+    for (const auto& F : X.faces) fs.push_back(json{{"dim", F.dim}, {"vertices", F.vertices}, {"cells", F.cells}});
+    out["vertices"] = vs;
+    out["skeleton"] = json{{"counts", {{"0", X.f[0]}, {"1", X.f[1]}, {"2", X.f[2]}, {"3", X.f[3]}}},
+                           {"cells", X.f[4]},
+                           {"euler_characteristic", X.euler},
+                           {"faces", fs}};
+  }
+  out["exactness"] =
+      X.exact ? json{{"exact", "everything (rational-normal polygon)"}}
+              : json{{"exact", "P (closure constraints det'_i are rational)"},
+                     {"surrogate",
+                      "sites, weights, walls, cells and vertices are exact for rational approximations L~ of the edge "
+                      "lengths (|L~ - L| <= 2^-200 L)"}};
+  return out;
+}
+
+void complex_text(const mf::CellComplex& X, bool faces) {
+  std::cout << "assignment " << X.A.edges[0] << "," << X.A.edges[1] << "," << X.A.edges[2] << "," << X.A.edges[3]
+            << ", pattern " << (X.sigma > 0 ? "+" : "-") << (X.exact ? " (exact)" : " (surrogate-exact walls)") << "\n";
+  if (X.P_empty) {
+    std::cout << "  the force-closure polytope P is empty: the complex is empty\n";
+    return;
+  }
+  for (const auto& F : X.diagrams) {
+    std::cout << "  facet " << F.facet << ": " << F.pd.sites.size() << " sites, " << F.pd.hidden_count()
+              << " with empty cells, " << F.meets_P.size() << " meeting P:";
+    for (auto v : F.meets_P) std::cout << " " << v;
+    std::cout << "\n";
+  }
+  std::cout << "  cells: " << X.cells.size() << "\n";
+  for (std::size_t c = 0; c < X.cells.size(); ++c) {
+    const auto& C = X.cells[c];
+    std::cout << "    cell " << c << ": labels (" << C.label[0] << ", " << C.label[1] << ", " << C.label[2] << ", "
+              << C.label[3] << ")";
+    if (faces) std::cout << ", " << C.facets.size() << " facets, " << C.vertices.size() << " vertices, "
+                         << C.neighbours.size() << " neighbours";
+    std::cout << "\n";
+  }
+  if (faces)
+    std::cout << "  skeleton: " << X.f[0] << " vertices, " << X.f[1] << " edges, " << X.f[2] << " 2-faces, " << X.f[3]
+              << " 3-faces; Euler characteristic " << X.euler << "\n";
+  std::cout << "  LPs: " << X.lps << "\n";
+}
+
+std::string complex_svg(const mf::CellComplex& X) {
+  const double W = 420, Hh = 420, pad = 30;
+  std::ostringstream os;
+  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << 2 * (W + pad) + pad << "' height='"
+     << 2 * (Hh + pad + 20) + pad << "' font-family='sans-serif' font-size='11'>\n";
+  os << "<rect width='100%' height='100%' fill='white'/>\n";
+  for (int i = 0; i < 4; ++i) {
+    const auto& F = X.diagrams[i];
+    const double x0 = pad + (i % 2) * (W + pad), y0 = pad + 20 + (i / 2) * (Hh + pad + 20);
+    // image of P
+    std::vector<svg::P2> img;
+    for (const auto& v : X.P_vertices) img.push_back({to_double(F.H[0](v)), to_double(F.H[1](v))});
+    img = svg::convex_hull(img);
+    double bx0 = 1e300, by0 = 1e300, bx1 = -1e300, by1 = -1e300;
+    for (const auto& p : img) {
+      bx0 = std::min(bx0, p[0]);
+      bx1 = std::max(bx1, p[0]);
+      by0 = std::min(by0, p[1]);
+      by1 = std::max(by1, p[1]);
+    }
+    if (img.empty()) bx0 = by0 = -1, bx1 = by1 = 1;
+    double span = std::max({bx1 - bx0, by1 - by0, 1e-12});
+    const double cx = 0.5 * (bx0 + bx1), cy = 0.5 * (by0 + by1);
+    span *= 1.3;
+    svg::View view{cx - span / 2, cy - span / 2, cx + span / 2, cy + span / 2, x0, y0, W, Hh};
+    os << "<text x='" << x0 << "' y='" << y0 - 6 << "'>facet " << i << " (fingers " << mf::kOthers[i][0] << ","
+       << mf::kOthers[i][1] << "," << mf::kOthers[i][2] << "), sgn " << (F.sign > 0 ? "+" : "-")
+       << "</text>\n";
+    os << "<g><rect x='" << x0 << "' y='" << y0 << "' width='" << W << "' height='" << Hh
+       << "' fill='none' stroke='#888'/>\n";
+    const std::vector<svg::P2> box{{view.wx0, view.wy0}, {view.wx1, view.wy0}, {view.wx1, view.wy1}, {view.wx0, view.wy1}};
+    for (const auto& s : F.pd.sites) {
+      if (s.hidden || s.duplicate_of >= 0) continue;
+      std::vector<svg::P2> cell = box;
+      const double qx = to_double(s.x), qy = to_double(s.y), wt = to_double(s.weight);
+      for (std::size_t w : s.neighbours) {
+        const auto& t = F.pd.sites[w];
+        // 2 H.q_u - |q_u|^2 + w_u >= 2 H.q_w - |q_w|^2 + w_w
+        const double tx = to_double(t.x), ty = to_double(t.y), tw = to_double(t.weight);
+        cell = svg::clip(cell, 2 * (qx - tx), 2 * (qy - ty), -(qx * qx + qy * qy) + wt + (tx * tx + ty * ty) - tw);
+        if (cell.empty()) break;
+      }
+      if (cell.size() < 3) continue;
+      const bool meets = std::binary_search(F.meets_P.begin(), F.meets_P.end(), s.v);
+      os << "<polygon points='" << view.points(cell) << "' fill='" << svg::color(s.v) << "' fill-opacity='"
+         << (meets ? 0.9 : 0.35) << "' stroke='#333' stroke-width='0.6'/>\n";
+      double mx = 0, my = 0;
+      for (const auto& p : cell) mx += p[0], my += p[1];
+      svg::P2 c = view.map({mx / cell.size(), my / cell.size()});
+      os << "<text x='" << svg::num(c[0]) << "' y='" << svg::num(c[1]) << "' text-anchor='middle'>v" << s.v
+         << "</text>\n";
+    }
+    if (img.size() >= 3)
+      os << "<polygon points='" << view.points(img)
+         << "' fill='black' fill-opacity='0.12' stroke='black' stroke-width='2'/>\n";
+    os << "</g>\n";
+  }
+  os << "<text x='" << pad << "' y='16'>M_f cell complex: assignment " << X.A.edges[0] << "," << X.A.edges[1] << ","
+     << X.A.edges[2] << "," << X.A.edges[3] << " pattern " << (X.sigma > 0 ? "+" : "-") << "; " << X.cells.size()
+     << " cells. Power diagrams in H = sgn_i K_xy(s); cells labelled by adversary vertex v = 2*edge + end "
+        "(pale: not meeting P); black: the image of P</text>\n";
+  os << "</svg>\n";
+  return os.str();
+}
+
+int run(const std::vector<std::string>& args) {
+  po::options_description opts("grasp mf-complex options");
+  opts.add_options()("polygon", po::value<std::string>()->required(), "polygon file (text or JSON)")(
+      "edges", po::value<std::string>()->required(), "the four finger edges a,b,c,d")(
+      "pattern", po::value<std::string>()->default_value("+"), "sign pattern + or -")(
+      "json", "print JSON instead of text")("svg", po::value<std::string>(), "write the four power diagrams to FILE")(
+      "no-faces", "skip vertices, faces, adjacency (cells and H-representations only)");
+  po::positional_options_description pos;
+  pos.add("polygon", 1);
+  po::variables_map vm;
+  if (!parse_options(args, "grasp mf-complex POLY --edges a,b,c,d [--pattern +|-] [--json] [--svg FILE] [--no-faces]",
+                     opts, pos, vm))
+    return 0;
+  const std::string path = vm["polygon"].as<std::string>();
+  Polygon P = load(path, vm.count("json") > 0);
+  const Assignment A = parse_edges(vm["edges"].as<std::string>(), P);
+  const int sigma = parse_pattern(vm["pattern"].as<std::string>());
+  const bool faces = vm.count("no-faces") == 0 || vm.count("svg") > 0;
+  const mf::MfPolygon M = mf::make_mf_polygon(P);
+  mf::ComplexOptions co;
+  co.faces = faces;
+  const mf::CellComplex X = mf::build_complex(M, A, sigma, co);
+  if (vm.count("svg")) write_file_atomic(vm["svg"].as<std::string>(), complex_svg(X));
+  if (vm.count("json"))
+    std::cout << complex_json(P, X, faces).dump(1) << "\n";
+  else
+    complex_text(X, faces);
+  return 0;
+}
+
+Registration reg({"mf-complex", "the M_f cell complex of one assignment: power diagrams, cells, skeleton", run});
+
+}  // namespace
+}  // namespace grasp::cli
