@@ -147,7 +147,7 @@ json complex_json(const Polygon& P, const mf::CellComplex& X, bool faces) {
               : json{{"exact", "P (closure constraints det'_i are rational)"},
                      {"surrogate",
                       "sites, weights, walls, cells and vertices are exact for rational approximations L~ of the edge "
-                      "lengths (|L~ - L| <= 2^-200 L)"}};
+                      "lengths (|L~ - L| <= 2^-50 L)"}};
   return out;
 }
 

@@ -4,7 +4,7 @@
 //
 // Exactness: on a rational-normal polygon every constraint, vertex and interior
 // point is exact. On any other polygon P is exact (det'_i is rational) and the
-// walls are exact for the surrogate lengths L~ of mf_data.hpp (|L~ - L| <= 2^-200 L).
+// walls are exact for the surrogate lengths L~ of mf_data.hpp (|L~ - L| <= 2^-50 L).
 #pragma once
 
 #include <array>

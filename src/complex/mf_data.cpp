@@ -5,6 +5,8 @@
 #include <limits>
 #include <numeric>
 
+#include "complex/upoly.hpp"
+
 namespace grasp::mf {
 
 MfPolygon make_mf_polygon(const Polygon& P, const Point* origin) {
@@ -21,8 +23,12 @@ MfPolygon make_mf_polygon(const Polygon& P, const Point* origin) {
     if (e.rational_length) {
       M.L.push_back(e.len);
     } else {
-      Interval L = sqrt(Interval(e.len2, 256));
-      M.L.push_back(L.lower_rational());
+      // the simplest rational within a relative 2^-50 of L: small numbers for the
+      // exact surrogate computations
+      Interval L = sqrt(Interval(e.len2, 128));
+      const Rational lo = L.lower_rational(), hi = L.upper_rational();
+      const Rational tol = lo / Rational(Integer(1) << 50);
+      M.L.push_back(simplest_rational(lo - tol, hi + tol));
     }
     M.Rd.push_back({to_double(e.nx), to_double(e.ny), to_double(m0)});
     M.len2d.push_back(to_double(e.len2));

@@ -25,7 +25,7 @@ inline const int kOthers[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
 
 // Polygon data. For a rational-normal polygon every quantity below is exact. For
 // any other polygon `L` holds rational approximations L~ of the edge lengths
-// (|L~ - L| <= 2^-200 L) and the rational data are exact for that surrogate
+// (|L~ - L| <= 2^-50 L) and the rational data are exact for that surrogate
 // (used where the complex must be built in exact arithmetic); the floats are
 // always the polygon's own.
 struct MfPolygon {

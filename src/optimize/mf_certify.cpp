@@ -99,15 +99,17 @@ struct Prover {
     mf::level_rows(D, sigma, kd, sc, rows);
     const int m = static_cast<int>(rows.size());
     auto lp = mf::SmallLp<double>::solve(rows, lod, hid, mf::corner_near(mid));
-    if (lp.status != mf::LpStatus::Optimal || !(lp.z < 0)) return nullptr;
-    std::vector<ProofNode::Weight> wts;
-    for (int c = 0; c < 5; ++c) {
-      const int q = lp.basis[c];
-      if (q >= m || !(lp.y[c] > 0)) continue;
-      const int i = q / static_cast<int>(nv());
-      wts.push_back({i, static_cast<std::size_t>(q % nv()), Rational(lp.y[c] / sc[i])});
+    const bool float_ok = lp.status == mf::LpStatus::Optimal && lp.z < 0;
+    if (float_ok) {
+      std::vector<ProofNode::Weight> wts;
+      for (int c = 0; c < 5; ++c) {
+        const int q = lp.basis[c];
+        if (q >= m || !(lp.y[c] > 0)) continue;
+        const int i = q / static_cast<int>(nv());
+        wts.push_back({i, static_cast<std::size_t>(q % nv()), Rational(lp.y[c] / sc[i])});
+      }
+      if (!wts.empty() && verify(wts, lo, hi)) return make_leaf(std::move(wts));
     }
-    if (!wts.empty() && verify(wts, lo, hi)) return make_leaf(std::move(wts));
     if (M.rational_normal) {
       // exact LP at level k, warm-started from the float basis
       const std::size_t n4 = 4 * nv();
@@ -116,7 +118,7 @@ struct Prover {
         const Rational sg(mf::facet_sign(sigma, i));
         for (std::size_t v = 0; v < nv(); ++v) er[i * nv() + v] = (E->det[i] + E->Kw[i][v] * k) * sg;
       }
-      auto el = mf::SmallLp<Rational>::solve(er, lo, hi, mf::corner_near(mid), &lp.basis, false, Rational(0), 5000);
+      auto el = mf::SmallLp<Rational>::solve(er, lo, hi, mf::corner_near(mid), lp.status == mf::LpStatus::Optimal ? &lp.basis : nullptr, false, Rational(0), 5000);
       if (el.status == mf::LpStatus::Optimal && el.z < 0) {
         std::vector<ProofNode::Weight> ew;
         for (int c = 0; c < 5; ++c) {

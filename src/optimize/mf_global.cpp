@@ -11,6 +11,7 @@
 // (parametric.hpp): the optimum is reported as an algebraic number.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "grasp/error.hpp"
@@ -70,13 +71,18 @@ MfTheoryCheck mf_theory_check(const mf::MfPolygon& M, const MfExact& e) {
   }
   std::sort(t.fingers_at_vertices.begin(), t.fingers_at_vertices.end());
   t.interior = t.fingers_at_vertices.empty();
+  const mf::AssignData<Rational> E = mf::build_exact(M, e.A);
   for (int i = 0; i < 4; ++i) {
-    if (!t.active_vertices[i].empty()) ++t.active_facet_count;
-    std::vector<int> classes;
-    for (std::size_t v : t.active_vertices[i]) classes.push_back(M.dir_class[v / 2]);
-    std::sort(classes.begin(), classes.end());
-    classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
-    if (classes.size() >= 2) t.on_skeleton = true;
+    const auto& act = t.active_vertices[i];
+    if (!act.empty()) ++t.active_facet_count;
+    // a wall: two active sites whose functions g_iv differ (identical functions,
+    // e.g. both ends of an edge when K_z = 0, are one site)
+    for (std::size_t x = 0; x < act.size() && !t.on_skeleton; ++x)
+      for (std::size_t y = x + 1; y < act.size(); ++y)
+        if (E.Kw[i][act[x]].c != E.Kw[i][act[y]].c) {
+          t.on_skeleton = true;
+          break;
+        }
   }
   t.theorem5_ok = !t.interior || t.active_facet_count == 4;
   t.theorem6_ok = !t.interior || t.on_skeleton;
@@ -184,8 +190,10 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
                       (out.optimum.param.root.is_rational ? "a rational number" : "an algebraic number") +
                       "; the fingers are a rational point within 2^-110 of the optimal point");
   } else if (!P.rational_normal()) {
-    r.notes.push_back("polygon is not rational-normal: the optimum is a float (relative accuracy " +
-                      std::to_string(rel) + "); the quality enclosure of the reported grasp is rigorous");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", rel);
+    r.notes.push_back(std::string("polygon is not rational-normal: the optimum is a float (relative accuracy ") + buf +
+                      "); the quality enclosure of the reported grasp is rigorous");
   }
   if (o.certificate) mf_certificates(P, M, o, r);
   r.seconds = sw.seconds();

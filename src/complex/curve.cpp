@@ -1,0 +1,468 @@
+#include "complex/curve.hpp"
+
+#include "complex/small_lp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <numeric>
+
+namespace grasp::mf {
+
+namespace {
+
+Rational det4(std::array<std::array<Rational, 4>, 4> m) {
+  Rational d(1);
+  for (int c = 0; c < 4; ++c) {
+    int p = -1;
+    for (int r = c; r < 4; ++r)
+      if (m[r][c] != 0) {
+        p = r;
+        break;
+      }
+    if (p < 0) return Rational(0);
+    if (p != c) {
+      std::swap(m[p], m[c]);
+      d = -d;
+    }
+    d *= m[c][c];
+    for (int r = c + 1; r < 4; ++r) {
+      if (m[r][c] == 0) continue;
+      Rational f = m[r][c] / m[c][c];
+      for (int k = c; k < 4; ++k) m[r][k] -= f * m[c][k];
+    }
+  }
+  return d;
+}
+
+int sign_at(const Poly& q, const Algebraic& a) { return a.is_rational ? sgn(q.eval(a.value)) : a.sign_at(q); }
+
+double eval_ratio(const Poly& n, const Poly& d, double k) { return n.eval_double(k) / d.eval_double(k); }
+
+struct Cond {
+  Poly P;  // h(s(k)) * D(k)
+  HKind kind;
+};
+
+// rank of a rational matrix with `cols` columns
+int rank_of(std::vector<std::vector<Rational>> m, int cols) {
+  int r = 0;
+  for (int c = 0; c < cols && r < static_cast<int>(m.size()); ++c) {
+    int p = -1;
+    for (std::size_t i = r; i < m.size(); ++i)
+      if (m[i][c] != 0) {
+        p = static_cast<int>(i);
+        break;
+      }
+    if (p < 0) continue;
+    std::swap(m[p], m[r]);
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      if (static_cast<int>(i) == r || m[i][c] == 0) continue;
+      Rational f = m[i][c] / m[r][c];
+      for (int k = c; k < cols; ++k) m[i][k] -= f * m[r][k];
+    }
+    ++r;
+  }
+  return r;
+}
+
+}  // namespace
+
+Curve trace_equal_ratio_set(const MfPolygon& Mp, const CellComplex& X, int samples, double k_hint) {
+  Curve out;
+  if (X.P_empty) return out;
+  const AssignData<Rational> E = build_exact(Mp, X.A);
+  for (std::size_t ci = 0; ci < X.cells.size(); ++ci) {
+    const Cell& c = X.cells[ci];
+    // rows i: sgn_i (det_i + k Kw_{i,q_i}) = (a_i + k b_i) . s + (a_i4 + k b_i4)
+    std::array<Aff<Rational>, 4> a, b;
+    for (int i = 0; i < 4; ++i) {
+      const Rational sg(facet_sign(X.sigma, i));
+      a[i] = E.det[i] * sg;
+      b[i] = E.Kw[i][c.label[i]] * sg;
+    }
+    std::vector<Rational> ks, dv;
+    std::array<std::vector<Rational>, 4> nv;
+    for (int t = 0; t <= 4; ++t) {
+      const Rational k(t);
+      std::array<std::array<Rational, 4>, 4> m;
+      std::array<Rational, 4> rhs;
+      for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) m[i][j] = a[i].c[j] + k * b[i].c[j];
+        rhs[i] = -(a[i].c[4] + k * b[i].c[4]);
+      }
+      ks.push_back(k);
+      dv.push_back(det4(m));
+      for (int j = 0; j < 4; ++j) {
+        auto mj = m;
+        for (int i = 0; i < 4; ++i) mj[i][j] = rhs[i];
+        nv[j].push_back(det4(mj));
+      }
+    }
+    Poly D = interpolate(ks, dv);
+    if (D.zero()) {
+      DegenerateCell dg;
+      dg.cell = ci;
+      auto system_at = [&](const Rational& k, bool aug) {
+        std::vector<std::vector<Rational>> m(4, std::vector<Rational>(aug ? 5 : 4));
+        for (int i = 0; i < 4; ++i) {
+          for (int j = 0; j < 4; ++j) m[i][j] = a[i].c[j] + k * b[i].c[j];
+          if (aug) m[i][4] = -(a[i].c[4] + k * b[i].c[4]);
+        }
+        return m;
+      };
+      const Rational kg(7, 13);
+      dg.rank = rank_of(system_at(kg, false), 4);
+      dg.consistent = rank_of(system_at(kg, true), 5) == dg.rank;
+      if (dg.consistent) {
+        // is there a solution inside the cell for some k? exact LP on the slice
+        for (int q = 1; q <= 16; ++q) {
+          const Rational k = Rational(q, 16) * Rational(k_hint);
+          std::vector<Aff<Rational>> H;
+          for (const auto& h : c.H) H.push_back(h.f);
+          for (int i = 0; i < 4; ++i) {
+            Aff<Rational> e = a[i] + b[i] * k;
+            H.push_back(e);
+            H.push_back(-e);
+          }
+          std::vector<Aff<Rational>> rows = H;
+          const Q4 lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
+          auto lp = SmallLp<Rational>::solve(rows, lo, hi, {0, 0, 0, 0}, nullptr, false, Rational(0), 5000);
+          if (lp.status == LpStatus::Optimal && lp.z >= 0) {
+            dg.meets_cell = true;
+            dg.k_with_solutions.push_back(to_double(k));
+          }
+        }
+      }
+      out.degenerate_cells.push_back(dg);
+      continue;
+    }
+    std::array<Poly, 4> N;
+    for (int j = 0; j < 4; ++j) N[j] = interpolate(ks, nv[j]);
+    {  // cancel the common factor (removable singularities, e.g. at k = 0)
+      Poly G = D;
+      for (int j = 0; j < 4; ++j) G = Poly::gcd(G, N[j]);
+      if (G.degree() >= 1) {
+        // constant-k pieces: at a root of G the system is singular but consistent
+        for (const Algebraic& r : real_roots(G)) {
+          const double kd = r.to_double();
+          if (!(kd > 0)) continue;
+          double m[4][5];
+          for (int i = 0; i < 4; ++i) {
+            for (int j = 0; j < 4; ++j) m[i][j] = to_double(a[i].c[j]) + kd * to_double(b[i].c[j]);
+            m[i][4] = -(to_double(a[i].c[4]) + kd * to_double(b[i].c[4]));
+          }
+          // reduced row echelon form with partial pivoting
+          double scale = 0;
+          for (auto& row : m)
+            for (double v : row) scale = std::max(scale, std::fabs(v));
+          int piv[4], rank = 0;
+          for (int col = 0; col < 4 && rank < 4; ++col) {
+            int best = -1;
+            double bv = 1e-9 * scale;
+            for (int i = rank; i < 4; ++i)
+              if (std::fabs(m[i][col]) > bv) {
+                bv = std::fabs(m[i][col]);
+                best = i;
+              }
+            if (best < 0) continue;
+            for (int k = 0; k < 5; ++k) std::swap(m[best][k], m[rank][k]);
+            const double d = m[rank][col];
+            for (int k = 0; k < 5; ++k) m[rank][k] /= d;
+            for (int i = 0; i < 4; ++i)
+              if (i != rank) {
+                const double f = m[i][col];
+                for (int k = 0; k < 5; ++k) m[i][k] -= f * m[rank][k];
+              }
+            piv[rank++] = col;
+          }
+          if (rank != 3) continue;
+          int free_col = 0;
+          for (int col = 0; col < 4; ++col) {
+            bool is_piv = false;
+            for (int q = 0; q < 3; ++q) is_piv = is_piv || piv[q] == col;
+            if (!is_piv) free_col = col;
+          }
+          std::array<double, 4> sp{}, nd{};
+          nd[free_col] = 1;
+          for (int q = 0; q < 3; ++q) {
+            sp[piv[q]] = m[q][4];
+            nd[piv[q]] = -m[q][free_col];
+          }
+          double tlo = -1e300, thi = 1e300;
+          std::string wlo, whi;
+          for (const auto& h : c.H) {
+            double h0 = to_double(h.f.c[4]), hn = 0;
+            for (int j = 0; j < 4; ++j) {
+              h0 += to_double(h.f.c[j]) * sp[j];
+              hn += to_double(h.f.c[j]) * nd[j];
+            }
+            if (std::fabs(hn) < 1e-14) {
+              if (h0 < -1e-9) tlo = 1e300;
+              continue;
+            }
+            const double t = -h0 / hn;
+            if (hn > 0 && t > tlo) {
+              tlo = t;
+              wlo = hkind_name(h.kind);
+            }
+            if (hn < 0 && t < thi) {
+              thi = t;
+              whi = hkind_name(h.kind);
+            }
+          }
+          if (!(tlo < thi - 1e-12)) continue;
+          CurveArc arc;
+          arc.cell = ci;
+          arc.label = c.label;
+          arc.constant_k = true;
+          arc.k_lo = arc.k_hi = r;
+          arc.lo = arc.hi = kd;
+          arc.end_lo = wlo;
+          arc.end_hi = whi;
+          for (int j = 0; j < 4; ++j) {
+            arc.s_lo[j] = sp[j] + tlo * nd[j];
+            arc.s_hi[j] = sp[j] + thi * nd[j];
+          }
+          const int K = std::max(2, samples);
+          for (int q = 0; q < K; ++q) {
+            const double t = tlo + (thi - tlo) * q / (K - 1);
+            arc.samples.push_back({kd, sp[0] + t * nd[0], sp[1] + t * nd[1], sp[2] + t * nd[2], sp[3] + t * nd[3]});
+          }
+          out.arcs.push_back(arc);
+        }
+        Poly q, r;
+        Poly::divmod(D, G, q, r);
+        D = q;
+        for (int j = 0; j < 4; ++j) {
+          Poly::divmod(N[j], G, q, r);
+          N[j] = q;
+        }
+      }
+    }
+    std::vector<Cond> conds;
+    for (const auto& h : c.H) {
+      Poly P = D * Poly::constant(h.f.c[4]);
+      for (int j = 0; j < 4; ++j) P = P + N[j] * Poly::constant(h.f.c[j]);
+      if (P.zero()) continue;  // the curve lies in this hyperplane: no restriction
+      conds.push_back({P, h.kind});
+    }
+    // critical values: roots of D and of the conditions, k > 0
+    std::vector<Algebraic> crit;
+    auto add_roots = [&](const Poly& p) {
+      for (auto& r : real_roots(p)) {
+        if (r.is_rational ? r.value <= 0 : r.hi <= 0) continue;
+        // shrink an interval straddling 0 until its sign is known (0 is not an
+        // irrational root)
+        while (!r.is_rational && r.lo < 0 && r.hi > 0) r.refine((r.hi - r.lo) / 2);
+        if (r.is_rational ? r.value <= 0 : r.hi <= 0) continue;
+        bool dup = false;
+        for (const auto& c2 : crit)
+          if (compare(c2, r) == 0) {
+            dup = true;
+            break;
+          }
+        if (!dup) crit.push_back(r);
+      }
+    };
+    add_roots(D);
+    for (const auto& cd : conds) add_roots(cd.P);
+    std::sort(crit.begin(), crit.end(), [](const Algebraic& x, const Algebraic& y) { return compare(x, y) < 0; });
+    // separate the isolating intervals
+    for (std::size_t k = 0; k + 1 < crit.size(); ++k)
+      while (!(crit[k].hi <= crit[k + 1].lo)) {
+        crit[k].refine((crit[k].hi - crit[k].lo) / 2);
+        crit[k + 1].refine((crit[k + 1].hi - crit[k + 1].lo) / 2);
+      }
+    auto holds_at = [&](const Rational& k) {
+      const int sd = sgn(D.eval(k));
+      if (sd == 0) return false;
+      for (const auto& cd : conds)
+        if (sgn(cd.P.eval(k)) * sd < 0) return false;
+      return true;
+    };
+    auto holds_at_root = [&](const Algebraic& r, std::string* what) {
+      const int sd = sign_at(D, r);
+      if (sd == 0) {
+        if (what) *what = "pole";
+        return false;
+      }
+      bool ok = true;
+      for (const auto& cd : conds) {
+        const int s = sign_at(cd.P, r) * sd;
+        if (s < 0) ok = false;
+        if (s == 0 && what && what->empty()) *what = hkind_name(cd.kind);
+      }
+      return ok;
+    };
+    // open intervals (0, c_0), (c_0, c_1), ..., (c_last, inf)
+    const std::size_t m = crit.size();
+    std::vector<char> open_ok(m + 1);
+    for (std::size_t t = 0; t <= m; ++t) {
+      Rational sample;
+      if (m == 0)
+        sample = 1;
+      else if (t == 0)
+        sample = (crit[0].is_rational ? crit[0].value : crit[0].lo) / 2;
+      else if (t == m)
+        sample = (crit[m - 1].is_rational ? crit[m - 1].value : crit[m - 1].hi) + 1;
+      else
+        sample = ((crit[t - 1].is_rational ? crit[t - 1].value : crit[t - 1].hi) +
+                  (crit[t].is_rational ? crit[t].value : crit[t].lo)) /
+                 2;
+      open_ok[t] = holds_at(sample);
+    }
+    // assemble maximal closed arcs
+    auto emit = [&](const Algebraic& lo, const Algebraic& hi, const std::string& why_lo, const std::string& why_hi,
+                    bool point) {
+      CurveArc arc;
+      arc.cell = ci;
+      arc.label = c.label;
+      arc.D = D;
+      arc.N = N;
+      arc.k_lo = lo;
+      arc.k_hi = hi;
+      arc.isolated_point = point;
+      arc.lo = lo.to_double();
+      arc.hi = hi.to_double();
+      arc.end_lo = why_lo;
+      arc.end_hi = why_hi;
+      for (int j = 0; j < 4; ++j) {
+        arc.s_lo[j] = arc.lo > 0 ? eval_ratio(N[j], D, arc.lo) : eval_ratio(N[j], D, 1e-300);
+        arc.s_hi[j] = eval_ratio(N[j], D, arc.hi);
+      }
+      const int K = point ? 1 : std::max(2, samples);
+      for (int q = 0; q < K; ++q) {
+        const double k = point ? arc.lo : arc.lo + (arc.hi - arc.lo) * q / (K - 1);
+        std::array<double, 5> smp{k, 0, 0, 0, 0};
+        for (int j = 0; j < 4; ++j) smp[j + 1] = eval_ratio(N[j], D, k > 0 ? k : 1e-300);
+        arc.samples.push_back(smp);
+      }
+      out.arcs.push_back(arc);
+    };
+    Algebraic zero;
+    zero.is_rational = true;
+    zero.p = Poly::x();
+    std::size_t t = 0;
+    while (t <= m) {
+      if (!open_ok[t]) {
+        // isolated points at a critical value between two failing intervals
+        if (t < m && !(t + 1 <= m && open_ok[t + 1])) {
+          std::string w;
+          if (holds_at_root(crit[t], &w)) emit(crit[t], crit[t], w, w, true);
+        }
+        ++t;
+        continue;
+      }
+      // arc starts at crit[t-1] (or 0) and extends while the separating roots hold
+      std::string why_lo = t == 0 ? "k=0" : "";
+      if (t > 0) holds_at_root(crit[t - 1], &why_lo);
+      std::size_t u = t;
+      std::string why_hi;
+      while (u < m) {
+        std::string w;
+        const bool ok = holds_at_root(crit[u], &w);
+        if (ok && u + 1 <= m && open_ok[u + 1]) {
+          ++u;
+          continue;
+        }
+        why_hi = w;
+        break;
+      }
+      if (u == m) {
+        why_hi = "unbounded";
+        // cannot happen for a bounded cell; keep a finite end
+        Algebraic far;
+        far.is_rational = true;
+        far.value = m ? Rational((crit[m - 1].is_rational ? crit[m - 1].value : crit[m - 1].hi) + 1) : Rational(1);
+        far.lo = far.hi = far.value;
+        far.p = Poly({-far.value, Rational(1)});
+        emit(t == 0 ? zero : crit[t - 1], far, why_lo, why_hi, false);
+      } else {
+        emit(t == 0 ? zero : crit[t - 1], crit[u], why_lo, why_hi, false);
+      }
+      t = u + 1;
+    }
+  }
+  // arcs lying in a wall are found from the cells on both sides: merge them
+  {
+    std::vector<CurveArc> uniq;
+    for (auto& a : out.arcs) {
+      bool dup = false;
+      for (auto& u : uniq) {
+        if (u.isolated_point != a.isolated_point || u.constant_k != a.constant_k || compare(u.k_lo, a.k_lo) != 0 ||
+            compare(u.k_hi, a.k_hi) != 0)
+          continue;
+        double d = 0;
+        for (std::size_t q = 0; q < a.samples.size() && q < u.samples.size(); ++q)
+          for (int j = 1; j < 5; ++j) d = std::max(d, std::fabs(a.samples[q][j] - u.samples[q][j]));
+        if (d > 1e-7) continue;
+        u.also_in.push_back(a.cell);
+        dup = true;
+        ++out.duplicate_arcs;
+        break;
+      }
+      if (!dup) uniq.push_back(std::move(a));
+    }
+    out.arcs.swap(uniq);
+  }
+  // connectivity: match end points (same k exactly, same s within a tolerance)
+  const std::size_t A = out.arcs.size();
+  std::vector<int> parent(A);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+  struct End {
+    std::size_t arc;
+    const Algebraic* k;
+    std::array<double, 4> s;
+  };
+  std::vector<End> ends;
+  for (std::size_t q = 0; q < A; ++q) {
+    const auto& a = out.arcs[q];
+    ends.push_back({q, &a.k_lo, a.s_lo});
+    if (!a.isolated_point) ends.push_back({q, &a.k_hi, a.s_hi});
+  }
+  std::vector<int> cluster(ends.size(), -1);
+  int nclusters = 0;
+  std::vector<int> cluster_size;
+  for (std::size_t e = 0; e < ends.size(); ++e) {
+    if (cluster[e] >= 0) continue;
+    cluster[e] = nclusters;
+    cluster_size.push_back(1);
+    for (std::size_t f = e + 1; f < ends.size(); ++f) {
+      if (cluster[f] >= 0) continue;
+      double d = 0;
+      for (int j = 0; j < 4; ++j) d = std::max(d, std::fabs(ends[e].s[j] - ends[f].s[j]));
+      if (d > 1e-7) continue;
+      if (compare(*ends[e].k, *ends[f].k) != 0) continue;
+      cluster[f] = nclusters;
+      ++cluster_size.back();
+      const int a = find(static_cast<int>(ends[e].arc)), b = find(static_cast<int>(ends[f].arc));
+      if (a != b) parent[a] = b;
+    }
+    ++nclusters;
+  }
+  for (int sz : cluster_size) {
+    if (sz >= 3) ++out.branch_points;
+    else if (sz == 2) ++out.junctions;
+    else ++out.loose_ends;
+  }
+  std::map<int, int> comp;
+  out.component.resize(A);
+  for (std::size_t q = 0; q < A; ++q) {
+    const int r = find(static_cast<int>(q));
+    auto it = comp.find(r);
+    if (it == comp.end()) it = comp.emplace(r, static_cast<int>(comp.size())).first;
+    out.component[q] = it->second;
+  }
+  out.components = static_cast<int>(comp.size());
+  for (const auto& a : out.arcs)
+    if (a.hi > out.k_max) {
+      out.k_max = a.hi;
+      out.s_at_max = a.s_hi;
+    }
+  return out;
+}
+
+}  // namespace grasp::mf

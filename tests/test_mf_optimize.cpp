@@ -1,0 +1,194 @@
+// The M_f optimizers (issue 4): global >= discrete everywhere, global == complex
+// exactly, the optimum re-evaluated by the kernel, invariance under rho and the
+// torque origin (MATH.md §5).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "complex/mf_data.hpp"
+#include "grasp/optimize.hpp"
+#include "mf_test_polygons.hpp"
+#include "optimize/fast_eval.hpp"
+#include "optimize/mf_internal.hpp"
+
+using namespace grasp;
+
+namespace {
+
+OptimizeResult run(const Polygon& P, const std::string& method, int K = 50) {
+  OptimizeOptions o;
+  o.metric = Metric::F;
+  o.method = method;
+  o.resolution = K;
+  return optimize(P, o);
+}
+
+mf::Algebraic algebraic_of(const OptimizeResult& r) {
+  mf::Algebraic a;
+  a.p = mf::Poly::from_integers(r.algebraic_coeffs);
+  if (a.p.degree() == 1) {
+    a.is_rational = true;
+    a.value = -a.p.coeff(0) / a.p.coeff(1);
+    a.lo = a.hi = a.value;
+  } else {
+    a.lo = r.iso_lo;
+    a.hi = r.iso_hi;
+  }
+  return a;
+}
+
+}  // namespace
+
+TEST(MfGlobal, UnitSquareOptimumIsOneThird) {
+  // By hand (docs/MF.md): fingers at two diagonal corners, two per corner on the two
+  // edges there: w = (0,1,-a), (-1,0,a), (0,-1,-a), (1,0,a), a = 1/(2 rho). The
+  // tetrahedron's section at height z = (2u - 1) a is |x| <= u, |y| <= 1 - u, and the
+  // adversary points k (+-1, 0, +-a), k (0, +-1, +-a) fit iff k <= (1 - k)/2: k = 1/3.
+  const Polygon P = mftest::rational_normal_polygons()[0].poly;
+  Grasp g{Finger{0, Rational(0)}, Finger{1, Rational(1)}, Finger{2, Rational(0)}, Finger{3, Rational(1)}};
+  GraspQuality q = evaluate_grasp(P, g);
+  ASSERT_TRUE(q.exact);
+  EXPECT_EQ(q.mf_exact, Rational(1, 3));
+  OptimizeResult r = run(P, "global");
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.quality.mf_exact, Rational(1, 3));
+  ASSERT_TRUE(r.has_algebraic);
+  EXPECT_EQ(r.algebraic_coeffs, (std::vector<Integer>{Integer(-1), Integer(3)}));
+  EXPECT_LT(r.iso_lo, Rational(1, 3));
+  EXPECT_GT(r.iso_hi, Rational(1, 3));
+}
+
+TEST(MfGlobal, AtLeastDiscreteOnEveryPolygon) {
+  std::vector<mftest::Named> polys = mftest::dataset_polygons(40);
+  for (auto& p : mftest::rational_normal_polygons()) polys.push_back(p);
+  for (auto& p : mftest::star_polygons(15)) polys.push_back(p);
+  for (const auto& [name, P] : polys) {
+    const OptimizeResult d = run(P, "discrete", P.size() > 20 ? 20 : 50);
+    const OptimizeResult g = run(P, "global");
+    ASSERT_TRUE(g.found) << name;
+    if (d.quality.exact && g.has_algebraic) {
+      // exact: the global optimum (an algebraic number) is >= the discrete grasp's exact value
+      mf::Algebraic a = algebraic_of(g);
+      mf::Algebraic dv;
+      dv.is_rational = true;
+      dv.value = dv.lo = dv.hi = d.quality.mf_exact;
+      EXPECT_GE(mf::compare(a, dv), 0) << name;
+    }
+    EXPECT_GE(g.quality.mf.upper(), d.quality.mf.lower() * (1 - 1e-12)) << name << " global " << g.value
+                                                                        << " discrete " << d.value;
+    EXPECT_EQ(g.assignments, all_assignments(P.size()).size()) << name;
+  }
+}
+
+TEST(MfGlobal, ExactOptimumAgreesWithTheKernel) {
+  std::vector<mftest::Named> polys = mftest::rational_normal_polygons();
+  for (auto& p : mftest::dataset_polygons(30))
+    if (p.poly.rational_normal()) polys.push_back(p);
+  for (const auto& [name, P] : polys) {
+    const OptimizeResult r = run(P, "global");
+    ASSERT_TRUE(r.has_algebraic) << name;
+    // isolating interval: narrower than 1e-30, sign change of the integer polynomial
+    EXPECT_LT(to_double(r.iso_hi - r.iso_lo), 1e-30) << name;
+    const mf::Poly p = mf::Poly::from_integers(r.algebraic_coeffs);
+    EXPECT_LT(sgn(p.eval(r.iso_lo)) * sgn(p.eval(r.iso_hi)), 0) << name;
+    EXPECT_EQ(mf::Sturm(p.squarefree()).count(r.iso_lo, r.iso_hi), 1) << name;
+    // the reported fingers, re-evaluated exactly by the kernel, are within 2^-100 of the root
+    const GraspQuality q = evaluate_grasp(P, r.fingers);
+    ASSERT_TRUE(q.exact) << name;
+    EXPECT_EQ(q.mf_exact, r.quality.mf_exact) << name;
+    EXPECT_LE(q.mf_exact, r.iso_hi) << name;
+    EXPECT_LT(to_double(r.iso_hi - q.mf_exact), 1e-29) << name;
+    EXPECT_NEAR(r.value, to_double(q.mf_exact), 1e-15) << name;
+  }
+}
+
+TEST(MfComplex, SameExactOptimumAsGlobal) {
+  std::vector<mftest::Named> polys = mftest::rational_normal_polygons();
+  for (auto& p : mftest::dataset_polygons(10))
+    if (p.poly.rational_normal()) polys.push_back(p);
+  for (const auto& [name, P] : polys) {
+    const OptimizeResult g = run(P, "global");
+    const OptimizeResult c = run(P, "complex");
+    ASSERT_TRUE(g.has_algebraic && c.has_algebraic) << name;
+    EXPECT_EQ(mf::compare(algebraic_of(g), algebraic_of(c)), 0) << name;
+    EXPECT_EQ(c.method, "complex");
+  }
+}
+
+TEST(MfComplex, SameFloatOptimumOnStarPolygons) {
+  for (const auto& [name, P] : mftest::star_polygons(8)) {
+    const OptimizeResult g = run(P, "global");
+    const OptimizeResult c = run(P, "complex");
+    EXPECT_NEAR(c.value, g.value, 1e-12 * g.value) << name;
+  }
+}
+
+TEST(MfInvariance, OptimumDoesNotDependOnTheTorqueOrigin) {
+  OptimizeOptions o;
+  o.metric = Metric::F;
+  const Point origins[] = {{Rational(7), Rational(-3)}, {Rational(-1, 3), Rational(5, 2)}};
+  for (const auto& [name, P] : mftest::rational_normal_polygons()) {
+    const detail::MfGlobalDetail base = detail::mf_global_detail(P, o);
+    ASSERT_TRUE(base.exact) << name;
+    for (const Point& c : origins) {
+      const detail::MfGlobalDetail moved = detail::mf_global_detail(P, o, &c);
+      ASSERT_TRUE(moved.exact) << name;
+      EXPECT_EQ(mf::compare(base.optimum.param.root, moved.optimum.param.root), 0) << name;
+    }
+  }
+  for (const auto& [name, P] : mftest::star_polygons(8)) {
+    const Point c{Rational(3, 7), Rational(-2)};
+    EXPECT_NEAR(detail::mf_global_detail(P, o, &c).result.value, detail::mf_global_detail(P, o).result.value,
+                1e-12)
+        << name;
+  }
+}
+
+namespace {
+
+// M_f and M_w of a grasp from wrenches built with torque origin o and radius rho
+// (floats, test-local: the wrench of a finger at p with unit normal n is
+// (n, cross(p - o, n) / rho); the adversary set is -w at the 2n vertex wrenches).
+std::pair<double, double> metrics_with(const Polygon& P, const Grasp& g, double ox, double oy, double rho) {
+  using detail::W3;
+  auto wrench = [&](std::size_t e, double s) {
+    const Edge& E = P.edge(e);
+    const double px = to_double(E.a.x) + s * to_double(E.dx), py = to_double(E.a.y) + s * to_double(E.dy);
+    return W3{E.unx, E.uny, ((px - ox) * E.uny - (py - oy) * E.unx) / rho};
+  };
+  std::array<W3, 4> w;
+  for (int j = 0; j < 4; ++j) w[j] = wrench(g[j].edge, to_double(g[j].s));
+  std::vector<W3> adv;
+  for (std::size_t e = 0; e < P.size(); ++e)
+    for (double s : {0.0, 1.0}) {
+      W3 x = wrench(e, s);
+      adv.push_back({-x[0], -x[1], -x[2]});
+    }
+  return {detail::fast_mf(w, adv), detail::fast_mw(w)};
+}
+
+}  // namespace
+
+TEST(MfInvariance, RhoAndOriginChangeMwButNotMf) {
+  const Polygon P = mftest::rational_normal_polygons()[2].poly;  // pentagon345
+  const OptimizeResult r = run(P, "global");
+  const double cx = to_double(P.centroid().x), cy = to_double(P.centroid().y), rho = P.rho_double();
+  const auto [mf0, mw0] = metrics_with(P, r.fingers, cx, cy, rho);
+  EXPECT_NEAR(mf0, r.value, 1e-12);
+  EXPECT_NEAR(mw0, r.quality.mw_double(), 1e-12);
+  const auto [mf1, mw1] = metrics_with(P, r.fingers, cx, cy, 2.5 * rho);
+  const auto [mf2, mw2] = metrics_with(P, r.fingers, cx + 1.5, cy - 0.75, rho);
+  EXPECT_NEAR(mf1, mf0, 1e-12);
+  EXPECT_NEAR(mf2, mf0, 1e-12);
+  EXPECT_GT(std::fabs(mw1 - mw0), 1e-3);
+  EXPECT_GT(std::fabs(mw2 - mw0), 1e-3);
+}
+
+TEST(MfGlobal, DiscreteIsALowerBoundWithCounts) {
+  // the 4 x 4 corner placements of the square already reach 1/3 (the hand grasp)
+  const Polygon P = mftest::rational_normal_polygons()[0].poly;
+  const OptimizeResult d = run(P, "discrete", 4);
+  EXPECT_EQ(d.quality.mf_exact, Rational(1, 3));
+  EXPECT_GT(d.evaluations, 0u);
+  EXPECT_EQ(d.assignments, all_assignments(4).size());
+}

@@ -1,0 +1,89 @@
+// Units of the M_f machinery: the small LP, polynomials and algebraic numbers,
+// power diagrams. Expected values derived by hand in the comments.
+#include <gtest/gtest.h>
+
+#include "complex/power_diagram.hpp"
+#include "complex/small_lp.hpp"
+#include "complex/upoly.hpp"
+
+using namespace grasp;
+using namespace grasp::mf;
+
+TEST(MfSmallLp, TentOptimumExact) {
+  // max z: z <= s0, z <= 1 - s0, z <= 2 s1 + 1/4 -> z* = 1/2 at s0 = 1/2 (the third row allows it for s1 >= 1/8)
+  std::vector<Aff<Rational>> rows{Aff<Rational>::variable(0, Rational(1), Rational(0)),
+                                  Aff<Rational>::variable(0, Rational(-1), Rational(1)),
+                                  Aff<Rational>::variable(1, Rational(2), Rational(1, 4))};
+  const std::array<Rational, 4> lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
+  auto r = SmallLp<Rational>::solve(rows, lo, hi, {1, 1, 1, 1});
+  ASSERT_EQ(r.status, LpStatus::Optimal);
+  EXPECT_EQ(r.z, Rational(1, 2));
+  EXPECT_EQ(r.s[0], Rational(1, 2));
+  // the duals are Farkas weights: sum over rows = 1, and sum y_r f_r has max z* over the box
+  Aff<Rational> g;
+  Rational sum = 0;
+  for (int c = 0; c < 5; ++c)
+    if (r.basis[c] < 3) {
+      EXPECT_GE(r.y[c], 0);
+      g += rows[r.basis[c]] * r.y[c];
+      sum += r.y[c];
+    }
+  EXPECT_EQ(sum, 1);
+  EXPECT_EQ(g.max_over_box(lo, hi), Rational(1, 2));
+}
+
+TEST(MfSmallLp, InfeasibleLevelGivesNegativeOptimum) {
+  // z <= s0 - 1 and z <= -s0: best is s0 = 1/2, z = -1/2
+  std::vector<Aff<double>> rows{Aff<double>::variable(0, 1, -1), Aff<double>::variable(0, -1, 0)};
+  auto r = SmallLp<double>::solve(rows, {0, 0, 0, 0}, {1, 1, 1, 1}, {0, 0, 0, 0});
+  ASSERT_EQ(r.status, LpStatus::Optimal);
+  EXPECT_NEAR(r.z, -0.5, 1e-15);
+}
+
+TEST(MfPoly, RootsAndSigns) {
+  // x^2 - 2: roots -sqrt 2, sqrt 2
+  Poly p({Rational(-2), Rational(0), Rational(1)});
+  auto roots = real_roots(p);
+  ASSERT_EQ(roots.size(), 2u);
+  EXPECT_NEAR(roots[1].to_double(), std::sqrt(2.0), 1e-15);
+  // sign of x - 3/2 at sqrt 2 is negative, of x - 7/5 positive
+  EXPECT_EQ(roots[1].sign_at(Poly({Rational(-3, 2), Rational(1)})), -1);
+  EXPECT_EQ(roots[1].sign_at(Poly({Rational(-7, 5), Rational(1)})), 1);
+  // (x^2 - 2) vanishes at sqrt 2, as does (x^2 - 2)(x + 5)
+  EXPECT_EQ(roots[1].sign_at(p * Poly({Rational(5), Rational(1)})), 0);
+  // equality through different polynomials: sqrt 2 from x^4 - 4 (= (x^2-2)(x^2+2))
+  auto r2 = real_roots(Poly({Rational(-4), 0, 0, 0, Rational(1)}));
+  ASSERT_EQ(r2.size(), 2u);
+  EXPECT_EQ(compare(roots[1], r2[1]), 0);
+  EXPECT_EQ(compare(roots[0], r2[1]), -1);
+  // a rational root is recognised: 6x^2 - x - 1 = (3x + 1)(2x - 1)
+  auto r3 = real_roots(Poly({Rational(-1), Rational(-1), Rational(6)}));
+  ASSERT_EQ(r3.size(), 2u);
+  Algebraic half = r3[1];
+  EXPECT_TRUE(half.detect_rational());
+  EXPECT_EQ(half.value, Rational(1, 2));
+}
+
+TEST(MfPoly, SimplestRationalAndInterpolation) {
+  EXPECT_EQ(simplest_rational(Rational(3, 10), Rational(4, 10)), Rational(1, 3));
+  EXPECT_EQ(simplest_rational(Rational(-7, 3), Rational(-2)), Rational(-2));
+  // through (0, 1), (1, 2), (2, 5): x^2 + 1
+  Poly q = interpolate({0, 1, 2}, {1, 2, 5});
+  EXPECT_EQ(q, Poly({Rational(1), Rational(0), Rational(1)}));
+}
+
+TEST(MfPowerDiagram, HiddenAndDuplicateSites) {
+  // sites (0,0) w 0, (1,0) w 0, (1/2,0) w -1: the middle one's power |x - m|^2 + 1
+  // exceeds min(|x|^2, |x - e1|^2) everywhere (at x = (1/2, y): y^2 + 1 > y^2 + 1/4),
+  // so its cell is empty; (0,1) w 0 makes the triangulation 2-D; a copy of (1,0)
+  // with weight 0 is a duplicate.
+  std::vector<std::array<Rational, 3>> s{{0, 0, 0}, {1, 0, 0}, {Rational(1, 2), 0, -1}, {0, 1, 0}, {1, 0, 0}};
+  PowerDiagram D = build_power_diagram(s);
+  EXPECT_EQ(D.dimension, 2);
+  EXPECT_FALSE(D.sites[0].hidden);
+  EXPECT_TRUE(D.sites[2].hidden);
+  EXPECT_EQ(D.sites[4].duplicate_of, 1);
+  // the three visible sites are pairwise neighbours
+  EXPECT_EQ(D.sites[0].neighbours, (std::vector<std::size_t>{1, 3}));
+  EXPECT_EQ(D.hidden_count(), 2u);
+}
