@@ -42,6 +42,71 @@ LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const
   LevelTest t;
   std::vector<Aff<double>> rows;
   level_rows(D, sigma, k, facet_scales(D, sigma, hint), rows);
+  const std::size_t nv = D.Kw[0].size();
+  if (nv > 16) {
+    // Row generation: an LP on a subset of the rows is a relaxation, so its
+    // infeasibility refutes the level; a point feasible for the subset is checked
+    // against every row, and each facet's most violated row joins the subset.
+    std::vector<char> in(rows.size(), 0);
+    std::vector<Aff<double>> sub;
+    auto add_min_rows = [&](const S4& s) {
+      bool added = false;
+      for (int i = 0; i < 4; ++i) {
+        std::size_t arg = 0;
+        double mn = std::numeric_limits<double>::infinity();
+        for (std::size_t v = 0; v < nv; ++v) {
+          const double f = rows[i * nv + v](s);
+          if (f < mn) {
+            mn = f;
+            arg = i * nv + v;
+          }
+        }
+        if (!in[arg] && mn <= 1e-12) {
+          in[arg] = 1;
+          sub.push_back(rows[arg]);
+          added = true;
+        }
+      }
+      return added;
+    };
+    add_min_rows(hint);
+    for (int i = 0; i < 4; ++i) {  // make sure every facet is represented
+      bool any = false;
+      for (std::size_t v = 0; v < nv; ++v) any = any || in[i * nv + v];
+      if (!any) {
+        in[i * nv] = 1;
+        sub.push_back(rows[i * nv]);
+      }
+    }
+    S4 corner_hint = hint;
+    for (int round = 0; round < 40; ++round) {
+      LpResult<double> lp = SmallLp<double>::solve(sub, kLo, kHi, corner_near(corner_hint), nullptr, true, 1e-12);
+      if (lp.status == LpStatus::Optimal && lp.z <= 1e-12) {
+        t.lp = lp;
+        t.z = lp.z;
+        t.s = lp.s;
+        t.feasible = false;
+        return t;
+      }
+      if (lp.status != LpStatus::Optimal && lp.status != LpStatus::StoppedAbove) break;
+      S4 s = lp.s;
+      for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
+      if (!add_min_rows(s)) {
+        // every row holds at s with a margin: feasible
+        double mn = std::numeric_limits<double>::infinity();
+        for (const auto& r : rows) mn = std::min(mn, r(s));
+        if (mn > 1e-12) {
+          t.lp = lp;
+          t.z = mn;
+          t.s = s;
+          t.feasible = true;
+          return t;
+        }
+        break;
+      }
+      corner_hint = s;
+    }
+  }
   t.lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(hint), nullptr, true, 1e-12);
   t.z = t.lp.z;
   t.s = t.lp.s;

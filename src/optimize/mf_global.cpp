@@ -86,7 +86,8 @@ MfTheoryCheck mf_theory_check(const mf::MfPolygon& M, const MfExact& e) {
   }
   t.theorem5_ok = !t.interior || t.active_facet_count == 4;
   t.theorem6_ok = !t.interior || t.on_skeleton;
-  t.text = std::string(t.interior ? "interior" : "on the boundary of P") + ", " + std::to_string(t.active_facet_count) +
+  t.text = std::string(t.interior ? "interior" : "on the boundary of P") + " (" +
+           std::to_string(t.fingers_at_vertices.size()) + " finger(s) at vertices), " + std::to_string(t.active_facet_count) +
            " facet(s) active, " + (t.on_skeleton ? "on" : "not on") + " the skeleton of C";
   return t;
 }
