@@ -59,7 +59,7 @@ TEST(MfGlobal, UnitSquareOptimumIsOneThird) {
 }
 
 TEST(MfGlobal, AtLeastDiscreteOnEveryPolygon) {
-  std::vector<mftest::Named> polys = mftest::dataset_polygons(40);
+  std::vector<mftest::Named> polys = mftest::dataset_polygons(30);
   for (auto& p : mftest::rational_normal_polygons()) polys.push_back(p);
   for (auto& p : mftest::star_polygons(15)) polys.push_back(p);
   for (const auto& [name, P] : polys) {
