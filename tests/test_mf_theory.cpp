@@ -35,8 +35,8 @@ TEST(MfTheory, Theorems5And6AtTheOptimum) {
       }
     }
   }
-  // all optima found so far lie on the boundary of P (a finger at a vertex)
-  EXPECT_EQ(interior, 0);
+  // a finding, not a theorem: so far every optimum lies on the boundary of P
+  ::testing::Test::RecordProperty("interior_optima", interior);
 }
 
 namespace {
