@@ -1,0 +1,221 @@
+#include "complex/glfp.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace grasp::mf {
+
+void level_rows(const AssignData<double>& D, int sigma, double k, const std::array<double, 4>& scale,
+                std::vector<Aff<double>>& rows) {
+  const std::size_t nv = D.Kw[0].size();
+  rows.resize(4 * nv);
+  for (int i = 0; i < 4; ++i) {
+    const double f = facet_sign(sigma, i) / scale[i];
+    const Aff<double>& d = D.det[i];
+    for (std::size_t v = 0; v < nv; ++v) {
+      const Aff<double>& kw = D.Kw[i][v];
+      Aff<double>& o = rows[i * nv + v];
+      for (int c = 0; c < 5; ++c) o.c[c] = f * (d.c[c] + k * kw.c[c]);
+    }
+  }
+}
+
+std::array<double, 4> facet_scales(const AssignData<double>& D, int sigma, const S4& s) {
+  std::array<double, 4> G, A;
+  mf_value(D, sigma, s, &G, &A);
+  std::array<double, 4> sc;
+  for (int i = 0; i < 4; ++i) {
+    double mx = 0;
+    for (int c = 0; c < 5; ++c) mx = std::max(mx, std::fabs(D.det[i].c[c]));
+    sc[i] = G[i] > 1e-9 * mx ? G[i] : (mx > 0 ? mx : 1.0);
+  }
+  return sc;
+}
+
+std::array<int, 4> corner_near(const S4& s) {
+  return {s[0] >= 0.5, s[1] >= 0.5, s[2] >= 0.5, s[3] >= 0.5};
+}
+
+static const std::array<double, 4> kLo{0, 0, 0, 0}, kHi{1, 1, 1, 1};
+
+LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const S4& hint) {
+  LevelTest t;
+  std::vector<Aff<double>> rows;
+  level_rows(D, sigma, k, facet_scales(D, sigma, hint), rows);
+  const std::size_t nv = D.Kw[0].size();
+  if (nv > 16) {
+    // Row generation: an LP on a subset of the rows is a relaxation, so its
+    // infeasibility refutes the level; a point feasible for the subset is checked
+    // against every row, and each facet's most violated row joins the subset.
+    std::vector<char> in(rows.size(), 0);
+    std::vector<Aff<double>> sub;
+    auto add_min_rows = [&](const S4& s) {
+      bool added = false;
+      for (int i = 0; i < 4; ++i) {
+        std::size_t arg = 0;
+        double mn = std::numeric_limits<double>::infinity();
+        for (std::size_t v = 0; v < nv; ++v) {
+          const double f = rows[i * nv + v](s);
+          if (f < mn) {
+            mn = f;
+            arg = i * nv + v;
+          }
+        }
+        if (!in[arg] && mn <= 1e-12) {
+          in[arg] = 1;
+          sub.push_back(rows[arg]);
+          added = true;
+        }
+      }
+      return added;
+    };
+    add_min_rows(hint);
+    for (int i = 0; i < 4; ++i) {  // make sure every facet is represented
+      bool any = false;
+      for (std::size_t v = 0; v < nv; ++v) any = any || in[i * nv + v];
+      if (!any) {
+        in[i * nv] = 1;
+        sub.push_back(rows[i * nv]);
+      }
+    }
+    S4 corner_hint = hint;
+    for (int round = 0; round < 40; ++round) {
+      LpResult<double> lp = SmallLp<double>::solve(sub, kLo, kHi, corner_near(corner_hint), nullptr, true, 1e-12);
+      if (lp.status == LpStatus::Optimal && lp.z <= 1e-12) {
+        t.lp = lp;
+        t.z = lp.z;
+        t.s = lp.s;
+        t.feasible = false;
+        return t;
+      }
+      if (lp.status != LpStatus::Optimal && lp.status != LpStatus::StoppedAbove) break;
+      S4 s = lp.s;
+      for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
+      if (!add_min_rows(s)) {
+        // every row holds at s with a margin: feasible
+        double mn = std::numeric_limits<double>::infinity();
+        for (const auto& r : rows) mn = std::min(mn, r(s));
+        if (mn > 1e-12) {
+          t.lp = lp;
+          t.z = mn;
+          t.s = s;
+          t.feasible = true;
+          return t;
+        }
+        break;
+      }
+      corner_hint = s;
+    }
+  }
+  t.lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(hint), nullptr, true, 1e-12);
+  t.z = t.lp.z;
+  t.s = t.lp.s;
+  for (auto& v : t.s) v = std::min(1.0, std::max(0.0, v));
+  t.feasible = (t.lp.status == LpStatus::StoppedAbove || t.lp.status == LpStatus::Optimal) && t.lp.z > 1e-12;
+  return t;
+}
+
+GlfpResult solve_glfp(const AssignData<double>& D, int sigma, const S4& s0, double rel_acc, int max_iter) {
+  GlfpResult r;
+  r.s = s0;
+  r.value = mf_value(D, sigma, s0);
+  if (!(r.value > 0)) return r;
+  r.found = true;
+  std::vector<Aff<double>> rows;
+  for (int it = 0; it < max_iter; ++it) {
+    const std::array<double, 4> sc = facet_scales(D, sigma, r.s);
+    level_rows(D, sigma, r.value, sc, rows);
+    LpResult<double> lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(r.s));
+    ++r.lps;
+    r.last_lp = lp;
+    r.last_level = r.value;
+    r.last_scale = sc;
+    if (lp.status != LpStatus::Optimal) break;
+    S4 s = lp.s;
+    for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
+    const double val = mf_value(D, sigma, s);
+    const bool improved = val > r.value;
+    if (improved) {
+      r.value = val;
+      r.s = s;
+    }
+    // z estimates (lambda* - lambda) in the normalised rows
+    if (!improved || lp.z <= rel_acc * 0.1 * r.value) break;
+  }
+  return r;
+}
+
+}  // namespace grasp::mf
+
+namespace grasp::mf {
+
+double param_value(const std::vector<FRow>& rows, const S4& s) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const auto& r : rows) {
+    const double p = r.p(s), q = r.q(s);
+    double scale = 0;
+    for (int c = 0; c < 5; ++c) scale = std::max(scale, std::fabs(r.p.c[c]));
+    if (q < -1e-14 * scale) {
+      m = std::min(m, p / -q);
+    } else if (p < -1e-12 * scale) {
+      return 0;
+    }
+  }
+  return std::isfinite(m) ? std::max(m, 0.0) : 0.0;
+}
+
+namespace {
+void param_rows(const std::vector<FRow>& rows, double k, const S4& s, std::vector<Aff<double>>& out) {
+  out.resize(rows.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const double q = -rows[r].q(s);
+    double sc = 0;
+    for (int c = 0; c < 5; ++c) sc = std::max(sc, std::fabs(rows[r].p.c[c] + k * rows[r].q.c[c]));
+    if (q > 1e-9 * sc) sc = q;
+    if (!(sc > 0)) sc = 1;
+    for (int c = 0; c < 5; ++c) out[r].c[c] = (rows[r].p.c[c] + k * rows[r].q.c[c]) / sc;
+  }
+}
+}  // namespace
+
+GlfpResult solve_param_glfp(const std::vector<FRow>& rows, const S4& s0, double rel_acc, double above, int max_iter) {
+  GlfpResult r;
+  r.s = s0;
+  r.value = param_value(rows, s0);
+  std::vector<Aff<double>> lr;
+  if (r.value < above) {
+    param_rows(rows, above, s0, lr);
+    LpResult<double> lp = SmallLp<double>::solve(lr, kLo, kHi, corner_near(s0), nullptr, true, 1e-12);
+    ++r.lps;
+    if (lp.status != LpStatus::StoppedAbove && !(lp.status == LpStatus::Optimal && lp.z > 1e-12)) return r;
+    S4 s = lp.s;
+    for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
+    const double val = param_value(rows, s);
+    if (val > r.value) {
+      r.value = val;
+      r.s = s;
+    }
+  }
+  if (!(r.value > 0)) return r;
+  r.found = true;
+  for (int it = 0; it < max_iter; ++it) {
+    param_rows(rows, r.value, r.s, lr);
+    LpResult<double> lp = SmallLp<double>::solve(lr, kLo, kHi, corner_near(r.s));
+    ++r.lps;
+    r.last_lp = lp;
+    r.last_level = r.value;
+    if (lp.status != LpStatus::Optimal) break;
+    S4 s = lp.s;
+    for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
+    const double val = param_value(rows, s);
+    const bool improved = val > r.value;
+    if (improved) {
+      r.value = val;
+      r.s = s;
+    }
+    if (!improved || lp.z <= rel_acc * 0.1 * r.value) break;
+  }
+  return r;
+}
+
+}  // namespace grasp::mf
