@@ -1,32 +1,59 @@
-// Integration hooks: every certificate shipped under datasets/ must certify, and the
-// checker's sources obey the dependency rule (kernel types only, no grasp evaluation,
-// no optimizer). Drop optimizer outputs as datasets/**/*.certificate.json.
+// Integration: every optimum on datasets/ certifies, and the checker's sources obey
+// the dependency rule (kernel types only, no grasp evaluation, no optimizer).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
+#include <unistd.h>
+#include <algorithm>
+#include <cstdio>
 
 #include "grasp/certify.hpp"
 
 namespace fs = std::filesystem;
 
-TEST(CertifyDatasets, EveryShippedCertificateCertifies) {
-  std::vector<fs::path> files;
-  const fs::path root = fs::path(GRASP_SOURCE_DIR) / "datasets";
-  if (fs::exists(root))
-    for (const auto& e : fs::recursive_directory_iterator(root)) {
-      const std::string name = e.path().filename().string();
-      if (e.is_regular_file() && name.size() > 17 && name.substr(name.size() - 17) == ".certificate.json")
-        files.push_back(e.path());
+// Issue 5, item 4: every optimum of both metrics on datasets/ certifies. The whole
+// path a user takes: `grasp optimize --certificate FILE --json`, then the independent
+// checker on FILE. The certified interval [lo, hi + epsilon) must contain the
+// optimizer's reported enclosure, and the gap must be small relative to the value.
+TEST(CertifyDatasets, EveryOptimumOfBothMetricsCertifies) {
+  std::vector<fs::path> files = {fs::path(GRASP_SOURCE_DIR) / "datasets" / "default.txt"};
+  for (const char* dir : {"shapes", "paper30"})
+    for (const auto& e : fs::directory_iterator(fs::path(GRASP_SOURCE_DIR) / "datasets" / dir))
+      if (e.path().extension() == ".txt") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 50u);
+  const std::string cert = (fs::temp_directory_path() / ("grasp_issue5_" + std::to_string(::getpid()) + ".json")).string();
+  std::size_t certified = 0;
+  for (const auto& f : files)
+    for (const char* metric : {"w", "f"}) {
+      SCOPED_TRACE(f.filename().string() + " metric " + metric);
+      const std::string cmd = std::string(GRASP_EXE) + " optimize '" + f.string() + "' --metric " + metric +
+                              " --json --certificate '" + cert + "' 2>/dev/null";
+      FILE* pipe = popen(cmd.c_str(), "r");
+      ASSERT_NE(pipe, nullptr);
+      std::string out;
+      char buf[4096];
+      for (std::size_t k; (k = fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, k);
+      ASSERT_EQ(pclose(pipe), 0) << out;
+      const auto j = nlohmann::json::parse(out);
+      const grasp::certify::Result r = grasp::certify::certify_file(cert);
+      ASSERT_TRUE(r.certified) << r.summary();
+      const grasp::Rational qlo = grasp::parse_rational(j["quality_enclosure"]["lo"].get<std::string>());
+      const grasp::Rational qhi = grasp::parse_rational(j["quality_enclosure"]["hi"].get<std::string>());
+      // The reported enclosure is decimal and rounded outward; the certified interval
+      // must overlap it, and the gap must be at most the documented cap, 1e-6 of the
+      // value (docs/MW.md, docs/MF.md: the gap starts far smaller and grows only when
+      // an ill-conditioned polygon needs it).
+      EXPECT_LE(r.lo, qhi);
+      EXPECT_GE(r.hi + r.epsilon, qlo);
+      EXPECT_LE(r.epsilon, r.lo / 1000000) << "gap " << r.epsilon.get_d();
+      ++certified;
     }
-  if (files.empty()) GTEST_SKIP() << "no datasets/**/*.certificate.json yet";
-  for (const auto& f : files) {
-    const grasp::certify::Result r = grasp::certify::certify_file(f.string());
-    EXPECT_TRUE(r.certified) << f << ": " << r.summary();
-    std::printf("%s: %s (%.3f s, %zu proofs, %zu cheap)\n", f.filename().c_str(), r.summary().c_str(), r.seconds,
-                r.refuted_by_proof, r.refuted_by_cheap_bound);
-  }
+  std::remove(cert.c_str());
+  EXPECT_EQ(certified, 2 * files.size());
 }
 
 TEST(CertifyDatasets, CheckerUsesOnlyKernelTypes) {

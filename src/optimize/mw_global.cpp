@@ -31,8 +31,8 @@ bool has_repeated_edge(const Assignment& a) {
 }
 
 // epsilon ~ 1e-10 * value, rounded up to three significant decimal digits.
-Rational choose_epsilon(double value) {
-  const double e = std::max(value, 1e-300) * 1e-10;
+Rational choose_epsilon(double value, double relative) {
+  const double e = std::max(value, 1e-300) * relative;
   const int p = static_cast<int>(std::floor(std::log10(e))) - 2;
   const double m = std::ceil(e / std::pow(10.0, p) * (1 + 1e-12));
   Integer ten_p;
@@ -161,33 +161,51 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
     r.notes.push_back(std::to_string(unresolved) + " problem(s) ended with a gap above the requested accuracy");
 
   if (o.certificate && r.found) {
+    // The gap starts at a relative 1e-10; on an ill-conditioned polygon (a sliver)
+    // a proof at that level may need more precision than the float multipliers
+    // carry, so the level is raised (x100, up to a relative 1e-6) until every
+    // assignment is refuted. A proof attempt that finds a grasp above the level
+    // would mean the search missed it: that is an error, never retried.
     const Rational hi = r.quality.mw.upper_rational();
-    r.cert_epsilon = choose_epsilon(r.value);
-    const Rational K = hi + r.cert_epsilon;
-    const double Kd = to_double(K);
-    ProveStats st;
-    std::size_t proofs = 0;
-    for_each_assignment(poly.size(), [&](const Assignment& a) {
-      if (cheap(a) < Kd * (1 - 1e-9)) return;
-      for (int sigma : {1, -1}) {
-        const Problem p = make_problem(F, a, sigma);
-        const LeafChecker chk(poly, a, sigma, o.precision);
-        Vec4 better{};
-        auto proof = prove(p, chk, K, Kd, 10, st, &better);
-        if (!proof) {
-          std::ostringstream os;
-          os << "certificate: could not refute level " << Kd << " on assignment [" << a.edges[0] << ", " << a.edges[1]
-             << ", " << a.edges[2] << ", " << a.edges[3] << "] pattern " << (sigma > 0 ? "+" : "-");
-          throw std::runtime_error(os.str());
+    std::string failure;
+    for (double relative = 1e-10; relative <= 1.01e-6; relative *= 100) {
+      r.cert_epsilon = choose_epsilon(r.value, relative);
+      r.certificates.clear();
+      failure.clear();
+      const Rational K = hi + r.cert_epsilon;
+      const double Kd = to_double(K);
+      ProveStats st;
+      std::size_t proofs = 0;
+      for_each_assignment(poly.size(), [&](const Assignment& a) {
+        if (!failure.empty() || cheap(a) < Kd * (1 - 1e-9)) return;
+        for (int sigma : {1, -1}) {
+          const Problem p = make_problem(F, a, sigma);
+          const LeafChecker chk(poly, a, sigma, o.precision);
+          Vec4 better{-1, -1, -1, -1};
+          auto proof = prove(p, chk, K, Kd, 10, st, &better);
+          if (!proof) {
+            std::ostringstream os;
+            os << "assignment [" << a.edges[0] << ", " << a.edges[1] << ", " << a.edges[2] << ", " << a.edges[3]
+               << "] pattern " << (sigma > 0 ? "+" : "-");
+            if (better[0] >= 0)
+              throw std::runtime_error("certificate: the proof search found a grasp above the optimum on " + os.str());
+            failure = os.str();
+            return;
+          }
+          r.certificates.push_back(AssignmentCertificate{a, sigma, proof});
+          ++proofs;
         }
-        r.certificates.push_back(AssignmentCertificate{a, sigma, proof});
-        ++proofs;
+      });
+      if (failure.empty()) {
+        std::ostringstream os;
+        os << "certificate: " << proofs << " proofs, " << st.leaves << " leaves, " << st.splits << " splits, epsilon "
+           << to_string(r.cert_epsilon) << " (relative " << relative << ")";
+        r.notes.push_back(os.str());
+        break;
       }
-    });
-    std::ostringstream os;
-    os << "certificate: " << proofs << " proofs, " << st.leaves << " leaves, " << st.splits << " splits, epsilon "
-       << to_string(r.cert_epsilon);
-    r.notes.push_back(os.str());
+    }
+    if (!failure.empty())
+      throw std::runtime_error("certificate: could not refute the level optimum * (1 + 1e-6) on " + failure);
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
