@@ -75,7 +75,10 @@ TEST(Certify, SquareMwCertified) {
   EXPECT_EQ(r.assignments_checked, 38u);  // 19 canonical assignments x 2 patterns
   EXPECT_EQ(r.refuted_by_proof, 2u);      // {0,1,2,3} +/-: the only one whose normals span
   EXPECT_EQ(r.refuted_by_cheap_bound, 36u);
-  EXPECT_EQ(r.summary(), "CERTIFIED [11572751247/25000000000, 46391004989/100000000000) gap 1/1000");
+  // The exact interval, then the same in decimals rounded outward (lower end down).
+  EXPECT_EQ(r.summary(),
+            "CERTIFIED [11572751247/25000000000, 46391004989/100000000000) gap 1/1000\n"
+            "  in decimals, rounded outward: [4.6291004987999999e-01, 4.6391004989000001e-01), gap 1.01e-03");
 }
 
 TEST(Certify, RectangleMwCertified) {

@@ -342,7 +342,9 @@ Result certify_file(const std::string& path) {
 
 std::string Result::summary() const {
   if (!certified) return "REJECTED: " + check + ": " + data;
-  return "CERTIFIED [" + str(lo) + ", " + str(Rational(hi + epsilon)) + ") gap " + str(epsilon);
+  return "CERTIFIED [" + str(lo) + ", " + str(Rational(hi + epsilon)) + ") gap " + str(epsilon) + "\n  in decimals, rounded outward: [" +
+         Interval(lo, 128).lower_string(17) + ", " + Interval(Rational(hi + epsilon), 128).upper_string(17) + "), gap " +
+         Interval(epsilon, 128).upper_string(3);
 }
 
 std::string Result::json() const {
@@ -352,6 +354,8 @@ std::string Result::json() const {
   if (!certified) j["data"] = data;
   if (have_interval) {
     j["interval"] = {{"lo", str(lo)}, {"hi", str(Rational(hi + epsilon))}};
+    j["interval_decimal"] = {{"lo", Interval(lo, 128).lower_string(17)},
+                             {"hi", Interval(Rational(hi + epsilon), 128).upper_string(17)}};
     j["epsilon"] = str(epsilon);
   } else {
     j["interval"] = nullptr;

@@ -82,6 +82,14 @@ json result_json(const Polygon& P, const OptimizeResult& r) {
   return out;
 }
 
+// A rational for a human reader: in full when short, else its size (JSON has it all).
+static std::string short_rational(const Rational& q) {
+  const std::string s = to_string(q);
+  if (s.size() <= 48) return s;
+  return "a rational of " + std::to_string(q.get_num().get_str().size()) + "/" +
+         std::to_string(q.get_den().get_str().size()) + " digits (--json prints it)";
+}
+
 void result_text(const Polygon& P, const OptimizeResult& r, const std::string& path) {
   const GraspQuality& q = r.quality;
   const bool w = r.metric == Metric::W;
@@ -93,11 +101,11 @@ void result_text(const Polygon& P, const OptimizeResult& r, const std::string& p
   }
   std::cout << "  quality M_" << metric_name(r.metric) << " = " << fmt_double(r.value) << "  enclosure "
             << fmt_enclosure(w ? q.mw : q.mf);
-  if (q.exact) std::cout << (w ? "  exact M_w^2 = " : "  exact M_f = ") << to_string(w ? q.mw_sq : q.mf_exact);
+  if (q.exact) std::cout << "\n  exact, for these rational fingers: " << (w ? "M_w^2 = " : "M_f = ") << short_rational(w ? q.mw_sq : q.mf_exact);
   std::cout << "\n  (under M_" << (w ? "f" : "w") << " the same grasp scores " << fmt_double(w ? q.mf_double() : q.mw_double())
             << ")\n";
   for (int j = 0; j < 4; ++j)
-    std::cout << "  finger " << j << ": edge " << r.fingers[j].edge << ", s = " << to_string(r.fingers[j].s) << " (~"
+    std::cout << "  finger " << j << ": edge " << r.fingers[j].edge << ", s = " << short_rational(r.fingers[j].s) << " (~"
               << fmt_double(to_double(r.fingers[j].s), 10) << ")\n";
   std::cout << "  sign pattern " << (r.sign_pattern > 0 ? "+" : "-");
   if (r.type) std::cout << ", type " << r.type;
@@ -109,8 +117,9 @@ void result_text(const Polygon& P, const OptimizeResult& r, const std::string& p
   std::cout << "\n  assignments " << r.assignments << ", pruned " << r.pruned << ", evaluations " << r.evaluations
             << ", " << fmt_double(r.seconds, 4) << " s\n";
   if (r.has_algebraic)
-    std::cout << "  exact optimum: the root of a degree-" << r.algebraic_coeffs.size() - 1 << " polynomial in ["
-              << to_string(r.iso_lo) << ", " << to_string(r.iso_hi) << "]\n";
+    std::cout << "  exact optimum: the root of a degree-" << r.algebraic_coeffs.size() - 1
+              << " integer polynomial isolated in an interval of width "
+              << Interval(Rational(r.iso_hi - r.iso_lo), 64).upper_string(3) << " (--json prints both)\n";
   for (const auto& n : r.notes) std::cout << "  note: " << n << "\n";
 }
 

@@ -1,0 +1,52 @@
+// grasp report (the main job of ./run): both optima, their cross qualities and their
+// certificates must agree with grasp optimize and with the checker run separately.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test_util.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+TEST(Report, AgreesWithOptimizeAndIsCertified) {
+  for (const char* rel : {"datasets/default.txt", "datasets/shapes/L.txt", "datasets/shapes/pentagon_general.txt"}) {
+    SCOPED_TRACE(rel);
+    const std::string poly = gt::source_path(rel);
+    gt::CliResult r = gt::run_cli("report --json " + gt::shell_quote(poly));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_TRUE(j.at("certified").get<bool>());
+    for (const char* m : {"w", "f"}) {
+      gt::CliResult o = gt::run_cli(std::string("optimize --json --metric ") + m + " " + gt::shell_quote(poly));
+      ASSERT_EQ(o.status, 0) << o.err;
+      const json oj = json::parse(o.out);
+      const json& rj = j.at(std::string("m") + m + "_optimum");
+      EXPECT_EQ(rj.at("fingers"), oj.at("fingers"));
+      EXPECT_EQ(rj.at("quality_enclosure"), oj.at("quality_enclosure"));
+      EXPECT_EQ(rj.at("certificate").at("verdict"), "CERTIFIED");
+    }
+    // Each optimum is at least as good as the other optimum under its own metric, so
+    // both cross ratios lie in (0, 1] (up to the 1e-12 accuracy of the floats).
+    const double a = j["cross"]["mf_of_mw_optimum_over_mf_optimum"], b = j["cross"]["mw_of_mf_optimum_over_mw_optimum"];
+    EXPECT_GT(a, 0);
+    EXPECT_LE(a, 1 + 1e-12);
+    EXPECT_GT(b, 0);
+    EXPECT_LE(b, 1 + 1e-12);
+    const double mw_w = j["mw_optimum"]["quality"], mf_w = j["mw_optimum"]["other_metric"];
+    const double mf_f = j["mf_optimum"]["quality"], mw_f = j["mf_optimum"]["other_metric"];
+    EXPECT_DOUBLE_EQ(a, mf_w / mf_f);
+    EXPECT_DOUBLE_EQ(b, mw_f / mw_w);
+  }
+}
+
+TEST(Report, BadInputExitsTwo) {
+  gt::CliResult r = gt::run_cli("report " + gt::shell_quote(gt::source_path("datasets/bad/bow_tie.txt")));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("grasp report: error: ", 0), 0u) << r.err;
+  gt::CliResult u = gt::run_cli("report --frobnicate " + gt::shell_quote(gt::source_path("datasets/default.txt")));
+  EXPECT_EQ(u.status, 2);
+}
+
+}  // namespace
