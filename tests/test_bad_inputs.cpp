@@ -14,6 +14,8 @@ using namespace gt;
 struct Case {
   std::string file, code, message;
 };
+// Readable test names in ctest's listing (instead of a byte dump of the parameter).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.file << " -> " << c.code; }
 
 std::string bad_dir() { return source_path("datasets/bad"); }
 
