@@ -1,6 +1,7 @@
 #include "grasp/grasp.hpp"
 
 #include <cctype>
+#include <stdexcept>
 
 #include "grasp/error.hpp"
 
@@ -107,6 +108,18 @@ GraspQuality evaluate_grasp(const Polygon& poly, const Grasp& g, unsigned long p
   for (int i = 0; i < 4; ++i)
     q.det[i] = det3(q.rows[others[i][0]], q.rows[others[i][1]], q.rows[others[i][2]]);
   q.closure = force_closure(q.rows);
+#ifdef GRASP_EXPENSIVE_CHECKS
+  // Postcondition (MATH.md §2): sum_i (-1)^i det'_i r_i = 0 exactly, and the closure
+  // signs agree with the exact determinants.
+  for (int k = 0; k < 3; ++k) {
+    Rational sum = 0;
+    for (int i = 0; i < 4; ++i) sum += (i % 2 ? -1 : 1) * q.det[i] * q.rows[i][k];
+    if (sum != 0) throw std::logic_error("postcondition failed: sum (-1)^i det'_i r_i != 0");
+  }
+  for (int i = 0; i < 4; ++i)
+    if (to_int(q.closure.signs[i]) != (i % 2 ? -1 : 1) * sgn(q.det[i]))
+      throw std::logic_error("postcondition failed: filtered closure sign differs from the exact determinant");
+#endif
   q.mw = Interval(0L, prec);
   q.mf = Interval(0L, prec);
   for (int i = 0; i < 4; ++i) {
