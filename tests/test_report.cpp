@@ -50,3 +50,31 @@ TEST(Report, BadInputExitsTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+// Determinism: the same input gives the same output, byte for byte apart from the
+// measured time, for every method of both metrics (and the same certificate file).
+TEST(Determinism, OptimizeTwiceGivesTheSameOutput) {
+  const std::string poly = gt::source_path("datasets/paper30/poly_003.txt");
+  for (const char* mm : {"w --method global", "w --method paper", "w --method discrete", "f --method global",
+                         "f --method discrete"}) {
+    SCOPED_TRACE(mm);
+    std::string outs[2], certs[2];
+    for (int k = 0; k < 2; ++k) {
+      const std::string cert = gt::temp_path("det_" + std::to_string(k) + ".json");
+      const bool global = std::string(mm).find("global") != std::string::npos;
+      gt::CliResult r = gt::run_cli("optimize --json --metric " + std::string(mm) + " " + gt::shell_quote(poly) +
+                                    (global ? " --certificate " + gt::shell_quote(cert) : std::string()));
+      ASSERT_EQ(r.status, 0) << r.err;
+      json j = json::parse(r.out);
+      j.erase("seconds");
+      outs[k] = j.dump();
+      if (global) certs[k] = gt::read_file(cert);
+    }
+    EXPECT_EQ(outs[0], outs[1]);
+    EXPECT_EQ(certs[0], certs[1]);
+  }
+}
+
+}  // namespace
