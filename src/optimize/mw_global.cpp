@@ -58,13 +58,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   Assignment best_a;
   std::size_t refuted = 0, optimised = 0, unresolved = 0;
   int best_sigma = 0;
-  struct Near {
-    double value;
-    Assignment a;
-    int sigma;
-    Vec4 s;
-  };
-  std::vector<Near> near;  // optimised problems: candidates for ties with the optimum
+  std::vector<NearOptimum> near;  // optimised problems: candidates for ties with the optimum
   std::size_t pos = 0;
   for (; pos < order.size(); ++pos) {
     if (order[pos].bound <= best) break;
@@ -131,21 +125,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   {
     const Problem p = make_problem(F, best_a, best_sigma);
     for (int i = 0; i < 4; ++i) ties += facet_value(p, i, best_s) <= best * (1 + 1e-9);
-    for (const Near& c : near) {
-      if (c.value < best * (1 - o.rel_accuracy)) continue;
-      const Problem pc = make_problem(F, c.a, c.sigma);
-      Vec4 s = c.s;
-      int t = 0;
-      if (maybe_degenerate(pc, c.s, best))
-        t = most_tied_optimum(pc, best, &s);
-      else  // locally unique: its own ties are final
-        for (int i = 0; i < 4; ++i) t += facet_value(pc, i, c.s) <= best * (1 + 1e-9);
-      if (t > ties) {
-        ties = t;
-        tied_s = s;
-        tied_a = c.a;
-      }
-    }
+    ties = most_tied_candidate(F, near, best, o.rel_accuracy, ties, &tied_s, &tied_a);
   }
   const Grasp plain = rational_grasp(poly, best_a, best_s, o.precision);
   const Grasp tied = rational_grasp(poly, tied_a, tied_s, o.precision);

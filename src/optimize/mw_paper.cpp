@@ -507,13 +507,7 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
   Assignment best_a;
   std::size_t pos = 0;
   int best_type = 0, best_mask = 0;
-  struct Near {
-    double value;
-    Assignment a;
-    int sigma;
-    Vec4 s;
-  };
-  std::vector<Near> near;
+  std::vector<NearOptimum> near;
   for (; pos < order.size(); ++pos) {
     if (order[pos].bound <= best) break;
     const Assignment a = order[pos].assignment();
@@ -541,21 +535,7 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
   int ties = 0;
   Vec4 tied_s = best_s;
   Assignment tied_a = best_a;
-  for (const Near& c : near) {
-    if (best_type == 0 || c.value < best * (1 - 1e-12)) continue;
-    const Problem pc = make_problem(F, c.a, c.sigma);
-    Vec4 s = c.s;
-    int t = 0;
-    if (maybe_degenerate(pc, c.s, best))
-      t = most_tied_optimum(pc, best, &s);
-    else  // locally unique: its own ties are final
-      for (int i = 0; i < 4; ++i) t += facet_value(pc, i, c.s) <= best * (1 + 1e-9);
-    if (t > ties) {
-      ties = t;
-      tied_s = s;
-      tied_a = c.a;
-    }
-  }
+  if (best_type != 0) ties = most_tied_candidate(F, near, best, 1e-12, ties, &tied_s, &tied_a);
   if (best_type == 0) {
     r.found = false;
     r.notes.push_back("no hypothesis verified");

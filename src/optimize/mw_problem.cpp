@@ -256,4 +256,24 @@ bool maybe_degenerate(const Problem& p, const Vec4& s, double best) {
   return false;
 }
 
+int most_tied_candidate(const FastPolygon& F, const std::vector<NearOptimum>& near, double best, double accuracy,
+                        int ties, Vec4* s, Assignment* a) {
+  for (const NearOptimum& c : near) {
+    if (c.value < best * (1 - accuracy)) continue;
+    const Problem pc = make_problem(F, c.a, c.sigma);
+    Vec4 cs = c.s;
+    int t = 0;
+    if (maybe_degenerate(pc, c.s, best))
+      t = most_tied_optimum(pc, best, &cs);
+    else  // locally unique: its own ties are final
+      for (int i = 0; i < 4; ++i) t += facet_value(pc, i, c.s) <= best * (1 + 1e-9);
+    if (t > ties) {
+      ties = t;
+      *s = cs;
+      *a = c.a;
+    }
+  }
+  return ties;
+}
+
 }  // namespace grasp::detail::mw

@@ -186,4 +186,18 @@ int most_tied_optimum(const Problem& p, double target, Vec4* s);
 // the optimum is locally unique and its ties are the type.
 bool maybe_degenerate(const Problem& p, const Vec4& s, double best);
 
+// An optimised problem whose value came near the best: a candidate for ties.
+struct NearOptimum {
+  double value;
+  Assignment a;
+  int sigma;
+  Vec4 s;
+};
+
+// The paper's type over the candidates within a relative `accuracy` of `best`: the
+// most facets tied (within 1e-9) at any of their optimal grasps, starting from `ties`
+// (the incumbent's count). Sets *s and *a to the grasp that ties the most.
+int most_tied_candidate(const FastPolygon& F, const std::vector<NearOptimum>& near, double best, double accuracy,
+                        int ties, Vec4* s, Assignment* a);
+
 }  // namespace grasp::detail::mw
