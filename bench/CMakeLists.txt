@@ -9,4 +9,7 @@ foreach(src ${GRASP_BENCH_SOURCES})
   if(TARGET grasp_certify)
     target_link_libraries(${name} PRIVATE grasp_certify)
   endif()
+  # A benchmark may run the command line (bench_certify writes its certificates with it).
+  target_compile_definitions(${name} PRIVATE GRASP_EXE="$<TARGET_FILE:grasp>")
+  add_dependencies(${name} grasp)
 endforeach()

@@ -1,12 +1,9 @@
-// Check time on random star-shaped n-gons (not rational-normal), with honest proofs
-// for every assignment the cheap bounds leave, at k about 5% above the best grasp the
-// float search finds. n = 10 always; n = 20, 30 when GRASP_CERTIFY_BENCH=1 (slow to
-// build: the proof builder is a float search plus an LP per box). Certificates are
-// written to GRASP_CERTIFY_BENCH_DIR when set, to time `grasp certify` on them.
+// The checker accepts honest proofs built test-side (tests/certify_testkit.hpp) for
+// every assignment the cheap bounds leave, at k about 5% above the best grasp the float
+// search finds, on a random star-shaped 10-gon (not rational-normal), both metrics.
+// Timing belongs to bench/bench_certify.cpp, not here.
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <cstdlib>
 #include <random>
 
 #include "certify_testkit.hpp"
@@ -28,19 +25,12 @@ std::vector<Point> star_polygon(int n, unsigned seed) {
   return Polygon::from_vertices(v).vertices();
 }
 
-struct Bench {
-  std::size_t n, proofs, leaves;
-  double build_s, check_s;
-  bool certified;
-};
-
-Bench bench(int n, char metric, unsigned seed) {
+grasp::certify::Result build_and_check(int n, char metric, unsigned seed) {
   Spec sp;
   sp.vertices = star_polygon(n, seed);
   sp.metric = metric;
   const Polygon P = Polygon::from_vertices(sp.vertices);
   const Model M(P);
-  const auto t0 = std::chrono::steady_clock::now();
   // The best grasp the float search finds, over the assignments whose normals span.
   const grasp::certify::CheapBounds spanning(P, metric, Rational(1, 1000000));
   double best = -1;
@@ -69,28 +59,17 @@ Bench bench(int n, char metric, unsigned seed) {
     cert = build_certificate(sp, &missing);
     if (!missing) break;
   }
-  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (const char* dir = std::getenv("GRASP_CERTIFY_BENCH_DIR"))
-    std::ofstream(std::string(dir) + "/random" + std::to_string(n) + metric + ".certificate.json") << cert.dump();
-  const auto r = certify(cert);
-  return {P.size(), r.refuted_by_proof, r.leaves, build_s, r.seconds, r.certified};
-}
-
-void run(int n) {
-  for (char metric : {'w', 'f'}) {
-    const Bench b = bench(n, metric, 1000 + n);
-    EXPECT_TRUE(b.certified);
-    std::printf("%zu-gon M_%c: %zu proofs (%zu leaves): built in %.2f s, checked in %.3f s\n", b.n, metric, b.proofs,
-                b.leaves, b.build_s, b.check_s);
-  }
+  return certify(cert);
 }
 
 }  // namespace
 
-TEST(CertifyBench, RandomTenGon) { run(10); }
-
-TEST(CertifyBench, RandomTwentyAndThirtyGons) {
-  if (!std::getenv("GRASP_CERTIFY_BENCH")) GTEST_SKIP() << "set GRASP_CERTIFY_BENCH=1";
-  run(20);
-  run(30);
+TEST(CertifyBuiltProofs, RandomTenGon) {
+  for (char metric : {'w', 'f'}) {
+    const auto r = build_and_check(10, metric, 1010);
+    EXPECT_TRUE(r.certified) << "M_" << metric << ": " << r.summary();
+    // every (assignment, pattern) pair is examined, and some need their listed proof
+    EXPECT_EQ(r.assignments_checked, 2 * grasp::certify::canonical_assignments(10).size());
+    EXPECT_GT(r.refuted_by_proof, 0u);
+  }
 }
