@@ -176,16 +176,11 @@ TEST(DrawCli, BadInput) {
   EXPECT_FALSE(fs::exists(t / "x.svg"));
 }
 
-// Needs the optimizers (issues 3 and 4): skipped while optimize() says "not implemented".
-TEST(DrawCli, OptimumNeedsOptimizers) {
+// Both optimal grasps in one picture: white fingers for G_w*, black for G_f*.
+TEST(DrawCli, OptimaOfBothMetrics) {
   TempDir t("draw-opt");
   const std::string out = t / "opt.svg";
   RunResult r = run_grasp("draw " + source_path("datasets/shapes/triangle_345.txt") + " --optimum w --optimum f --wrench-space -o " + out);
-  if (r.status == 3 && r.out.find("not implemented") != std::string::npos) {
-    EXPECT_NE(r.out.find("--optimum w needs the M_w optimizer"), std::string::npos) << r.out;
-    EXPECT_FALSE(fs::exists(out)) << "no partial output";
-    GTEST_SKIP() << "optimize() is not implemented yet (waits for the optimizers): " << r.out;
-  }
   ASSERT_EQ(r.status, 0) << r.out;
   auto d = parse_xml(read_file(out));
   ASSERT_TRUE(d.ok) << d.error;

@@ -2,10 +2,9 @@
 // polygon, shards merged equal one run, threads do not change the result, every SVG is
 // well-formed.
 //
-// The machinery is tested now with a stand-in optimizer (a coarse grid search written
-// here, FakeOptimize). The same checks against the real optimize() are the tests named
-// *RealOptimizer*: they GTEST_SKIP while optimize() throws "not implemented", and run
-// once the optimizers (issues 3 and 4) are merged.
+// The machinery is tested with a stand-in optimizer (a coarse grid search written here,
+// FakeOptimize), and the same checks run against the real optimize() in the tests named
+// *RealOptimizer*.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -78,12 +77,6 @@ ExperimentOptions options(const std::string& dir, OptimizeFn fn) {
   o.resolutions = {25, 50};
   o.optimizer = std::move(fn);
   return o;
-}
-
-bool not_implemented(const json& doc) {
-  for (const auto& r : doc["polygons"])
-    if (!r["error"].is_null() && r["error"].get<std::string>().find("not implemented") != std::string::npos) return true;
-  return false;
 }
 
 void expect_all_svgs_well_formed(const std::string& outdir, std::size_t at_least) {
@@ -226,7 +219,7 @@ TEST(Experiment, ThreadsDoNotChangeTheResult) {
 TEST(Experiment, ErrorsAreRecordedNotFatal) {
   SmallSet s;
   auto failing = [](const Polygon& P, const OptimizeOptions& o) -> OptimizeResult {
-    if (P.size() == 3) throw std::runtime_error("M_w global: not implemented yet");
+    if (P.size() == 3) throw std::runtime_error("a failing optimizer");
     return FakeOptimize(P, o);
   };
   const json doc = run_experiment(options(s.dir.str(), failing));
@@ -246,12 +239,12 @@ TEST(ExperimentCli, OptionErrors) {
   EXPECT_EQ(run_grasp("experiment " + (out / "none") + " -o " + out.str()).status, 2);
 }
 
-// ---- with the real optimizers (skipped until they are merged) ------------------------
+// ---- with the real optimizers ---------------------------------------------------------
 
 TEST(ExperimentRealOptimizer, NumbersEqualOptimize) {
   SmallSet s;
   const json doc = run_experiment(options(s.dir.str(), OptimizeFn()));
-  if (not_implemented(doc)) GTEST_SKIP() << "optimize() is not implemented yet: waits for the optimizers (issues 3, 4)";
+  EXPECT_EQ(doc["summary"]["errors"], 0);
   expect_numbers_equal_optimizer(doc, s.dir.str(), OptimizeFn(optimize));
   for (const auto& d : doc["summary"]["discrete"])
     for (const char* m : {"w", "f"}) EXPECT_EQ(d[m]["anomalies"], 0) << "a discrete grasp beat the global optimum";
@@ -261,8 +254,6 @@ TEST(ExperimentRealOptimizer, CliEndToEndAndShardsMerge) {
   SmallSet s;
   TempDir whole("exp-cli-whole"), s0("exp-cli-s0"), s1("exp-cli-s1"), merged("exp-cli-merged");
   RunResult r = run_grasp("experiment " + s.dir.str() + " --resolution 25,50 --threads 2 -o " + whole.str());
-  if (r.status == 3 && r.out.find("not implemented") != std::string::npos)
-    GTEST_SKIP() << "optimize() is not implemented yet: waits for the optimizers (issues 3, 4)";
   ASSERT_EQ(r.status, 0) << r.out;
   ASSERT_EQ(run_grasp("experiment " + s.dir.str() + " --shard 0/2 -o " + s0.str()).status, 0);
   ASSERT_EQ(run_grasp("experiment " + s.dir.str() + " --shard 1/2 -o " + s1.str()).status, 0);
