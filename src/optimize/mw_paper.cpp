@@ -55,27 +55,6 @@ inline void facet_grad(const Problem& p, int i, const Vec4& s, double& f, Vec4& 
   }
 }
 
-bool small_solve(int n, double A[3][4]) {
-  for (int c = 0; c < n; ++c) {
-    int piv = c;
-    for (int r = c + 1; r < n; ++r)
-      if (std::fabs(A[r][c]) > std::fabs(A[piv][c])) piv = r;
-    if (!(std::fabs(A[piv][c]) > 1e-300)) return false;
-    if (piv != c)
-      for (int k = 0; k <= n; ++k) std::swap(A[c][k], A[piv][k]);
-    for (int r = c + 1; r < n; ++r) {
-      const double f = A[r][c] / A[c][c];
-      for (int k = c; k <= n; ++k) A[r][k] -= f * A[c][k];
-    }
-  }
-  for (int r = n - 1; r >= 0; --r) {
-    double sum = A[r][n];
-    for (int k = r + 1; k < n; ++k) sum -= A[r][k] * A[k][n];
-    A[r][n] = sum / A[r][r];
-    if (!std::isfinite(A[r][n])) return false;
-  }
-  return true;
-}
 
 class PaperSearch {
  public:
@@ -176,7 +155,7 @@ class PaperSearch {
       // here (typically the clamped iterate sits on the box boundary).
       if (res > 0.5 * prev && ++slow >= 4) return false;
       prev = res;
-      if (!small_solve(m, M)) return false;
+      if (!gauss_solve(m, M)) return false;
       double step = 0;
       for (int c = 0; c < m; ++c) {
         s[U[c]] = std::min(1.0, std::max(0.0, s[U[c]] + M[c][m]));

@@ -200,4 +200,30 @@ struct NearOptimum {
 int most_tied_candidate(const FastPolygon& F, const std::vector<NearOptimum>& near, double best, double accuracy,
                         int ties, Vec4* s, Assignment* a);
 
+// Gaussian elimination with partial pivoting on the n x n system [A | b] held in the
+// first n rows (n <= R); the solution replaces column n. False when singular.
+template <int R>
+bool gauss_solve(int n, double (&A)[R][R + 1]) {
+  for (int c = 0; c < n; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::fabs(A[r][c]) > std::fabs(A[piv][c])) piv = r;
+    if (!(std::fabs(A[piv][c]) > 1e-300)) return false;
+    if (piv != c)
+      for (int k = 0; k <= n; ++k) std::swap(A[c][k], A[piv][k]);
+    for (int r = c + 1; r < n; ++r) {
+      const double f = A[r][c] / A[c][c];
+      if (f == 0) continue;
+      for (int k = c; k <= n; ++k) A[r][k] -= f * A[c][k];
+    }
+  }
+  for (int r = n - 1; r >= 0; --r) {
+    double sum = A[r][n];
+    for (int k = r + 1; k < n; ++k) sum -= A[r][k] * A[k][n];
+    A[r][n] = sum / A[r][r];
+    if (!std::isfinite(A[r][n])) return false;
+  }
+  return true;
+}
+
 }  // namespace grasp::detail::mw

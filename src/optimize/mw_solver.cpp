@@ -193,29 +193,6 @@ class Barrier {
 };
 
 
-// Gaussian elimination with partial pivoting on an n x n system (n <= 9).
-bool gauss_solve(int n, double A[9][10]) {
-  for (int c = 0; c < n; ++c) {
-    int piv = c;
-    for (int r = c + 1; r < n; ++r)
-      if (std::fabs(A[r][c]) > std::fabs(A[piv][c])) piv = r;
-    if (!(std::fabs(A[piv][c]) > 1e-300)) return false;
-    if (piv != c)
-      for (int k = 0; k <= n; ++k) std::swap(A[c][k], A[piv][k]);
-    for (int r = c + 1; r < n; ++r) {
-      const double f = A[r][c] / A[c][c];
-      if (f == 0) continue;
-      for (int k = c; k <= n; ++k) A[r][k] -= f * A[c][k];
-    }
-  }
-  for (int r = n - 1; r >= 0; --r) {
-    double sum = A[r][n];
-    for (int k = r + 1; k < n; ++k) sum -= A[r][k] * A[k][n];
-    A[r][n] = sum / A[r][r];
-    if (!std::isfinite(A[r][n])) return false;
-  }
-  return true;
-}
 
 // Facet i's derivatives at s: g = grad(num_i - k ||N_i||), dn = grad ||N_i||,
 // and the Hessian of ||N_i|| (the num part is affine).
