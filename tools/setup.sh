@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(g++ make cmake libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev
+packages=(g++ make cmake pkg-config libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev
           libboost-program-options-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev)
 missing=()
 for p in "${packages[@]}"; do
