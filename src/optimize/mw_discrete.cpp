@@ -84,13 +84,13 @@ OptimizeResult optimize_mw_discrete(const Polygon& poly, const OptimizeOptions& 
   OptimizeResult r;
   const FastPolygon F(poly);
   const auto cand = candidates(poly, F, o.resolution);
-  r.assignments = mw::assignment_count(poly.size());
+  r.assignments = assignment_count(poly.size());
   double best = 0;
   Grasp bestg;
   bool found = false;
   std::vector<double> angle(poly.size());
   for (std::size_t e = 0; e < poly.size(); ++e) angle[e] = std::atan2(F.ny[e], F.nx[e]);
-  mw::for_each_assignment(poly.size(), [&](const Assignment& a) {
+  for_each_assignment(poly.size(), [&](const Assignment& a) {
     // skip edges whose normals do not positively span the force plane (the largest
     // angular gap between them is at least pi)
     double ang[4];

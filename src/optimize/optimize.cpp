@@ -7,13 +7,8 @@ namespace grasp {
 
 std::vector<Assignment> all_assignments(std::size_t n) {
   std::vector<Assignment> out;
-  for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = a; b < n; ++b)
-      for (std::size_t c = b; c < n; ++c)
-        for (std::size_t d = c; d < n; ++d) {
-          if (a == c || b == d) continue;  // an edge three times
-          out.push_back(Assignment{{a, b, c, d}});
-        }
+  out.reserve(assignment_count(n));
+  for_each_assignment(n, [&](const Assignment& a) { out.push_back(a); });
   return out;
 }
 
