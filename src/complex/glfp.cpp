@@ -38,6 +38,38 @@ std::array<int, 4> corner_near(const S4& s) {
 
 static const std::array<double, 4> kLo{0, 0, 0, 0}, kHi{1, 1, 1, 1};
 
+// An LP solution clamped into the box (the simplex may overshoot by rounding).
+static S4 clamp01(S4 s) {
+  for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
+  return s;
+}
+
+// The Dinkelbach-type iteration shared by both programs: rows_at(k, s, rows) builds
+// the normalised LP rows at level k around s, value(s) is the objective. Each LP
+// maximises the slack z at the current level; its solution replaces r.s when it
+// improves r.value, and the loop stops when nothing improves or z (an estimate of
+// the remaining gap) is below a tenth of the requested accuracy.
+template <class RowsAt, class Value>
+static void dinkelbach(GlfpResult& r, double rel_acc, int max_iter, RowsAt rows_at, Value value) {
+  std::vector<Aff<double>> rows;
+  for (int it = 0; it < max_iter; ++it) {
+    rows_at(r.value, r.s, rows);
+    LpResult<double> lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(r.s));
+    ++r.lps;
+    r.last_lp = lp;
+    r.last_level = r.value;
+    if (lp.status != LpStatus::Optimal) break;
+    const S4 s = clamp01(lp.s);
+    const double val = value(s);
+    const bool improved = val > r.value;
+    if (improved) {
+      r.value = val;
+      r.s = s;
+    }
+    if (!improved || lp.z <= rel_acc * 0.1 * r.value) break;
+  }
+}
+
 LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const S4& hint) {
   LevelTest t;
   std::vector<Aff<double>> rows;
@@ -89,8 +121,7 @@ LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const
         return t;
       }
       if (lp.status != LpStatus::Optimal && lp.status != LpStatus::StoppedAbove) break;
-      S4 s = lp.s;
-      for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
+      const S4 s = clamp01(lp.s);
       if (!add_min_rows(s)) {
         // every row holds at s with a margin: feasible
         double mn = std::numeric_limits<double>::infinity();
@@ -109,8 +140,7 @@ LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const
   }
   t.lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(hint), nullptr, true, 1e-12);
   t.z = t.lp.z;
-  t.s = t.lp.s;
-  for (auto& v : t.s) v = std::min(1.0, std::max(0.0, v));
+  t.s = clamp01(t.lp.s);
   t.feasible = (t.lp.status == LpStatus::StoppedAbove || t.lp.status == LpStatus::Optimal) && t.lp.z > 1e-12;
   return t;
 }
@@ -121,27 +151,13 @@ GlfpResult solve_glfp(const AssignData<double>& D, int sigma, const S4& s0, doub
   r.value = mf_value(D, sigma, s0);
   if (!(r.value > 0)) return r;
   r.found = true;
-  std::vector<Aff<double>> rows;
-  for (int it = 0; it < max_iter; ++it) {
-    const std::array<double, 4> sc = facet_scales(D, sigma, r.s);
-    level_rows(D, sigma, r.value, sc, rows);
-    LpResult<double> lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(r.s));
-    ++r.lps;
-    r.last_lp = lp;
-    r.last_level = r.value;
-    r.last_scale = sc;
-    if (lp.status != LpStatus::Optimal) break;
-    S4 s = lp.s;
-    for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
-    const double val = mf_value(D, sigma, s);
-    const bool improved = val > r.value;
-    if (improved) {
-      r.value = val;
-      r.s = s;
-    }
-    // z estimates (lambda* - lambda) in the normalised rows
-    if (!improved || lp.z <= rel_acc * 0.1 * r.value) break;
-  }
+  dinkelbach(
+      r, rel_acc, max_iter,
+      [&](double k, const S4& s, std::vector<Aff<double>>& rows) {
+        r.last_scale = facet_scales(D, sigma, s);
+        level_rows(D, sigma, k, r.last_scale, rows);
+      },
+      [&](const S4& s) { return mf_value(D, sigma, s); });
   return r;
 }
 
@@ -188,8 +204,7 @@ GlfpResult solve_param_glfp(const std::vector<FRow>& rows, const S4& s0, double 
     LpResult<double> lp = SmallLp<double>::solve(lr, kLo, kHi, corner_near(s0), nullptr, true, 1e-12);
     ++r.lps;
     if (lp.status != LpStatus::StoppedAbove && !(lp.status == LpStatus::Optimal && lp.z > 1e-12)) return r;
-    S4 s = lp.s;
-    for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
+    const S4 s = clamp01(lp.s);
     const double val = param_value(rows, s);
     if (val > r.value) {
       r.value = val;
@@ -198,23 +213,9 @@ GlfpResult solve_param_glfp(const std::vector<FRow>& rows, const S4& s0, double 
   }
   if (!(r.value > 0)) return r;
   r.found = true;
-  for (int it = 0; it < max_iter; ++it) {
-    param_rows(rows, r.value, r.s, lr);
-    LpResult<double> lp = SmallLp<double>::solve(lr, kLo, kHi, corner_near(r.s));
-    ++r.lps;
-    r.last_lp = lp;
-    r.last_level = r.value;
-    if (lp.status != LpStatus::Optimal) break;
-    S4 s = lp.s;
-    for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
-    const double val = param_value(rows, s);
-    const bool improved = val > r.value;
-    if (improved) {
-      r.value = val;
-      r.s = s;
-    }
-    if (!improved || lp.z <= rel_acc * 0.1 * r.value) break;
-  }
+  dinkelbach(
+      r, rel_acc, max_iter, [&](double k, const S4& s, std::vector<Aff<double>>& out) { param_rows(rows, k, s, out); },
+      [&](const S4& s) { return param_value(rows, s); });
   return r;
 }
 
