@@ -60,6 +60,8 @@ class Polygon {
   const Rational& polar_moment() const { return j_; }  // J about the centroid
   const Rational& rho2() const { return rho2_; }       // J / A
   Interval rho(unsigned long prec = kDefaultPrecision) const;
+  // Enclosure of edge i's length L: a point when L is rational, else sqrt(L^2).
+  Interval length(std::size_t i, unsigned long prec = kDefaultPrecision) const;
   double rho_double() const { return rho_d_; }
   // Every edge has rational length (MATH.md §4).
   bool rational_normal() const { return rational_normal_; }

@@ -11,7 +11,7 @@ json info_json(const Polygon& P, const std::string& path) {
   json edges = json::array();
   for (std::size_t i = 0; i < P.size(); ++i) {
     const Edge& e = P.edge(i);
-    Interval L = e.rational_length ? Interval(e.len, 128) : sqrt(Interval(e.len2, 128));
+    const Interval L = P.length(i, 128);
     Interval l = Interval(e.m0, 128) / (L * rho);
     Interval u = l + L / rho;
     json je{{"index", i},

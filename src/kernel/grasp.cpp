@@ -88,10 +88,6 @@ Row cross(const Row& a, const Row& b) {
   return Row{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-Interval edge_length(const Polygon& poly, std::size_t edge, unsigned long prec) {
-  const Edge& e = poly.edge(edge);
-  return e.rational_length ? Interval(e.len, prec) : sqrt(Interval(e.len2, prec));
-}
 
 }  // namespace
 
@@ -134,7 +130,7 @@ GraspQuality evaluate_grasp(const Polygon& poly, const Grasp& g, unsigned long p
   vlen.reserve(nv);
   for (std::size_t v = 0; v < nv; ++v) {
     vrow[v] = vertex_row(poly, v);
-    vlen.push_back(edge_length(poly, v / 2, prec));
+    vlen.push_back(poly.length(v / 2, prec));
   }
   const Interval rho2(poly.rho2(), prec);
   q.exact = poly.rational_normal();
@@ -163,8 +159,8 @@ GraspQuality evaluate_grasp(const Polygon& poly, const Grasp& g, unsigned long p
       q.mw_facet[i] = sqrt(Interval(q.mw_facet_sq[i], prec));
       q.mf_facet[i] = Interval(q.mf_facet_exact[i], prec);
     } else {
-      const Interval La = edge_length(poly, g[a].edge, prec), Lb = edge_length(poly, g[b].edge, prec),
-                     Lc = edge_length(poly, g[c].edge, prec);
+      const Interval La = poly.length(g[a].edge, prec), Lb = poly.length(g[b].edge, prec),
+                     Lc = poly.length(g[c].edge, prec);
       std::array<Interval, 3> K;
       for (int k = 0; k < 3; ++k)
         K[k] = Lc * Interval(ab[k], prec) + La * Interval(bc[k], prec) + Lb * Interval(ca[k], prec);

@@ -150,7 +150,7 @@ Polygon Polygon::from_vertices(std::vector<Point> v) {
       P.rational_normal_ = false;
     }
     e.m0 = cross(e.a.x - P.c_.x, e.a.y - P.c_.y, e.nx, e.ny);
-    Interval L = e.rational_length ? Interval(e.len, 128) : sqrt(Interval(e.len2, 128));
+    const Interval L = P.length(i, 128);
     Interval rho = P.rho(128);
     e.L = L.mid();
     e.unx = (Interval(e.nx, 128) / L).mid();
@@ -163,6 +163,11 @@ Polygon Polygon::from_vertices(std::vector<Point> v) {
 }
 
 Interval Polygon::rho(unsigned long prec) const { return sqrt(Interval(rho2_, prec)); }
+
+Interval Polygon::length(std::size_t i, unsigned long prec) const {
+  const Edge& e = e_.at(i);
+  return e.rational_length ? Interval(e.len, prec) : sqrt(Interval(e.len2, prec));
+}
 
 Point Polygon::point(std::size_t i, const Rational& s) const {
   const Edge& e = e_.at(i);

@@ -56,18 +56,14 @@ struct Prover {
       have_cross = true;
     }
     std::array<Interval, 4> Lf;
-    for (int j = 0; j < 4; ++j) {
-      const Edge& e = P.edge(A.edges[j]);
-      Lf[j] = e.rational_length ? Interval(e.len, prec) : sqrt(Interval(e.len2, prec));
-    }
+    for (int j = 0; j < 4; ++j) Lf[j] = P.length(A.edges[j], prec);
     std::array<Interval, 5> g;
     for (auto& x : g) x = Interval(0L, prec);
     const Interval kk(k, prec);
     for (const auto& w : wts) {
       const mf::FacetCross& f = X[w.facet];
       const std::size_t v = w.vertex;
-      const Edge& ev = P.edge(v / 2);
-      const Interval Lv = ev.rational_length ? Interval(ev.len, prec) : sqrt(Interval(ev.len2, prec));
+      const Interval Lv = P.length(v / 2, prec);
       const Row& rv = M.vrow[v];
       const Interval coef(Rational(mf::facet_sign(sigma, w.facet)) * w.weight, prec);
       for (int c = 0; c < 5; ++c) {

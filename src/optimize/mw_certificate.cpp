@@ -150,7 +150,7 @@ LeafChecker::LeafChecker(const Polygon& P, const Assignment& a, int sigma, unsig
     ny[j] = e.ny;
     m0[j] = e.m0;
     l2[j] = e.len2;
-    L[j] = e.rational_length ? Interval(e.len, prec) : sqrt(Interval(e.len2, prec));
+    L[j] = P.length(a.edges[j], prec);
     Ld[j] = e.L;
   }
   const Interval zero(0L, prec);
