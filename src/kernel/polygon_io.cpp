@@ -17,71 +17,6 @@ std::string trim(const std::string& s) {
   return s.substr(a, b - a + 1);
 }
 
-// SAX handler that builds a DOM in which every number is kept as its exact source
-// text (a JSON string), so that decimals are read exactly.
-class ExactSax {
- public:
-  using json = nlohmann::json;
-  json root;
-
-  bool null() { return put(json()); }
-  bool boolean(bool b) { return put(json(b)); }
-  bool number_integer(json::number_integer_t v) { return put(json(std::to_string(v))); }
-  bool number_unsigned(json::number_unsigned_t v) { return put(json(std::to_string(v))); }
-  bool number_float(json::number_float_t, const json::string_t& s) { return put(json(s)); }
-  bool string(json::string_t& s) { return put(json(s)); }
-  bool binary(json::binary_t&) { return put(json()); }
-  bool start_object(std::size_t) { return open(json::object()); }
-  bool key(json::string_t& k) {
-    key_ = k;
-    return true;
-  }
-  bool end_object() { return close(); }
-  bool start_array(std::size_t) { return open(json::array()); }
-  bool end_array() { return close(); }
-  // Byte offsets of the quotes that quote_numbers() inserted, to report input offsets.
-  const std::vector<std::size_t>* inserted = nullptr;
-
-  bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception&) {
-    std::size_t shift = 0;
-    if (inserted)
-      while (shift < inserted->size() && (*inserted)[shift] < pos) ++shift;
-    throw InputError(ErrorCode::BadSyntax, "invalid JSON near byte " + std::to_string(pos - shift));
-  }
-
- private:
-  std::vector<json*> stack_;
-  std::vector<std::string> keys_;
-  std::string key_;
-
-  json* insert(json v) {
-    if (stack_.empty()) {
-      root = std::move(v);
-      return &root;
-    }
-    json& top = *stack_.back();
-    if (top.is_array()) {
-      top.push_back(std::move(v));
-      return &top.back();
-    }
-    json& slot = top[key_];
-    slot = std::move(v);
-    return &slot;
-  }
-  bool put(json v) {
-    insert(std::move(v));
-    return true;
-  }
-  bool open(json v) {
-    stack_.push_back(insert(std::move(v)));
-    return true;
-  }
-  bool close() {
-    stack_.pop_back();
-    return true;
-  }
-};
-
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 // Length of the longest JSON number (-?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?) at
@@ -191,10 +126,16 @@ std::vector<Point> parse_vertices_text(const std::string& text) {
 std::vector<Point> parse_vertices_json(const std::string& text) {
   std::vector<std::size_t> inserted;
   const std::string quoted = quote_numbers(text, &inserted);
-  ExactSax sax;
-  sax.inserted = &inserted;
-  nlohmann::json::sax_parse(quoted, &sax);
-  const auto& root = sax.root;
+  // After quote_numbers() the document holds no bare number, so the plain parser
+  // reads it exactly; an error offset is mapped back past the inserted quotes.
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(quoted);
+  } catch (const nlohmann::json::parse_error& e) {
+    std::size_t shift = 0;
+    while (shift < inserted.size() && inserted[shift] < e.byte) ++shift;
+    throw InputError(ErrorCode::BadSyntax, "invalid JSON near byte " + std::to_string(e.byte - shift));
+  }
   if (!root.is_object() || !root.contains("vertices") || !root["vertices"].is_array())
     throw InputError(ErrorCode::BadSyntax, "JSON polygon must be an object with a \"vertices\" array");
   std::vector<Point> v;
