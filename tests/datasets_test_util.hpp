@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "cli_util.hpp"
+
 namespace grasp::testing {
 
 // A fresh folder under the system temp dir, removed at the end of the scope.
@@ -34,31 +36,18 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-inline std::string read_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using gt::read_file;
+using gt::source_path;
 
 struct RunResult {
   int status = -1;  // exit status
-  std::string out;  // stdout and stderr together
+  std::string out;  // stdout, then stderr
 };
 
-// Runs `GRASP_EXE args` through the shell, with stdout and stderr captured.
+// Runs `GRASP_EXE args` (gt::run_cli), its stdout followed by its stderr in `out`.
 inline RunResult run_grasp(const std::string& args) {
-  RunResult r;
-  const std::string cmd = std::string("\"") + GRASP_EXE + "\" " + args + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  const gt::CliResult c = gt::run_cli(args);
+  return RunResult{c.status, c.out + c.err};
 }
-
-inline std::string source_path(const std::string& rel) { return std::string(GRASP_SOURCE_DIR) + "/" + rel; }
 
 }  // namespace grasp::testing

@@ -6,10 +6,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
-#include <unistd.h>
 #include <algorithm>
-#include <cstdio>
 
+#include "cli_util.hpp"
 #include "grasp/certify.hpp"
 
 namespace fs = std::filesystem;
@@ -25,20 +24,15 @@ TEST(CertifyDatasets, EveryOptimumOfBothMetricsCertifies) {
       if (e.path().extension() == ".txt") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   ASSERT_GE(files.size(), 50u);
-  const std::string cert = (fs::temp_directory_path() / ("grasp_issue5_" + std::to_string(::getpid()) + ".json")).string();
+  const std::string cert = gt::temp_path("issue5.cert.json");  // removed at exit
   std::size_t certified = 0;
   for (const auto& f : files)
     for (const char* metric : {"w", "f"}) {
       SCOPED_TRACE(f.filename().string() + " metric " + metric);
-      const std::string cmd = std::string(GRASP_EXE) + " optimize '" + f.string() + "' --metric " + metric +
-                              " --json --certificate '" + cert + "' 2>/dev/null";
-      FILE* pipe = popen(cmd.c_str(), "r");
-      ASSERT_NE(pipe, nullptr);
-      std::string out;
-      char buf[4096];
-      for (std::size_t k; (k = fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, k);
-      ASSERT_EQ(pclose(pipe), 0) << out;
-      const auto j = nlohmann::json::parse(out);
+      const gt::CliResult o = gt::run_cli("optimize " + gt::shell_quote(f.string()) + " --metric " + metric +
+                                          " --json --certificate " + gt::shell_quote(cert));
+      ASSERT_EQ(o.status, 0) << o.err;
+      const auto j = nlohmann::json::parse(o.out);
       const grasp::certify::Result r = grasp::certify::certify_file(cert);
       ASSERT_TRUE(r.certified) << r.summary();
       const grasp::Rational qlo = grasp::parse_rational(j["quality_enclosure"]["lo"].get<std::string>());
@@ -52,7 +46,6 @@ TEST(CertifyDatasets, EveryOptimumOfBothMetricsCertifies) {
       EXPECT_LE(r.epsilon, r.lo / 1000000) << "gap " << r.epsilon.get_d();
       ++certified;
     }
-  std::remove(cert.c_str());
   EXPECT_EQ(certified, 2 * files.size());
 }
 

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "cli_util.hpp"
 #include "mw_test_util.hpp"
 #include "polygons.hpp"
 
@@ -25,15 +26,6 @@ constexpr int kOthers[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
 
 Rational q(const json& j) { return parse_rational(j.get<std::string>()); }
 
-std::string run_cmd(const std::string& cmd, int* status) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  *status = pclose(p);
-  return out;
-}
 
 std::string write_polygon(const Polygon& P, const std::string& name) {
   const std::string path = ::testing::TempDir() + "/" + name;
@@ -44,9 +36,8 @@ std::string write_polygon(const Polygon& P, const std::string& name) {
 
 json make_certificate(const std::string& poly_path, const std::string& tag) {
   const std::string cert = ::testing::TempDir() + "/" + tag + ".cert.json";
-  int st = 0;
-  run_cmd(std::string(GRASP_EXE) + " optimize " + poly_path + " --certificate " + cert + " > /dev/null 2>&1", &st);
-  EXPECT_EQ(st, 0);
+  const gt::CliResult r = gt::run_cli("optimize " + gt::shell_quote(poly_path) + " --certificate " + gt::shell_quote(cert));
+  EXPECT_EQ(r.status, 0) << r.err;
   std::ifstream f(cert);
   json j;
   f >> j;
