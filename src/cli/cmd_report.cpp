@@ -63,7 +63,7 @@ int run(const std::vector<std::string>& args) {
   // Cross qualities (floats of exact/enclosed values): each optimum under the other metric.
   const double mw_w = w.r.quality.mw_double(), mf_f = f.r.quality.mf_double();
   const double mf_w = w.r.quality.mf_double(), mw_f = f.r.quality.mw_double();
-  const bool same = w.r.fingers[0].edge == f.r.fingers[0].edge && fingers_text(w.r.fingers) == fingers_text(f.r.fingers);
+  const bool same = fingers_text(w.r.fingers) == fingers_text(f.r.fingers);
   const bool certified = w.cert.certified && f.cert.certified;
   if (vm.count("json")) {
     json out{{"polygon", polygon_json(P)},
