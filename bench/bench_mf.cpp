@@ -53,11 +53,11 @@ BENCHMARK(BM_MfDiscrete50)->Arg(6)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(ben
 void complex_bench(benchmark::State& st, bool faces) {
   const Polygon& P = star(st.range(0));
   const OptimizeResult r = run(P, "global");
-  const mf::MfPolygon M = mf::make_mf_polygon(P);
-  mf::ComplexOptions co;
+  const complex::MfPolygon M = complex::make_mf_polygon(P);
+  complex::ComplexOptions co;
   co.faces = faces;
-  mf::CellComplex X;
-  for (auto _ : st) X = mf::build_complex(M, r.assignment, r.sign_pattern, co);
+  complex::CellComplex X;
+  for (auto _ : st) X = complex::build_complex(M, r.assignment, r.sign_pattern, co);
   st.counters["cells"] = static_cast<double>(X.cells.size());
   st.counters["LPs"] = static_cast<double>(X.lps);
   if (faces) st.counters["faces<=3"] = static_cast<double>(X.f[0] + X.f[1] + X.f[2] + X.f[3]);

@@ -57,7 +57,7 @@ OptimizeResult FakeOptimize(const Polygon& P, const OptimizeOptions& o) {
     best.found = false;
     return best;
   }
-  detail::finish_result(P, o, best);
+  optimizer::finish_result(P, o, best);
   return best;
 }
 

@@ -5,7 +5,7 @@
 #include "mf_test_polygons.hpp"
 
 using namespace grasp;
-using namespace grasp::mf;
+using namespace grasp::complex;
 
 namespace {
 

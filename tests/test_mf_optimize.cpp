@@ -23,9 +23,9 @@ OptimizeResult run(const Polygon& P, const std::string& method, int K = 50) {
   return optimize(P, o);
 }
 
-mf::Algebraic algebraic_of(const OptimizeResult& r) {
-  mf::Algebraic a;
-  a.p = mf::Poly::from_integers(r.algebraic_coeffs);
+complex::Algebraic algebraic_of(const OptimizeResult& r) {
+  complex::Algebraic a;
+  a.p = complex::Poly::from_integers(r.algebraic_coeffs);
   if (a.p.degree() == 1) {
     a.is_rational = true;
     a.value = -a.p.coeff(0) / a.p.coeff(1);
@@ -68,11 +68,11 @@ TEST(MfGlobal, AtLeastDiscreteOnEveryPolygon) {
     ASSERT_TRUE(g.found) << name;
     if (d.quality.exact && g.has_algebraic) {
       // exact: the global optimum (an algebraic number) is >= the discrete grasp's exact value
-      mf::Algebraic a = algebraic_of(g);
-      mf::Algebraic dv;
+      complex::Algebraic a = algebraic_of(g);
+      complex::Algebraic dv;
       dv.is_rational = true;
       dv.value = dv.lo = dv.hi = d.quality.mf_exact;
-      EXPECT_GE(mf::compare(a, dv), 0) << name;
+      EXPECT_GE(complex::compare(a, dv), 0) << name;
     }
     EXPECT_GE(g.quality.mf.upper(), d.quality.mf.lower() * (1 - 1e-12)) << name << " global " << g.value
                                                                         << " discrete " << d.value;
@@ -89,9 +89,9 @@ TEST(MfGlobal, ExactOptimumAgreesWithTheKernel) {
     ASSERT_TRUE(r.has_algebraic) << name;
     // isolating interval: narrower than 1e-30, sign change of the integer polynomial
     EXPECT_LT(to_double(r.iso_hi - r.iso_lo), 1e-30) << name;
-    const mf::Poly p = mf::Poly::from_integers(r.algebraic_coeffs);
+    const complex::Poly p = complex::Poly::from_integers(r.algebraic_coeffs);
     EXPECT_LT(sgn(p.eval(r.iso_lo)) * sgn(p.eval(r.iso_hi)), 0) << name;
-    EXPECT_EQ(mf::Sturm(p.squarefree()).count(r.iso_lo, r.iso_hi), 1) << name;
+    EXPECT_EQ(complex::Sturm(p.squarefree()).count(r.iso_lo, r.iso_hi), 1) << name;
     // the reported fingers, re-evaluated exactly by the kernel, are within 2^-100 of the root
     const GraspQuality q = evaluate_grasp(P, r.fingers);
     ASSERT_TRUE(q.exact) << name;
@@ -110,7 +110,7 @@ TEST(MfComplex, SameExactOptimumAsGlobal) {
     const OptimizeResult g = run(P, "global");
     const OptimizeResult c = run(P, "complex");
     ASSERT_TRUE(g.has_algebraic && c.has_algebraic) << name;
-    EXPECT_EQ(mf::compare(algebraic_of(g), algebraic_of(c)), 0) << name;
+    EXPECT_EQ(complex::compare(algebraic_of(g), algebraic_of(c)), 0) << name;
     EXPECT_EQ(c.method, "complex");
   }
 }
@@ -128,17 +128,17 @@ TEST(MfInvariance, OptimumDoesNotDependOnTheTorqueOrigin) {
   o.metric = Metric::F;
   const Point origins[] = {{Rational(7), Rational(-3)}, {Rational(-1, 3), Rational(5, 2)}};
   for (const auto& [name, P] : mftest::rational_normal_polygons()) {
-    const detail::MfGlobalDetail base = detail::mf_global_detail(P, o);
+    const optimizer::MfGlobalDetail base = optimizer::mf_global_detail(P, o);
     ASSERT_TRUE(base.exact) << name;
     for (const Point& c : origins) {
-      const detail::MfGlobalDetail moved = detail::mf_global_detail(P, o, &c);
+      const optimizer::MfGlobalDetail moved = optimizer::mf_global_detail(P, o, &c);
       ASSERT_TRUE(moved.exact) << name;
-      EXPECT_EQ(mf::compare(base.optimum.param.root, moved.optimum.param.root), 0) << name;
+      EXPECT_EQ(complex::compare(base.optimum.param.root, moved.optimum.param.root), 0) << name;
     }
   }
   for (const auto& [name, P] : mftest::star_polygons(8)) {
     const Point c{Rational(3, 7), Rational(-2)};
-    EXPECT_NEAR(detail::mf_global_detail(P, o, &c).result.value, detail::mf_global_detail(P, o).result.value,
+    EXPECT_NEAR(optimizer::mf_global_detail(P, o, &c).result.value, optimizer::mf_global_detail(P, o).result.value,
                 1e-12)
         << name;
   }
@@ -150,7 +150,7 @@ namespace {
 // (floats, test-local: the wrench of a finger at p with unit normal n is
 // (n, cross(p - o, n) / rho); the adversary set is -w at the 2n vertex wrenches).
 std::pair<double, double> metrics_with(const Polygon& P, const Grasp& g, double ox, double oy, double rho) {
-  using detail::W3;
+  using optimizer::W3;
   auto wrench = [&](std::size_t e, double s) {
     const Edge& E = P.edge(e);
     const double px = to_double(E.a.x) + s * to_double(E.dx), py = to_double(E.a.y) + s * to_double(E.dy);
@@ -164,7 +164,7 @@ std::pair<double, double> metrics_with(const Polygon& P, const Grasp& g, double 
       W3 x = wrench(e, s);
       adv.push_back({-x[0], -x[1], -x[2]});
     }
-  return {detail::fast_mf(w, adv), detail::fast_mw(w)};
+  return {optimizer::fast_mf(w, adv), optimizer::fast_mw(w)};
 }
 
 }  // namespace

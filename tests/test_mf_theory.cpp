@@ -17,11 +17,11 @@ TEST(MfTheory, Theorems5And6AtTheOptimum) {
   o.metric = Metric::F;
   int interior = 0;
   for (const auto& [name, P] : polys) {
-    const detail::MfGlobalDetail g = detail::mf_global_detail(P, o);
-    const mf::MfPolygon M = mf::make_mf_polygon(P);
-    detail::MfExact e = g.exact ? g.optimum : detail::mf_exact_optimum(M, g.candidates.front());
+    const optimizer::MfGlobalDetail g = optimizer::mf_global_detail(P, o);
+    const complex::MfPolygon M = complex::make_mf_polygon(P);
+    optimizer::MfExact e = g.exact ? g.optimum : optimizer::mf_exact_optimum(M, g.candidates.front());
     ASSERT_TRUE(e.ok) << name;
-    const detail::MfTheoryCheck t = detail::mf_theory_check(M, e);
+    const optimizer::MfTheoryCheck t = optimizer::mf_theory_check(M, e);
     EXPECT_TRUE(t.theorem5_ok) << name << ": " << t.text;
     EXPECT_TRUE(t.theorem6_ok) << name << ": " << t.text;
     interior += t.interior;
@@ -58,10 +58,10 @@ TEST(MfTheory, EqualRatioSetOfTheLShape) {
   // set branches at k = 1/7 (three arcs meet) and has a two-dimensional piece (two
   // pairs of opposite normals).
   const Polygon P = mftest::rational_normal_polygons()[3].poly;
-  const mf::MfPolygon M = mf::make_mf_polygon(P);
+  const complex::MfPolygon M = complex::make_mf_polygon(P);
   const Assignment A{{0, 2, 3, 5}};
-  const mf::CellComplex X = mf::build_complex(M, A, -1);
-  const mf::Curve C = mf::trace_equal_ratio_set(M, X, 12, 0.3);
+  const complex::CellComplex X = complex::build_complex(M, A, -1);
+  const complex::Curve C = complex::trace_equal_ratio_set(M, X, 12, 0.3);
   EXPECT_NEAR(C.k_max, (7 - std::sqrt(41.0)) / 2, 1e-14);
   EXPECT_EQ(C.components, 1);
   EXPECT_EQ(C.branch_points, 1);
@@ -73,17 +73,17 @@ TEST(MfTheory, EqualRatioSetOfTheLShape) {
   }
   EXPECT_TRUE(seven);
   // the two-dimensional piece: two exact points with equal ratios at the same rational k
-  const mf::DegenerateCell* piece = nullptr;
+  const complex::DegenerateCell* piece = nullptr;
   for (const auto& d : C.degenerate_cells)
     if (d.meets_cell) piece = &d;
   ASSERT_NE(piece, nullptr);
-  const mf::Cell& cell = X.cells[piece->cell];
+  const complex::Cell& cell = X.cells[piece->cell];
   const Rational k(1, 20);
-  const auto E = mf::build_exact(M, A);
-  std::vector<mf::Aff<Rational>> eq;
+  const auto E = complex::build_exact(M, A);
+  std::vector<complex::Aff<Rational>> eq;
   for (int i = 0; i < 4; ++i)
-    eq.push_back((E.det[i] + E.Kw[i][cell.label[i]] * k) * Rational(mf::facet_sign(-1, i)));
-  std::vector<mf::Aff<Rational>> rows;
+    eq.push_back((E.det[i] + E.Kw[i][cell.label[i]] * k) * Rational(complex::facet_sign(-1, i)));
+  std::vector<complex::Aff<Rational>> rows;
   for (const auto& h : cell.H) rows.push_back(h.f);
   for (const auto& e : eq) {  // equalities as two rows each: z* = 0 iff the slice meets the cell
     rows.push_back(e);
@@ -91,8 +91,8 @@ TEST(MfTheory, EqualRatioSetOfTheLShape) {
   }
   const std::array<Rational, 4> lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
   std::vector<std::array<Rational, 4>> found;
-  auto lp0 = mf::SmallLp<Rational>::solve(rows, lo, hi, {0, 0, 0, 0});
-  ASSERT_TRUE(lp0.status == mf::LpStatus::Optimal && lp0.z == 0);
+  auto lp0 = complex::SmallLp<Rational>::solve(rows, lo, hi, {0, 0, 0, 0});
+  ASSERT_TRUE(lp0.status == complex::LpStatus::Optimal && lp0.z == 0);
   found.push_back(lp0.s);
   for (int j = 0; j < 4 && found.size() < 2; ++j)
     for (int dir : {+1, -1}) {
@@ -103,8 +103,8 @@ TEST(MfTheory, EqualRatioSetOfTheLShape) {
       else
         h2[j] = found[0][j] - Rational(1, 1000);
       if (l2[j] > h2[j]) continue;
-      auto lp = mf::SmallLp<Rational>::solve(rows, l2, h2, {0, 0, 0, 0});
-      if (lp.status == mf::LpStatus::Optimal && lp.z == 0) {
+      auto lp = complex::SmallLp<Rational>::solve(rows, l2, h2, {0, 0, 0, 0});
+      if (lp.status == complex::LpStatus::Optimal && lp.z == 0) {
         found.push_back(lp.s);
         break;
       }
@@ -124,10 +124,10 @@ TEST(MfTheory, EqualRatioSetOfAStarPolygon) {
   // generic polygon: a rational arc and a constant-k segment, one curve from the
   // boundary of P to the boundary of P
   const Polygon P = grasp::testing::star_polygon(6, 1);
-  const mf::MfPolygon M = mf::make_mf_polygon(P);
+  const complex::MfPolygon M = complex::make_mf_polygon(P);
   const Assignment A{{0, 2, 3, 5}};
-  const mf::CellComplex X = mf::build_complex(M, A, +1);
-  const mf::Curve C = mf::trace_equal_ratio_set(M, X, 8, 0.3);
+  const complex::CellComplex X = complex::build_complex(M, A, +1);
+  const complex::Curve C = complex::trace_equal_ratio_set(M, X, 8, 0.3);
   EXPECT_EQ(C.components, 1);
   EXPECT_EQ(C.branch_points, 0);
   EXPECT_EQ(C.loose_ends, 2);

@@ -7,7 +7,7 @@
 #include "complex/upoly.hpp"
 
 using namespace grasp;
-using namespace grasp::mf;
+using namespace grasp::complex;
 
 TEST(MfSmallLp, TentOptimumExact) {
   // max z: z <= s0, z <= 1 - s0, z <= 2 s1 + 1/4 -> z* = 1/2 at s0 = 1/2 (the third row allows it for s1 >= 1/8)

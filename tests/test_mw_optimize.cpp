@@ -208,17 +208,17 @@ TEST(MwOptimize, OptimumWithTwoFingersOnOneEdge) {
     if (g.fingers[j].edge == g.fingers[j + 1].edge) same = j;
   ASSERT_GE(same, 0);
   EXPECT_NE(g.fingers[same].s, g.fingers[same + 1].s);
-  const detail::FastPolygon F(P);
+  const optimizer::FastPolygon F(P);
   for (const Assignment& a : all_assignments(P.size())) {
     if (repeated_edge(a)) continue;
-    if (detail::mw::cheap_bound(F, a) < g.value) continue;
+    if (optimizer::mw::cheap_bound(F, a) < g.value) continue;
     for (int sigma : {1, -1}) {
-      const detail::mw::Problem pr = detail::mw::make_problem(F, a, sigma);
-      detail::mw::SolveOptions so;
-      const detail::mw::SolveResult res = detail::mw::solve(pr, detail::mw::Box{}, so);
-      detail::mw::Aff A, B;
-      detail::mw::dual_affine(pr, res.dual, A, B);
-      EXPECT_LT(detail::mw::dual_upper_bound(A, B, detail::mw::Box{}), g.value * (1 - 1e-6));
+      const optimizer::mw::Problem pr = optimizer::mw::make_problem(F, a, sigma);
+      optimizer::mw::SolveOptions so;
+      const optimizer::mw::SolveResult res = optimizer::mw::solve(pr, optimizer::mw::Box{}, so);
+      optimizer::mw::Aff A, B;
+      optimizer::mw::dual_affine(pr, res.dual, A, B);
+      EXPECT_LT(optimizer::mw::dual_upper_bound(A, B, optimizer::mw::Box{}), g.value * (1 - 1e-6));
     }
   }
 }
@@ -331,7 +331,7 @@ TEST(MwOptimize, DiscreteEqualsBruteForceFastEval) {
         for (std::size_t j = 0; j < n; ++j)
           if (arc >= start[j] && arc < start[j] + P.edge(j).len) cand[j].push_back((arc - start[j]) / P.edge(j).len);
       }
-      const detail::FastPolygon F(P);
+      const optimizer::FastPolygon F(P);
       double best = 0;
       for (const Assignment& a : all_assignments(n)) {
         const auto &c0 = cand[a.edges[0]], &c1 = cand[a.edges[1]], &c2 = cand[a.edges[2]], &c3 = cand[a.edges[3]];
@@ -339,9 +339,9 @@ TEST(MwOptimize, DiscreteEqualsBruteForceFastEval) {
           for (const Rational& s1 : c1)
             for (const Rational& s2 : c2)
               for (const Rational& s3 : c3) {
-                const std::array<detail::W3, 4> w{F.wrench(a.edges[0], to_double(s0)), F.wrench(a.edges[1], to_double(s1)),
+                const std::array<optimizer::W3, 4> w{F.wrench(a.edges[0], to_double(s0)), F.wrench(a.edges[1], to_double(s1)),
                                                   F.wrench(a.edges[2], to_double(s2)), F.wrench(a.edges[3], to_double(s3))};
-                best = std::max(best, detail::fast_mw(w));
+                best = std::max(best, optimizer::fast_mw(w));
               }
       }
       const OptimizeResult r = run(P, "discrete", K);

@@ -42,20 +42,20 @@ int parse_pattern(const std::string& p) {
   throw InputError(ErrorCode::BadOption, "--pattern must be + or -");
 }
 
-json aff_json(const mf::Aff<Rational>& f) {
+json aff_json(const complex::Aff<Rational>& f) {
   return json{{"coefficients", json::array({exact(f.c[0]), exact(f.c[1]), exact(f.c[2]), exact(f.c[3])})},
               {"constant", exact(f.c[4])}};
 }
 
-json q4_json(const mf::Q4& q) { return json::array({exact(q[0]), exact(q[1]), exact(q[2]), exact(q[3])}); }
+json q4_json(const complex::Q4& q) { return json::array({exact(q[0]), exact(q[1]), exact(q[2]), exact(q[3])}); }
 
-json halfspace_json(const mf::HalfSpace& h) {
+json halfspace_json(const complex::HalfSpace& h) {
   json j = aff_json(h.f);
-  j["kind"] = mf::hkind_name(h.kind);
-  if (h.kind == mf::HKind::Wall) {
+  j["kind"] = complex::hkind_name(h.kind);
+  if (h.kind == complex::HKind::Wall) {
     j["facet"] = h.index;
     j["between"] = json::array({h.v, h.w});
-  } else if (h.kind == mf::HKind::Closure) {
+  } else if (h.kind == complex::HKind::Closure) {
     j["facet"] = h.index;
   } else {
     j["finger"] = h.index;
@@ -65,7 +65,7 @@ json halfspace_json(const mf::HalfSpace& h) {
 
 namespace {
 
-json complex_json(const Polygon& P, const mf::CellComplex& X, bool faces) {
+json complex_json(const Polygon& P, const complex::CellComplex& X, bool faces) {
   json diagrams = json::array();
   for (const auto& F : X.diagrams) {
     json sites = json::array();
@@ -85,7 +85,7 @@ json complex_json(const Polygon& P, const mf::CellComplex& X, bool faces) {
       if (s.hidden || s.duplicate_of >= 0 || F.same_as[s.v] >= 0) hidden.push_back(s.v);
     }
     json fingers = json::array();
-    for (int k = 0; k < 3; ++k) fingers.push_back(mf::kOthers[F.facet][k]);
+    for (int k = 0; k < 3; ++k) fingers.push_back(complex::kOthers[F.facet][k]);
     diagrams.push_back(json{{"facet", F.facet},
                             {"fingers", fingers},
                             {"sign", F.sign},
@@ -98,7 +98,7 @@ json complex_json(const Polygon& P, const mf::CellComplex& X, bool faces) {
   }
   json cells = json::array();
   for (std::size_t c = 0; c < X.cells.size(); ++c) {
-    const mf::Cell& C = X.cells[c];
+    const complex::Cell& C = X.cells[c];
     json H = json::array();
     if (faces)
       for (int t : C.facets) H.push_back(halfspace_json(C.H[t]));
@@ -151,7 +151,7 @@ json complex_json(const Polygon& P, const mf::CellComplex& X, bool faces) {
   return out;
 }
 
-void complex_text(const mf::CellComplex& X, bool faces) {
+void complex_text(const complex::CellComplex& X, bool faces) {
   std::cout << "assignment " << X.A.edges[0] << "," << X.A.edges[1] << "," << X.A.edges[2] << "," << X.A.edges[3]
             << ", pattern " << (X.sigma > 0 ? "+" : "-") << (X.exact ? " (exact)" : " (surrogate-exact walls)") << "\n";
   if (X.P_empty) {
@@ -179,7 +179,7 @@ void complex_text(const mf::CellComplex& X, bool faces) {
   std::cout << "  LPs: " << X.lps << "\n";
 }
 
-std::string complex_svg(const mf::CellComplex& X) {
+std::string complex_svg(const complex::CellComplex& X) {
   const double W = 420, Hh = 420, pad = 30;
   std::ostringstream os;
   os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << 2 * (W + pad) + pad << "' height='"
@@ -189,9 +189,9 @@ std::string complex_svg(const mf::CellComplex& X) {
     const auto& F = X.diagrams[i];
     const double x0 = pad + (i % 2) * (W + pad), y0 = pad + 20 + (i / 2) * (Hh + pad + 20);
     // image of P
-    std::vector<svg::P2> img;
+    std::vector<P2> img;
     for (const auto& v : X.P_vertices) img.push_back({to_double(F.H[0](v)), to_double(F.H[1](v))});
-    img = svg::convex_hull(img);
+    img = convex_hull(img);
     double bx0 = 1e300, by0 = 1e300, bx1 = -1e300, by1 = -1e300;
     for (const auto& p : img) {
       bx0 = std::min(bx0, p[0]);
@@ -203,32 +203,32 @@ std::string complex_svg(const mf::CellComplex& X) {
     double span = std::max({bx1 - bx0, by1 - by0, 1e-12});
     const double cx = 0.5 * (bx0 + bx1), cy = 0.5 * (by0 + by1);
     span *= 1.3;
-    svg::View view{cx - span / 2, cy - span / 2, cx + span / 2, cy + span / 2, x0, y0, W, Hh};
-    os << "<text x='" << x0 << "' y='" << y0 - 6 << "'>facet " << i << " (fingers " << mf::kOthers[i][0] << ","
-       << mf::kOthers[i][1] << "," << mf::kOthers[i][2] << "), sgn " << (F.sign > 0 ? "+" : "-")
+    View view{cx - span / 2, cy - span / 2, cx + span / 2, cy + span / 2, x0, y0, W, Hh};
+    os << "<text x='" << x0 << "' y='" << y0 - 6 << "'>facet " << i << " (fingers " << complex::kOthers[i][0] << ","
+       << complex::kOthers[i][1] << "," << complex::kOthers[i][2] << "), sgn " << (F.sign > 0 ? "+" : "-")
        << "</text>\n";
     os << "<g><rect x='" << x0 << "' y='" << y0 << "' width='" << W << "' height='" << Hh
        << "' fill='none' stroke='#888'/>\n";
-    const std::vector<svg::P2> box{{view.wx0, view.wy0}, {view.wx1, view.wy0}, {view.wx1, view.wy1}, {view.wx0, view.wy1}};
+    const std::vector<P2> box{{view.wx0, view.wy0}, {view.wx1, view.wy0}, {view.wx1, view.wy1}, {view.wx0, view.wy1}};
     for (const auto& s : F.pd.sites) {
       if (s.hidden || s.duplicate_of >= 0) continue;
-      std::vector<svg::P2> cell = box;
+      std::vector<P2> cell = box;
       const double qx = to_double(s.x), qy = to_double(s.y), wt = to_double(s.weight);
       for (std::size_t w : s.neighbours) {
         const auto& t = F.pd.sites[w];
         // 2 H.q_u - |q_u|^2 + w_u >= 2 H.q_w - |q_w|^2 + w_w
         const double tx = to_double(t.x), ty = to_double(t.y), tw = to_double(t.weight);
-        cell = svg::clip(cell, 2 * (qx - tx), 2 * (qy - ty), -(qx * qx + qy * qy) + wt + (tx * tx + ty * ty) - tw);
+        cell = clip(cell, 2 * (qx - tx), 2 * (qy - ty), -(qx * qx + qy * qy) + wt + (tx * tx + ty * ty) - tw);
         if (cell.empty()) break;
       }
       if (cell.size() < 3) continue;
       const bool meets = std::binary_search(F.meets_P.begin(), F.meets_P.end(), s.v);
-      os << "<polygon points='" << view.points(cell) << "' fill='" << svg::color(s.v) << "' fill-opacity='"
+      os << "<polygon points='" << view.points(cell) << "' fill='" << color(s.v) << "' fill-opacity='"
          << (meets ? 0.9 : 0.35) << "' stroke='#333' stroke-width='0.6'/>\n";
       double mx = 0, my = 0;
       for (const auto& p : cell) mx += p[0], my += p[1];
-      svg::P2 c = view.map({mx / cell.size(), my / cell.size()});
-      os << "<text x='" << svg::num(c[0]) << "' y='" << svg::num(c[1]) << "' text-anchor='middle'>v" << s.v
+      P2 c = view.map({mx / cell.size(), my / cell.size()});
+      os << "<text x='" << num(c[0]) << "' y='" << num(c[1]) << "' text-anchor='middle'>v" << s.v
          << "</text>\n";
     }
     if (img.size() >= 3)
@@ -262,10 +262,10 @@ int run(const std::vector<std::string>& args) {
   const Assignment A = parse_edges(vm["edges"].as<std::string>(), P);
   const int sigma = parse_pattern(vm["pattern"].as<std::string>());
   const bool faces = vm.count("no-faces") == 0 || vm.count("svg") > 0;
-  const mf::MfPolygon M = mf::make_mf_polygon(P);
-  mf::ComplexOptions co;
+  const complex::MfPolygon M = complex::make_mf_polygon(P);
+  complex::ComplexOptions co;
   co.faces = faces;
-  const mf::CellComplex X = mf::build_complex(M, A, sigma, co);
+  const complex::CellComplex X = complex::build_complex(M, A, sigma, co);
   if (vm.count("svg")) write_file_atomic(vm["svg"].as<std::string>(), complex_svg(X));
   if (vm.count("json"))
     std::cout << complex_json(P, X, faces).dump(1) << "\n";

@@ -18,7 +18,7 @@ int parse_pattern(const std::string& p);
 
 namespace {
 
-json algebraic_json(const mf::Algebraic& a) {
+json algebraic_json(const complex::Algebraic& a) {
   json c = json::array();
   for (const auto& k : a.integer_coeffs()) c.push_back(k.get_str());
   return json{{"polynomial", c}, {"interval", json::array({exact(a.lo), exact(a.hi)})}, {"rational", a.is_rational}};
@@ -27,22 +27,22 @@ json algebraic_json(const mf::Algebraic& a) {
 struct AssignOpt {
   bool found = false;
   double value = 0;
-  mf::S4 s{};
+  complex::S4 s{};
 };
 
-AssignOpt assignment_optimum(const mf::MfPolygon& M, const Assignment& A, int sigma) {
+AssignOpt assignment_optimum(const complex::MfPolygon& M, const Assignment& A, int sigma) {
   AssignOpt o;
-  const auto D = mf::build_double(M, A);
-  auto t = mf::level_feasible(D, sigma, 0.0, {0.5, 0.5, 0.5, 0.5});
+  const auto D = complex::build_double(M, A);
+  auto t = complex::level_feasible(D, sigma, 0.0, {0.5, 0.5, 0.5, 0.5});
   if (!t.feasible) return o;
-  auto g = mf::solve_glfp(D, sigma, t.s, 1e-13);
+  auto g = complex::solve_glfp(D, sigma, t.s, 1e-13);
   o.found = g.found;
   o.value = g.value;
   o.s = g.s;
   return o;
 }
 
-std::string curve_svg(const mf::CellComplex& X, const mf::Curve& C, const AssignOpt& opt) {
+std::string curve_svg(const complex::CellComplex& X, const complex::Curve& C, const AssignOpt& opt) {
   const double W = 360, H = 360, pad = 40;
   std::ostringstream os;
   os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << 3 * (W + pad) + pad << "' height='" << H + 2 * pad + 30
@@ -50,48 +50,48 @@ std::string curve_svg(const mf::CellComplex& X, const mf::Curve& C, const Assign
   os << "<text x='" << pad << "' y='18'>equal-ratio set {s_alpha = s_beta = s_gamma = s_delta}: assignment "
      << X.A.edges[0] << "," << X.A.edges[1] << "," << X.A.edges[2] << "," << X.A.edges[3] << " pattern "
      << (X.sigma > 0 ? "+" : "-") << ": " << C.arcs.size() << " arcs, " << C.components << " component(s), k_max "
-     << svg::num(C.k_max) << (opt.found ? ", assignment optimum " + svg::num(opt.value) + " (red)" : "") << "</text>\n";
+     << num(C.k_max) << (opt.found ? ", assignment optimum " + num(opt.value) + " (red)" : "") << "</text>\n";
   const int panels[2][2] = {{0, 1}, {2, 3}};
   for (int p = 0; p < 2; ++p) {
     const double x0 = pad + p * (W + pad), y0 = pad + 20;
-    svg::View v{0, 0, 1, 1, x0, y0, W, H};
+    View v{0, 0, 1, 1, x0, y0, W, H};
     os << "<rect x='" << x0 << "' y='" << y0 << "' width='" << W << "' height='" << H
        << "' fill='none' stroke='#888'/>\n";
     os << "<text x='" << x0 << "' y='" << y0 + H + 16 << "'>s_" << panels[p][0] << " (right) vs s_" << panels[p][1]
        << " (up); grey: projection of P</text>\n";
-    std::vector<svg::P2> proj;
+    std::vector<P2> proj;
     for (const auto& q : X.P_vertices) proj.push_back({to_double(q[panels[p][0]]), to_double(q[panels[p][1]])});
-    proj = svg::convex_hull(proj);
+    proj = convex_hull(proj);
     if (proj.size() >= 3) os << "<polygon points='" << v.points(proj) << "' fill='#ddd' stroke='#aaa'/>\n";
     for (std::size_t a = 0; a < C.arcs.size(); ++a) {
-      std::vector<svg::P2> pts;
+      std::vector<P2> pts;
       for (const auto& smp : C.arcs[a].samples) pts.push_back({smp[1 + panels[p][0]], smp[1 + panels[p][1]]});
-      os << "<polyline points='" << v.points(pts) << "' fill='none' stroke='" << svg::color(C.component[a] * 7 + 3)
+      os << "<polyline points='" << v.points(pts) << "' fill='none' stroke='" << color(C.component[a] * 7 + 3)
          << "' stroke-width='2'/>\n";
     }
     if (opt.found) {
       auto q = v.map({opt.s[panels[p][0]], opt.s[panels[p][1]]});
-      os << "<circle cx='" << svg::num(q[0]) << "' cy='" << svg::num(q[1]) << "' r='4' fill='red'/>\n";
+      os << "<circle cx='" << num(q[0]) << "' cy='" << num(q[1]) << "' r='4' fill='red'/>\n";
     }
   }
   // k profile
   const double x0 = pad + 2 * (W + pad), y0 = pad + 20;
   double kmax = std::max(C.k_max, opt.value) * 1.05 + 1e-9;
-  svg::View v{0, 0, kmax, 1, x0, y0, W, H};
+  View v{0, 0, kmax, 1, x0, y0, W, H};
   os << "<rect x='" << x0 << "' y='" << y0 << "' width='" << W << "' height='" << H
      << "' fill='none' stroke='#888'/>\n<text x='" << x0 << "' y='" << y0 + H + 16
      << "'>s_j against the common value k (s_0..s_3: blue, orange, green, purple)</text>\n";
   const char* col[4] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd"};
   for (const auto& arc : C.arcs)
     for (int j = 0; j < 4; ++j) {
-      std::vector<svg::P2> pts;
+      std::vector<P2> pts;
       for (const auto& smp : arc.samples) pts.push_back({smp[0], smp[1 + j]});
       os << "<polyline points='" << v.points(pts) << "' fill='none' stroke='" << col[j] << "' stroke-width='1.5'/>\n";
     }
   if (opt.found) {
     auto a = v.map({opt.value, 0}), b = v.map({opt.value, 1});
-    os << "<line x1='" << svg::num(a[0]) << "' y1='" << svg::num(a[1]) << "' x2='" << svg::num(b[0]) << "' y2='"
-       << svg::num(b[1]) << "' stroke='red' stroke-dasharray='4,3'/>\n";
+    os << "<line x1='" << num(a[0]) << "' y1='" << num(a[1]) << "' x2='" << num(b[0]) << "' y2='"
+       << num(b[1]) << "' stroke='red' stroke-dasharray='4,3'/>\n";
   }
   os << "</svg>\n";
   return os.str();
@@ -115,10 +115,10 @@ int run(const std::vector<std::string>& args) {
   Polygon P = load(path, vm.count("json") > 0);
   const Assignment A = parse_edges(vm["edges"].as<std::string>(), P);
   const int sigma = parse_pattern(vm["pattern"].as<std::string>());
-  const mf::MfPolygon M = mf::make_mf_polygon(P);
-  const mf::CellComplex X = mf::build_complex(M, A, sigma);
+  const complex::MfPolygon M = complex::make_mf_polygon(P);
+  const complex::CellComplex X = complex::build_complex(M, A, sigma);
   const AssignOpt opt = assignment_optimum(M, A, sigma);
-  const mf::Curve C = mf::trace_equal_ratio_set(M, X, samples, opt.found ? opt.value : 1.0);
+  const complex::Curve C = complex::trace_equal_ratio_set(M, X, samples, opt.found ? opt.value : 1.0);
   bool opt_interior = opt.found;
   for (double v : opt.s) opt_interior = opt_interior && v > 1e-12 && v < 1 - 1e-12;
   if (vm.count("svg")) write_file_atomic(vm["svg"].as<std::string>(), curve_svg(X, C, opt));

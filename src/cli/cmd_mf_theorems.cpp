@@ -28,10 +28,10 @@ int run(const std::vector<std::string>& args) {
     Polygon P = load(path, true);
     OptimizeOptions o;
     o.metric = Metric::F;
-    detail::MfGlobalDetail g = detail::mf_global_detail(P, o);
-    const mf::MfPolygon M = mf::make_mf_polygon(P);
-    detail::MfExact e = g.optimum;
-    if (!g.exact && !g.candidates.empty()) e = detail::mf_exact_optimum(M, g.candidates.front());
+    optimizer::MfGlobalDetail g = optimizer::mf_global_detail(P, o);
+    const complex::MfPolygon M = complex::make_mf_polygon(P);
+    optimizer::MfExact e = g.optimum;
+    if (!g.exact && !g.candidates.empty()) e = optimizer::mf_exact_optimum(M, g.candidates.front());
     json j{{"file", path}, {"n", P.size()}, {"rational_normal", P.rational_normal()}, {"optimum", g.result.value}};
     if (!e.ok) {
       j["checked"] = false;
@@ -39,7 +39,7 @@ int run(const std::vector<std::string>& args) {
       all.push_back(j);
       continue;
     }
-    const detail::MfTheoryCheck t = detail::mf_theory_check(M, e);
+    const optimizer::MfTheoryCheck t = optimizer::mf_theory_check(M, e);
     failures += !(t.theorem5_ok && t.theorem6_ok);
     json act = json::array();
     for (const auto& a : t.active_vertices) act.push_back(a);

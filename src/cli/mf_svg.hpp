@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace grasp::cli::svg {
+namespace grasp::cli {
 
 using P2 = std::array<double, 2>;
 
@@ -77,4 +77,4 @@ struct View {
   }
 };
 
-}  // namespace grasp::cli::svg
+}  // namespace grasp::cli

@@ -7,7 +7,7 @@
 #include <cassert>
 #include <cstddef>
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 template <class T>
 struct Aff {
@@ -88,4 +88,4 @@ Aff<T> dot_const(const AffVec<T>& a, const V& w) {
   return a[0] * T(w[0]) + a[1] * T(w[1]) + a[2] * T(w[2]);
 }
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

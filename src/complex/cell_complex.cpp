@@ -9,7 +9,7 @@
 
 #include "complex/small_lp.hpp"
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 const char* hkind_name(HKind k) {
   switch (k) {
@@ -369,4 +369,4 @@ CellComplex build_complex(const MfPolygon& M, const Assignment& A, int sigma, co
   return X;
 }
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

@@ -16,7 +16,7 @@
 #include "complex/mf_data.hpp"
 #include "complex/power_diagram.hpp"
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 using Q4 = std::array<Rational, 4>;
 
@@ -99,4 +99,4 @@ std::vector<DDVertex> dd_vertices(const std::vector<Aff<Rational>>& H);
 // The box constraints in the order dd_vertices expects.
 std::vector<HalfSpace> box_halfspaces();
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

@@ -8,7 +8,7 @@
 #include <map>
 #include <numeric>
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 namespace {
 
@@ -465,4 +465,4 @@ Curve trace_equal_ratio_set(const MfPolygon& Mp, const CellComplex& X, int sampl
   return out;
 }
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

@@ -18,7 +18,7 @@
 #include "complex/cell_complex.hpp"
 #include "complex/upoly.hpp"
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 struct CurveArc {
   std::size_t cell = 0;
@@ -63,4 +63,4 @@ struct Curve {
 // sampling degenerate cells.
 Curve trace_equal_ratio_set(const MfPolygon& M, const CellComplex& X, int samples = 24, double k_hint = 1.0);
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 void level_rows(const AssignData<double>& D, int sigma, double k, const std::array<double, 4>& scale,
                 std::vector<Aff<double>>& rows) {
@@ -161,9 +161,9 @@ GlfpResult solve_glfp(const AssignData<double>& D, int sigma, const S4& s0, doub
   return r;
 }
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 double param_value(const std::vector<FRow>& rows, const S4& s) {
   double m = std::numeric_limits<double>::infinity();
@@ -219,4 +219,4 @@ GlfpResult solve_param_glfp(const std::vector<FRow>& rows, const S4& s0, double 
   return r;
 }
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

@@ -10,7 +10,7 @@
 #include "complex/mf_data.hpp"
 #include "complex/small_lp.hpp"
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 using S4 = std::array<double, 4>;
 
@@ -47,9 +47,9 @@ GlfpResult solve_glfp(const AssignData<double>& D, int sigma, const S4& s0, doub
 // A starting corner for the LP near s.
 std::array<int, 4> corner_near(const S4& s);
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 // A generic program: rows f_r(s; k) = p_r(s) + k q_r(s) >= 0 (ratio rows have q < 0
 // where they bind; rows with q = 0 are plain constraints, e.g. cell walls).
@@ -64,4 +64,4 @@ double param_value(const std::vector<FRow>& rows, const S4& s);
 GlfpResult solve_param_glfp(const std::vector<FRow>& rows, const S4& s0, double rel_acc, double above = 0,
                             int max_iter = 80);
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

@@ -7,7 +7,7 @@
 
 #include "complex/upoly.hpp"
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 MfPolygon make_mf_polygon(const Polygon& P, const Point* origin) {
   MfPolygon M;
@@ -239,4 +239,4 @@ CheapBound cheap_bound(const MfPolygon& M, const Assignment& A) {
   return b;
 }
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

@@ -19,7 +19,7 @@
 #include "grasp/optimize.hpp"
 #include "grasp/polygon.hpp"
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 inline const int kOthers[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
 
@@ -89,4 +89,4 @@ struct CheapBound {
 };
 CheapBound cheap_bound(const MfPolygon& M, const Assignment& A);
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

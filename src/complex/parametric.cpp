@@ -4,7 +4,7 @@
 
 #include "complex/small_lp.hpp"
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 namespace {
 
@@ -273,4 +273,4 @@ ParamOutcome solve_parametric(const std::vector<ParamRow>& rows, const std::vect
   return out;
 }
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

@@ -22,7 +22,7 @@
 #include "complex/affine.hpp"
 #include "complex/upoly.hpp"
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 struct ParamRow {
   Aff<Rational> p, q;  // f(s; k) = p(s) + k q(s)
@@ -43,4 +43,4 @@ struct ParamOutcome {
 ParamOutcome solve_parametric(const std::vector<ParamRow>& rows, const std::vector<Aff<Rational>>& positive,
                               double guess, const std::array<int, 5>* hint);
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

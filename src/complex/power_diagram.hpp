@@ -17,7 +17,7 @@
 
 #include "grasp/number.hpp"
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 struct PowerSite {
   std::size_t v = 0;            // adversary vertex 2j + e
@@ -40,4 +40,4 @@ struct PowerDiagram {
 // sites[k] = (x, y, weight); the result's sites are in the same order (v = k).
 PowerDiagram build_power_diagram(const std::vector<std::array<Rational, 3>>& sites);
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

@@ -9,7 +9,7 @@
 
 #include "complex/power_diagram.hpp"
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 namespace {
 using K = CGAL::Simple_cartesian<mpq_class>;
@@ -67,4 +67,4 @@ PowerDiagram build_power_diagram(const std::vector<std::array<Rational, 3>>& in)
   return D;
 }
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

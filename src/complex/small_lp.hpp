@@ -24,7 +24,7 @@
 #include "complex/affine.hpp"
 #include "grasp/number.hpp"
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 template <class T>
 struct LpNum;
@@ -300,4 +300,4 @@ class SmallLp {
   }
 };
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 void Poly::trim() {
   while (!c_.empty() && c_.back() == 0) c_.pop_back();
@@ -340,4 +340,4 @@ int compare(const Algebraic& a0, const Algebraic& b0) {
   throw std::runtime_error("compare: no separation");
 }
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

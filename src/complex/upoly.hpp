@@ -9,7 +9,7 @@
 
 #include "grasp/number.hpp"
 
-namespace grasp::mf {
+namespace grasp::complex {
 
 class Poly {
  public:
@@ -92,4 +92,4 @@ int compare(const Algebraic& a, const Algebraic& b);
 // The simplest rational (smallest denominator) in [a, b], a <= b.
 Rational simplest_rational(const Rational& a, const Rational& b);
 
-}  // namespace grasp::mf
+}  // namespace grasp::complex

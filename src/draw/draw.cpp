@@ -31,8 +31,8 @@ std::string xml_escape(const std::string& s) {
 
 namespace {
 
-using svg::attr;
-using svg::num;
+using draw::attr;
+using draw::num;
 using V3 = std::array<double, 3>;
 
 struct GraspStyle {
@@ -72,7 +72,7 @@ struct Evaluated {
 
 std::string panel_frame(double x, double y, double w, double h, const std::string& title) {
   return "<rect" + attr("x", x) + attr("y", y) + attr("width", w) + attr("height", h) +
-         " style=\"fill:none;stroke:#d0d0d0\"/>\n" + svg::text(x + 8, y + 18, title, "font-size:13px;font-weight:bold");
+         " style=\"fill:none;stroke:#d0d0d0\"/>\n" + draw::text(x + 8, y + 18, title, "font-size:13px;font-weight:bold");
 }
 
 // Panel 1: the polygon, its centroid, the fingers with their force arrows.
@@ -86,7 +86,7 @@ std::string polygon_panel(const Polygon& P, const std::vector<Evaluated>& ev, do
     minx = std::min(minx, x), maxx = std::max(maxx, x), miny = std::min(miny, y), maxy = std::max(maxy, y);
   }
   const double pad = 0.14 * std::max(maxx - minx, maxy - miny);
-  svg::Frame F(x0 + 10, y0 + 28, S - 20, S - 38, minx - pad, maxx + pad, miny - pad, maxy + pad, true);
+  draw::Frame F(x0 + 10, y0 + 28, S - 20, S - 38, minx - pad, maxx + pad, miny - pad, maxy + pad, true);
   std::string d;
   for (std::size_t i = 0; i < P.size(); ++i) {
     const Point& v = P.vertices()[i];
@@ -100,14 +100,14 @@ std::string polygon_panel(const Polygon& P, const std::vector<Evaluated>& ev, do
       double mx = (to_double(e.a.x) + to_double(e.b.x)) / 2, my = (to_double(e.a.y) + to_double(e.b.y)) / 2;
       // Outside the edge: against the inward normal (screen y is flipped).
       double X = F.X(mx) - 11 * e.unx, Y = F.Y(my) + 11 * e.uny + 4;
-      s += svg::text(X, Y, std::to_string(i), "font-size:10px;fill:#6a7a8a", "middle");
+      s += draw::text(X, Y, std::to_string(i), "font-size:10px;fill:#6a7a8a", "middle");
     }
   }
   const Point& c = P.centroid();
   const double cx = F.X(to_double(c.x)), cy = F.Y(to_double(c.y));
-  s += svg::circle(cx, cy, 3.5, "centroid", "fill:#ffffff;stroke:#c00000;stroke-width:1.5");
-  s += svg::line(cx - 6, cy, cx + 6, cy, "centroid-cross", "stroke:#c00000");
-  s += svg::line(cx, cy - 6, cx, cy + 6, "centroid-cross", "stroke:#c00000");
+  s += draw::circle(cx, cy, 3.5, "centroid", "fill:#ffffff;stroke:#c00000;stroke-width:1.5");
+  s += draw::line(cx - 6, cy, cx + 6, cy, "centroid-cross", "stroke:#c00000");
+  s += draw::line(cx, cy - 6, cx, cy + 6, "centroid-cross", "stroke:#c00000");
   const double arrow = 0.11 * S;
   for (std::size_t gi = 0; gi < ev.size(); ++gi) {
     const Evaluated& E = ev[gi];
@@ -120,7 +120,7 @@ std::string polygon_panel(const Polygon& P, const std::vector<Evaluated>& ev, do
       s += "<line class=\"force\"" + attr("x1", px) + attr("y1", py) + attr("x2", px + arrow * nx) +
            attr("y2", py + arrow * ny) + attr("style", std::string("stroke:") + st.color + ";stroke-width:1.6") +
            " marker-end=\"url(#" + marker_id(E.g->style) + ")\"/>\n";
-      s += svg::circle(px - (r + 1) * nx, py - (r + 1) * ny, r, "finger",
+      s += draw::circle(px - (r + 1) * nx, py - (r + 1) * ny, r, "finger",
                        std::string("fill:") + st.fill + ";stroke:" + st.stroke + ";stroke-width:1.2",
                        attr("data-grasp", std::to_string(gi)) + attr("data-finger", std::to_string(j)) +
                            attr("data-edge", std::to_string(E.g->fingers[j].edge)));
@@ -172,16 +172,16 @@ std::string wrench_panels(const Polygon& P, const std::vector<Evaluated>& ev, do
     for (const auto& sg : seg) grow(sg[0]), grow(sg[1]);
     const double ax = 1.25, at = std::max(std::fabs(tmin), std::fabs(tmax)) * 1.1 + 0.1;
     for (const V3& w : {V3{ax, 0, 0}, V3{-ax, 0, 0}, V3{0, ax, 0}, V3{0, -ax, 0}, V3{0, 0, at}, V3{0, 0, -at}}) grow(w);
-    svg::Frame F(x0 + 10, y0 + 28, S - 20, S - 38, minx, maxx, miny, maxy, true);
+    draw::Frame F(x0 + 10, y0 + 28, S - 20, S - 38, minx, maxx, miny, maxy, true);
     auto L = [&](const V3& a, const V3& b, const std::string& cls, const std::string& st) {
-      return svg::line(F.X(V.x(a)), F.Y(V.y(a)), F.X(V.x(b)), F.Y(V.y(b)), cls, st);
+      return draw::line(F.X(V.x(a)), F.Y(V.y(a)), F.X(V.x(b)), F.Y(V.y(b)), cls, st);
     };
     s += L(V3{-ax, 0, 0}, V3{ax, 0, 0}, "axis", "stroke:#b0b0b0");
     s += L(V3{0, -ax, 0}, V3{0, ax, 0}, "axis", "stroke:#b0b0b0");
     s += L(V3{0, 0, -at}, V3{0, 0, at}, "axis", "stroke:#b0b0b0");
-    s += svg::text(F.X(V.x(V3{ax, 0, 0})), F.Y(V.y(V3{ax, 0, 0})) + 12, "f_x", "font-size:11px;fill:#707070");
-    s += svg::text(F.X(V.x(V3{0, ax, 0})), F.Y(V.y(V3{0, ax, 0})) + 12, "f_y", "font-size:11px;fill:#707070");
-    s += svg::text(F.X(V.x(V3{0, 0, at})) + 4, F.Y(V.y(V3{0, 0, at})) + 4, "tau", "font-size:11px;fill:#707070");
+    s += draw::text(F.X(V.x(V3{ax, 0, 0})), F.Y(V.y(V3{ax, 0, 0})) + 12, "f_x", "font-size:11px;fill:#707070");
+    s += draw::text(F.X(V.x(V3{0, ax, 0})), F.Y(V.y(V3{0, ax, 0})) + 12, "f_y", "font-size:11px;fill:#707070");
+    s += draw::text(F.X(V.x(V3{0, 0, at})) + 4, F.Y(V.y(V3{0, 0, at})) + 4, "tau", "font-size:11px;fill:#707070");
     // The cylinder's equator, for depth.
     std::string d;
     for (int k = 0; k <= 72; ++k) {
@@ -199,30 +199,30 @@ std::string wrench_panels(const Polygon& P, const std::vector<Evaluated>& ev, do
         const V3 b{-kf * seg[i][1][0], -kf * seg[i][1][1], -kf * seg[i][1][2]};
         s += L(a, b, "mf-adversary", "stroke:#b03020;stroke-width:1.2;stroke-dasharray:4,3");
       }
-      s += svg::circle(F.X(0), F.Y(0), kw * F.kx, "mw-ball", "fill:#1f5fbf;fill-opacity:0.12;stroke:#1f5fbf");
+      s += draw::circle(F.X(0), F.Y(0), kw * F.kx, "mw-ball", "fill:#1f5fbf;fill-opacity:0.12;stroke:#1f5fbf");
     }
     for (const Evaluated& E : ev) {
       const GraspStyle st = style_of(E.g->style);
       for (const auto& t : tet) s += L(E.w[t[0]], E.w[t[1]], "tetrahedron-edge", std::string("stroke:") + st.color + ";stroke-width:1.3");
       for (int j = 0; j < 4; ++j)
-        s += svg::circle(F.X(V.x(E.w[j])), F.Y(V.y(E.w[j])), 3.5, "wrench", std::string("fill:") + st.fill + ";stroke:" + st.stroke);
+        s += draw::circle(F.X(V.x(E.w[j])), F.Y(V.y(E.w[j])), 3.5, "wrench", std::string("fill:") + st.fill + ";stroke:" + st.stroke);
     }
-    s += svg::circle(F.X(0), F.Y(0), 2, "origin", "fill:#000000");
+    s += draw::circle(F.X(0), F.Y(0), 2, "origin", "fill:#000000");
   }
 
   // (b) the force plane: normals on the unit circle, the tetrahedron's projection.
   {
     const double x0 = 0, y0 = S;
     s += panel_frame(x0, y0, S, S, "force plane (f_x, f_y); tau out of the page");
-    svg::Frame F(x0 + 10, y0 + 28, S - 20, S - 38, -1.3, 1.3, -1.3, 1.3, true);
-    s += svg::line(F.X(-1.25), F.Y(0), F.X(1.25), F.Y(0), "axis", "stroke:#b0b0b0");
-    s += svg::line(F.X(0), F.Y(-1.25), F.X(0), F.Y(1.25), "axis", "stroke:#b0b0b0");
-    s += svg::circle(F.X(0), F.Y(0), F.kx, "unit-circle", "fill:none;stroke:#c8c8c8;stroke-dasharray:3,3");
+    draw::Frame F(x0 + 10, y0 + 28, S - 20, S - 38, -1.3, 1.3, -1.3, 1.3, true);
+    s += draw::line(F.X(-1.25), F.Y(0), F.X(1.25), F.Y(0), "axis", "stroke:#b0b0b0");
+    s += draw::line(F.X(0), F.Y(-1.25), F.X(0), F.Y(1.25), "axis", "stroke:#b0b0b0");
+    s += draw::circle(F.X(0), F.Y(0), F.kx, "unit-circle", "fill:none;stroke:#c8c8c8;stroke-dasharray:3,3");
     // Parallel edges share a normal: one label "i,j" for them.
     std::vector<bool> labelled(n, false);
     for (std::size_t i = 0; i < n; ++i) {
       const Edge& e = P.edge(i);
-      s += svg::circle(F.X(e.unx), F.Y(e.uny), 2.5, "edge-normal", "fill:#7a7a7a");
+      s += draw::circle(F.X(e.unx), F.Y(e.uny), 2.5, "edge-normal", "fill:#7a7a7a");
       if (labelled[i]) continue;
       std::string label = std::to_string(i);
       for (std::size_t k = i + 1; k < n; ++k) {
@@ -232,21 +232,21 @@ std::string wrench_panels(const Polygon& P, const std::vector<Evaluated>& ev, do
           label += "," + std::to_string(k);
         }
       }
-      s += svg::text(F.X(1.12 * e.unx), F.Y(1.12 * e.uny) + 4, label, "font-size:10px;fill:#6a7a8a", "middle");
+      s += draw::text(F.X(1.12 * e.unx), F.Y(1.12 * e.uny) + 4, label, "font-size:10px;fill:#6a7a8a", "middle");
     }
     if (fc) {
       for (std::size_t i = 0; i < n; ++i) {
         const Edge& e = P.edge(i);
         const double X = F.X(-kf * e.unx), Y = F.Y(-kf * e.uny);
-        s += svg::line(X - 3, Y - 3, X + 3, Y + 3, "mf-adversary", "stroke:#b03020");
-        s += svg::line(X - 3, Y + 3, X + 3, Y - 3, "mf-adversary", "stroke:#b03020");
+        s += draw::line(X - 3, Y - 3, X + 3, Y + 3, "mf-adversary", "stroke:#b03020");
+        s += draw::line(X - 3, Y + 3, X + 3, Y - 3, "mf-adversary", "stroke:#b03020");
       }
-      s += svg::circle(F.X(0), F.Y(0), kw * F.kx, "mw-ball", "fill:#1f5fbf;fill-opacity:0.12;stroke:#1f5fbf");
+      s += draw::circle(F.X(0), F.Y(0), kw * F.kx, "mw-ball", "fill:#1f5fbf;fill-opacity:0.12;stroke:#1f5fbf");
     }
     for (const Evaluated& E : ev) {
       const GraspStyle st = style_of(E.g->style);
       for (const auto& t : tet)
-        s += svg::line(F.X(E.w[t[0]][0]), F.Y(E.w[t[0]][1]), F.X(E.w[t[1]][0]), F.Y(E.w[t[1]][1]), "tetrahedron-edge",
+        s += draw::line(F.X(E.w[t[0]][0]), F.Y(E.w[t[0]][1]), F.X(E.w[t[1]][0]), F.Y(E.w[t[1]][1]), "tetrahedron-edge",
                        std::string("stroke:") + st.color + ";stroke-opacity:0.6");
       for (int j = 0; j < 4; ++j)
         s += "<line class=\"force\"" + attr("x1", F.X(0)) + attr("y1", F.Y(0)) + attr("x2", F.X(E.w[j][0])) +
@@ -260,28 +260,28 @@ std::string wrench_panels(const Polygon& P, const std::vector<Evaluated>& ev, do
     const double x0 = S, y0 = S;
     s += panel_frame(x0, y0, S, S, "torque axis: angle of n (deg) vs tau");
     const double pad = 0.08 * (tmax - tmin) + 0.05;
-    svg::Frame F(x0 + 40, y0 + 28, S - 55, S - 60, -180, 180, tmin - pad, tmax + pad, false);
-    s += svg::line(F.X(-180), F.Y(0), F.X(180), F.Y(0), "axis", "stroke:#b0b0b0");
+    draw::Frame F(x0 + 40, y0 + 28, S - 55, S - 60, -180, 180, tmin - pad, tmax + pad, false);
+    s += draw::line(F.X(-180), F.Y(0), F.X(180), F.Y(0), "axis", "stroke:#b0b0b0");
     for (int a = -180; a <= 180; a += 90) {
-      s += svg::line(F.X(a), F.Y(tmin - pad), F.X(a), F.Y(tmin - pad) + 4, "tick", "stroke:#808080");
-      s += svg::text(F.X(a), F.Y(tmin - pad) + 16, std::to_string(a), "font-size:10px;fill:#707070", "middle");
+      s += draw::line(F.X(a), F.Y(tmin - pad), F.X(a), F.Y(tmin - pad) + 4, "tick", "stroke:#808080");
+      s += draw::text(F.X(a), F.Y(tmin - pad) + 16, std::to_string(a), "font-size:10px;fill:#707070", "middle");
     }
-    for (double t : {tmin, 0.0, tmax}) s += svg::text(F.X(-180) - 4, F.Y(t) + 4, svg::fmt(t, 2), "font-size:10px;fill:#707070", "end");
+    for (double t : {tmin, 0.0, tmax}) s += draw::text(F.X(-180) - 4, F.Y(t) + 4, draw::fmt(t, 2), "font-size:10px;fill:#707070", "end");
     for (std::size_t i = 0; i < n; ++i) {
       const Edge& e = P.edge(i);
       const double a = std::atan2(e.uny, e.unx) * 180 / M_PI;
-      s += svg::line(F.X(a), F.Y(e.l), F.X(a), F.Y(e.u), "wrench-segment", "stroke:#7a7a7a;stroke-width:2");
-      s += svg::text(F.X(a), F.Y(e.u) - 4, std::to_string(i), "font-size:10px;fill:#6a7a8a", "middle");
+      s += draw::line(F.X(a), F.Y(e.l), F.X(a), F.Y(e.u), "wrench-segment", "stroke:#7a7a7a;stroke-width:2");
+      s += draw::text(F.X(a), F.Y(e.u) - 4, std::to_string(i), "font-size:10px;fill:#6a7a8a", "middle");
     }
     if (fc) {
-      s += svg::line(F.X(-180), F.Y(kw), F.X(180), F.Y(kw), "mw-ball-extent", "stroke:#1f5fbf;stroke-dasharray:4,3");
-      s += svg::line(F.X(-180), F.Y(-kw), F.X(180), F.Y(-kw), "mw-ball-extent", "stroke:#1f5fbf;stroke-dasharray:4,3");
+      s += draw::line(F.X(-180), F.Y(kw), F.X(180), F.Y(kw), "mw-ball-extent", "stroke:#1f5fbf;stroke-dasharray:4,3");
+      s += draw::line(F.X(-180), F.Y(-kw), F.X(180), F.Y(-kw), "mw-ball-extent", "stroke:#1f5fbf;stroke-dasharray:4,3");
     }
     for (const Evaluated& E : ev) {
       const GraspStyle st = style_of(E.g->style);
       for (int j = 0; j < 4; ++j) {
         const double a = std::atan2(E.w[j][1], E.w[j][0]) * 180 / M_PI;
-        s += svg::circle(F.X(a), F.Y(E.w[j][2]), 4, "wrench", std::string("fill:") + st.fill + ";stroke:" + st.stroke);
+        s += draw::circle(F.X(a), F.Y(E.w[j][2]), 4, "wrench", std::string("fill:") + st.fill + ";stroke:" + st.stroke);
       }
     }
   }
@@ -302,30 +302,30 @@ std::string draw_svg(const Polygon& P, const std::vector<DrawnGrasp>& grasps, co
   const double W = o.wrench_space ? 2 * S : S;
   const double legend = 12 + 16.0 * static_cast<double>(1 + ev.size() + (o.wrench_space ? 1 : 0));
   const double H = (o.wrench_space ? 2 * S : S) + legend;
-  std::string s = svg::header(W, H);
+  std::string s = draw::header(W, H);
   s += defs();
   s += polygon_panel(P, ev, 0, 0, S, o);
   if (o.wrench_space) s += wrench_panels(P, ev, S);
   // Legend.
   double y = (o.wrench_space ? 2 * S : S) + 16;
   s += "<g class=\"legend\">\n";
-  s += svg::text(8, y, std::to_string(P.size()) + "-gon; centroid (red) is the torque origin; rho = " +
-                           svg::fmt(P.rho_double(), 4) + (P.rational_normal() ? "; rational-normal" : ""),
+  s += draw::text(8, y, std::to_string(P.size()) + "-gon; centroid (red) is the torque origin; rho = " +
+                           draw::fmt(P.rho_double(), 4) + (P.rational_normal() ? "; rational-normal" : ""),
                  "font-size:11px;fill:#404040");
   for (const Evaluated& E : ev) {
     y += 16;
     const GraspStyle st = style_of(E.g->style);
     std::string t = (E.g->label.empty() ? std::string("grasp") : E.g->label) + " (" + st.name + " fingers): ";
     if (E.q.closure.force_closure)
-      t += "M_w = " + svg::fmt(mw_of(E)) + ", M_f = " + svg::fmt(mf_of(E));
+      t += "M_w = " + draw::fmt(mw_of(E)) + ", M_f = " + draw::fmt(mf_of(E));
     else
       t += "not force closure (M_w = M_f = 0)";
-    s += svg::circle(14, y - 4, 5, "legend-finger", std::string("fill:") + st.fill + ";stroke:" + st.stroke);
-    s += svg::text(26, y, t, "font-size:12px");
+    s += draw::circle(14, y - 4, 5, "legend-finger", std::string("fill:") + st.fill + ";stroke:" + st.stroke);
+    s += draw::text(26, y, t, "font-size:12px");
   }
   if (o.wrench_space) {
     y += 16;
-    s += svg::text(8, y,
+    s += draw::text(8, y,
                    ev.empty() || !ev[0].q.closure.force_closure
                        ? "wrench segments W(e) in gray"
                        : "wrench segments W(e) gray; blue: ball of radius M_w; red dashed: -W(P) scaled by M_f (first grasp)",
@@ -346,14 +346,14 @@ std::string histogram_svg(const std::vector<double>& values, const HistogramOpti
   }
   const int maxc = std::max(1, *std::max_element(count.begin(), count.end()));
   const double W = 520, H = 320, L = 50, R = 20, T = 40, B = 50;
-  std::string s = svg::header(W, H);
-  s += svg::text(W / 2, 22, o.title, "font-size:14px;font-weight:bold", "middle");
-  svg::Frame F(L, T, W - L - R, H - T - B, 0, 1, 0, maxc, false);
+  std::string s = draw::header(W, H);
+  s += draw::text(W / 2, 22, o.title, "font-size:14px;font-weight:bold", "middle");
+  draw::Frame F(L, T, W - L - R, H - T - B, 0, 1, 0, maxc, false);
   if (o.band_lo >= 0 && o.band_hi > o.band_lo) {
     s += "<rect class=\"band\"" + attr("x", F.X(o.band_lo)) + attr("y", F.Y(maxc)) +
          attr("width", F.X(o.band_hi) - F.X(o.band_lo)) + attr("height", F.Y(0) - F.Y(maxc)) +
          " style=\"fill:#f3d9a0;fill-opacity:0.5\"/>\n";
-    s += svg::text((F.X(o.band_lo) + F.X(o.band_hi)) / 2, F.Y(maxc) - 4, o.band_label, "font-size:10px;fill:#806020", "middle");
+    s += draw::text((F.X(o.band_lo) + F.X(o.band_hi)) / 2, F.Y(maxc) - 4, o.band_label, "font-size:10px;fill:#806020", "middle");
   }
   for (int b = 0; b < bins; ++b) {
     const double x0 = F.X(static_cast<double>(b) / bins), x1 = F.X(static_cast<double>(b + 1) / bins);
@@ -362,16 +362,16 @@ std::string histogram_svg(const std::vector<double>& values, const HistogramOpti
          attr("height", F.Y(0) - F.Y(c)) + attr("data-count", std::to_string(c)) +
          " style=\"fill:#4a78b0;stroke:#2a4870\"/>\n";
   }
-  s += svg::line(F.X(0), F.Y(0), F.X(1), F.Y(0), "axis", "stroke:#000000");
-  s += svg::line(F.X(0), F.Y(0), F.X(0), F.Y(maxc), "axis", "stroke:#000000");
+  s += draw::line(F.X(0), F.Y(0), F.X(1), F.Y(0), "axis", "stroke:#000000");
+  s += draw::line(F.X(0), F.Y(0), F.X(0), F.Y(maxc), "axis", "stroke:#000000");
   for (int k = 0; k <= 4; ++k) {
     const double x = k / 4.0;
-    s += svg::line(F.X(x), F.Y(0), F.X(x), F.Y(0) + 4, "tick", "stroke:#000000");
-    s += svg::text(F.X(x), F.Y(0) + 16, std::to_string(25 * k) + "%", "font-size:11px", "middle");
+    s += draw::line(F.X(x), F.Y(0), F.X(x), F.Y(0) + 4, "tick", "stroke:#000000");
+    s += draw::text(F.X(x), F.Y(0) + 16, std::to_string(25 * k) + "%", "font-size:11px", "middle");
   }
   const int step = std::max(1, maxc / 5);
-  for (int c = 0; c <= maxc; c += step) s += svg::text(F.X(0) - 6, F.Y(c) + 4, std::to_string(c), "font-size:11px", "end");
-  s += svg::text(W / 2, H - 12, o.xlabel + " (" + std::to_string(values.size()) + " polygons)", "font-size:12px", "middle");
+  for (int c = 0; c <= maxc; c += step) s += draw::text(F.X(0) - 6, F.Y(c) + 4, std::to_string(c), "font-size:11px", "end");
+  s += draw::text(W / 2, H - 12, o.xlabel + " (" + std::to_string(values.size()) + " polygons)", "font-size:12px", "middle");
   s += "</svg>\n";
   return s;
 }

@@ -7,7 +7,7 @@
 
 #include "grasp/draw.hpp"
 
-namespace grasp::svg {
+namespace grasp::draw {
 
 // A coordinate or length with two decimals ("0" for non-finite values, never "nan").
 inline std::string num(double v) {
@@ -78,4 +78,4 @@ struct Frame {
   double Y(double y) const { return oy + (maxy - y) * ky; }
 };
 
-}  // namespace grasp::svg
+}  // namespace grasp::draw

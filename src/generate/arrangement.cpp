@@ -11,7 +11,7 @@
 #include <map>
 #include <stdexcept>
 
-namespace grasp::detail {
+namespace grasp::generate {
 
 namespace {
 using K = CGAL::Simple_cartesian<mpq_class>;
@@ -60,4 +60,4 @@ PlanarMap segment_arrangement(const std::vector<Segment>& segments) {
   return out;
 }
 
-}  // namespace grasp::detail
+}  // namespace grasp::generate

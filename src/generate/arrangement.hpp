@@ -7,7 +7,7 @@
 
 #include "grasp/polygon.hpp"
 
-namespace grasp::detail {
+namespace grasp::generate {
 
 struct Segment {
   Point a, b;
@@ -26,4 +26,4 @@ struct PlanarMap {
 
 PlanarMap segment_arrangement(const std::vector<Segment>& segments);
 
-}  // namespace grasp::detail
+}  // namespace grasp::generate

@@ -114,7 +114,7 @@ std::vector<RandomLine> draw_lines(const GenerateOptions& o) {
 }
 
 // The line clipped to [0, box]^2: P + t d for t in [t0, t1].
-detail::Segment clip(const RandomLine& l, long box) {
+generate::Segment clip(const RandomLine& l, long box) {
   bool first = true;
   Rational t0, t1;
   auto axis = [&](long p, long d) {
@@ -128,14 +128,14 @@ detail::Segment clip(const RandomLine& l, long box) {
   axis(l.px, l.dx);
   axis(l.py, l.dy);
   auto at = [&](const Rational& t) { return Point{l.px + t * l.dx, l.py + t * l.dy}; };
-  return detail::Segment{at(t0), at(t1)};
+  return generate::Segment{at(t0), at(t1)};
 }
 
 using HalfEdge = std::pair<std::size_t, std::size_t>;
 
 class Grower {
  public:
-  Grower(const detail::PlanarMap& map) : map_(map) {
+  Grower(const generate::PlanarMap& map) : map_(map) {
     for (std::size_t f = 0; f < map.faces.size(); ++f) {
       const auto& c = map.faces[f];
       for (std::size_t k = 0; k < c.size(); ++k) owner_[{c[k], c[(k + 1) % c.size()]}] = f;
@@ -191,7 +191,7 @@ class Grower {
   }
 
  private:
-  const detail::PlanarMap& map_;
+  const generate::PlanarMap& map_;
   std::map<HalfEdge, std::size_t> owner_;
 
   std::vector<HalfEdge> halfedges(std::size_t f) const {
@@ -243,9 +243,9 @@ GenerateResult generate_polygons(const GenerateOptions& o) {
 
   GenerateResult r;
   r.lines = draw_lines(o);
-  std::vector<detail::Segment> segs;
+  std::vector<generate::Segment> segs;
   for (const auto& l : r.lines) segs.push_back(clip(l, o.box));
-  const detail::PlanarMap map = detail::segment_arrangement(segs);
+  const generate::PlanarMap map = generate::segment_arrangement(segs);
   r.arrangement_vertices = map.vertices.size();
   r.arrangement_edges = map.edges;
   r.bounded_faces = map.faces.size();

@@ -9,7 +9,7 @@
 
 #include "grasp/polygon.hpp"
 
-namespace grasp::detail {
+namespace grasp::optimizer {
 
 using W3 = std::array<double, 3>;
 
@@ -87,4 +87,4 @@ inline double fast_mf(const std::array<W3, 4>& w, const std::vector<W3>& adversa
   return m;
 }
 
-}  // namespace grasp::detail
+}  // namespace grasp::optimizer

@@ -3,7 +3,7 @@
 
 #include "grasp/optimize.hpp"
 
-namespace grasp::detail {
+namespace grasp::optimizer {
 
 // M_w (issue 3): src/optimize/mw_*.cpp
 OptimizeResult optimize_mw_discrete(const Polygon& poly, const OptimizeOptions& o);
@@ -20,4 +20,4 @@ OptimizeResult optimize_mf_complex(const Polygon& poly, const OptimizeOptions& o
 // then s), sign_pattern, active_facets, fingers_at_vertices.
 void finish_result(const Polygon& poly, const OptimizeOptions& o, OptimizeResult& r);
 
-}  // namespace grasp::detail
+}  // namespace grasp::optimizer

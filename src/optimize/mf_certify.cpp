@@ -16,7 +16,7 @@
 #include "optimize/internal.hpp"
 #include "optimize/mf_internal.hpp"
 
-namespace grasp::detail {
+namespace grasp::optimizer {
 
 namespace {
 
@@ -24,16 +24,16 @@ using Box = std::array<Rational, 4>;
 
 struct Prover {
   const Polygon& P;
-  const mf::MfPolygon& M;
+  const complex::MfPolygon& M;
   const Assignment& A;
   int sigma;
   Rational k;
   double kd;
   unsigned long prec;
-  const mf::AssignData<double>& D;
-  const mf::AssignData<Rational>* E;            // exact data (rational-normal), else null
-  std::array<mf::FacetCross, 4> X;              // for the interval check
-  std::array<mf::Aff<Rational>, 4> det;
+  const complex::AssignData<double>& D;
+  const complex::AssignData<Rational>* E;            // exact data (rational-normal), else null
+  std::array<complex::FacetCross, 4> X;              // for the interval check
+  std::array<complex::Aff<Rational>, 4> det;
   bool have_cross = false;
   std::size_t leaves = 0, splits = 0;
 
@@ -42,16 +42,16 @@ struct Prover {
   // Rigorous max over the box of g for the given weights; true when < 0.
   bool verify(const std::vector<ProofNode::Weight>& wts, const Box& lo, const Box& hi) {
     if (M.rational_normal) {
-      mf::Aff<Rational> g;
+      complex::Aff<Rational> g;
       for (const auto& w : wts) {
-        const Rational sg(mf::facet_sign(sigma, w.facet));
+        const Rational sg(complex::facet_sign(sigma, w.facet));
         g += (E->det[w.facet] + E->Kw[w.facet][w.vertex] * k) * (sg * w.weight);
       }
       return g.max_over_box(lo, hi) < 0;
     }
     if (!have_cross) {
-      X = mf::facet_crosses(M, A);
-      const auto Ed = mf::build_exact(M, A, false);
+      X = complex::facet_crosses(M, A);
+      const auto Ed = complex::build_exact(M, A, false);
       det = Ed.det;
       have_cross = true;
     }
@@ -61,11 +61,11 @@ struct Prover {
     for (auto& x : g) x = Interval(0L, prec);
     const Interval kk(k, prec);
     for (const auto& w : wts) {
-      const mf::FacetCross& f = X[w.facet];
+      const complex::FacetCross& f = X[w.facet];
       const std::size_t v = w.vertex;
       const Interval Lv = P.length(v / 2, prec);
       const Row& rv = M.vrow[v];
-      const Interval coef(Rational(mf::facet_sign(sigma, w.facet)) * w.weight, prec);
+      const Interval coef(Rational(complex::facet_sign(sigma, w.facet)) * w.weight, prec);
       for (int c = 0; c < 5; ++c) {
         Interval kw(0L, prec);
         for (int q = 0; q < 3; ++q) {
@@ -90,12 +90,12 @@ struct Prover {
       hid[j] = to_double(hi[j]);
       mid[j] = 0.5 * (lod[j] + hid[j]);
     }
-    const std::array<double, 4> sc = mf::facet_scales(D, sigma, mid);
-    std::vector<mf::Aff<double>> rows;
-    mf::level_rows(D, sigma, kd, sc, rows);
+    const std::array<double, 4> sc = complex::facet_scales(D, sigma, mid);
+    std::vector<complex::Aff<double>> rows;
+    complex::level_rows(D, sigma, kd, sc, rows);
     const int m = static_cast<int>(rows.size());
-    auto lp = mf::SmallLp<double>::solve(rows, lod, hid, mf::corner_near(mid));
-    const bool float_ok = lp.status == mf::LpStatus::Optimal && lp.z < 0;
+    auto lp = complex::SmallLp<double>::solve(rows, lod, hid, complex::corner_near(mid));
+    const bool float_ok = lp.status == complex::LpStatus::Optimal && lp.z < 0;
     if (float_ok) {
       std::vector<ProofNode::Weight> wts;
       for (int c = 0; c < 5; ++c) {
@@ -109,13 +109,13 @@ struct Prover {
     if (M.rational_normal) {
       // exact LP at level k, warm-started from the float basis
       const std::size_t n4 = 4 * nv();
-      std::vector<mf::Aff<Rational>> er(n4);
+      std::vector<complex::Aff<Rational>> er(n4);
       for (int i = 0; i < 4; ++i) {
-        const Rational sg(mf::facet_sign(sigma, i));
+        const Rational sg(complex::facet_sign(sigma, i));
         for (std::size_t v = 0; v < nv(); ++v) er[i * nv() + v] = (E->det[i] + E->Kw[i][v] * k) * sg;
       }
-      auto el = mf::SmallLp<Rational>::solve(er, lo, hi, mf::corner_near(mid), lp.status == mf::LpStatus::Optimal ? &lp.basis : nullptr, false, Rational(0), 5000);
-      if (el.status == mf::LpStatus::Optimal && el.z < 0) {
+      auto el = complex::SmallLp<Rational>::solve(er, lo, hi, complex::corner_near(mid), lp.status == complex::LpStatus::Optimal ? &lp.basis : nullptr, false, Rational(0), 5000);
+      if (el.status == complex::LpStatus::Optimal && el.z < 0) {
         std::vector<ProofNode::Weight> ew;
         for (int c = 0; c < 5; ++c) {
           const int q = el.basis[c];
@@ -162,7 +162,7 @@ struct Prover {
 
 }  // namespace
 
-void mf_certificates(const Polygon& P, const mf::MfPolygon& M, const OptimizeOptions& o, OptimizeResult& r) {
+void mf_certificates(const Polygon& P, const complex::MfPolygon& M, const OptimizeOptions& o, OptimizeResult& r) {
   r.certificates.clear();
   if (!r.found) return;
   const Rational hi = r.quality.mf.upper_rational();
@@ -175,10 +175,10 @@ void mf_certificates(const Polygon& P, const mf::MfPolygon& M, const OptimizeOpt
   const double kd = to_double(k);
   std::size_t listed = 0, failed = 0, leaves = 0, splits = 0;
   for (const Assignment& A : all_assignments(P.size())) {
-    if (mf::cheap_bound(M, A).value() < kd * (1 - 1e-6)) continue;  // refuted by the cheap bound
-    const mf::AssignData<double> D = mf::build_double(M, A);
-    std::unique_ptr<mf::AssignData<Rational>> E;
-    if (M.rational_normal) E = std::make_unique<mf::AssignData<Rational>>(mf::build_exact(M, A));
+    if (complex::cheap_bound(M, A).value() < kd * (1 - 1e-6)) continue;  // refuted by the cheap bound
+    const complex::AssignData<double> D = complex::build_double(M, A);
+    std::unique_ptr<complex::AssignData<Rational>> E;
+    if (M.rational_normal) E = std::make_unique<complex::AssignData<Rational>>(complex::build_exact(M, A));
     for (int sigma : {+1, -1}) {
       Prover pr{P, M, A, sigma, k, kd, o.precision, D, E.get(), {}, {}, false, 0, 0};
       auto proof = pr.prove({0, 0, 0, 0}, {1, 1, 1, 1}, 0);
@@ -200,4 +200,4 @@ void mf_certificates(const Polygon& P, const mf::MfPolygon& M, const OptimizeOpt
                       " assignment/pattern(s) could not be refuted at level hi + epsilon");
 }
 
-}  // namespace grasp::detail
+}  // namespace grasp::optimizer

@@ -7,7 +7,7 @@
 
 #include "grasp/optimize.hpp"
 
-namespace grasp::detail {
+namespace grasp::optimizer {
 
 // A float finger parameter as an exact rational: snapped to 0 or 1 within 1e-13,
 // else the double itself (exact binary fraction).
@@ -36,4 +36,4 @@ struct Stopwatch {
   }
 };
 
-}  // namespace grasp::detail
+}  // namespace grasp::optimizer

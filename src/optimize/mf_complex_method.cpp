@@ -19,7 +19,7 @@
 #include "optimize/mf_common.hpp"
 #include "optimize/mf_internal.hpp"
 
-namespace grasp::detail {
+namespace grasp::optimizer {
 
 namespace {
 
@@ -27,28 +27,28 @@ struct CellCand {
   Assignment A;
   int sigma = 0;
   std::array<std::size_t, 4> label{};
-  std::vector<mf::HalfSpace> walls;
+  std::vector<complex::HalfSpace> walls;
   double value = 0;
   std::array<double, 4> s{};
   std::array<int, 5> basis{};
 };
 
-mf::Aff<double> to_d(const mf::Aff<Rational>& f) {
-  mf::Aff<double> d;
+complex::Aff<double> to_d(const complex::Aff<Rational>& f) {
+  complex::Aff<double> d;
   for (int k = 0; k < 5; ++k) d.c[k] = to_double(f.c[k]);
   return d;
 }
 
 // rows of a cell: the four ratio rows sgn_i (det_i + k Kw_{i,q_i}), then the walls
 template <class Rows, class Conv>
-void cell_rows(const mf::AssignData<Rational>& E, int sigma, const std::array<std::size_t, 4>& label,
-               const std::vector<mf::HalfSpace>& walls, Rows& out, Conv conv) {
+void cell_rows(const complex::AssignData<Rational>& E, int sigma, const std::array<std::size_t, 4>& label,
+               const std::vector<complex::HalfSpace>& walls, Rows& out, Conv conv) {
   out.clear();
   for (int i = 0; i < 4; ++i) {
-    const Rational sg(mf::facet_sign(sigma, i));
+    const Rational sg(complex::facet_sign(sigma, i));
     out.push_back({conv(E.det[i] * sg), conv(E.Kw[i][label[i]] * sg)});
   }
-  for (const auto& w : walls) out.push_back({conv(w.f), conv(mf::Aff<Rational>())});
+  for (const auto& w : walls) out.push_back({conv(w.f), conv(complex::Aff<Rational>())});
 }
 
 }  // namespace
@@ -56,11 +56,11 @@ void cell_rows(const mf::AssignData<Rational>& E, int sigma, const std::array<st
 OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
   Stopwatch sw;
   OptimizeResult r;
-  const mf::MfPolygon M = mf::make_mf_polygon(P);
+  const complex::MfPolygon M = complex::make_mf_polygon(P);
   const bool exact_mode = P.rational_normal();
   const auto all = all_assignments(P.size());
   std::vector<double> bound(all.size());
-  for (std::size_t a = 0; a < all.size(); ++a) bound[a] = mf::cheap_bound(M, all[a]).value();
+  for (std::size_t a = 0; a < all.size(); ++a) bound[a] = complex::cheap_bound(M, all[a]).value();
   std::vector<std::size_t> order(all.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return bound[x] > bound[y]; });
@@ -68,8 +68,8 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
   double inc = 0;
   std::vector<CellCand> cands;
   std::size_t pruned = 0, lps = 0, complexes = 0, cells = 0;
-  const mf::S4 center{0.5, 0.5, 0.5, 0.5};
-  mf::ComplexOptions co;
+  const complex::S4 center{0.5, 0.5, 0.5, 0.5};
+  complex::ComplexOptions co;
   co.faces = false;
   for (std::size_t oi = 0; oi < order.size(); ++oi) {
     const std::size_t a = order[oi];
@@ -79,30 +79,30 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
       break;
     }
     const Assignment& A = all[a];
-    const mf::AssignData<double> D = mf::build_double(M, A);
+    const complex::AssignData<double> D = complex::build_double(M, A);
     bool built = false;
-    for (int sigma : mf::search_patterns(A)) {
+    for (int sigma : complex::search_patterns(A)) {
       if (inc > 0) {
         ++lps;
-        if (!mf::level_feasible(D, sigma, level, center).feasible) continue;
+        if (!complex::level_feasible(D, sigma, level, center).feasible) continue;
       }
-      const mf::CellComplex X = mf::build_complex(M, A, sigma, co);
+      const complex::CellComplex X = complex::build_complex(M, A, sigma, co);
       lps += X.lps;
       ++complexes;
       built = true;
       if (X.P_empty) continue;
-      const mf::AssignData<Rational> E = mf::build_exact(M, A);
-      for (const mf::Cell& c : X.cells) {
+      const complex::AssignData<Rational> E = complex::build_exact(M, A);
+      for (const complex::Cell& c : X.cells) {
         ++cells;
-        std::vector<mf::HalfSpace> walls;
+        std::vector<complex::HalfSpace> walls;
         for (const auto& h : c.H)
-          if (h.kind == mf::HKind::Wall) walls.push_back(h);
-        std::vector<mf::FRow> rows;
+          if (h.kind == complex::HKind::Wall) walls.push_back(h);
+        std::vector<complex::FRow> rows;
         cell_rows(E, sigma, c.label, walls, rows, to_d);
-        mf::S4 s0;
+        complex::S4 s0;
         for (int j = 0; j < 4; ++j) s0[j] = to_double(c.interior[j]);
         const double lvl = exact_mode ? inc * (1 - tie) : inc * (1 + rel);
-        mf::GlfpResult g = mf::solve_param_glfp(rows, s0, rel, lvl);
+        complex::GlfpResult g = complex::solve_param_glfp(rows, s0, rel, lvl);
         lps += g.lps;
         if (!g.found || g.value < lvl) continue;
         cands.push_back(CellCand{A, sigma, c.label, walls, g.value, g.s, g.last_lp.basis});
@@ -125,22 +125,22 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
   r.fingers = fingers_from(cands.front().A, cands.front().s);
   if (exact_mode) {
     bool have = false;
-    mf::ParamOutcome best;
+    complex::ParamOutcome best;
     Assignment bestA;
     std::size_t failed = 0;
     for (const auto& c : cands) {
       if (c.value < inc * (1 - 1e-9)) break;
-      const mf::AssignData<Rational> E = mf::build_exact(M, c.A);
-      std::vector<mf::ParamRow> rows;
-      cell_rows(E, c.sigma, c.label, c.walls, rows, [](const mf::Aff<Rational>& f) { return f; });
-      std::vector<mf::Aff<Rational>> positive;
+      const complex::AssignData<Rational> E = complex::build_exact(M, c.A);
+      std::vector<complex::ParamRow> rows;
+      cell_rows(E, c.sigma, c.label, c.walls, rows, [](const complex::Aff<Rational>& f) { return f; });
+      std::vector<complex::Aff<Rational>> positive;
       for (int i = 0; i < 4; ++i) positive.push_back(rows[i].p);
-      mf::ParamOutcome po = mf::solve_parametric(rows, positive, c.value, &c.basis);
+      complex::ParamOutcome po = complex::solve_parametric(rows, positive, c.value, &c.basis);
       if (!po.ok) {
         ++failed;
         continue;
       }
-      if (!have || mf::compare(po.root, best.root) > 0) {
+      if (!have || complex::compare(po.root, best.root) > 0) {
         best = po;
         bestA = c.A;
         have = true;
@@ -161,4 +161,4 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
   return r;
 }
 
-}  // namespace grasp::detail
+}  // namespace grasp::optimizer

@@ -11,13 +11,13 @@
 #include "optimize/internal.hpp"
 #include "optimize/mf_common.hpp"
 
-namespace grasp::detail {
+namespace grasp::optimizer {
 
 namespace {
 
 // The paper's quick check: do the (distinct) edge normals positively span the plane?
-bool normals_span(const mf::MfPolygon& M, const Assignment& A) {
-  return mf::cheap_bound(M, A).force > 0;
+bool normals_span(const complex::MfPolygon& M, const Assignment& A) {
+  return complex::cheap_bound(M, A).force > 0;
 }
 
 }  // namespace
@@ -25,7 +25,7 @@ bool normals_span(const mf::MfPolygon& M, const Assignment& A) {
 OptimizeResult optimize_mf_discrete(const Polygon& P, const OptimizeOptions& o) {
   Stopwatch sw;
   OptimizeResult r;
-  const mf::MfPolygon M = mf::make_mf_polygon(P);
+  const complex::MfPolygon M = complex::make_mf_polygon(P);
   const FastPolygon F(P);
   const std::size_t n = P.size();
   // candidate s per edge: the vertices (s = 0, 1) and the K points by arc length
@@ -96,4 +96,4 @@ OptimizeResult optimize_mf_discrete(const Polygon& P, const OptimizeOptions& o) 
   return r;
 }
 
-}  // namespace grasp::detail
+}  // namespace grasp::optimizer

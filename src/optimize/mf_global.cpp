@@ -19,30 +19,30 @@
 #include "optimize/mf_common.hpp"
 #include "optimize/mf_internal.hpp"
 
-namespace grasp::detail {
+namespace grasp::optimizer {
 
-MfExact mf_exact_optimum(const mf::MfPolygon& M, const MfCandidate& c) {
+MfExact mf_exact_optimum(const complex::MfPolygon& M, const MfCandidate& c) {
   MfExact e;
   e.A = c.A;
   e.sigma = c.sigma;
-  const mf::AssignData<Rational> D = mf::build_exact(M, c.A);
+  const complex::AssignData<Rational> D = complex::build_exact(M, c.A);
   const std::size_t nv = 2 * M.n;
-  std::vector<mf::ParamRow> rows(4 * nv);
-  std::vector<mf::Aff<Rational>> positive(4);
+  std::vector<complex::ParamRow> rows(4 * nv);
+  std::vector<complex::Aff<Rational>> positive(4);
   for (int i = 0; i < 4; ++i) {
-    const Rational sg(mf::facet_sign(c.sigma, i));
+    const Rational sg(complex::facet_sign(c.sigma, i));
     positive[i] = D.det[i] * sg;
     for (std::size_t v = 0; v < nv; ++v) {
       rows[i * nv + v].p = positive[i];
       rows[i * nv + v].q = D.Kw[i][v] * sg;
     }
   }
-  e.param = mf::solve_parametric(rows, positive, c.value, &c.basis);
+  e.param = complex::solve_parametric(rows, positive, c.value, &c.basis);
   e.ok = e.param.ok;
   return e;
 }
 
-void set_algebraic(OptimizeResult& r, const mf::Algebraic& root) {
+void set_algebraic(OptimizeResult& r, const complex::Algebraic& root) {
   r.has_algebraic = true;
   r.algebraic_coeffs = root.integer_coeffs();
   if (root.is_rational) {
@@ -56,7 +56,7 @@ void set_algebraic(OptimizeResult& r, const mf::Algebraic& root) {
   }
 }
 
-MfTheoryCheck mf_theory_check(const mf::MfPolygon& M, const MfExact& e) {
+MfTheoryCheck mf_theory_check(const complex::MfPolygon& M, const MfExact& e) {
   MfTheoryCheck t;
   const int m = static_cast<int>(8 * M.n);
   const std::size_t nv = 2 * M.n;
@@ -71,7 +71,7 @@ MfTheoryCheck mf_theory_check(const mf::MfPolygon& M, const MfExact& e) {
   }
   std::sort(t.fingers_at_vertices.begin(), t.fingers_at_vertices.end());
   t.interior = t.fingers_at_vertices.empty();
-  const mf::AssignData<Rational> E = mf::build_exact(M, e.A);
+  const complex::AssignData<Rational> E = complex::build_exact(M, e.A);
   for (int i = 0; i < 4; ++i) {
     const auto& act = t.active_vertices[i];
     if (!act.empty()) ++t.active_facet_count;
@@ -96,11 +96,11 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
   Stopwatch sw;
   MfGlobalDetail out;
   OptimizeResult& r = out.result;
-  const mf::MfPolygon M = mf::make_mf_polygon(P, origin);
+  const complex::MfPolygon M = complex::make_mf_polygon(P, origin);
   const bool exact_mode = P.rational_normal();
   const auto all = all_assignments(P.size());
   std::vector<double> bound(all.size());
-  for (std::size_t a = 0; a < all.size(); ++a) bound[a] = mf::cheap_bound(M, all[a]).value();
+  for (std::size_t a = 0; a < all.size(); ++a) bound[a] = complex::cheap_bound(M, all[a]).value();
   std::vector<std::size_t> order(all.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return bound[x] > bound[y]; });
@@ -112,7 +112,7 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
   MfCandidate best;
   std::vector<MfCandidate> cands;
   std::size_t lps = 0, pruned = 0;
-  const mf::S4 center{0.5, 0.5, 0.5, 0.5};
+  const complex::S4 center{0.5, 0.5, 0.5, 0.5};
   for (std::size_t oi = 0; oi < order.size(); ++oi) {
     const std::size_t a = order[oi];
     // prune below this level: the incumbent (plus the accuracy), or in exact mode
@@ -123,13 +123,13 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
       break;
     }
     const Assignment& A = all[a];
-    const mf::AssignData<double> D = mf::build_double(M, A);
+    const complex::AssignData<double> D = complex::build_double(M, A);
     bool solved = false;
-    for (int sigma : mf::search_patterns(A)) {
-      mf::LevelTest t = mf::level_feasible(D, sigma, level, center);
+    for (int sigma : complex::search_patterns(A)) {
+      complex::LevelTest t = complex::level_feasible(D, sigma, level, center);
       ++lps;
       if (!t.feasible) continue;
-      mf::GlfpResult g = mf::solve_glfp(D, sigma, t.s, rel);
+      complex::GlfpResult g = complex::solve_glfp(D, sigma, t.s, rel);
       lps += g.lps;
       if (!g.found) continue;
       solved = true;
@@ -170,7 +170,7 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
         ++failed;
         continue;
       }
-      if (!have || mf::compare(e.param.root, out.optimum.param.root) > 0) {
+      if (!have || complex::compare(e.param.root, out.optimum.param.root) > 0) {
         out.optimum = e;
         have = true;
       }
@@ -205,4 +205,4 @@ OptimizeResult optimize_mf_global(const Polygon& P, const OptimizeOptions& o) {
   return mf_global_detail(P, o).result;
 }
 
-}  // namespace grasp::detail
+}  // namespace grasp::optimizer

@@ -11,7 +11,7 @@
 #include "complex/parametric.hpp"
 #include "grasp/optimize.hpp"
 
-namespace grasp::detail {
+namespace grasp::optimizer {
 
 // One assignment and pattern solved by the float GLFP.
 struct MfCandidate {
@@ -27,7 +27,7 @@ struct MfExact {
   bool ok = false;
   Assignment A;
   int sigma = 0;
-  mf::ParamOutcome param;  // root, basis, point, active constraints (row = i * 2n + v)
+  complex::ParamOutcome param;  // root, basis, point, active constraints (row = i * 2n + v)
 };
 
 struct MfGlobalDetail {
@@ -42,13 +42,13 @@ struct MfGlobalDetail {
 MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, const Point* origin = nullptr);
 
 // The exact optimum of one assignment and pattern from a float solution.
-MfExact mf_exact_optimum(const mf::MfPolygon& M, const MfCandidate& c);
+MfExact mf_exact_optimum(const complex::MfPolygon& M, const MfCandidate& c);
 
 // Fills result.has_algebraic / algebraic_coeffs / iso_lo / iso_hi from a root.
-void set_algebraic(OptimizeResult& r, const mf::Algebraic& root);
+void set_algebraic(OptimizeResult& r, const complex::Algebraic& root);
 
 // Certificate data (docs/CERTIFICATE.md, docs/MF.md) for the result's fingers.
-void mf_certificates(const Polygon& P, const mf::MfPolygon& M, const OptimizeOptions& o, OptimizeResult& r);
+void mf_certificates(const Polygon& P, const complex::MfPolygon& M, const OptimizeOptions& o, OptimizeResult& r);
 
 // Theorems 5 and 6 at an exact optimum: where the optimum lies.
 struct MfTheoryCheck {
@@ -61,6 +61,6 @@ struct MfTheoryCheck {
   bool theorem6_ok = false;          // on the boundary of P or on the skeleton of C
   std::string text;
 };
-MfTheoryCheck mf_theory_check(const mf::MfPolygon& M, const MfExact& e);
+MfTheoryCheck mf_theory_check(const complex::MfPolygon& M, const MfExact& e);
 
-}  // namespace grasp::detail
+}  // namespace grasp::optimizer

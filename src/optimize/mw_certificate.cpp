@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace grasp::detail::mw {
+namespace grasp::optimizer::mw {
 namespace {
 
 Rational floor_q(const Rational& q) {
@@ -336,4 +336,4 @@ std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const
   return pr.node(lo, hi, max_depth);
 }
 
-}  // namespace grasp::detail::mw
+}  // namespace grasp::optimizer::mw

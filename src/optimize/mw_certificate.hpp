@@ -8,7 +8,7 @@
 #include "grasp/optimize.hpp"
 #include "optimize/mw_problem.hpp"
 
-namespace grasp::detail::mw {
+namespace grasp::optimizer::mw {
 
 // The simplest rational within 2^-bits of s, clamped to [0, 1] (0 and 1 stay exact).
 Rational rational_s(double s, int bits = 56);
@@ -53,4 +53,4 @@ struct ProveStats {
 std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, double Kd,
                                  int max_depth, ProveStats& st, Vec4* better = nullptr);
 
-}  // namespace grasp::detail::mw
+}  // namespace grasp::optimizer::mw

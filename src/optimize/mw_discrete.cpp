@@ -17,7 +17,7 @@
 #include "optimize/internal.hpp"
 #include "optimize/mw_problem.hpp"
 
-namespace grasp::detail {
+namespace grasp::optimizer {
 
 namespace {
 
@@ -154,4 +154,4 @@ OptimizeResult optimize_mw_discrete(const Polygon& poly, const OptimizeOptions& 
   return r;
 }
 
-}  // namespace grasp::detail
+}  // namespace grasp::optimizer

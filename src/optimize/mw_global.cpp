@@ -20,7 +20,7 @@
 #include "optimize/mw_certificate.hpp"
 #include "optimize/mw_problem.hpp"
 
-namespace grasp::detail {
+namespace grasp::optimizer {
 
 namespace {
 
@@ -191,4 +191,4 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   return r;
 }
 
-}  // namespace grasp::detail
+}  // namespace grasp::optimizer

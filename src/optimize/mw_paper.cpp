@@ -38,7 +38,7 @@
 #include "optimize/mw_certificate.hpp"
 #include "optimize/mw_problem.hpp"
 
-namespace grasp::detail {
+namespace grasp::optimizer {
 namespace {
 
 using namespace mw;
@@ -535,4 +535,4 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
   return r;
 }
 
-}  // namespace grasp::detail
+}  // namespace grasp::optimizer

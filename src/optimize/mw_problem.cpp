@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace grasp::detail::mw {
+namespace grasp::optimizer::mw {
 
 namespace {
 
@@ -276,4 +276,4 @@ int most_tied_candidate(const FastPolygon& F, const std::vector<NearOptimum>& ne
   return ties;
 }
 
-}  // namespace grasp::detail::mw
+}  // namespace grasp::optimizer::mw

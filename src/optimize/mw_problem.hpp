@@ -15,7 +15,7 @@
 #include "grasp/optimize.hpp"
 #include "optimize/fast_eval.hpp"
 
-namespace grasp::detail::mw {
+namespace grasp::optimizer::mw {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Facet i is opposite finger i; its fingers in increasing order.
@@ -205,4 +205,4 @@ bool gauss_solve(int n, double (&A)[R][R + 1]) {
   return true;
 }
 
-}  // namespace grasp::detail::mw
+}  // namespace grasp::optimizer::mw

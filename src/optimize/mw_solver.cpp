@@ -19,7 +19,7 @@
 
 #include "optimize/mw_problem.hpp"
 
-namespace grasp::detail::mw {
+namespace grasp::optimizer::mw {
 namespace {
 
 struct Point5 {
@@ -552,4 +552,4 @@ SolveResult solve(const Problem& p, const Box& box, const SolveOptions& o) {
   return r;
 }
 
-}  // namespace grasp::detail::mw
+}  // namespace grasp::optimizer::mw

@@ -14,18 +14,18 @@ std::vector<Assignment> all_assignments(std::size_t n) {
 
 OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
   if (o.metric == Metric::W) {
-    if (o.method == "discrete") return detail::optimize_mw_discrete(poly, o);
-    if (o.method == "paper") return detail::optimize_mw_paper(poly, o);
-    if (o.method == "global") return detail::optimize_mw_global(poly, o);
+    if (o.method == "discrete") return optimizer::optimize_mw_discrete(poly, o);
+    if (o.method == "paper") return optimizer::optimize_mw_paper(poly, o);
+    if (o.method == "global") return optimizer::optimize_mw_global(poly, o);
     throw InputError(ErrorCode::BadOption, "unknown method '" + o.method + "' for --metric w (discrete, paper, global)");
   }
-  if (o.method == "discrete") return detail::optimize_mf_discrete(poly, o);
-  if (o.method == "global") return detail::optimize_mf_global(poly, o);
-  if (o.method == "complex") return detail::optimize_mf_complex(poly, o);
+  if (o.method == "discrete") return optimizer::optimize_mf_discrete(poly, o);
+  if (o.method == "global") return optimizer::optimize_mf_global(poly, o);
+  if (o.method == "complex") return optimizer::optimize_mf_complex(poly, o);
   throw InputError(ErrorCode::BadOption, "unknown method '" + o.method + "' for --metric f (discrete, global, complex)");
 }
 
-namespace detail {
+namespace optimizer {
 
 void finish_result(const Polygon& poly, const OptimizeOptions& o, OptimizeResult& r) {
   r.metric = o.metric;
@@ -53,5 +53,5 @@ void finish_result(const Polygon& poly, const OptimizeOptions& o, OptimizeResult
   if (o.metric == Metric::W) r.type = static_cast<int>(r.active_facets.size());
 }
 
-}  // namespace detail
+}  // namespace optimizer
 }  // namespace grasp
