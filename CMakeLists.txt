@@ -15,8 +15,14 @@ option(GRASP_EXPENSIVE_CHECKS "Check expensive postconditions (CGAL style)" OFF)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GRASP_GMP REQUIRED IMPORTED_TARGET gmp gmpxx)
 pkg_check_modules(GRASP_MPFR REQUIRED IMPORTED_TARGET mpfr)
+# MPFI has no pkg-config file on Debian: an imported target of our own.
 find_library(MPFI_LIBRARY mpfi REQUIRED)
 find_path(MPFI_INCLUDE_DIR mpfi.h REQUIRED)
+if(NOT TARGET grasp_mpfi)
+  add_library(grasp_mpfi UNKNOWN IMPORTED)
+  set_target_properties(grasp_mpfi PROPERTIES IMPORTED_LOCATION "${MPFI_LIBRARY}"
+                                              INTERFACE_INCLUDE_DIRECTORIES "${MPFI_INCLUDE_DIR}")
+endif()
 find_package(CGAL 5.5 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -24,49 +30,34 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_compile_options(-Wall -Wextra)
 # CGAL's assertions stay on in Release unless NDEBUG-style flags say otherwise.
 
-# ---- kernel: numbers, polygon, wrenches, predicates, grasp quality ----------
-add_library(grasp_kernel STATIC
-  src/kernel/number.cpp
-  src/kernel/interval.cpp
-  src/kernel/polygon.cpp
-  src/kernel/polygon_io.cpp
-  src/kernel/simple_cgal.cpp
-  src/kernel/predicates.cpp
-  src/kernel/grasp.cpp
-)
-target_include_directories(grasp_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${MPFI_INCLUDE_DIR}
-                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(grasp_kernel PUBLIC PkgConfig::GRASP_GMP PkgConfig::GRASP_MPFR ${MPFI_LIBRARY}
-                                   PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
-if(GRASP_EXPENSIVE_CHECKS)
-  target_compile_definitions(grasp_kernel PUBLIC GRASP_EXPENSIVE_CHECKS=1)
-endif()
+# ---- the layers (docs/ARCHITECTURE.md), each a library in its folder ------------
+# Public headers live in include/grasp/, each owned by the target that implements it.
+set(GRASP_PUBLIC_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+add_subdirectory(src/kernel)      # grasp_kernel: numbers, intervals, polygon, grasp evaluation
+add_subdirectory(src/complex)     # grasp_complex: the M_f machinery and the cell complex
+add_subdirectory(src/optimize)    # grasp_optimize: optimizers, certificate writers, result JSON
+add_subdirectory(src/draw)        # grasp_draw: SVG pictures
+add_subdirectory(src/generate)    # grasp_generate: data sets
+add_subdirectory(src/experiment)  # grasp_experiment: the paper's study
+add_subdirectory(certify)         # grasp_certify: the independent checker
 
-# ---- the rest of the layers --------------------------------------------------
-set(GRASP_SUBDIRS src/metrics src/optimize src/complex src/generate src/experiment src/draw)
-foreach(d ${GRASP_SUBDIRS})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
-    add_subdirectory(${d})
-  endif()
-endforeach()
-add_subdirectory(certify)
+# The whole library in one target (grasp::grasp); the checker stays separate.
+add_library(grasp_all INTERFACE)
+target_link_libraries(grasp_all INTERFACE grasp_kernel grasp_complex grasp_optimize grasp_draw grasp_generate
+                                          grasp_experiment)
+add_library(grasp::grasp ALIAS grasp_all)
+add_library(grasp::certify ALIAS grasp_certify)
 
-# ---- the command-line tool ---------------------------------------------------
+# ---- the command-line tool: public headers only -------------------------------
 file(GLOB GRASP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(grasp ${GRASP_CLI_SOURCES})
-target_include_directories(grasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(grasp PRIVATE grasp_kernel Boost::program_options nlohmann_json::nlohmann_json)
-foreach(lib ${GRASP_CLI_LIBS})
-  target_link_libraries(grasp PRIVATE ${lib})
-endforeach()
-if(TARGET grasp_certify)
-  target_link_libraries(grasp PRIVATE grasp_certify)
-endif()
+target_include_directories(grasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
+target_link_libraries(grasp PRIVATE grasp::grasp grasp::certify Boost::program_options nlohmann_json::nlohmann_json)
 
 if(GRASP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(GRASP_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(GRASP_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

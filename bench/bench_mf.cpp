@@ -5,7 +5,7 @@
 
 #include <map>
 
-#include "complex/cell_complex.hpp"
+#include "grasp/mf.hpp"
 #include "grasp/optimize.hpp"
 #include "polygons.hpp"
 

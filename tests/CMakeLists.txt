@@ -3,7 +3,7 @@ include(GoogleTest)
 file(GLOB GRASP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(grasp_tests ${GRASP_TEST_SOURCES})
 # CGAL is used by one test translation unit only (the convex-hull cross-check).
-target_link_libraries(grasp_tests PRIVATE grasp_kernel ${GRASP_CLI_LIBS} grasp_certify nlohmann_json::nlohmann_json
+target_link_libraries(grasp_tests PRIVATE grasp::grasp grasp::certify nlohmann_json::nlohmann_json
                                           CGAL::CGAL GTest::gtest_main)
 target_include_directories(grasp_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/bench)
 target_compile_definitions(grasp_tests PRIVATE

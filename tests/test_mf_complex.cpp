@@ -1,7 +1,9 @@
 // The M_f cell complex (issue 4): structure checks and the degenerate cases.
 #include <gtest/gtest.h>
 
-#include "complex/cell_complex.hpp"
+#include "complex/mf_data.hpp"
+#include "grasp/mf.hpp"
+#include "grasp/optimize.hpp"
 #include "mf_test_polygons.hpp"
 
 using namespace grasp;

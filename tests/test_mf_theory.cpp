@@ -2,7 +2,7 @@
 // every dataset polygon (and more), and the equal-ratio set of the §3 conjecture.
 #include <gtest/gtest.h>
 
-#include "complex/curve.hpp"
+#include "grasp/mf.hpp"
 #include "complex/small_lp.hpp"
 #include "mf_test_polygons.hpp"
 #include "optimize/mf_internal.hpp"

@@ -2,9 +2,9 @@
 // power diagrams. Expected values derived by hand in the comments.
 #include <gtest/gtest.h>
 
-#include "complex/power_diagram.hpp"
+#include "grasp/mf.hpp"
 #include "complex/small_lp.hpp"
-#include "complex/upoly.hpp"
+#include "grasp/algebraic.hpp"
 
 using namespace grasp;
 using namespace grasp::complex;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "grasp/assignment.hpp"
 #include "grasp/grasp.hpp"
 #include "grasp/number.hpp"
 #include "grasp/polygon.hpp"
@@ -16,35 +17,6 @@ namespace grasp {
 
 enum class Metric { W, F };
 inline const char* metric_name(Metric m) { return m == Metric::W ? "w" : "f"; }
-
-// The edges of the four fingers, non-decreasing, each edge at most twice (three
-// fingers on one edge are never force closure: their wrenches are collinear).
-struct Assignment {
-  std::array<std::size_t, 4> edges{};
-};
-inline bool operator==(const Assignment& a, const Assignment& b) { return a.edges == b.edges; }
-
-// Every canonical assignment of an n-gon, in lexicographic order, without storing
-// them: f(assignment) is called for each.
-template <class F>
-void for_each_assignment(std::size_t n, F&& f) {
-  Assignment a;
-  for (std::size_t p = 0; p < n; ++p)
-    for (std::size_t q = p; q < n; ++q)
-      for (std::size_t r = q; r < n; ++r)
-        for (std::size_t s = r; s < n; ++s) {
-          if (p == r || q == s) continue;  // an edge three times
-          a.edges = {p, q, r, s};
-          f(a);
-        }
-}
-// Their number: C(n, 4) + n C(n-1, 2) + C(n, 2) (four edges; one twice; two twice).
-inline std::size_t assignment_count(std::size_t n) {
-  if (n < 2) return 0;
-  const std::size_t c4 = n < 4 ? 0 : n * (n - 1) * (n - 2) * (n - 3) / 24;
-  const std::size_t c1 = n < 3 ? 0 : n * ((n - 1) * (n - 2) / 2);
-  return c4 + c1 + n * (n - 1) / 2;
-}
 
 // The same, stored (for n = 100: 4.4 million assignments, 140 MB).
 std::vector<Assignment> all_assignments(std::size_t n);
@@ -113,6 +85,41 @@ struct OptimizeResult {
 
   std::vector<std::string> notes;  // free-form remarks for the human output
 };
+
+// The float optimum of one assignment and sign pattern: the per-assignment solver
+// of --method global (M_w: the quasi-concave solver; M_f: the generalized
+// linear-fractional program), over the whole box [0,1]^4. A float search value,
+// not a certified one; found = false when no grasp of the assignment is force
+// closure with this pattern.
+struct AssignmentOptimum {
+  bool found = false;
+  double value = 0;           // float
+  std::array<double, 4> s{};  // float finger parameters, in the assignment's order
+};
+AssignmentOptimum optimize_assignment(const Polygon& poly, Metric metric, const Assignment& a, int sigma);
+
+// The paper's Theorems 5 and 6 checked at the M_f optimum (grasp mf-theorems): the
+// optimum lies on the boundary of P (a finger at a vertex) or on the skeleton of
+// the cell complex C; if it is interior, all four facet ratios are equal. The
+// active set is exact for the polygon when it is rational-normal, otherwise for the
+// surrogate data (edge lengths rounded within 2^-50, docs/MF.md).
+struct MfTheoremCheck {
+  double optimum = 0;                   // float M_f of the global optimum
+  bool checked = false;                 // false: no exact active set was available
+  bool exact_for_polygon = false;       // true: rational-normal; false: the surrogate
+  Assignment assignment;
+  int sigma = 0;
+  std::vector<Integer> polynomial;      // the exact optimum's integer polynomial
+  bool rational = false;                // the exact optimum is rational
+  bool interior = false;                // no finger at a vertex
+  std::vector<int> fingers_at_vertices;
+  std::array<std::vector<std::size_t>, 4> active_vertices;  // per facet, the active adversary vertices
+  int active_facets = 0;
+  bool on_skeleton = false;
+  bool theorem5 = false, theorem6 = false;
+  std::string text;                     // one line for humans
+};
+MfTheoremCheck check_mf_theorems(const Polygon& poly);
 
 // Dispatches on options.metric and options.method; throws InputError(BadOption)
 // for an unknown method.

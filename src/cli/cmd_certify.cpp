@@ -2,7 +2,7 @@
 // certify/ (docs/CERTIFICATE.md). Exit 0 certified, 1 rejected, 2 unreadable/malformed.
 #include <iostream>
 
-#include "cli/cli.hpp"
+#include "cli.hpp"
 #include "grasp/certify.hpp"
 
 namespace grasp::cli {

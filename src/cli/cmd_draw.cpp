@@ -2,7 +2,7 @@
 //                 [--wrench-space] -o FILE.svg
 #include <iostream>
 
-#include "cli/cli.hpp"
+#include "cli.hpp"
 #include "grasp/draw.hpp"
 #include "grasp/error.hpp"
 #include "grasp/optimize.hpp"

@@ -1,7 +1,7 @@
 // grasp eval POLY --finger i:s (x4) [--json] [--precision BITS]
 #include <iostream>
 
-#include "cli/cli.hpp"
+#include "cli.hpp"
 #include "grasp/error.hpp"
 
 namespace grasp::cli {

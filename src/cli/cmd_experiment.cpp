@@ -6,7 +6,7 @@
 #include <sstream>
 #include <thread>
 
-#include "cli/cli.hpp"
+#include "cli.hpp"
 #include "grasp/error.hpp"
 #include "grasp/experiment.hpp"
 

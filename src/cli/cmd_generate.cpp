@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "cli/cli.hpp"
+#include "cli.hpp"
 #include "grasp/error.hpp"
 #include "grasp/generate.hpp"
 

@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cli/cli.hpp"
+#include "cli.hpp"
 #include "grasp/error.hpp"
 #include "grasp/generate.hpp"
 

@@ -1,7 +1,7 @@
 // grasp info POLY [--json]
 #include <iostream>
 
-#include "cli/cli.hpp"
+#include "cli.hpp"
 
 namespace grasp::cli {
 namespace {

@@ -6,9 +6,9 @@
 #include <iostream>
 #include <sstream>
 
-#include "cli/cli.hpp"
-#include "cli/mf_svg.hpp"
-#include "complex/cell_complex.hpp"
+#include "cli.hpp"
+#include "mf_svg.hpp"
+#include "grasp/mf.hpp"
 #include "grasp/error.hpp"
 
 namespace grasp::cli {

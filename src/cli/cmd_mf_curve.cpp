@@ -5,10 +5,9 @@
 #include <iostream>
 #include <sstream>
 
-#include "cli/cli.hpp"
-#include "cli/mf_svg.hpp"
-#include "complex/curve.hpp"
-#include "complex/glfp.hpp"
+#include "cli.hpp"
+#include "mf_svg.hpp"
+#include "grasp/mf.hpp"
 #include "grasp/error.hpp"
 
 namespace grasp::cli {
@@ -24,25 +23,7 @@ json algebraic_json(const complex::Algebraic& a) {
   return json{{"polynomial", c}, {"interval", json::array({exact(a.lo), exact(a.hi)})}, {"rational", a.is_rational}};
 }
 
-struct AssignOpt {
-  bool found = false;
-  double value = 0;
-  complex::S4 s{};
-};
-
-AssignOpt assignment_optimum(const complex::MfPolygon& M, const Assignment& A, int sigma) {
-  AssignOpt o;
-  const auto D = complex::build_double(M, A);
-  auto t = complex::level_feasible(D, sigma, 0.0, {0.5, 0.5, 0.5, 0.5});
-  if (!t.feasible) return o;
-  auto g = complex::solve_glfp(D, sigma, t.s, 1e-13);
-  o.found = g.found;
-  o.value = g.value;
-  o.s = g.s;
-  return o;
-}
-
-std::string curve_svg(const complex::CellComplex& X, const complex::Curve& C, const AssignOpt& opt) {
+std::string curve_svg(const complex::CellComplex& X, const complex::Curve& C, const AssignmentOptimum& opt) {
   const double W = 360, H = 360, pad = 40;
   std::ostringstream os;
   os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << 3 * (W + pad) + pad << "' height='" << H + 2 * pad + 30
@@ -117,7 +98,7 @@ int run(const std::vector<std::string>& args) {
   const int sigma = parse_pattern(vm["pattern"].as<std::string>());
   const complex::MfPolygon M = complex::make_mf_polygon(P);
   const complex::CellComplex X = complex::build_complex(M, A, sigma);
-  const AssignOpt opt = assignment_optimum(M, A, sigma);
+  const AssignmentOptimum opt = optimize_assignment(P, Metric::F, A, sigma);
   const complex::Curve C = complex::trace_equal_ratio_set(M, X, samples, opt.found ? opt.value : 1.0);
   bool opt_interior = opt.found;
   for (double v : opt.s) opt_interior = opt_interior && v > 1e-12 && v < 1 - 1e-12;

@@ -8,8 +8,8 @@
 // assignment.
 #include <iostream>
 
-#include "cli/cli.hpp"
-#include "optimize/mf_internal.hpp"
+#include "cli.hpp"
+#include "grasp/optimize.hpp"
 
 namespace grasp::cli {
 namespace {
@@ -26,42 +26,36 @@ int run(const std::vector<std::string>& args) {
   int failures = 0;
   for (const auto& path : vm["polygons"].as<std::vector<std::string>>()) {
     Polygon P = load(path, true);
-    OptimizeOptions o;
-    o.metric = Metric::F;
-    optimizer::MfGlobalDetail g = optimizer::mf_global_detail(P, o);
-    const complex::MfPolygon M = complex::make_mf_polygon(P);
-    optimizer::MfExact e = g.optimum;
-    if (!g.exact && !g.candidates.empty()) e = optimizer::mf_exact_optimum(M, g.candidates.front());
-    json j{{"file", path}, {"n", P.size()}, {"rational_normal", P.rational_normal()}, {"optimum", g.result.value}};
-    if (!e.ok) {
+    const MfTheoremCheck t = check_mf_theorems(P);
+    json j{{"file", path}, {"n", P.size()}, {"rational_normal", P.rational_normal()}, {"optimum", t.optimum}};
+    if (!t.checked) {
       j["checked"] = false;
-      if (!vm.count("json")) std::cout << path << ": optimum " << g.result.value << ": exact active set unavailable\n";
+      if (!vm.count("json")) std::cout << path << ": optimum " << t.optimum << ": exact active set unavailable\n";
       all.push_back(j);
       continue;
     }
-    const optimizer::MfTheoryCheck t = optimizer::mf_theory_check(M, e);
-    failures += !(t.theorem5_ok && t.theorem6_ok);
+    failures += !(t.theorem5 && t.theorem6);
     json act = json::array();
     for (const auto& a : t.active_vertices) act.push_back(a);
     j["checked"] = true;
-    j["exact_for"] = P.rational_normal() ? "the polygon" : "the surrogate (lengths within 2^-50)";
-    j["assignment"] = e.A.edges;
-    j["pattern"] = e.sigma > 0 ? "+" : "-";
-    j["optimum_exact"] = json{{"polynomial", json::array()}, {"rational", e.param.root.is_rational}};
-    for (const auto& k : e.param.root.integer_coeffs()) j["optimum_exact"]["polynomial"].push_back(k.get_str());
+    j["exact_for"] = t.exact_for_polygon ? "the polygon" : "the surrogate (lengths within 2^-50)";
+    j["assignment"] = t.assignment.edges;
+    j["pattern"] = t.sigma > 0 ? "+" : "-";
+    j["optimum_exact"] = json{{"polynomial", json::array()}, {"rational", t.rational}};
+    for (const auto& k : t.polynomial) j["optimum_exact"]["polynomial"].push_back(k.get_str());
     j["interior"] = t.interior;
     j["fingers_at_vertices"] = t.fingers_at_vertices;
     j["active_vertices_per_facet"] = act;
-    j["active_facets"] = t.active_facet_count;
+    j["active_facets"] = t.active_facets;
     j["on_skeleton"] = t.on_skeleton;
-    j["theorem5"] = t.theorem5_ok;
-    j["theorem6"] = t.theorem6_ok;
+    j["theorem5"] = t.theorem5;
+    j["theorem6"] = t.theorem6;
     all.push_back(j);
     if (!vm.count("json"))
-      std::cout << path << ": M_f* = " << fmt_double(g.result.value) << " on " << e.A.edges[0] << "," << e.A.edges[1]
-                << "," << e.A.edges[2] << "," << e.A.edges[3] << (e.sigma > 0 ? " +" : " -") << ": " << t.text
-                << "; Theorem 5 " << (t.theorem5_ok ? "holds" : "FAILS") << ", Theorem 6 "
-                << (t.theorem6_ok ? "holds" : "FAILS") << "\n";
+      std::cout << path << ": M_f* = " << fmt_double(t.optimum) << " on " << t.assignment.edges[0] << ","
+                << t.assignment.edges[1] << "," << t.assignment.edges[2] << "," << t.assignment.edges[3]
+                << (t.sigma > 0 ? " +" : " -") << ": " << t.text << "; Theorem 5 " << (t.theorem5 ? "holds" : "FAILS")
+                << ", Theorem 6 " << (t.theorem6 ? "holds" : "FAILS") << "\n";
   }
   if (vm.count("json")) std::cout << all.dump(1) << "\n";
   return failures ? 1 : 0;

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <iostream>
 
-#include "cli/cli.hpp"
+#include "cli.hpp"
 #include "grasp/error.hpp"
 #include "grasp/optimize.hpp"
 

@@ -3,7 +3,7 @@
 // optima certified by the independent checker (certify/), in one summary.
 #include <iostream>
 
-#include "cli/cli.hpp"
+#include "cli.hpp"
 #include "grasp/certify.hpp"
 #include "grasp/error.hpp"
 

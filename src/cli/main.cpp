@@ -4,7 +4,7 @@
 #include <iostream>
 #include <new>
 
-#include "cli/cli.hpp"
+#include "cli.hpp"
 #include "grasp/error.hpp"
 
 using namespace grasp;

@@ -1,4 +1,5 @@
-#include "complex/cell_complex.hpp"
+#include "complex/mf_data.hpp"
+#include "grasp/mf.hpp"
 
 #include <algorithm>
 #include <bitset>

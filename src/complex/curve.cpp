@@ -1,4 +1,5 @@
-#include "complex/curve.hpp"
+#include "complex/mf_data.hpp"
+#include "grasp/mf.hpp"
 
 #include "complex/small_lp.hpp"
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <numeric>
 
-#include "complex/upoly.hpp"
+#include "grasp/algebraic.hpp"
 
 namespace grasp::complex {
 

@@ -14,41 +14,12 @@
 #include <cstddef>
 #include <vector>
 
-#include "complex/affine.hpp"
 #include "grasp/grasp.hpp"
-#include "grasp/optimize.hpp"
+#include "grasp/assignment.hpp"
+#include "grasp/mf.hpp"
 #include "grasp/polygon.hpp"
 
 namespace grasp::complex {
-
-inline const int kOthers[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-
-// Polygon data. For a rational-normal polygon every quantity below is exact. For
-// any other polygon `L` holds rational approximations L~ of the edge lengths
-// (|L~ - L| <= 2^-50 L) and the rational data are exact for that surrogate
-// (used where the complex must be built in exact arithmetic); the floats are
-// always the polygon's own.
-struct MfPolygon {
-  std::size_t n = 0;
-  bool rational_normal = false;
-  std::vector<Rational> L;       // per edge: exact length, or the surrogate L~
-  std::vector<Row> R;            // per edge: (N.x, N.y, m0), m0 = cross(v_i - origin, N)
-  std::vector<Rational> len2;    // per edge: L^2 (exact)
-  std::vector<Row> vrow;         // 2n vertex rows r_v (exact)
-  std::vector<std::array<Rational, 3>> w;  // r_v / L_v (exact or surrogate)
-  std::vector<int> dir_class;    // edges with the same unit normal share a class
-  // floats
-  std::vector<std::array<double, 3>> Rd;
-  std::vector<double> len2d, Ld, ux, uy;  // L^2, L, unit normal
-  std::vector<std::array<double, 3>> wd;  // r_v / L_v
-  std::vector<double> tau_lo, tau_hi;     // M/L at s = 0 and s = 1 (= rho t: torque times rho)
-  double tau_plus = 0, tau_minus = 0;     // max_j tau_hi, -min_j tau_lo (both > 0)
-  std::vector<double> adv_angle;          // sorted angles of the adversary forces -n_j
-  std::vector<std::size_t> adv_edge;      // the edge of each sorted angle
-};
-
-// origin: the torque origin (nullptr: the centroid). Any origin gives the same M_f.
-MfPolygon make_mf_polygon(const Polygon& P, const Point* origin = nullptr);
 
 template <class T>
 struct AssignData {

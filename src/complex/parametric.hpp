@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "complex/affine.hpp"
-#include "complex/upoly.hpp"
+#include "grasp/mf.hpp"
+#include "grasp/algebraic.hpp"
 
 namespace grasp::complex {
 

@@ -7,7 +7,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "complex/power_diagram.hpp"
+#include "complex/mf_data.hpp"
+#include "grasp/mf.hpp"
 
 namespace grasp::complex {
 

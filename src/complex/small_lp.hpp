@@ -21,7 +21,7 @@
 #include <limits>
 #include <vector>
 
-#include "complex/affine.hpp"
+#include "grasp/mf.hpp"
 #include "grasp/number.hpp"
 
 namespace grasp::complex {

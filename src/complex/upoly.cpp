@@ -1,4 +1,4 @@
-#include "complex/upoly.hpp"
+#include "grasp/algebraic.hpp"
 
 #include <algorithm>
 #include <cassert>

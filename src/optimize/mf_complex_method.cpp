@@ -14,7 +14,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "complex/cell_complex.hpp"
+#include "grasp/mf.hpp"
 #include "optimize/internal.hpp"
 #include "optimize/mf_common.hpp"
 #include "optimize/mf_internal.hpp"

@@ -206,3 +206,35 @@ OptimizeResult optimize_mf_global(const Polygon& P, const OptimizeOptions& o) {
 }
 
 }  // namespace grasp::optimizer
+
+namespace grasp {
+
+MfTheoremCheck check_mf_theorems(const Polygon& P) {
+  OptimizeOptions o;
+  o.metric = Metric::F;
+  optimizer::MfGlobalDetail g = optimizer::mf_global_detail(P, o);
+  const complex::MfPolygon M = complex::make_mf_polygon(P);
+  optimizer::MfExact e = g.optimum;
+  if (!g.exact && !g.candidates.empty()) e = optimizer::mf_exact_optimum(M, g.candidates.front());
+  MfTheoremCheck c;
+  c.optimum = g.result.value;
+  if (!e.ok) return c;
+  const optimizer::MfTheoryCheck t = optimizer::mf_theory_check(M, e);
+  c.checked = true;
+  c.exact_for_polygon = P.rational_normal();
+  c.assignment = e.A;
+  c.sigma = e.sigma;
+  c.polynomial = e.param.root.integer_coeffs();
+  c.rational = e.param.root.is_rational;
+  c.interior = t.interior;
+  c.fingers_at_vertices = t.fingers_at_vertices;
+  c.active_vertices = t.active_vertices;
+  c.active_facets = t.active_facet_count;
+  c.on_skeleton = t.on_skeleton;
+  c.theorem5 = t.theorem5_ok;
+  c.theorem6 = t.theorem6_ok;
+  c.text = t.text;
+  return c;
+}
+
+}  // namespace grasp

@@ -1,7 +1,10 @@
 #include <algorithm>
 
 #include "grasp/error.hpp"
+#include "complex/glfp.hpp"
+#include "complex/mf_data.hpp"
 #include "optimize/internal.hpp"
+#include "optimize/mw_problem.hpp"
 
 namespace grasp {
 
@@ -23,6 +26,28 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
   if (o.method == "global") return optimizer::optimize_mf_global(poly, o);
   if (o.method == "complex") return optimizer::optimize_mf_complex(poly, o);
   throw InputError(ErrorCode::BadOption, "unknown method '" + o.method + "' for --metric f (discrete, global, complex)");
+}
+
+AssignmentOptimum optimize_assignment(const Polygon& poly, Metric metric, const Assignment& a, int sigma) {
+  AssignmentOptimum out;
+  if (metric == Metric::W) {
+    const optimizer::FastPolygon F(poly);
+    const optimizer::mw::Problem p = optimizer::mw::make_problem(F, a, sigma);
+    const optimizer::mw::SolveResult r = optimizer::mw::solve(p, optimizer::mw::Box{}, optimizer::mw::SolveOptions{});
+    out.found = r.lower > 0;
+    out.value = out.found ? r.lower : 0;
+    out.s = r.s;
+    return out;
+  }
+  const complex::MfPolygon M = complex::make_mf_polygon(poly);
+  const auto D = complex::build_double(M, a);
+  const auto t = complex::level_feasible(D, sigma, 0.0, {0.5, 0.5, 0.5, 0.5});
+  if (!t.feasible) return out;
+  const auto g = complex::solve_glfp(D, sigma, t.s, 1e-13);
+  out.found = g.found;
+  out.value = g.value;
+  out.s = g.s;
+  return out;
 }
 
 namespace optimizer {
