@@ -6,7 +6,4 @@ foreach(src ${GRASP_BENCH_SOURCES})
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/bench)
   target_link_libraries(${name} PRIVATE grasp::grasp grasp::certify benchmark::benchmark)
-  # A benchmark may run the command line (bench_certify writes its certificates with it).
-  target_compile_definitions(${name} PRIVATE GRASP_EXE="$<TARGET_FILE:grasp>")
-  add_dependencies(${name} grasp)
 endforeach()

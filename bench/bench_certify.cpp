@@ -4,10 +4,8 @@
 //   BM_Optimize{W,F}WithCertificate/n  the same with OptimizeOptions::certificate
 //                                      (the proofs; not their JSON serialization)
 //   BM_Certify{W,F}/n                  certify_text on the certificate JSON
-// The certificate JSON is written by the `grasp` executable (`grasp optimize POLY
-// --metric M --certificate FILE`, path GRASP_EXE) once per polygon and metric, before
-// the first BM_Certify iteration, into a temporary directory (removed at exit unless
-// GRASP_BENCH_KEEP=1). Counters of BM_Certify: proofs (pairs refuted by a listed
+// The certificate JSON is written by the library (grasp/result_json.hpp) once per
+// polygon and metric, before the first BM_Certify iteration. Counters of BM_Certify: proofs (pairs refuted by a listed
 // proof), cheap (pairs refuted by the cheap bounds), leaves, bytes (file size).
 //   ./build/bench/bench_certify [--benchmark_filter=Certify]
 #include <benchmark/benchmark.h>
@@ -23,15 +21,10 @@
 
 #include "grasp/certify.hpp"
 #include "grasp/optimize.hpp"
+#include "grasp/result_json.hpp"
 #include "polygons.hpp"
 
-#ifndef GRASP_EXE
-#error "GRASP_EXE (the path of the grasp executable) must be defined"
-#endif
-
 namespace {
-
-namespace fs = std::filesystem;
 
 const grasp::Polygon& polygon(std::size_t n) {
   static std::map<std::size_t, grasp::Polygon> cache;
@@ -40,33 +33,20 @@ const grasp::Polygon& polygon(std::size_t n) {
   return it->second;
 }
 
-const fs::path& work_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("grasp_bench_certify_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
 
-// The certificate of star_polygon(n, 1) under metric m, as written by `grasp optimize`.
+// The certificate of star_polygon(n, 1) under metric m, as the library writes it.
 const std::string& certificate(std::size_t n, char m) {
   static std::map<std::pair<std::size_t, char>, std::string> cache;
   const auto key = std::make_pair(n, m);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
-  const std::string stem = "star" + std::to_string(n) + m;
-  const fs::path poly = work_dir() / (stem + ".txt"), cert = work_dir() / (stem + ".certificate.json");
-  {
-    std::ofstream out(poly);
-    for (const auto& p : polygon(n).vertices()) out << grasp::to_string(p.x) << " " << grasp::to_string(p.y) << "\n";
-  }
-  const std::string cmd = std::string("\"") + GRASP_EXE + "\" optimize \"" + poly.string() + "\" --metric " + m +
-                          " --certificate \"" + cert.string() + "\" > /dev/null";
-  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
-  std::ifstream in(cert);
+  grasp::OptimizeOptions o;
+  o.metric = m == 'w' ? grasp::Metric::W : grasp::Metric::F;
+  o.certificate = true;
+  const grasp::Polygon& P = polygon(n);
+  const grasp::OptimizeResult r = grasp::optimize(P, o);
   std::stringstream ss;
-  ss << in.rdbuf();
+  ss << grasp::certificate_json(P, r).dump(1) << "\n";
   return cache.emplace(key, ss.str()).first->second;
 }
 
@@ -134,11 +114,5 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  const char* keep = std::getenv("GRASP_BENCH_KEEP");
-  std::error_code ec;
-  if (keep && std::string(keep) == "1")
-    std::fprintf(stderr, "certificates kept in %s\n", work_dir().string().c_str());
-  else
-    fs::remove_all(work_dir(), ec);
   return 0;
 }

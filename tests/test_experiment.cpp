@@ -102,8 +102,8 @@ void expect_numbers_equal_optimizer(const json& doc, const std::string& dir, con
       o.method = "global";
       const OptimizeResult x = fn(P, o);
       const json& e = r[m];
-      EXPECT_EQ(e["value"].get<double>(), x.value);
-      EXPECT_EQ(e["other"].get<double>(), o.metric == Metric::W ? x.quality.mf_double() : x.quality.mw_double());
+      EXPECT_EQ(e["quality"].get<double>(), x.value);
+      EXPECT_EQ(e["other_metric"].get<double>(), o.metric == Metric::W ? x.quality.mf_double() : x.quality.mw_double());
       for (int j = 0; j < 4; ++j) {
         EXPECT_EQ(e["fingers"][j]["edge"].get<std::size_t>(), x.fingers[j].edge);
         EXPECT_EQ(e["fingers"][j]["s"].get<std::string>(), to_string(x.fingers[j].s));
@@ -114,14 +114,14 @@ void expect_numbers_equal_optimizer(const json& doc, const std::string& dir, con
         od.method = "discrete";
         od.resolution = d["resolution"].get<int>();
         const OptimizeResult y = fn(P, od);
-        EXPECT_EQ(d[m]["value"].get<double>(), y.found ? y.value : 0.0);
+        EXPECT_EQ(d[m]["quality"].get<double>(), y.found ? y.value : 0.0);
         if (y.found && x.value > 0) {
           EXPECT_DOUBLE_EQ(d[std::string("shortfall_") + m].get<double>(), 1 - y.value / x.value);
         }
       }
     }
-    const double rf = r["w"]["other"].get<double>() / r["f"]["value"].get<double>();
-    const double rw = r["f"]["other"].get<double>() / r["w"]["value"].get<double>();
+    const double rf = r["w"]["other_metric"].get<double>() / r["f"]["quality"].get<double>();
+    const double rw = r["f"]["other_metric"].get<double>() / r["w"]["quality"].get<double>();
     EXPECT_EQ(r["ratio_f"].get<double>(), rf);
     EXPECT_EQ(r["ratio_w"].get<double>(), rw);
     EXPECT_LE(rf, 1 + 1e-9);

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "cli_util.hpp"
+#include "grasp/result_json.hpp"
 #include "mw_test_util.hpp"
 #include "polygons.hpp"
 
@@ -34,14 +35,13 @@ std::string write_polygon(const Polygon& P, const std::string& name) {
   return path;
 }
 
-json make_certificate(const std::string& poly_path, const std::string& tag) {
-  const std::string cert = ::testing::TempDir() + "/" + tag + ".cert.json";
-  const gt::CliResult r = gt::run_cli("optimize " + gt::shell_quote(poly_path) + " --certificate " + gt::shell_quote(cert));
-  EXPECT_EQ(r.status, 0) << r.err;
-  std::ifstream f(cert);
-  json j;
-  f >> j;
-  return j;
+// The certificate of the M_w optimum, as the library writes it (grasp/result_json.hpp).
+json make_certificate(const std::string& poly_path) {
+  const Polygon P = load_polygon(poly_path);
+  OptimizeOptions o;
+  o.certificate = true;
+  const OptimizeResult r = optimize(P, o);
+  return json::parse(certificate_json(P, r).dump());
 }
 
 // Cheap bounds, formulated independently: the hull edges of the distinct unit normals
@@ -220,7 +220,7 @@ std::vector<std::pair<std::string, std::string>> cases() {
 TEST(MwCertificate, IndependentVerifierAccepts) {
   for (const auto& [path, tag] : cases()) {
     SCOPED_TRACE(tag);
-    const json c = make_certificate(path, tag);
+    const json c = make_certificate(path);
     ASSERT_TRUE(c.contains("assignments"));
     EXPECT_EQ(verify(c), "");
     // epsilon is about 1e-10 of the value
@@ -242,7 +242,7 @@ TEST(MwCertificate, IndependentVerifierAccepts) {
 }
 
 TEST(MwCertificate, IndependentVerifierRejectsTampering) {
-  const json c = make_certificate(mwtest::shape("l_shape.txt"), "tamper");
+  const json c = make_certificate(mwtest::shape("l_shape.txt"));
   ASSERT_EQ(verify(c), "");
   ASSERT_FALSE(c["assignments"].empty());
   {  // a proof removed: its assignment's cheap bound is not below K

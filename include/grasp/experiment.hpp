@@ -3,7 +3,7 @@
 // discretization at each resolution and how far it falls short, and the type; then a
 // summary beside the paper's numbers. docs/EXPERIMENT.md describes the outputs.
 //
-// The results document (results.json, format "grasp-experiment-1") holds everything
+// The results document (results.json, format "grasp-experiment-2") holds everything
 // the report and the figures are made from, so a merge of shard documents writes the
 // same report.md, figures and results (up to the "run" section and the per-polygon
 // "seconds", which are timings) as one run over the whole data set.

@@ -38,14 +38,6 @@ Polygon load(const std::string& path, bool quiet) {
   return p;
 }
 
-json exact(const Rational& q) { return to_string(q); }
-
-json enclosure(const Interval& x, int digits) {
-  return json{{"lo", x.lower_string(digits)}, {"hi", x.upper_string(digits)}};
-}
-
-json point_json(const Point& p) { return json::array({exact(p.x), exact(p.y)}); }
-
 std::string fmt_double(double d, int prec) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", prec, d);
@@ -54,30 +46,6 @@ std::string fmt_double(double d, int prec) {
 
 std::string fmt_enclosure(const Interval& x, int digits) {
   return "[" + x.lower_string(digits) + ", " + x.upper_string(digits) + "]";
-}
-
-void write_file_atomic(const std::string& path, const std::string& content) {
-  std::string tmp = path + ".tmp~";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw InputError(ErrorCode::FileNotFound, "cannot write '" + path + "'");
-    f << content;
-    f.flush();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw InputError(ErrorCode::FileNotFound, "cannot write '" + path + "'");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(ErrorCode::FileNotFound, "cannot write '" + path + "'");
-  }
-}
-
-json polygon_json(const Polygon& poly) {
-  json v = json::array();
-  for (const auto& p : poly.vertices()) v.push_back(point_json(p));
-  return v;
 }
 
 }  // namespace grasp::cli

@@ -10,7 +10,9 @@
 #include "grasp/grasp.hpp"
 #include "grasp/interval.hpp"
 #include "grasp/optimize.hpp"
+#include "grasp/output.hpp"
 #include "grasp/polygon.hpp"
+#include "grasp/result_json.hpp"
 
 namespace grasp::cli {
 
@@ -38,23 +40,12 @@ bool parse_options(const std::vector<std::string>& args, const std::string& usag
 // Loads and validates a polygon; warnings go to stderr unless quiet.
 Polygon load(const std::string& path, bool quiet);
 
-// Numbers in JSON: exact rationals as "p/q" strings, floats as numbers, enclosures
-// as {"lo": "...", "hi": "..."} decimal strings rounded outward.
-json exact(const Rational& q);
-json enclosure(const Interval& x, int digits = 20);
-json point_json(const Point& p);
+// JSON number forms, points, polygons and atomic writes: grasp/output.hpp.
 std::string fmt_double(double d, int prec = 15);
 std::string fmt_enclosure(const Interval& x, int digits = 17);
 
-// Writes a whole file or nothing: a temporary beside it, then rename.
-void write_file_atomic(const std::string& path, const std::string& content);
 
-json polygon_json(const Polygon& poly);
-
-// The optimizer's result and certificate as JSON (cmd_optimize.cpp); shared with
-// the commands that run optimizers in bulk.
-json result_json(const Polygon& poly, const OptimizeResult& r);
-json certificate_json(const Polygon& poly, const OptimizeResult& r);
+// The optimizer's result for humans (cmd_optimize.cpp; JSON: grasp/result_json.hpp).
 void result_text(const Polygon& poly, const OptimizeResult& r, const std::string& path);
 
 }  // namespace grasp::cli

@@ -13,14 +13,14 @@ json eval_json(const Polygon& P, const GraspQuality& q) {
   json fingers = json::array();
   for (int j = 0; j < 4; ++j)
     fingers.push_back(json{{"edge", q.fingers[j].edge},
-                           {"s", exact(q.fingers[j].s)},
+                           {"s", exact_json(q.fingers[j].s)},
                            {"point", point_json(q.points[j])},
                            {"wrench", json::array({q.wrenches[j][0], q.wrenches[j][1], q.wrenches[j][2]})},
-                           {"row", json::array({exact(q.rows[j][0]), exact(q.rows[j][1]), exact(q.rows[j][2])})}});
+                           {"row", json::array({exact_json(q.rows[j][0]), exact_json(q.rows[j][1]), exact_json(q.rows[j][2])})}});
   json signs = json::array(), dets = json::array();
   for (int i = 0; i < 4; ++i) {
     signs.push_back(sign_char(q.closure.signs[i]));
-    dets.push_back(exact(q.det[i]));
+    dets.push_back(exact_json(q.det[i]));
   }
   const bool fc = q.closure.force_closure;
   json facets = json::array();
@@ -28,7 +28,7 @@ json eval_json(const Polygon& P, const GraspQuality& q) {
     // Every key is present (null where it does not apply), so that each path listed under
     // "exactness" names a key of the output.
     json f{{"facet", i},
-           {"det", exact(q.det[i])},
+           {"det", exact_json(q.det[i])},
            {"mw_distance", nullptr},
            {"mw_distance_enclosure", nullptr},
            {"mf_ratio", nullptr},
@@ -38,13 +38,13 @@ json eval_json(const Polygon& P, const GraspQuality& q) {
            {"mf_ratio_exact", nullptr}};
     if (fc) {
       f["mw_distance"] = q.mw_facet[i].mid();
-      f["mw_distance_enclosure"] = enclosure(q.mw_facet[i]);
+      f["mw_distance_enclosure"] = enclosure_json(q.mw_facet[i]);
       f["mf_ratio"] = q.mf_facet[i].mid();
-      f["mf_ratio_enclosure"] = enclosure(q.mf_facet[i]);
+      f["mf_ratio_enclosure"] = enclosure_json(q.mf_facet[i]);
       f["mf_vertex_wrench"] = json{{"edge", q.mf_vertex[i] / 2}, {"end", q.mf_vertex[i] % 2}};
       if (q.exact) {
-        f["mw_distance_squared_exact"] = exact(q.mw_facet_sq[i]);
-        f["mf_ratio_exact"] = exact(q.mf_facet_exact[i]);
+        f["mw_distance_squared_exact"] = exact_json(q.mw_facet_sq[i]);
+        f["mf_ratio_exact"] = exact_json(q.mf_facet_exact[i]);
       }
     }
     facets.push_back(f);
@@ -61,10 +61,10 @@ json eval_json(const Polygon& P, const GraspQuality& q) {
            {"signs", signs},
            {"mw", q.mw_double()},
            {"mf", q.mf_double()},
-           {"mw_enclosure", enclosure(q.mw)},
-           {"mf_enclosure", enclosure(q.mf)},
-           {"mw_squared_exact", fc && q.exact ? exact(q.mw_sq) : json(nullptr)},
-           {"mf_exact", fc && q.exact ? exact(q.mf_exact) : json(nullptr)},
+           {"mw_enclosure", enclosure_json(q.mw)},
+           {"mf_enclosure", enclosure_json(q.mf)},
+           {"mw_squared_exact", fc && q.exact ? exact_json(q.mw_sq) : json(nullptr)},
+           {"mf_exact", fc && q.exact ? exact_json(q.mf_exact) : json(nullptr)},
            {"facets", facets},
            {"precision_bits", q.precision},
            {"exactness",

@@ -43,11 +43,11 @@ int parse_pattern(const std::string& p) {
 }
 
 json aff_json(const complex::Aff<Rational>& f) {
-  return json{{"coefficients", json::array({exact(f.c[0]), exact(f.c[1]), exact(f.c[2]), exact(f.c[3])})},
-              {"constant", exact(f.c[4])}};
+  return json{{"coefficients", json::array({exact_json(f.c[0]), exact_json(f.c[1]), exact_json(f.c[2]), exact_json(f.c[3])})},
+              {"constant", exact_json(f.c[4])}};
 }
 
-json q4_json(const complex::Q4& q) { return json::array({exact(q[0]), exact(q[1]), exact(q[2]), exact(q[3])}); }
+json q4_json(const complex::Q4& q) { return json::array({exact_json(q[0]), exact_json(q[1]), exact_json(q[2]), exact_json(q[3])}); }
 
 json halfspace_json(const complex::HalfSpace& h) {
   json j = aff_json(h.f);
@@ -75,8 +75,8 @@ json complex_json(const Polygon& P, const complex::CellComplex& X, bool faces) {
       sites.push_back(json{{"vertex", s.v},
                            {"edge", s.v / 2},
                            {"end", s.v % 2},
-                           {"site", json::array({exact(s.x), exact(s.y)})},
-                           {"weight", exact(s.weight)},
+                           {"site", json::array({exact_json(s.x), exact_json(s.y)})},
+                           {"weight", exact_json(s.weight)},
                            {"hidden", s.hidden},
                            {"duplicate_of", s.duplicate_of >= 0 ? json(s.duplicate_of) : json(nullptr)},
                            {"same_function_as", F.same_as[s.v] >= 0 ? json(F.same_as[s.v]) : json(nullptr)},
@@ -89,7 +89,7 @@ json complex_json(const Polygon& P, const complex::CellComplex& X, bool faces) {
     diagrams.push_back(json{{"facet", F.facet},
                             {"fingers", fingers},
                             {"sign", F.sign},
-                            {"C", exact(F.C)},
+                            {"C", exact_json(F.C)},
                             {"H", json::array({aff_json(F.H[0]), aff_json(F.H[1])})},
                             {"triangulation_dimension", F.pd.dimension},
                             {"empty_cells", hidden},
@@ -107,7 +107,7 @@ json complex_json(const Polygon& P, const complex::CellComplex& X, bool faces) {
     json cj{{"id", c},
             {"labels", C.label},
             {"interior_point", q4_json(C.interior)},
-            {"interior_depth", exact(C.depth)},
+            {"interior_depth", exact_json(C.depth)},
             {faces ? "H" : "H_with_redundancy", H}};
     if (faces) {
       cj["vertices"] = C.vertices;

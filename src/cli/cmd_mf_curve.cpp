@@ -20,7 +20,7 @@ namespace {
 json algebraic_json(const complex::Algebraic& a) {
   json c = json::array();
   for (const auto& k : a.integer_coeffs()) c.push_back(k.get_str());
-  return json{{"polynomial", c}, {"interval", json::array({exact(a.lo), exact(a.hi)})}, {"rational", a.is_rational}};
+  return json{{"polynomial", c}, {"interval", json::array({exact_json(a.lo), exact_json(a.hi)})}, {"rational", a.is_rational}};
 }
 
 std::string curve_svg(const complex::CellComplex& X, const complex::Curve& C, const AssignmentOptimum& opt) {
@@ -112,11 +112,11 @@ int run(const std::vector<std::string>& args) {
       json N = json::array();
       for (const auto& n : arc.N) {
         json c = json::array();
-        for (const auto& k : n.coeffs()) c.push_back(exact(k));
+        for (const auto& k : n.coeffs()) c.push_back(exact_json(k));
         N.push_back(c);
       }
       json D = json::array();
-      for (const auto& k : arc.D.coeffs()) D.push_back(exact(k));
+      for (const auto& k : arc.D.coeffs()) D.push_back(exact_json(k));
       arcs.push_back(json{{"cell", arc.cell},
                           {"also_in_cells", arc.also_in},
                           {"labels", arc.label},

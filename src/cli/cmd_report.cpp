@@ -39,7 +39,7 @@ std::string cert_line(const certify::Result& c) {
 }
 
 json optimum_json(const Polygon& P, const Optimum& o) {
-  json j = result_json(P, o.r);
+  json j = to_json(P, o.r);
   j.erase("polygon");
   j["certificate"] = json::parse(o.cert.json());
   return j;

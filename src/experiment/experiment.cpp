@@ -1,5 +1,7 @@
 // The §4 study: run, merge, summarize, report, figures.
 #include "grasp/experiment.hpp"
+#include "grasp/output.hpp"
+#include "grasp/result_json.hpp"
 
 #include <unistd.h>
 
@@ -29,54 +31,20 @@ namespace {
 
 constexpr double kTie = 1e-9;  // relative tolerance for "equal quality"
 
-void write_atomic(const fs::path& path, const std::string& content) {
-  const fs::path tmp = path.string() + ".tmp~";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw InputError(ErrorCode::FileNotFound, "cannot write '" + path.string() + "'");
-    f << content;
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(ErrorCode::FileNotFound, "cannot write '" + path.string() + "'");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(ErrorCode::FileNotFound, "cannot write '" + path.string() + "'");
-  }
-}
+void write_atomic(const fs::path& path, const std::string& content) { write_file_atomic(path.string(), content); }
 
 std::string stem_of(const std::string& name) {
   auto dot = name.find_last_of('.');
   return dot == std::string::npos ? name : name.substr(0, dot);
 }
 
-json opt_json(const OptimizeResult& r) {
-  const GraspQuality& q = r.quality;
-  const bool w = r.metric == Metric::W;
-  json fingers = json::array();
-  for (const Finger& f : r.fingers) fingers.push_back(json{{"edge", f.edge}, {"s", to_string(f.s)}});
-  const Interval& iv = w ? q.mw : q.mf;
-  json exact = nullptr;
-  if (r.found && q.exact) exact = w ? json{{"squared", to_string(q.mw_sq)}} : json{{"value", to_string(q.mf_exact)}};
-  return json{{"method", r.method},
-              {"found", r.found},
-              {"value", r.found ? r.value : 0.0},
-              {"other", r.found ? (w ? q.mf_double() : q.mw_double()) : 0.0},
-              {"enclosure", {{"lo", iv.lower_string(20)}, {"hi", iv.upper_string(20)}}},
-              {"exact", exact},
-              {"fingers", fingers},
-              {"assignment", r.assignment.edges},
-              {"sign_pattern", r.sign_pattern > 0 ? json("+") : (r.sign_pattern < 0 ? json("-") : json(nullptr))},
-              {"type", r.type ? json(r.type) : json(nullptr)},
-              {"active_facets", r.active_facets},
-              {"fingers_at_vertices", r.fingers_at_vertices},
-              {"counts", {{"assignments", r.assignments}, {"pruned", r.pruned}, {"evaluations", r.evaluations}}},
-              {"seconds", r.seconds}};
+// One optimizer result in the shared schema (grasp/result_json.hpp), without the
+// polygon (the record holds it) and without the timing-independent notes.
+json opt_json(const Polygon& P, const OptimizeResult& r) {
+  json j = to_json(P, r, false);
+  j.erase("notes");
+  j.erase("exactness");
+  return j;
 }
 
 bool same_grasp(const json& a, const json& b) {
@@ -108,13 +76,13 @@ json process_polygon(const std::string& dir, const std::string& name, std::size_
     of.metric = Metric::F;
     ow.method = of.method = "global";
     ow.rel_accuracy = of.rel_accuracy = o.rel_accuracy;
-    const json w = opt_json(fn(P, ow));
-    const json f = opt_json(fn(P, of));
+    const json w = opt_json(P, fn(P, ow));
+    const json f = opt_json(P, fn(P, of));
     rec["w"] = w;
     rec["f"] = f;
     const bool both = w["found"].get<bool>() && f["found"].get<bool>();
-    rec["ratio_f"] = both ? ratio(w["other"].get<double>(), f["value"].get<double>()) : json(nullptr);
-    rec["ratio_w"] = both ? ratio(f["other"].get<double>(), w["value"].get<double>()) : json(nullptr);
+    rec["ratio_f"] = both ? ratio(w["other_metric"].get<double>(), f["quality"].get<double>()) : json(nullptr);
+    rec["ratio_w"] = both ? ratio(f["other_metric"].get<double>(), w["quality"].get<double>()) : json(nullptr);
     rec["same_grasp"] = both && same_grasp(w, f);
     rec["mutually_optimal"] = both && !rec["ratio_f"].is_null() && !rec["ratio_w"].is_null() &&
                               rec["ratio_f"].get<double>() >= 1 - kTie && rec["ratio_w"].get<double>() >= 1 - kTie;
@@ -123,11 +91,11 @@ json process_polygon(const std::string& dir, const std::string& name, std::size_
       OptimizeOptions dw = ow, df = of;
       dw.method = df.method = "discrete";
       dw.resolution = df.resolution = K;
-      const json a = opt_json(fn(P, dw));
-      const json b = opt_json(fn(P, df));
+      const json a = opt_json(P, fn(P, dw));
+      const json b = opt_json(P, fn(P, df));
       auto shortfall = [](const json& d, const json& g) {
-        const double gv = g["value"].get<double>();
-        return gv > 0 ? json(1 - d["value"].get<double>() / gv) : json(nullptr);
+        const double gv = g["quality"].get<double>();
+        return gv > 0 ? json(1 - d["quality"].get<double>() / gv) : json(nullptr);
       };
       disc.push_back(json{{"resolution", K}, {"w", a}, {"f", b}, {"shortfall_w", shortfall(a, w)}, {"shortfall_f", shortfall(b, f)}});
     }
@@ -279,7 +247,7 @@ json run_experiment(const ExperimentOptions& o) {
     worker();
     for (auto& t : pool) t.join();
   }
-  json doc{{"format", "grasp-experiment-1"},
+  json doc{{"format", "grasp-experiment-2"},
            {"dataset", o.dataset},
            {"dataset_files", files},
            {"resolutions", o.resolutions},
@@ -296,8 +264,8 @@ json run_experiment(const ExperimentOptions& o) {
 json merge_experiments(const std::vector<json>& docs) {
   if (docs.empty()) throw InputError(ErrorCode::BadOption, "--merge needs at least one results folder");
   for (const auto& d : docs)
-    if (!d.is_object() || d.value("format", "") != "grasp-experiment-1")
-      throw InputError(ErrorCode::BadOption, "not a grasp-experiment-1 results document");
+    if (!d.is_object() || d.value("format", "") != "grasp-experiment-2")
+      throw InputError(ErrorCode::BadOption, "not a grasp-experiment-2 results document");
   const json& first = docs[0];
   std::set<int> shards;
   std::map<std::size_t, json> recs;
@@ -326,7 +294,7 @@ json merge_experiments(const std::vector<json>& docs) {
   if (polys.size() != first["dataset_files"].size())
     throw InputError(ErrorCode::BadOption, "the shards do not cover the data set");
   // Every shard is there: the result is that of one run over the whole data set.
-  json doc{{"format", "grasp-experiment-1"},
+  json doc{{"format", "grasp-experiment-2"},
            {"dataset", first["dataset"]},
            {"dataset_files", first["dataset_files"]},
            {"resolutions", first["resolutions"]},
@@ -421,7 +389,7 @@ std::string experiment_report_md(const json& doc) {
   const int Kpaper = std::count(res.begin(), res.end(), 50) ? 50 : *std::max_element(res.begin(), res.end());
   const std::size_t ok = S["ok"].get<std::size_t>();
   o << "# Optimal grasps under M_w and M_f: the paper's §4 on `" << doc["dataset"].get<std::string>() << "`\n\n";
-  o << "Made by `grasp experiment` (format grasp-experiment-1; every number below is in `results.json`). "
+  o << "Made by `grasp experiment` (format grasp-experiment-2; every number below is in `results.json`). "
     << S["polygons"].get<std::size_t>() << " polygons, " << ok << " computed, " << S["errors"].get<std::size_t>()
     << " with an error. Optima by `optimize(method global)` under each metric; discretization by "
        "`optimize(method discrete)` at resolution";
@@ -496,7 +464,7 @@ std::string experiment_report_md(const json& doc) {
       continue;
     }
     o << "| [" << name << "](figures/" << stem_of(name) << ".svg) | " << r["n"].get<std::size_t>() << " | "
-      << num(r["w"]["value"]) << " | " << num(r["f"]["value"]) << " | " << pct(r["ratio_f"]) << " | " << pct(r["ratio_w"])
+      << num(r["w"]["quality"]) << " | " << num(r["f"]["quality"]) << " | " << pct(r["ratio_f"]) << " | " << pct(r["ratio_w"])
       << " | " << (r["mutually_optimal"].get<bool>() ? "yes" : "no") << " | "
       << (r["w"]["type"].is_null() ? std::string("-") : std::to_string(r["w"]["type"].get<int>())) << " |";
     for (int K : res)

@@ -9,11 +9,13 @@ add_library(grasp_kernel STATIC
   simple_cgal.cpp
   predicates.cpp
   grasp.cpp
+  output.cpp
 )
 target_include_directories(grasp_kernel PUBLIC ${GRASP_PUBLIC_INCLUDE}
                                         PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grasp_kernel PUBLIC PkgConfig::GRASP_GMP PkgConfig::GRASP_MPFR grasp_mpfi
-                                   PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
+                                   nlohmann_json::nlohmann_json
+                                   PRIVATE CGAL::CGAL)
 if(GRASP_EXPENSIVE_CHECKS)
   target_compile_definitions(grasp_kernel PUBLIC GRASP_EXPENSIVE_CHECKS=1)
 endif()

@@ -1,0 +1,25 @@
+// Output forms shared by every layer, the command line and the Python module
+// (owned by grasp_kernel): exact rationals as JSON strings "p/q", enclosures as
+// {"lo", "hi"} decimal strings rounded outward, points and polygons, and files
+// written whole or not at all.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "grasp/interval.hpp"
+#include "grasp/number.hpp"
+#include "grasp/polygon.hpp"
+
+namespace grasp {
+
+nlohmann::ordered_json exact_json(const Rational& q);                          // "p/q" (exact)
+nlohmann::ordered_json enclosure_json(const Interval& x, int digits = 20);     // {"lo", "hi"}, rounded outward
+nlohmann::ordered_json point_json(const Point& p);                             // ["x", "y"] (exact)
+nlohmann::ordered_json polygon_json(const Polygon& poly);                      // the stored counter-clockwise vertices
+
+// Writes a whole file or nothing: a temporary beside it, then rename. Throws
+// InputError(FileNotFound) naming the path when it cannot be written.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+}  // namespace grasp
