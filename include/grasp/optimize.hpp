@@ -28,7 +28,8 @@ struct OptimizeOptions {
   double rel_accuracy = 1e-12;    // global: relative accuracy of the optimum
   unsigned long precision = kDefaultPrecision;  // bits for the enclosures
   bool certificate = false;       // fill OptimizeResult::certificates
-  unsigned threads = 1;
+  unsigned threads = 1;            // global methods: worker threads (0: every core); results do not depend on it
+  bool progress = false;          // a refreshing progress line on stderr (a terminal only) after ~2 s
 };
 
 // Upper-bound proof for one assignment and sign pattern (docs/CERTIFICATE.md):
@@ -69,6 +70,7 @@ struct OptimizeResult {
   std::vector<int> active_facets;        // facets whose value equals the optimum
   std::vector<int> fingers_at_vertices;  // fingers with s = 0 or s = 1
   std::size_t assignments = 0, pruned = 0, evaluations = 0;
+  std::size_t nodes = 0, rounds = 0;  // global methods: arc nodes visited, levels tried (docs/SEARCH.md)
   double seconds = 0;
 
   // Optional exact algebraic optimum (M_f, rational-normal polygons): the root of

@@ -13,9 +13,11 @@
 //  4. With certificates: level K = hi + epsilon, and a verified proof tree for
 //     every assignment and pattern whose cheap bound is not below K.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <sstream>
 
+#include "optimize/arc_search.hpp"
 #include "optimize/internal.hpp"
 #include "optimize/mw_certificate.hpp"
 #include "optimize/mw_problem.hpp"
@@ -49,20 +51,12 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   OptimizeResult r;
   const FastPolygon F(poly);
   r.assignments = assignment_count(poly.size());
-  const CheapBounds cheap(F);
-  const std::vector<Candidate> order = cheap.sorted_candidates();
 
+  // The leaf step: per sign pattern the quasi-concave solver at the prune level; it
+  // refutes the level with an affine Lagrangian bound or optimises the assignment.
   const Box box;
-  double best = 0;
-  Vec4 best_s{};
-  Assignment best_a;
-  std::size_t refuted = 0, optimised = 0, unresolved = 0;
-  int best_sigma = 0;
-  std::vector<NearOptimum> near;  // optimised problems: candidates for ties with the optimum
-  std::size_t pos = 0;
-  for (; pos < order.size(); ++pos) {
-    if (order[pos].bound <= best) break;
-    const Assignment a = order[pos].assignment();
+  std::atomic<std::size_t> unresolved{0};
+  const LeafFn leaf = [&](const Assignment& a, double level, std::vector<Finding>& out, LeafCounts& c) {
     // Swapping two fingers on one edge maps one sign pattern onto the other, so with
     // a repeated edge one pattern has the same optimum as the other.
     const int npat = has_repeated_edge(a) ? 1 : 2;
@@ -71,42 +65,61 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
       const Problem p = make_problem(F, a, sigma);
       SolveOptions so;
       so.rel_tol = 0.1 * o.rel_accuracy;
-      so.prune_level = best > 0 ? best : -1;
+      so.prune_level = level;
       SolveResult res = solve(p, box, so);
-      ++r.evaluations;
+      ++c.solves;
+      // A hint for the search's next level: the best grasp seen, and the box corners
+      // (optima often have fingers at vertices).
+      c.primal = std::max(c.primal, res.lower);
+      for (int m = 0; m < 16; ++m)
+        c.primal = std::max(c.primal, quality(p, Vec4{double(m & 1), double(m >> 1 & 1), double(m >> 2 & 1), double(m >> 3 & 1)}));
       if (res.pruned) {
-        ++refuted;
+        ++c.refuted;
         continue;
       }
-      ++optimised;
-      near.push_back({res.lower, a, sigma, res.s});
-      if (res.lower > best) {
-        best = res.lower;
-        best_s = res.s;
-        best_a = a;
-        best_sigma = sigma;
-      }
-      if (!res.converged && res.upper > best * (1 + o.rel_accuracy)) {
-        // Not closed: try to refute a level just above the incumbent outright.
+      Finding f{res.lower, a, sigma, res.s};
+      if (!res.converged && res.upper > res.lower * (1 + o.rel_accuracy)) {
+        // Not closed: try to refute a level just above this value outright.
         SolveOptions ro = so;
-        ro.prune_level = best * (1 + o.rel_accuracy);
+        ro.prune_level = std::max(level, res.lower) * (1 + o.rel_accuracy);
         ro.refute_only = true;
         ro.max_steps = 1000;
         const SolveResult q = solve(p, box, ro);
-        ++r.evaluations;
-        if (q.lower > best) {
-          best = q.lower;
-          best_s = q.s;
-          best_a = a;
-          best_sigma = sigma;
-          near.push_back({q.lower, a, sigma, q.s});
+        ++c.solves;
+        if (q.lower > f.value) {
+          f.value = q.lower;
+          f.s = q.s;
         }
         if (!q.pruned) ++unresolved;
       }
+      out.push_back(f);
+    }
+  };
+  ArcSearchOptions ao;
+  ao.threads = o.threads;
+  ao.progress = o.progress;
+  ao.label = "grasp optimize --metric w";
+  const ArcSearchResult S = arc_search(mw_geometry(F), leaf, ao);
+  r.evaluations = S.leaf.solves;
+  r.pruned = r.assignments - std::min(r.assignments, S.last_singles - S.last_hull_pruned);
+  r.nodes = S.nodes;
+  r.rounds = S.rounds;
+
+  double best = 0;
+  Vec4 best_s{};
+  Assignment best_a;
+  int best_sigma = 0;
+  std::vector<NearOptimum> near;  // optimised problems near the best: candidates for ties
+  for (const Finding& f : S.near) {
+    near.push_back({f.value, f.a, f.sigma, f.s});
+    if (f.value > best) {
+      best = f.value;
+      best_s = f.s;
+      best_a = f.a;
+      best_sigma = f.sigma;
     }
   }
-  r.pruned = r.assignments - pos;  // refuted by the cheap bounds alone
-
+  const std::size_t refuted = S.leaf.refuted, optimised = S.leaf.solves - S.leaf.refuted;
   if (best_sigma == 0) {
     // No force-closure grasp at all (cannot happen for a simple polygon, whose
     // optimum is positive, but keep the result well formed).
@@ -137,8 +150,8 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
     os << "per-pattern problems: " << refuted << " refuted by a Lagrangian bound, " << optimised << " optimised";
     r.notes.push_back(os.str());
   }
-  if (unresolved)
-    r.notes.push_back(std::to_string(unresolved) + " problem(s) ended with a gap above the requested accuracy");
+  if (unresolved.load())
+    r.notes.push_back(std::to_string(unresolved.load()) + " problem(s) ended with a gap above the requested accuracy");
 
   if (o.certificate && r.found) {
     // The gap starts at a relative 1e-10; on an ill-conditioned polygon (a sliver)
@@ -147,6 +160,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
     // assignment is refuted. A proof attempt that finds a grasp above the level
     // would mean the search missed it: that is an error, never retried.
     const Rational hi = r.quality.mw.upper_rational();
+    const CheapBounds cheap(F);
     std::string failure;
     for (double relative = 1e-10; relative <= 1.01e-6; relative *= 100) {
       r.cert_epsilon = choose_epsilon(r.value, relative);

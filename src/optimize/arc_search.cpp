@@ -1,0 +1,464 @@
+#include "optimize/arc_search.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+namespace grasp::optimizer {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// May decide: whether an edge's bit is set (it reaches the direction's half-space).
+// Set a little early, so that float rounding can only weaken a refutation.
+constexpr double kMaskMargin = 1e-9;
+// May decide: whether a single assignment's hull bound refutes the prune level (the
+// bound must fall below the level by this relative margin).
+constexpr double kHullMargin = 1e-9;
+// May decide: which triples of wrench points span a hull facet (relative to the
+// points' scale); a near-degenerate triple is skipped, which can only weaken the bound
+// when another triple spans the same facet, and the bound stays valid (see hull_facets).
+constexpr double kFacetTol = 1e-12;
+// The levels of the rounds: each is this fraction of the previous one.
+constexpr double kLevelStep = 0.9;
+// The next level is the best value seen (minus the tie) instead of a step down when the
+// best value is at least this fraction of the step: a round there surely finishes.
+constexpr double kJumpRatio = 0.95;
+// Subtrees of the parallel traversal: the nodes at this split depth (a fixed set, so
+// that the result does not depend on the number of threads).
+constexpr int kSubtreeDepth = 12;
+// A subtree prunes at the best value of the subtrees that precede it by this many (a
+// deterministic incumbent: every thread count sees the same).
+constexpr std::size_t kWave = 32;
+
+}  // namespace
+
+bool normalize(ArcNode& a, int k, int max_per_edge) {
+  for (int j = 1; j < k; ++j) a.lo[j] = std::max(a.lo[j], a.lo[j - 1]);
+  for (int j = k - 2; j >= 0; --j) a.hi[j] = std::min(a.hi[j], a.hi[j + 1]);
+  for (int j = 0; j < k; ++j)
+    if (a.lo[j] > a.hi[j]) return false;
+  if (!is_single(a, k)) return true;
+  int run = 1;
+  for (int j = 1; j < k; ++j) {
+    run = a.lo[j] == a.lo[j - 1] ? run + 1 : 1;
+    if (run > max_per_edge) return false;
+  }
+  return true;
+}
+
+std::vector<W3> direction_table() {
+  std::vector<W3> d(kMaskBits);
+  const double golden = M_PI * (3 - std::sqrt(5.0));
+  for (int i = 0; i < kMaskBits; ++i) {
+    const double z = 1 - 2 * (i + 0.5) / kMaskBits, r = std::sqrt(1 - z * z), phi = i * golden;
+    d[i] = {r * std::cos(phi), r * std::sin(phi), z};
+  }
+  return d;
+}
+
+namespace {
+
+// Facets of the hull of a few points: for every triple spanning a plane with every
+// point on one side, its outward unit normal and offset (h = n . p on the facet).
+// Fewer than 4 affinely independent points: no facet (the hull is flat, the origin
+// cannot be interior). Every facet of the hull is spanned by some triple of its
+// vertices, so the minimum over the facets found is the minimum over the hull's facets.
+template <class Visit>
+void hull_facets(const W3* p, int m, Visit&& visit) {
+  double scale = 0;
+  for (int q = 0; q < m; ++q) scale = std::max({scale, std::fabs(p[q][0]), std::fabs(p[q][1]), std::fabs(p[q][2])});
+  for (int a = 0; a < m; ++a)
+    for (int b = a + 1; b < m; ++b)
+      for (int c = b + 1; c < m; ++c) {
+        const W3 u{p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2]};
+        const W3 v{p[c][0] - p[a][0], p[c][1] - p[a][1], p[c][2] - p[a][2]};
+        W3 N = crossw(u, v);
+        const double nn = std::sqrt(dot(N, N));
+        if (!(nn > kFacetTol * scale * scale)) continue;
+        for (double& x : N) x /= nn;
+        double h = dot(N, p[a]);
+        int pos = 0, neg = 0;
+        for (int q = 0; q < m; ++q) {
+          const double t = dot(N, p[q]) - h;
+          pos += t > kFacetTol * scale;
+          neg += t < -kFacetTol * scale;
+        }
+        if (pos && neg) continue;
+        if (pos) {  // outward is -N
+          for (double& x : N) x = -x;
+          h = -h;
+        }
+        visit(N, h);
+      }
+}
+
+int gather_points(const ArcGeometry& G, const std::array<std::size_t, 4>& e, W3* p) {
+  int m = 0;
+  for (int j = 0; j < G.k; ++j) {
+    if (j > 0 && e[j] == e[j - 1]) continue;  // the same edge's points once
+    for (const W3& w : G.points[e[j]]) p[m++] = w;
+  }
+  return m;
+}
+
+}  // namespace
+
+ArcGeometry mw_geometry(const FastPolygon& F) {
+  ArcGeometry G;
+  G.points.resize(F.n);
+  for (std::size_t e = 0; e < F.n; ++e) G.points[e] = {F.wrench(e, 0), F.wrench(e, 1)};
+  G.dirs = direction_table();
+  G.tau.assign(G.dirs.size(), 1.0);  // unit directions: the ball of radius level
+  G.single_bound = [pts = G.points](const std::array<std::size_t, 4>& e) {
+    W3 p[8];
+    int m = 0;
+    for (int j = 0; j < 4; ++j) {
+      if (j > 0 && e[j] == e[j - 1]) continue;
+      for (const W3& w : pts[e[j]]) p[m++] = w;
+    }
+    double best = kInf;
+    bool any = false;
+    hull_facets(p, m, [&](const W3&, double h) {
+      any = true;
+      best = std::min(best, h);
+    });
+    return any ? std::max(best, 0.0) : 0.0;
+  };
+  return G;
+}
+
+ArcGeometry mf_geometry(const FastPolygon& F) {
+  ArcGeometry G;
+  G.points.resize(F.n);
+  for (std::size_t e = 0; e < F.n; ++e) G.points[e] = {F.wrench(e, 0), F.wrench(e, 1)};
+  G.dirs = direction_table();
+  G.tau.resize(G.dirs.size());
+  for (std::size_t i = 0; i < G.dirs.size(); ++i) {
+    double t = -kInf;
+    for (const W3& q : F.adversary) t = std::max(t, dot(G.dirs[i], q));
+    G.tau[i] = t;
+  }
+  G.single_bound = [pts = G.points, adv = F.adversary](const std::array<std::size_t, 4>& e) {
+    W3 p[8];
+    int m = 0;
+    for (int j = 0; j < 4; ++j) {
+      if (j > 0 && e[j] == e[j - 1]) continue;
+      for (const W3& w : pts[e[j]]) p[m++] = w;
+    }
+    // every -k w_v in the hull: k max_v (N . -w_v) <= h on every facet
+    double best = kInf;
+    bool any = false;
+    hull_facets(p, m, [&](const W3& N, double h) {
+      any = true;
+      if (!(h > 0)) {
+        best = 0;
+        return;
+      }
+      double t = -kInf;
+      for (const W3& q : adv) t = std::max(t, dot(N, q));
+      if (t > 0) best = std::min(best, h / t);
+    });
+    return any ? best : 0.0;
+  };
+  return G;
+}
+
+double union_bound(const ArcGeometry& G) {
+  double u = kInf;
+  for (std::size_t i = 0; i < G.dirs.size(); ++i) {
+    if (!(G.tau[i] > 0)) continue;
+    double h = -kInf;
+    for (const auto& pts : G.points)
+      for (const W3& w : pts) h = std::max(h, dot(G.dirs[i], w));
+    u = std::min(u, std::max(h, 0.0) / G.tau[i]);
+  }
+  return u;
+}
+
+ArcMasks::ArcMasks(const ArcGeometry& G, double level) : k_(G.k) {
+  const std::size_t n = G.points.size();
+  std::vector<Mask> base(n);
+  for (std::size_t e = 0; e < n; ++e)
+    for (std::size_t i = 0; i < G.dirs.size(); ++i) {
+      bool reach = !(G.tau[i] > 0);
+      const double thr = level * G.tau[i] * (1 - kMaskMargin);
+      for (const W3& w : G.points[e]) reach = reach || dot(G.dirs[i], w) >= thr;
+      if (reach) base[e].w[i / 64] |= std::uint64_t(1) << (i % 64);
+    }
+  table_.push_back(std::move(base));
+  for (std::size_t len = 2; len <= n; len *= 2) {
+    const std::vector<Mask>& prev = table_.back();
+    std::vector<Mask> next(n - len + 1);
+    for (std::size_t e = 0; e + len <= n; ++e) {
+      next[e] = prev[e];
+      next[e] |= prev[e + len / 2];
+    }
+    table_.push_back(std::move(next));
+  }
+}
+
+Mask ArcMasks::range(std::uint32_t lo, std::uint32_t hi) const {
+  const std::uint32_t len = hi - lo + 1;
+  const int l = 31 - __builtin_clz(len);
+  Mask m = table_[l][lo];
+  m |= table_[l][hi + 1 - (1u << l)];
+  return m;
+}
+
+bool ArcMasks::refutes(const ArcNode& a) const {
+  Mask m;
+  for (int j = 0; j < k_; ++j) m |= range(a.lo[j], a.hi[j]);
+  return !m.full();
+}
+
+int ArcMasks::split_finger(const ArcNode& a) const {
+  Mask q[4];
+  for (int j = 0; j < k_; ++j) q[j] = range(a.lo[j], a.hi[j]);
+  int best = -1;
+  long best_score = -1;
+  for (int j = 0; j < k_; ++j) {
+    if (a.lo[j] == a.hi[j]) continue;
+    long unique = 0;
+    for (int i = 0; i < kMaskWords; ++i) {
+      std::uint64_t others = 0;
+      for (int t = 0; t < k_; ++t)
+        if (t != j) others |= q[t].w[i];
+      unique += __builtin_popcountll(q[j].w[i] & ~others);
+    }
+    const long score = unique * (1L << 32) + (a.hi[j] - a.lo[j]);
+    if (score > best_score) {
+      best_score = score;
+      best = j;
+    }
+  }
+  return best;
+}
+
+namespace {
+
+std::pair<ArcNode, ArcNode> split(const ArcNode& a, int j) {
+  const std::uint32_t mid = a.lo[j] + (a.hi[j] - a.lo[j]) / 2;
+  ArcNode low = a, high = a;
+  low.hi[j] = mid;
+  high.lo[j] = mid + 1;
+  return {low, high};
+}
+
+ArcNode root_node(const ArcGeometry& G) {
+  ArcNode r;
+  for (int j = 0; j < G.k; ++j) {
+    r.lo[j] = 0;
+    r.hi[j] = static_cast<std::uint32_t>(G.points.size() - 1);
+  }
+  return r;
+}
+
+std::array<std::size_t, 4> edges_of(const ArcNode& a) {
+  return {a.lo[0], a.lo[1], a.lo[2], a.lo[3]};
+}
+
+// Depth-first over one subtree; f(node) for every surviving single assignment.
+template <class F>
+std::size_t traverse(const ArcMasks& masks, const ArcGeometry& G, const ArcNode& top, F&& f) {
+  std::size_t nodes = 0;
+  std::vector<ArcNode> stack{top};
+  while (!stack.empty()) {
+    ArcNode a = stack.back();
+    stack.pop_back();
+    if (!normalize(a, G.k, G.max_per_edge)) continue;
+    ++nodes;
+    if (masks.refutes(a)) continue;
+    if (is_single(a, G.k)) {
+      f(a);
+      continue;
+    }
+    const auto [low, high] = split(a, masks.split_finger(a));
+    stack.push_back(high);
+    stack.push_back(low);
+  }
+  return nodes;
+}
+
+// The subtrees: the nodes of the first kSubtreeDepth split levels that survive, in
+// depth-first order (single assignments reached earlier are subtrees of their own).
+std::vector<ArcNode> subtrees(const ArcMasks& masks, const ArcGeometry& G) {
+  std::vector<ArcNode> out;
+  std::vector<std::pair<ArcNode, int>> stack{{root_node(G), 0}};
+  while (!stack.empty()) {
+    auto [a, d] = stack.back();
+    stack.pop_back();
+    if (!normalize(a, G.k, G.max_per_edge) || masks.refutes(a)) continue;
+    if (d == kSubtreeDepth || is_single(a, G.k)) {
+      out.push_back(a);
+      continue;
+    }
+    const auto [low, high] = split(a, masks.split_finger(a));
+    stack.push_back({high, d + 1});
+    stack.push_back({low, d + 1});
+  }
+  return out;
+}
+
+struct SubtreeResult {
+  std::vector<Finding> findings;
+  std::size_t nodes = 0, singles = 0, hull_pruned = 0;
+  LeafCounts leaf;
+  double best = 0;
+};
+
+class Progress {
+ public:
+  Progress(bool on, std::string label) : on_(on && isatty(2)), label_(std::move(label)) {}
+  ~Progress() {
+    if (shown_) std::fprintf(stderr, "\r\033[K");
+  }
+  void show(std::size_t round, double level, double upper, std::size_t done, std::size_t total, std::size_t nodes,
+            double best) {
+    if (!on_) return;
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    if (t < 2) return;
+    std::fprintf(stderr,
+                 "\r\033[K%s: round %zu (level %.6g, upper bound %.6g): %zu of %zu subtrees, %zu nodes, incumbent "
+                 "%.9g, %.1f s",
+                 label_.c_str(), round, level, upper, done, total, nodes, best, t);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+
+ private:
+  bool on_, shown_ = false;
+  std::string label_;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+void for_each_surviving_single(const ArcMasks& masks, const ArcGeometry& G,
+                               const std::function<void(const Assignment&)>& f) {
+  traverse(masks, G, root_node(G), [&](const ArcNode& a) { f(Assignment{edges_of(a)}); });
+}
+
+ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSearchOptions& o) {
+  ArcSearchResult out;
+  if (G.points.size() < 2) return out;
+  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  Progress progress(o.progress, o.label);
+  const double U = union_bound(G);
+  if (!(U > 0)) return out;
+  double level = U, upper = U, lower = 0;  // lower: the best grasp value seen (a hint)
+  for (;;) {
+    ++out.rounds;
+    const ArcMasks masks(G, level);
+    const std::vector<ArcNode> tops = subtrees(masks, G);
+    const std::size_t T = tops.size();
+    std::vector<SubtreeResult> res(T);
+    // Subtree t prunes at the best value of the subtrees before t - kWave (or the level):
+    // known when it starts, the same for every number of threads.
+    std::mutex mu;
+    std::condition_variable cv;
+    std::vector<char> finished(T, 0);
+    std::vector<double> prefix_best(T + 1, 0);  // prefix_best[m]: best of subtrees < m
+    std::size_t prefix = 0;                     // subtrees < prefix are finished
+    std::atomic<std::size_t> next{0}, nodes{0};
+    auto work = [&] {
+      for (std::size_t t; (t = next.fetch_add(1)) < T;) {
+        double inherited = 0;
+        if (t >= kWave) {
+          std::unique_lock<std::mutex> lock(mu);
+          cv.wait(lock, [&] { return prefix > t - kWave; });
+          inherited = prefix_best[t - kWave + 1];
+        }
+        SubtreeResult& r = res[t];
+        r.nodes = traverse(masks, G, tops[t], [&](const ArcNode& a) {
+          ++r.singles;
+          const std::array<std::size_t, 4> e = edges_of(a);
+          const double p = std::max(level, std::max(inherited, r.best) * (1 - o.tie));
+          if (G.single_bound(e) < p * (1 - kHullMargin)) {
+            ++r.hull_pruned;
+            return;
+          }
+          const std::size_t before = r.findings.size();
+          leaf(Assignment{e}, p, r.findings, r.leaf);
+          for (std::size_t q = before; q < r.findings.size(); ++q) r.best = std::max(r.best, r.findings[q].value);
+        });
+        nodes += r.nodes;
+        std::lock_guard<std::mutex> lock(mu);
+        finished[t] = 1;
+        while (prefix < T && finished[prefix]) {
+          prefix_best[prefix + 1] = std::max(prefix_best[prefix], res[prefix].best);
+          ++prefix;
+        }
+        cv.notify_all();
+      }
+    };
+    std::vector<std::thread> pool;
+    const unsigned helpers = o.progress ? threads : threads - 1;  // with progress this thread only watches
+    for (unsigned i = 0; i < helpers && i < T; ++i) pool.emplace_back(work);
+    if (o.progress) {
+      for (;;) {
+        std::size_t done, best;
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          done = prefix;
+        }
+        (void)best;
+        if (done >= T) break;
+        progress.show(out.rounds, level, upper, done, T, out.nodes + nodes.load(), std::max(lower, prefix_best[done]));
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+      }
+    } else {
+      work();
+    }
+    for (auto& th : pool) th.join();
+
+    double q = 0;
+    out.last_singles = out.last_hull_pruned = 0;
+    for (const SubtreeResult& r : res) {
+      out.nodes += r.nodes;
+      out.singles += r.singles;
+      out.hull_pruned += r.hull_pruned;
+      out.last_singles += r.singles;
+      out.last_hull_pruned += r.hull_pruned;
+      out.leaf.solves += r.leaf.solves;
+      out.leaf.refuted += r.leaf.refuted;
+      out.leaf.primal = std::max(out.leaf.primal, r.leaf.primal);
+      q = std::max(q, r.best);
+    }
+    lower = std::max({lower, q, out.leaf.primal});
+    progress.show(out.rounds, level, upper, T, T, out.nodes, lower);
+    if (std::getenv("GRASP_DEBUG_ROUNDS"))
+      std::fprintf(stderr, "round %zu level %.6f: %zu subtrees, %zu nodes, %zu singles, %zu hull-pruned, q %.9f, lower %.9f, %.3f s cpu\n",
+                   out.rounds, level, T, out.nodes, out.last_singles, out.last_hull_pruned, q, lower,
+                   double(std::clock()) / CLOCKS_PER_SEC);
+    // Every tuple of quality >= level survived the masks and its hull bound, and reached
+    // the leaf at a prune level no higher than its quality: so q >= level means q is
+    // the optimum (with its near ties when level <= q (1 - tie)), and q < level means no
+    // tuple reaches level.
+    if (q >= level && level <= q * (1 - o.tie)) {
+      out.best = q;
+      for (SubtreeResult& r : res)
+        for (Finding& f : r.findings)
+          if (f.value >= q * (1 - o.tie)) out.near.push_back(std::move(f));
+      return out;
+    }
+    if (q < level) upper = level;
+    // Next: just below the best value seen when that is not far below a step down (one
+    // more round then finishes), else one step down.
+    const double step = level * kLevelStep;
+    level = lower >= step * kJumpRatio ? std::min(lower, level) * (1 - o.tie) : step;
+    if (!(level > U * 1e-12)) return out;  // nothing anywhere: no grasp at all
+  }
+}
+
+}  // namespace grasp::optimizer

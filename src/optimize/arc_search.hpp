@@ -1,0 +1,151 @@
+// The branch and bound over boundary arcs (issue 11, docs/SEARCH.md): the one search
+// skeleton under every global optimizer (M_w global and paper, M_f global and complex).
+//
+// A node is a tuple of K arcs, finger j's edge e_j in [lo_j, hi_j] (contiguous ranges of
+// edge indices), with the canonical order e_0 <= ... <= e_{K-1} and no edge more than
+// `max_per_edge` times. Its bound is the union bound of a direction table: a grasp of
+// quality >= level needs, for every direction d of the table, some finger whose wrench
+// reaches the half-space d . w >= level * tau_d (M_w: tau_d = |d|, the ball inside the
+// wrench hull; M_f: tau_d = max_v -d . w_v, every scaled adversary inside it). Per edge
+// and direction one bit says whether the edge's wrench points reach it; a node whose
+// fingers' arcs together miss a bit is refuted. The OR of a range of edges is one
+// sparse-table lookup, so a node costs a few word operations.
+//
+// Single assignments that the table does not refute go through the hull bound of their
+// own wrench points (the hull of the 2K segment end points, exact in floats), then the
+// method's per-assignment leaf step (today's solvers). Everything here is floats for
+// searching: a wrong float prune cannot produce a wrong certified answer (the
+// certificate is checked independently), and the margins below keep it conservative.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "grasp/assignment.hpp"
+#include "optimize/fast_eval.hpp"
+
+namespace grasp::optimizer {
+
+// ---- nodes ---------------------------------------------------------------------------
+struct ArcNode {
+  std::array<std::uint32_t, 4> lo{}, hi{};
+};
+
+// Shrinks the arcs to the canonical tuples they hold (e_j >= e_{j-1}, e_j <= e_{j+1});
+// false when none is left (also for a single tuple with an edge too often).
+bool normalize(ArcNode& a, int k, int max_per_edge);
+inline bool is_single(const ArcNode& a, int k) {
+  for (int j = 0; j < k; ++j)
+    if (a.lo[j] != a.hi[j]) return false;
+  return true;
+}
+
+// ---- direction masks -------------------------------------------------------------------
+constexpr int kMaskWords = 8;                  // 512 directions
+constexpr int kMaskBits = 64 * kMaskWords;
+struct Mask {
+  std::array<std::uint64_t, kMaskWords> w{};
+  Mask& operator|=(const Mask& o) {
+    for (int i = 0; i < kMaskWords; ++i) w[i] |= o.w[i];
+    return *this;
+  }
+  bool full() const {
+    for (auto x : w)
+      if (x != ~std::uint64_t(0)) return false;
+    return true;
+  }
+};
+
+// kMaskBits directions spread evenly over the unit sphere (a Fibonacci lattice).
+std::vector<W3> direction_table();
+
+// The metric's wrench data for the arc bounds: per edge its wrench points (the
+// segment end points; more for frictional contacts), and per direction of the table
+// its threshold factor tau_d (<= 0: the direction is never used).
+struct ArcGeometry {
+  int k = 4;             // fingers
+  int max_per_edge = 2;  // fingers per edge in a canonical tuple
+  std::vector<std::vector<W3>> points;  // per edge
+  std::vector<W3> dirs;
+  std::vector<double> tau;
+  // The hull bound of a single assignment: an upper bound (float) on the quality of
+  // every grasp on these edges (for M_w the distance from the origin to the boundary
+  // of the hull of the fingers' wrench points; for M_f the largest k with every
+  // scaled adversary -k w_v inside that hull).
+  std::function<double(const std::array<std::size_t, 4>&)> single_bound;
+};
+ArcGeometry mw_geometry(const FastPolygon& F);
+ArcGeometry mf_geometry(const FastPolygon& F);
+
+// An upper bound of the optimum over every tuple (min_d max_e h_e(d) / tau_d).
+double union_bound(const ArcGeometry& G);
+
+// The masks at a level, with range ORs in O(1) (a sparse table over edge indices).
+class ArcMasks {
+ public:
+  ArcMasks(const ArcGeometry& G, double level);
+  bool refutes(const ArcNode& a) const;
+  // The finger to split: the one whose arc covers the most bits no other arc covers
+  // (splitting it is the likeliest to lose one), then the widest, then the lowest index.
+  int split_finger(const ArcNode& a) const;
+
+ private:
+  Mask range(std::uint32_t lo, std::uint32_t hi) const;
+  int k_;
+  std::vector<std::vector<Mask>> table_;  // table_[l][e]: OR of edges e .. e + 2^l - 1
+};
+
+// ---- the search -------------------------------------------------------------------------
+// What a method's leaf step found for one assignment: a float optimum of one sign
+// pattern (its value, the finger parameters, method-specific data).
+struct Finding {
+  double value = 0;
+  Assignment a;
+  int sigma = 0;
+  std::array<double, 4> s{};
+  std::array<int, 5> basis{};  // M_f: the final LP basis (for the exact solution)
+  int ties = 0;                // M_w paper method: facets tied
+};
+struct LeafCounts {
+  std::size_t solves = 0;   // per-pattern problems the leaf solved or refuted
+  std::size_t refuted = 0;  // of which refuted at the prune level
+  double primal = 0;        // the best quality of any grasp the leaf evaluated (a hint for the next level)
+};
+// leaf(a, level, out, counts): append every pattern of `a` whose optimum is >= level
+// (optimised), refuting the others. Must be deterministic and thread-safe.
+using LeafFn = std::function<void(const Assignment&, double, std::vector<Finding>&, LeafCounts&)>;
+
+struct ArcSearchOptions {
+  unsigned threads = 1;     // 0: every core
+  double tie = 1e-9;        // relative: findings this close to the best are all kept
+  bool progress = false;    // a refreshing stderr line after ~2 s (never in stdout)
+  std::string label;        // for the progress line
+};
+
+struct ArcSearchResult {
+  double best = 0;                 // the float optimum (0 if no grasp was found)
+  std::vector<Finding> near;       // findings within `tie` of the best, in search order
+  std::size_t nodes = 0;           // arc nodes visited
+  std::size_t singles = 0;         // single assignments reaching the hull bound
+  std::size_t hull_pruned = 0;     // of which refuted by their hull bound
+  std::size_t rounds = 0;          // levels tried
+  LeafCounts leaf;                 // over every round
+  std::size_t last_singles = 0, last_hull_pruned = 0;  // the final round's
+};
+
+// The global optimum of the leaf's objective over every canonical tuple. Runs rounds
+// at decreasing levels (from the union bound down by kLevelStep) until a round finds a
+// grasp at or above its level; each round is a parallel traversal of a fixed set of
+// subtrees, each with its own incumbent, so the result does not depend on `threads`.
+ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSearchOptions& o);
+
+// Visits the single assignments the masks do not refute, depth first in the split
+// rule's order (for certificates and tests).
+void for_each_surviving_single(const ArcMasks& masks, const ArcGeometry& G,
+                               const std::function<void(const Assignment&)>& f);
+
+}  // namespace grasp::optimizer
