@@ -15,6 +15,8 @@
 #include <numeric>
 
 #include "grasp/error.hpp"
+#include "optimize/arc_search.hpp"
+#include "optimize/fast_eval.hpp"
 #include "optimize/internal.hpp"
 #include "optimize/mf_common.hpp"
 #include "optimize/mf_internal.hpp"
@@ -98,57 +100,56 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
   OptimizeResult& r = out.result;
   const complex::MfPolygon M = complex::make_mf_polygon(P, origin);
   const bool exact_mode = P.rational_normal();
-  const auto all = all_assignments(P.size());
-  std::vector<double> bound(all.size());
-  for (std::size_t a = 0; a < all.size(); ++a) bound[a] = complex::cheap_bound(M, all[a]).value();
-  std::vector<std::size_t> order(all.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return bound[x] > bound[y]; });
-
   const double rel = o.rel_accuracy;
-  // In exact mode near-ties are solved too (their exact values are compared).
-  const double tie = exact_mode ? 1e-9 : 0.0;
+  const complex::S4 center{0.5, 0.5, 0.5, 0.5};
+  // The leaf step per sign pattern: an LP at the prune level (is there s with
+  // M_f(s) > level?) refutes it, or the generalized linear-fractional program is solved.
+  const LeafFn leaf = [&](const Assignment& A, double level, std::vector<Finding>& out, LeafCounts& c) {
+    const complex::AssignData<double> D = complex::build_double(M, A);
+    for (int sigma : complex::search_patterns(A)) {
+      // a hint for the next level: the box corners (optima often have fingers at vertices)
+      for (int m = 0; m < 16; ++m)
+        c.primal = std::max(c.primal, complex::mf_value(D, sigma, {double(m & 1), double(m >> 1 & 1),
+                                                                    double(m >> 2 & 1), double(m >> 3 & 1)}));
+      complex::LevelTest t = complex::level_feasible(D, sigma, level, center);
+      ++c.solves;
+      if (!t.feasible) {
+        ++c.refuted;
+        continue;
+      }
+      complex::GlfpResult g = complex::solve_glfp(D, sigma, t.s, rel);
+      c.solves += g.lps;
+      if (!g.found) continue;
+      c.primal = std::max(c.primal, g.value);
+      Finding f{g.value, A, sigma, g.s};
+      f.basis = g.last_lp.basis;
+      out.push_back(f);
+    }
+  };
+  ArcSearchOptions ao;
+  ao.threads = o.threads;
+  ao.progress = o.progress;
+  ao.label = "grasp optimize --metric f";
+  // In exact mode near-ties are kept (their exact values are compared below).
+  ao.tie = exact_mode ? 1e-9 : 0.0;
+  const ArcSearchResult S = arc_search(mf_geometry(FastPolygon(P)), leaf, ao);
   double inc = 0;
   MfCandidate best;
   std::vector<MfCandidate> cands;
-  std::size_t lps = 0, pruned = 0;
-  const complex::S4 center{0.5, 0.5, 0.5, 0.5};
-  for (std::size_t oi = 0; oi < order.size(); ++oi) {
-    const std::size_t a = order[oi];
-    // prune below this level: the incumbent (plus the accuracy), or in exact mode
-    // a little below it so that near-ties are solved and compared exactly
-    const double level = exact_mode ? inc * (1 - tie) : inc * (1 + rel);
-    if (inc > 0 && bound[a] <= level) {
-      pruned += order.size() - oi;
-      break;
+  for (const Finding& f : S.near) {
+    cands.push_back(MfCandidate{f.a, f.sigma, f.value, f.s, f.basis});
+    if (f.value > inc) {
+      inc = f.value;
+      best = cands.back();
     }
-    const Assignment& A = all[a];
-    const complex::AssignData<double> D = complex::build_double(M, A);
-    bool solved = false;
-    for (int sigma : complex::search_patterns(A)) {
-      complex::LevelTest t = complex::level_feasible(D, sigma, level, center);
-      ++lps;
-      if (!t.feasible) continue;
-      complex::GlfpResult g = complex::solve_glfp(D, sigma, t.s, rel);
-      lps += g.lps;
-      if (!g.found) continue;
-      solved = true;
-      if (g.value >= inc * (1 - 1e-9)) {
-        MfCandidate c{A, sigma, g.value, g.s, g.last_lp.basis};
-        cands.push_back(c);
-      }
-      if (g.value > inc) {
-        inc = g.value;
-        best = cands.back();
-      }
-    }
-    if (!solved) ++pruned;
   }
-  r.assignments = all.size();
-  r.pruned = pruned;
-  r.evaluations = lps;
+  r.assignments = assignment_count(P.size());
+  r.pruned = r.assignments - std::min(r.assignments, S.last_singles - S.last_hull_pruned);
+  r.evaluations = S.leaf.solves;
+  r.nodes = S.nodes;
+  r.rounds = S.rounds;
   if (inc <= 0) {
-    r.fingers = fingers_from(all.front(), std::array<double, 4>{0, 0, 0, 0});
+    r.fingers = fingers_from(Assignment{{0, 0, 1, 1}}, std::array<double, 4>{0, 0, 0, 0});
     finish_result(P, o, r);
     r.notes.push_back("no force-closure grasp exists");
     r.seconds = sw.seconds();
