@@ -109,6 +109,7 @@ struct Finding {
   std::array<double, 4> s{};
   std::array<int, 5> basis{};  // M_f: the final LP basis (for the exact solution)
   int ties = 0;                // M_w paper method: facets tied
+  std::array<std::size_t, 4> label{};  // M_f complex method: the cell's labels
 };
 struct LeafCounts {
   std::size_t solves = 0;   // per-pattern problems the leaf solved or refuted

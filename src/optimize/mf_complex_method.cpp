@@ -4,17 +4,18 @@
 // maximum is a small generalized linear-fractional program whose only other rows
 // are the cell's walls. The optimum is the largest cell maximum.
 //
-// Pruning (valid upper bounds only): the cheap bounds of docs/MF.md order and cut
-// the assignments as in the global method; an assignment whose LP at the
-// incumbent level is infeasible has no cell above the incumbent and is skipped
-// without building its complex; a cell whose LP at the incumbent level is
-// infeasible is skipped. On a rational-normal polygon the best cells are solved
+// Pruning (valid upper bounds only): the branch and bound over arcs (arc_search.hpp)
+// as in the global method; an assignment whose LP at the prune level is infeasible
+// has no cell above it and is skipped without building its complex; a cell whose
+// program cannot reach the level is skipped. On a rational-normal polygon the best cells are solved
 // exactly (parametric.hpp on the cell's rows), which must give the same algebraic
 // number as the global method.
 #include <algorithm>
-#include <numeric>
+#include <atomic>
 
 #include "grasp/mf.hpp"
+#include "optimize/arc_search.hpp"
+#include "optimize/fast_eval.hpp"
 #include "optimize/internal.hpp"
 #include "optimize/mf_common.hpp"
 #include "optimize/mf_internal.hpp"
@@ -27,11 +28,17 @@ struct CellCand {
   Assignment A;
   int sigma = 0;
   std::array<std::size_t, 4> label{};
-  std::vector<complex::HalfSpace> walls;
   double value = 0;
   std::array<double, 4> s{};
   std::array<int, 5> basis{};
 };
+
+std::vector<complex::HalfSpace> walls_of(const complex::Cell& c) {
+  std::vector<complex::HalfSpace> walls;
+  for (const auto& h : c.H)
+    if (h.kind == complex::HKind::Wall) walls.push_back(h);
+  return walls;
+}
 
 complex::Aff<double> to_d(const complex::Aff<Rational>& f) {
   complex::Aff<double> d;
@@ -58,64 +65,65 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
   OptimizeResult r;
   const complex::MfPolygon M = complex::make_mf_polygon(P);
   const bool exact_mode = P.rational_normal();
-  const auto all = all_assignments(P.size());
-  std::vector<double> bound(all.size());
-  for (std::size_t a = 0; a < all.size(); ++a) bound[a] = complex::cheap_bound(M, all[a]).value();
-  std::vector<std::size_t> order(all.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return bound[x] > bound[y]; });
   const double rel = o.rel_accuracy, tie = exact_mode ? 1e-9 : 0.0;
-  double inc = 0;
-  std::vector<CellCand> cands;
-  std::size_t pruned = 0, lps = 0, complexes = 0, cells = 0;
+  std::atomic<std::size_t> complexes{0}, cells{0};
   const complex::S4 center{0.5, 0.5, 0.5, 0.5};
   complex::ComplexOptions co;
   co.faces = false;
-  for (std::size_t oi = 0; oi < order.size(); ++oi) {
-    const std::size_t a = order[oi];
-    const double level = exact_mode ? inc * (1 - tie) : inc * (1 + rel);
-    if (inc > 0 && bound[a] <= level) {
-      pruned += order.size() - oi;
-      break;
-    }
-    const Assignment& A = all[a];
+  // The leaf step: an LP at the prune level skips a pattern with no cell above it;
+  // otherwise its complex is built and every cell's program is solved.
+  const LeafFn leaf = [&](const Assignment& A, double level, std::vector<Finding>& out, LeafCounts& c) {
     const complex::AssignData<double> D = complex::build_double(M, A);
-    bool built = false;
     for (int sigma : complex::search_patterns(A)) {
-      if (inc > 0) {
-        ++lps;
-        if (!complex::level_feasible(D, sigma, level, center).feasible) continue;
+      for (int m = 0; m < 16; ++m)
+        c.primal = std::max(c.primal, complex::mf_value(D, sigma, {double(m & 1), double(m >> 1 & 1),
+                                                                    double(m >> 2 & 1), double(m >> 3 & 1)}));
+      ++c.solves;
+      if (!complex::level_feasible(D, sigma, level, center).feasible) {
+        ++c.refuted;
+        continue;
       }
       const complex::CellComplex X = complex::build_complex(M, A, sigma, co);
-      lps += X.lps;
+      c.solves += X.lps;
       ++complexes;
-      built = true;
       if (X.P_empty) continue;
       const complex::AssignData<Rational> E = complex::build_exact(M, A);
-      for (const complex::Cell& c : X.cells) {
+      double lvl = level;
+      for (const complex::Cell& cell : X.cells) {
         ++cells;
-        std::vector<complex::HalfSpace> walls;
-        for (const auto& h : c.H)
-          if (h.kind == complex::HKind::Wall) walls.push_back(h);
         std::vector<complex::FRow> rows;
-        cell_rows(E, sigma, c.label, walls, rows, to_d);
+        cell_rows(E, sigma, cell.label, walls_of(cell), rows, to_d);
         complex::S4 s0;
-        for (int j = 0; j < 4; ++j) s0[j] = to_double(c.interior[j]);
-        const double lvl = exact_mode ? inc * (1 - tie) : inc * (1 + rel);
+        for (int j = 0; j < 4; ++j) s0[j] = to_double(cell.interior[j]);
         complex::GlfpResult g = complex::solve_param_glfp(rows, s0, rel, lvl);
-        lps += g.lps;
+        c.solves += g.lps;
         if (!g.found || g.value < lvl) continue;
-        cands.push_back(CellCand{A, sigma, c.label, walls, g.value, g.s, g.last_lp.basis});
-        inc = std::max(inc, g.value);
+        c.primal = std::max(c.primal, g.value);
+        Finding f{g.value, A, sigma, g.s};
+        f.basis = g.last_lp.basis;
+        f.label = cell.label;
+        out.push_back(f);
+        lvl = std::max(lvl, g.value * (1 - tie));
       }
     }
-    if (!built) ++pruned;
-  }
-  r.assignments = all.size();
-  r.pruned = pruned;
-  r.evaluations = lps;
+  };
+  ArcSearchOptions ao;
+  ao.threads = o.threads;
+  ao.progress = o.progress;
+  ao.label = "grasp optimize --method complex";
+  ao.tie = tie;
+  const ArcSearchResult S = arc_search(mf_geometry(FastPolygon(P)), leaf, ao);
+  r.assignments = assignment_count(P.size());
+  r.pruned = r.assignments - std::min(r.assignments, S.last_singles - S.last_hull_pruned);
+  r.evaluations = S.leaf.solves;
+  r.nodes = S.nodes;
+  r.rounds = S.rounds;
+  std::vector<CellCand> cands;
+  for (const Finding& f : S.near) cands.push_back(CellCand{f.a, f.sigma, f.label, f.value, f.s, f.basis});
+  double inc = 0;
+  for (const auto& c : cands) inc = std::max(inc, c.value);
   if (cands.empty()) {
-    r.fingers = fingers_from(all.front(), std::array<double, 4>{0, 0, 0, 0});
+    r.fingers = fingers_from(Assignment{{0, 0, 1, 1}}, std::array<double, 4>{0, 0, 0, 0});
     finish_result(P, o, r);
     r.notes.push_back("no force-closure grasp exists");
     r.seconds = sw.seconds();
@@ -130,9 +138,18 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
     std::size_t failed = 0;
     for (const auto& c : cands) {
       if (c.value < inc * (1 - 1e-9)) break;
+      // the cell's walls again (the search keeps only its labels)
+      const complex::CellComplex X = complex::build_complex(M, c.A, c.sigma, co);
+      const complex::Cell* cell = nullptr;
+      for (const complex::Cell& x : X.cells)
+        if (x.label == c.label) cell = &x;
+      if (!cell) {
+        ++failed;
+        continue;
+      }
       const complex::AssignData<Rational> E = complex::build_exact(M, c.A);
       std::vector<complex::ParamRow> rows;
-      cell_rows(E, c.sigma, c.label, c.walls, rows, [](const complex::Aff<Rational>& f) { return f; });
+      cell_rows(E, c.sigma, c.label, walls_of(*cell), rows, [](const complex::Aff<Rational>& f) { return f; });
       std::vector<complex::Aff<Rational>> positive;
       for (int i = 0; i < 4; ++i) positive.push_back(rows[i].p);
       complex::ParamOutcome po = complex::solve_parametric(rows, positive, c.value, &c.basis);
@@ -155,7 +172,7 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
     if (failed) r.notes.push_back(std::to_string(failed) + " near-tied cell(s) could not be solved exactly");
   }
   finish_result(P, o, r);
-  r.notes.push_back("complex: " + std::to_string(complexes) + " cell complexes built, " + std::to_string(cells) +
+  r.notes.push_back("complex: " + std::to_string(complexes.load()) + " cell complexes built, " + std::to_string(cells.load()) +
                     " cells optimised");
   r.seconds = sw.seconds();
   return r;

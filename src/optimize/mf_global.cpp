@@ -1,12 +1,10 @@
 // M_f, method global: per assignment and sign pattern the generalized
-// linear-fractional program of MATH.md §6, by branch and bound over the
-// assignments (docs/MF.md):
-//  1. the cheap bounds B_F (force plane) and B_T (torque axis) of every
-//     assignment; assignments are visited in decreasing bound order and the
-//     search stops when the bound falls below the incumbent;
-//  2. per pattern, an LP feasibility test at the incumbent level (is there any s
-//     with M_f(s) > incumbent?) prunes the rest;
-//  3. survivors are solved by the Dinkelbach-type iteration (glfp.hpp).
+// linear-fractional program of MATH.md §6 (docs/MF.md, docs/SEARCH.md):
+//  1. the branch and bound over boundary arcs (arc_search.hpp) hands over only the
+//     assignments that its arc bounds and their own hull bound cannot refute;
+//  2. per pattern, an LP feasibility test at the prune level (is there any s
+//     with M_f(s) > level?) refutes it, or
+//  3. the Dinkelbach-type iteration (glfp.hpp) solves it.
 // On a rational-normal polygon the best candidates are then solved exactly
 // (parametric.hpp): the optimum is reported as an algebraic number.
 #include <algorithm>

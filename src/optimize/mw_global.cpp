@@ -1,14 +1,12 @@
 // --method global for M_w: the optimum over every edge assignment and both sign
-// patterns, by branch and bound over assignments (docs/MW.md).
+// patterns (docs/MW.md, docs/SEARCH.md).
 //
-//  1. The cheap bounds of MATH.md §7 (force-plane quadrilateral distance, torque
-//     range) for every canonical assignment; assignments in decreasing bound order.
-//  2. For each assignment and pattern whose cheap bound beats the incumbent: the
-//     solver of mw_solver.cpp at the incumbent's level. It either refutes the level
-//     with an affine Lagrangian bound (pruned) or optimises the assignment to the
-//     requested relative accuracy (quasi-concavity: its local optimum is global).
-//     Once the bound of the next assignment is below the incumbent, every remaining
-//     assignment is pruned.
+//  1. The branch and bound over boundary arcs (arc_search.hpp) visits only the
+//     assignments that its arc bounds and their own hull bound cannot refute.
+//  2. The leaf step, per pattern: the solver of mw_solver.cpp at the prune level. It
+//     either refutes the level with an affine Lagrangian bound or optimises the
+//     assignment to the requested relative accuracy (quasi-concavity: its local
+//     optimum is global).
 //  3. The best float optimum is rounded to rational s and evaluated exactly.
 //  4. With certificates: level K = hi + epsilon, and a verified proof tree for
 //     every assignment and pattern whose cheap bound is not below K.

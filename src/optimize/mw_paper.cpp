@@ -25,15 +25,16 @@
 //           two fingers fixed, the other two solved from the two equations.
 //   type 4: all four facets equal: a one-parameter search along the curve of three
 //           equations; or one finger fixed and three equations in three unknowns.
-// Assignments are visited in decreasing order of the cheap bound of MATH.md §7 and
-// skipped once that bound is below the best candidate (a valid bound never changes
-// the result). With a repeated edge one sign pattern suffices: swapping the two
+// Assignments come from the branch and bound over arcs (arc_search.hpp), which skips
+// those whose bounds are below the best candidate (a valid bound never changes the
+// result). With a repeated edge one sign pattern suffices: swapping the two
 // fingers on that edge maps one pattern onto the other.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
 
+#include "optimize/arc_search.hpp"
 #include "optimize/internal.hpp"
 #include "optimize/mw_certificate.hpp"
 #include "optimize/mw_problem.hpp"
@@ -479,36 +480,54 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
   OptimizeResult r;
   const FastPolygon F(poly);
   r.assignments = assignment_count(poly.size());
-  const CheapBounds cheap(F);
-  const std::vector<Candidate> order = cheap.sorted_candidates();
-  double best = 0;
-  Vec4 best_s{};
-  Assignment best_a;
-  std::size_t pos = 0;
-  int best_type = 0, best_mask = 0;
-  std::vector<NearOptimum> near;
-  for (; pos < order.size(); ++pos) {
-    if (order[pos].bound <= best) break;
-    const Assignment a = order[pos].assignment();
+  // The leaf step: the paper's hypotheses on each pattern, above the prune level.
+  const LeafFn leaf = [&](const Assignment& a, double level, std::vector<Finding>& out, LeafCounts& c) {
     const bool repeated = a.edges[0] == a.edges[1] || a.edges[1] == a.edges[2] || a.edges[2] == a.edges[3];
     for (int sigma : {1, -1}) {
       if (repeated && sigma < 0) continue;
       const Problem p = make_problem(F, a, sigma);
+      for (int m = 0; m < 16; ++m)
+        c.primal = std::max(c.primal, quality(p, Vec4{double(m & 1), double(m >> 1 & 1), double(m >> 2 & 1), double(m >> 3 & 1)}));
       PaperSearch ps(p);
-      ps.best = best;
+      ps.best = level;
       ps.run();
-      r.evaluations += ps.candidates;
-      if (ps.best_type > 0) near.push_back({ps.best, a, sigma, ps.best_s});
-      if (ps.best > best) {
-        best = ps.best;
-        best_s = ps.best_s;
-        best_a = a;
-        best_type = ps.best_type;
-        best_mask = ps.best_mask;
+      c.solves += ps.candidates;
+      if (ps.best_type == 0) {
+        ++c.refuted;
+        continue;
       }
+      c.primal = std::max(c.primal, ps.best);
+      Finding f{ps.best, a, sigma, ps.best_s};
+      f.ties = ps.best_type;
+      f.basis[0] = ps.best_mask;  // the active facets, for the note
+      out.push_back(f);
+    }
+  };
+  ArcSearchOptions ao;
+  ao.threads = o.threads;
+  ao.progress = o.progress;
+  ao.label = "grasp optimize --method paper";
+  ao.tie = 1e-12;
+  const ArcSearchResult S = arc_search(mw_geometry(F), leaf, ao);
+  r.evaluations = S.leaf.solves;
+  r.pruned = r.assignments - std::min(r.assignments, S.last_singles - S.last_hull_pruned);
+  r.nodes = S.nodes;
+  r.rounds = S.rounds;
+  double best = 0;
+  Vec4 best_s{};
+  Assignment best_a;
+  int best_type = 0, best_mask = 0;
+  std::vector<NearOptimum> near;
+  for (const Finding& f : S.near) {
+    near.push_back({f.value, f.a, f.sigma, f.s});
+    if (f.value > best) {
+      best = f.value;
+      best_s = f.s;
+      best_a = f.a;
+      best_type = f.ties;
+      best_mask = f.basis[0];
     }
   }
-  r.pruned = r.assignments - pos;
   // The paper's type: the most facets tied over all optimal grasps; the reported
   // grasp is the one with the best exact quality (see mw_global.cpp).
   int ties = 0;
