@@ -27,12 +27,11 @@ inline std::vector<std::string> dataset_files() {
   return out;
 }
 
-inline OptimizeResult run(const Polygon& P, const std::string& method, int K = 50, bool certificate = false) {
+inline OptimizeResult run(const Polygon& P, const std::string& method, int K = 50) {
   OptimizeOptions o;
   o.metric = Metric::W;
   o.method = method;
   o.resolution = K;
-  o.certificate = certificate;
   return optimize(P, o);
 }
 

@@ -54,7 +54,7 @@ TEST(CertifyTamper, Untampered) {
 }
 
 TEST(CertifyTamper, FormatUnknown) {
-  EXPECT_REJECTED(tampered([](json& j) { j["format"] = "grasp-certificate-2"; }), "format");
+  EXPECT_REJECTED(tampered([](json& j) { j["format"] = "grasp-certificate-9"; }), "format");
 }
 
 TEST(CertifyTamper, FingerMoved) {

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "cert2_testutil.hpp"
 #include "cli_util.hpp"
 #include "grasp/result_json.hpp"
 #include "mw_test_util.hpp"
@@ -35,48 +36,14 @@ std::string write_polygon(const Polygon& P, const std::string& name) {
   return path;
 }
 
-// The certificate of the M_w optimum, as the library writes it (grasp/result_json.hpp).
-json make_certificate(const std::string& poly_path) {
+// The certificate of the M_w optimum, as the library writes it (format 2).
+cert2::File make_certificate(const std::string& poly_path) {
   const Polygon P = load_polygon(poly_path);
   OptimizeOptions o;
-  o.certificate = true;
+  o.certificate_path = gt::temp_path("mw.cert");
   const OptimizeResult r = optimize(P, o);
-  return json::parse(certificate_json(P, r).dump());
-}
-
-// Cheap bounds, formulated independently: the hull edges of the distinct unit normals
-// are the pairs with every normal on one side; the origin must be strictly inside.
-double force_plane_bound(const Polygon& P, const std::array<std::size_t, 4>& e) {
-  std::vector<std::pair<double, double>> n;
-  for (std::size_t j : e) {
-    const auto& E = P.edge(j);
-    bool dup = false;
-    for (const auto& m : n) dup = dup || (std::fabs(m.first - E.unx) < 1e-12 && std::fabs(m.second - E.uny) < 1e-12);
-    if (!dup) n.push_back({E.unx, E.uny});
-  }
-  if (n.size() < 3) return 0;
-  double best = 1e300;
-  for (std::size_t a = 0; a < n.size(); ++a)
-    for (std::size_t b = 0; b < n.size(); ++b) {
-      if (a == b) continue;
-      const double dx = n[b].first - n[a].first, dy = n[b].second - n[a].second;
-      bool hull = true;
-      for (std::size_t c = 0; c < n.size(); ++c)
-        if (c != a && c != b && dx * (n[c].second - n[a].second) - dy * (n[c].first - n[a].first) < 0) hull = false;
-      if (!hull) continue;
-      const double side = dx * (0 - n[a].second) - dy * (0 - n[a].first);  // origin
-      if (side <= 0) return 0;
-      best = std::min(best, side / std::hypot(dx, dy));
-    }
-  return best;
-}
-double torque_bound(const Polygon& P, const std::array<std::size_t, 4>& e) {
-  double mu = -1e300, ml = 1e300;
-  for (std::size_t j : e) {
-    mu = std::max(mu, P.edge(j).u);
-    ml = std::min(ml, P.edge(j).l);
-  }
-  return std::min(mu, -ml);
+  EXPECT_TRUE(r.certificate.written);
+  return cert2::read(o.certificate_path);
 }
 
 struct Verifier {
@@ -152,8 +119,9 @@ struct Verifier {
 };
 
 // "" when the certificate holds for polygon P, else the first failure.
-std::string verify(const json& c) {
-  if (c.value("format", "") != "grasp-certificate-1") return "format";
+std::string verify(const cert2::File& f) {
+  const json& c = f.header;
+  if (c.value("format", "") != "grasp-certificate-2") return "format";
   std::vector<Point> v;
   for (const auto& p : c["vertices"]) v.push_back(Point{q(p[0]), q(p[1])});
   const Polygon P = Polygon::from_vertices(v);
@@ -170,39 +138,23 @@ std::string verify(const json& c) {
   const Rational lo = q(c["quality"]["lo"]), hi = q(c["quality"]["hi"]), eps = q(c["epsilon"]);
   if (gq.mw.lower_rational() < lo || gq.mw.upper_rational() > hi || lo > hi || eps < 0) return "quality";
   const Rational K = hi + eps;
-  const double Kd = to_double(K);
-  std::map<std::pair<std::array<std::size_t, 4>, int>, const json*> listed;
-  for (const auto& a : c["assignments"]) {
+  return cert2::coverage(P, true, f, [&](const json& rec) -> std::string {
     std::array<std::size_t, 4> e;
-    for (int j = 0; j < 4; ++j) e[j] = a["edges"][j].get<std::size_t>();
-    const int sg = a["pattern"] == "+" ? 1 : -1;
-    bool canonical = true;
-    for (int j = 0; j < 3; ++j) canonical = canonical && e[j] <= e[j + 1];
-    canonical = canonical && e[0] != e[2] && e[1] != e[3] && e[3] < P.size();
-    if (!canonical) return "non-canonical assignment";
-    if (!listed.insert({{e, sg}, &a["proof"]}).second) return "assignment listed twice";
-  }
-  for (const Assignment& a : all_assignments(P.size()))
-    for (int sg : {1, -1}) {
-      auto it = listed.find({a.edges, sg});
-      if (it == listed.end()) {
-        const double b = std::min(force_plane_bound(P, a.edges), torque_bound(P, a.edges));
-        if (!(b < Kd * (1 - 1e-9))) return "assignment not refuted by the cheap bound and not listed";
-        continue;
-      }
-      Verifier vf{P, a.edges, sg, Interval(K, 256), P.rho(256), {Interval(256), Interval(256), Interval(256), Interval(256)}, ""};
-      for (int j = 0; j < 4; ++j) {
-        const Edge& E = P.edge(a.edges[j]);
-        vf.L[j] = E.rational_length ? Interval(E.len, 256) : sqrt(Interval(E.len2, 256));
-      }
+    for (int j = 0; j < 4; ++j) e[j] = rec["edges"][j].get<std::size_t>();
+    if (rec.contains("direction")) return cert2::direction_refutes(P, true, K, rec) ? "" : "direction record";
+    for (const char* pat : {"+", "-"}) {
+      Verifier vf{P, e, pat[0] == '+' ? 1 : -1, Interval(K, 256), P.rho(256),
+                  {Interval(256), Interval(256), Interval(256), Interval(256)}, ""};
+      for (int j = 0; j < 4; ++j) vf.L[j] = P.length(e[j], 256);
       std::array<Rational, 4> l0, h0;
       for (int j = 0; j < 4; ++j) {
         l0[j] = 0;
         h0[j] = 1;
       }
-      if (!vf.tree(*it->second, l0, h0)) return "proof: " + vf.error;
+      if (!vf.tree(rec["proofs"][pat], l0, h0)) return std::string("proof: ") + vf.error;
     }
-  return "";
+    return "";
+  });
 }
 
 std::vector<std::pair<std::string, std::string>> cases() {
@@ -217,57 +169,65 @@ std::vector<std::pair<std::string, std::string>> cases() {
 
 }  // namespace
 
+// The first record with proofs (every case below has one: the optimum's own
+// assignment cannot be refuted by a direction, its hull contains the optimal ball).
+json* first_proofs(cert2::File& f) {
+  for (auto& r : f.records)
+    if (r.contains("proofs")) return &r;
+  return nullptr;
+}
+
 TEST(MwCertificate, IndependentVerifierAccepts) {
   for (const auto& [path, tag] : cases()) {
     SCOPED_TRACE(tag);
-    const json c = make_certificate(path);
-    ASSERT_TRUE(c.contains("assignments"));
+    cert2::File c = make_certificate(path);
     EXPECT_EQ(verify(c), "");
     // epsilon is about 1e-10 of the value
-    const double e = to_double(q(c["epsilon"])), hi = to_double(q(c["quality"]["hi"]));
+    const double e = to_double(q(c.header["epsilon"])), hi = to_double(q(c.header["quality"]["hi"]));
     EXPECT_GT(e, 0.99e-10 * hi);
     EXPECT_LT(e, 1.02e-10 * hi);
-    // the optimum's own assignment needs (and has) a proof
+    // the optimum's own assignment needs (and has) a proof record
     std::array<std::size_t, 4> e0;
-    for (int j = 0; j < 4; ++j) e0[j] = c["fingers"][j]["edge"].get<std::size_t>();
+    for (int j = 0; j < 4; ++j) e0[j] = c.header["fingers"][j]["edge"].get<std::size_t>();
     std::sort(e0.begin(), e0.end());
     bool found = false;
-    for (const auto& a : c["assignments"]) {
+    for (const auto& a : c.records) {
       std::array<std::size_t, 4> e1;
       for (int j = 0; j < 4; ++j) e1[j] = a["edges"][j].get<std::size_t>();
-      found = found || e1 == e0;
+      found = found || (e1 == e0 && a.contains("proofs"));
     }
     EXPECT_TRUE(found);
   }
 }
 
 TEST(MwCertificate, IndependentVerifierRejectsTampering) {
-  const json c = make_certificate(mwtest::shape("l_shape.txt"));
+  cert2::File c = make_certificate(mwtest::shape("l_shape.txt"));
   ASSERT_EQ(verify(c), "");
-  ASSERT_FALSE(c["assignments"].empty());
-  {  // a proof removed: its assignment's cheap bound is not below K
-    json t = c;
-    t["assignments"].erase(t["assignments"].begin());
+  ASSERT_NE(first_proofs(c), nullptr);
+  {  // a record removed: its assignment is not refuted by the table
+    cert2::File t = c;
+    t.records.erase(t.records.begin());
+    t.end["end"] = t.records.size();
     EXPECT_NE(verify(t), "");
   }
   {  // a leaf's v made longer than 1
-    json t = c;
-    json* node = &t["assignments"][0]["proof"];
+    cert2::File t = c;
+    json* node = &(*first_proofs(t))["proofs"]["+"];
     while (node->contains("split")) node = &(*node)["low"];
     (*node)["v"][0] = json::array({"1", "1", "0"});
     EXPECT_NE(verify(t), "");
   }
   {  // a leaf's multipliers replaced: facet 0 alone does not refute the level
-    json t = c;
-    json* node = &t["assignments"][0]["proof"];
+    cert2::File t = c;
+    json* node = &(*first_proofs(t))["proofs"]["+"];
     while (node->contains("split")) node = &(*node)["low"];
     (*node)["mu"] = json::array({"1", "0", "0", "0"});
     EXPECT_NE(verify(t), "");
   }
   {  // no gap at all and a level below the optimum: the claimed hi is wrong
-    json t = c;
-    t["quality"]["hi"] = t["quality"]["lo"];
-    t["quality"]["lo"] = "0";
+    cert2::File t = c;
+    t.header["quality"]["hi"] = t.header["quality"]["lo"];
+    t.header["quality"]["lo"] = "0";
     EXPECT_NE(verify(t), "");
   }
 }

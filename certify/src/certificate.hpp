@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "grasp/certify.hpp"
 #include "grasp/number.hpp"
 #include "grasp/polygon.hpp"
 
@@ -28,24 +29,44 @@ struct Node {
   std::vector<Lambda> lambda;
 };
 
+using Edges = std::array<std::size_t, 4>;
+
 struct Listed {
-  std::array<std::size_t, 4> edges;
+  Edges edges;
   int sigma;  // +1 or -1
   Node proof;
 };
 
 struct Certificate {
+  int format = 0;  // 1 or 2
   std::vector<Point> vertices;
   std::string metric;
   std::vector<std::pair<std::size_t, Rational>> fingers;  // (edge, s)
   Rational lo, hi, epsilon;
-  std::vector<Listed> assignments;
+  std::vector<Listed> assignments;  // format 1
+  std::vector<Direction> directions;  // format 2: the table
 };
 
-constexpr const char* kFormat = "grasp-certificate-1";
+// A format-2 record: the survivor's edges and a direction (M_f: with the adversary
+// vertex) or a proof tree per pattern.
+struct Record {
+  Edges edges;
+  bool direction = false;
+  Direction d;
+  long vertex = -1;
+  Node proof[2];  // patterns + and -
+};
+
+constexpr const char* kFormat1 = "grasp-certificate-1";
+constexpr const char* kFormat2 = "grasp-certificate-2";
 constexpr int kMaxDepth = 200;  // proof trees deeper than this are rejected
 
-// Returns false (and sets *format) when the "format" member is not kFormat.
+// A whole format-1 document, or a format-2 header line. Returns false (and sets
+// *format) when the "format" member is neither format.
 bool parse_certificate(const std::string& text, Certificate* c, std::string* format);
+// One format-2 record line (`where` names it in errors).
+void parse_record(const std::string& line, const std::string& where, Record* r);
+// The end line's record count; -1 when the line is not an end line.
+long parse_end(const std::string& line);
 
 }  // namespace grasp::certify

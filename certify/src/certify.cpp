@@ -204,7 +204,8 @@ struct Prover {
 };
 
 // ---- the checks ----------------------------------------------------------------
-void run_checks(const Certificate& c, Result& r) {
+// polygon, metric, fingers, force-closure, quality: common to both formats.
+std::unique_ptr<Polygon> check_grasp(const Certificate& c) {
   // polygon: valid and stored exactly as given
   std::unique_ptr<Polygon> poly;
   try {
@@ -212,7 +213,7 @@ void run_checks(const Certificate& c, Result& r) {
   } catch (const InputError& e) {
     reject("polygon", e.what());
   }
-  const Polygon& P = *poly;
+  Polygon& P = *poly;
   if (P.reversed()) reject("polygon", "vertices are clockwise; validation would reverse them");
   if (P.vertices() != c.vertices)
     reject("polygon", "validation merges collinear vertices: " + std::to_string(c.vertices.size()) + " given, " +
@@ -265,7 +266,13 @@ void run_checks(const Certificate& c, Result& r) {
     if (t.first < 0 || t.second < 0)
       reject("quality", qt + ": comparison with [lo, hi] undecided at 4096 bits");
   }
+  return poly;
+}
 
+// Format 1: listed assignments and the cheap bounds cover every assignment.
+void check_format1(const Certificate& c, const Polygon& P, Result& r) {
+  const std::size_t n = P.size();
+  const bool mw = c.metric == "w";
   // listed assignments: canonical, each (edges, pattern) at most once
   std::map<std::pair<Edges, int>, const Listed*> listed;
   for (std::size_t t = 0; t < c.assignments.size(); ++t) {
@@ -306,20 +313,69 @@ void run_checks(const Certificate& c, Result& r) {
   }
 }
 
+// Format 2: the records, one per survivor of the table's traversal, in its order.
+void check_format2(std::istream& in, const Certificate& c, const Polygon& P, Result& r) {
+  const bool mw = c.metric == "w";
+  const Rational k = c.hi + c.epsilon;
+  const Frontier fr(P, mw ? 'w' : 'f', k, c.directions);
+  if (!fr.invalid().empty()) reject("directions", fr.invalid());
+  const Fields fs(P, k);
+  std::size_t count = 0;
+  std::string line;
+  r.nodes = fr.for_each_survivor([&](const Edges& ed) {
+    ++r.assignments_checked;
+    if (!std::getline(in, line) || parse_end(line) >= 0) reject("coverage", edges_str(ed) + ": no record where the traversal needs one");
+    const std::string w = "record " + std::to_string(++count);
+    Record rec;
+    parse_record(line, w, &rec);
+    if (rec.edges != ed) reject("coverage", w + " is for " + edges_str(rec.edges) + ", the traversal needs " + edges_str(ed));
+    if (rec.direction) {
+      if (!fr.refutes(ed, rec.d, rec.vertex)) reject("record", w + " " + edges_str(ed) + ": the direction does not refute k = " + str(k));
+      ++r.direction_records;
+      return true;
+    }
+    for (int p = 0; p < 2; ++p) {
+      Prover pr{fs, mw, 2 * P.size(), ed, p ? -1 : 1, facets(fs.di, ed, true), r};
+      Box box;
+      const std::string why = pr.verify(rec.proof[p], box);
+      if (!why.empty()) reject("proof", w + " " + edges_str(ed) + " pattern " + (p ? "-" : "+") + ": " + why);
+    }
+    ++r.refuted_by_proof;
+    return true;
+  });
+  if (!std::getline(in, line) || parse_end(line) != long(count))
+    reject("coverage", "expected the end line {\"end\": " + std::to_string(count) + "} after the last record");
+  while (std::getline(in, line))
+    if (!line.empty()) reject("coverage", "content after the end line");
+}
+
 }  // namespace
 
-Result certify_text(const std::string& text) {
+Result certify_stream(std::istream& in) {
   const auto t0 = std::chrono::steady_clock::now();
   Result r;
   Certificate c;
-  std::string format;
+  std::string format, text;
   try {
-    if (!parse_certificate(text, &c, &format)) reject("format", "unknown format " + format + " (expected " + kFormat + ")");
+    // Format 2 is JSON Lines with the header on the first line; anything else is
+    // one JSON document (format 1).
+    std::getline(in, text);
+    const bool header = nlohmann::json::accept(text);
+    if (!header) {
+      std::ostringstream rest;
+      rest << in.rdbuf();
+      text += "\n" + rest.str();
+    }
+    if (!parse_certificate(text, &c, &format))
+      reject("format", "unknown format " + format + " (expected " + kFormat1 + " or " + kFormat2 + ")");
+    if (c.format == 2 && !header) reject("format", "a format-2 header must be the first line");
     r.have_interval = true;
     r.lo = c.lo;
     r.hi = c.hi;
     r.epsilon = c.epsilon;
-    run_checks(c, r);
+    const std::unique_ptr<Polygon> P = check_grasp(c);
+    if (c.format == 1) check_format1(c, *P, r);
+    else check_format2(in, c, *P, r);
     r.certified = true;
   } catch (const Reject& e) {
     r.check = e.check;
@@ -329,15 +385,15 @@ Result certify_text(const std::string& text) {
   return r;
 }
 
+Result certify_text(const std::string& text) {
+  std::istringstream in(text);
+  return certify_stream(in);
+}
+
 Result certify_file(const std::string& path) {
-  const auto t0 = std::chrono::steady_clock::now();
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(ErrorCode::FileNotFound, "cannot read certificate '" + path + "'");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  Result r = certify_text(ss.str());
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return r;
+  return certify_stream(f);
 }
 
 std::string Result::summary() const {
@@ -364,6 +420,8 @@ std::string Result::json() const {
   j["assignments_checked"] = assignments_checked;
   j["refuted_by_cheap_bound"] = refuted_by_cheap_bound;
   j["refuted_by_proof"] = refuted_by_proof;
+  j["direction_records"] = direction_records;
+  j["nodes"] = nodes;
   j["leaves"] = leaves;
   j["interval_fallbacks"] = interval_fallbacks;
   j["seconds"] = seconds;

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <type_traits>
 #include <vector>
 
@@ -130,9 +131,10 @@ struct Fields {
   Rational k;
   Field<DI> di;
   mutable std::array<std::unique_ptr<Field<Interval>>, kLevels> mp;
+  mutable std::array<std::once_flag, kLevels> once;  // built on first use, by one thread
   Fields(const Polygon& poly, const Rational& level) : P(poly), k(level), di(poly, level) {}
   const Field<Interval>& mpfi(int level) const {
-    if (!mp[level]) mp[level] = std::make_unique<Field<Interval>>(P, k, 128ul << level);
+    std::call_once(once[level], [&] { mp[level] = std::make_unique<Field<Interval>>(P, k, 128ul << level); });
     return *mp[level];
   }
 };

@@ -76,19 +76,28 @@ void node(const json& j, Node* out, const std::string& where, int depth) {
   }
 }
 
+json parse_json(const std::string& text, const char* what) {
+  try {
+    return json::parse(text);
+  } catch (const json::exception& e) {
+    throw InputError(ErrorCode::BadSyntax, std::string(what) + " is not JSON: " + e.what());
+  }
+}
+
+Direction direction(const json& j, const std::string& where) {
+  array(j, 3, where);
+  return {rat(j[0], where), rat(j[1], where), rat(j[2], where)};
+}
+
 }  // namespace
 
 bool parse_certificate(const std::string& text, Certificate* c, std::string* format) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& e) {
-    throw InputError(ErrorCode::BadSyntax, std::string("certificate is not JSON: ") + e.what());
-  }
+  const json root = parse_json(text, "certificate");
   if (!root.is_object()) bad("top level", "expected an object");
   const json& f = member(root, "format", "top level");
   *format = f.is_string() ? f.get<std::string>() : f.dump();
-  if (*format != kFormat) return false;
+  c->format = *format == kFormat1 ? 1 : (*format == kFormat2 ? 2 : 0);
+  if (!c->format) return false;
 
   const json& vs = array(member(root, "vertices", "top level"), 0, "vertices");
   for (std::size_t i = 0; i < vs.size(); ++i) {
@@ -108,6 +117,11 @@ bool parse_certificate(const std::string& text, Certificate* c, std::string* for
   c->lo = rat(member(q, "lo", "quality"), "quality.lo");
   c->hi = rat(member(q, "hi", "quality"), "quality.hi");
   c->epsilon = rat(member(root, "epsilon", "top level"), "epsilon");
+  if (c->format == 2) {
+    const json& ds = array(member(root, "directions", "top level"), 0, "directions");
+    for (std::size_t i = 0; i < ds.size(); ++i) c->directions.push_back(direction(ds[i], "directions[" + std::to_string(i) + "]"));
+    return true;
+  }
   const json& as = array(member(root, "assignments", "top level"), 0, "assignments");
   c->assignments.resize(as.size());
   for (std::size_t t = 0; t < as.size(); ++t) {
@@ -121,6 +135,27 @@ bool parse_certificate(const std::string& text, Certificate* c, std::string* for
     node(member(as[t], "proof", w), &l.proof, w + ".proof", 0);
   }
   return true;
+}
+
+void parse_record(const std::string& line, const std::string& where, Record* r) {
+  const json j = parse_json(line, where.c_str());
+  const json& e = array(member(j, "edges", where), 4, where + ".edges");
+  for (int k = 0; k < 4; ++k) r->edges[k] = index(e[k], where + ".edges");
+  if (j.contains("direction")) {
+    r->direction = true;
+    r->d = direction(j["direction"], where + ".direction");
+    if (j.contains("vertex")) r->vertex = long(index(j["vertex"], where + ".vertex"));
+    return;
+  }
+  const json& p = member(j, "proofs", where);
+  node(member(p, "+", where + ".proofs"), &r->proof[0], where + ".proofs.+", 0);
+  node(member(p, "-", where + ".proofs"), &r->proof[1], where + ".proofs.-", 0);
+}
+
+long parse_end(const std::string& line) {
+  const json j = json::parse(line, nullptr, false);
+  if (!j.is_object() || j.size() != 1 || !j.contains("end") || !j["end"].is_number_unsigned()) return -1;
+  return j["end"].get<long>();
 }
 
 }  // namespace grasp::certify

@@ -6,6 +6,10 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <istream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,7 +26,8 @@ struct Result {
   bool have_interval = false;  // lo, hi, epsilon were read
   Rational lo, hi, epsilon;    // as claimed; the certified interval is [lo, hi + epsilon)
   std::size_t assignments_checked = 0;  // (assignment, pattern) pairs examined
-  std::size_t refuted_by_cheap_bound = 0, refuted_by_proof = 0;
+  std::size_t refuted_by_cheap_bound = 0, refuted_by_proof = 0;  // format 1; format 2: proof records
+  std::size_t direction_records = 0, nodes = 0;  // format 2: direction records, arc nodes traversed
   std::size_t leaves = 0;              // proof leaves evaluated
   std::size_t interval_fallbacks = 0;  // leaves the double filter left to MPFI
   double seconds = 0;
@@ -36,6 +41,7 @@ struct Result {
 // failure is a REJECTED result.
 Result certify_file(const std::string& path);
 Result certify_text(const std::string& json_text);
+Result certify_stream(std::istream& in);  // read line by line: format 2 is never held whole
 
 // The cheap bounds of docs/CERTIFICATE.md at level k > 0 for metric 'w' or 'f',
 // as the checker applies them. refutes(edges) is true only when it is proved that no
@@ -52,6 +58,37 @@ class CheapBounds {
   std::vector<signed char> turn_; // [p*n+q] sign of cross(N_p, N_q)
   std::vector<char> bad_;         // [p*n+q] force-plane bound refutes chord p->q
   std::vector<char> u_low_, l_low_;  // torque bound refutes on this edge's side
+};
+
+// Format 2's traversal (docs/CERTIFICATE.md, "Format 2"), for the checker and for
+// writers alike: a table of directions d gives each edge e a bit per direction, set
+// unless both ends of e's wrench segment are surely below the level-k threshold
+// (M_w: d . w < k, with d . d >= 1; M_f: d . w < -k d . w_v for the table's choice of v);
+// the traversal splits arc tuples by a fixed rule and skips every tuple whose edges
+// leave a bit unset. What it does not skip, the single assignments ("survivors"),
+// need a record each.
+using Direction = std::array<Rational, 3>;
+class Frontier {
+ public:
+  Frontier(const Polygon& poly, char metric, const Rational& k, const std::vector<Direction>& table);
+  const std::string& invalid() const { return invalid_; }  // why the table is unusable ("" if fine)
+  // f(edges) for every survivor, in the traversal's order, until f returns false.
+  // Returns the number of arc nodes visited.
+  std::size_t for_each_survivor(const std::function<bool(const std::array<std::size_t, 4>&)>& f) const;
+  // A direction record: d (M_w: d . d >= 1, vertex -1; M_f: with the adversary vertex
+  // v = 2j + e) refutes level k on these edges (proved in interval arithmetic).
+  bool refutes(const std::array<std::size_t, 4>& edges, const Direction& d, long vertex) const;
+
+ private:
+  void range(std::size_t lo, std::size_t hi, std::uint64_t* out) const;
+  const Polygon& P_;
+  bool mw_;
+  Rational k_;
+  std::size_t n_, words_;
+  std::string invalid_;
+  std::vector<std::uint64_t> full_;
+  std::vector<std::vector<std::uint64_t>> table_;  // table_[l][e * words + w]: OR of edges e .. e + 2^l - 1
+  std::shared_ptr<const struct Fields> fs_;        // the polygon's numbers at level k
 };
 
 // Every canonical assignment: non-decreasing edges, none more than twice.

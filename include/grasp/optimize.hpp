@@ -27,34 +27,10 @@ struct OptimizeOptions {
   int resolution = 50;            // discrete: K equally spaced boundary points (plus the vertices)
   double rel_accuracy = 1e-12;    // global: relative accuracy of the optimum
   unsigned long precision = kDefaultPrecision;  // bits for the enclosures
-  bool certificate = false;       // fill OptimizeResult::certificates
+  std::string certificate_path;   // global methods: write the optimality certificate there
+                                  // (format grasp-certificate-2, docs/CERTIFICATE.md); "" = none
   unsigned threads = 1;            // global methods: worker threads (0: every core); results do not depend on it
   bool progress = false;          // a refreshing progress line on stderr (a terminal only) after ~2 s
-};
-
-// Upper-bound proof for one assignment and sign pattern (docs/CERTIFICATE.md):
-// a tree of boxes of s = (s_0..s_3); each leaf refutes the level on its box.
-struct ProofNode {
-  // split node: split_finger >= 0, children low (s_j <= at) and high (s_j >= at)
-  int split_finger = -1;
-  Rational split_at;
-  std::unique_ptr<ProofNode> low, high;
-  // M_w leaf
-  std::array<Rational, 4> mu;
-  std::array<std::array<Rational, 3>, 4> v;
-  // M_f leaf
-  struct Weight {
-    int facet;
-    std::size_t vertex;  // 2j + e
-    Rational weight;
-  };
-  std::vector<Weight> lambda;
-};
-
-struct AssignmentCertificate {
-  Assignment assignment;
-  int pattern = +1;  // sigma
-  std::shared_ptr<ProofNode> proof;
 };
 
 struct OptimizeResult {
@@ -79,11 +55,13 @@ struct OptimizeResult {
   std::vector<Integer> algebraic_coeffs;
   Rational iso_lo, iso_hi;
 
-  // Certificate data (when OptimizeOptions::certificate): the optimum over every
-  // assignment is < quality upper bound + cert_epsilon; every assignment not listed
-  // is refuted by the cheap bounds of MATH.md §7 at that level.
+  // The certificate written (OptimizeOptions::certificate_path): it proves that the
+  // optimum over every grasp is < quality upper bound + cert_epsilon.
   Rational cert_epsilon;
-  std::vector<AssignmentCertificate> certificates;
+  struct CertificateInfo {
+    bool written = false;
+    std::size_t bytes = 0, survivors = 0, direction_records = 0, proof_records = 0, nodes = 0;
+  } certificate;
 
   std::vector<std::string> notes;  // free-form remarks for the human output
 };

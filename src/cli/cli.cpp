@@ -1,6 +1,10 @@
 #include "cli.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
+#include <thread>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -30,6 +34,19 @@ bool parse_options(const std::vector<std::string>& args, const std::string& usag
   }
   return true;
 }
+
+void add_run_options(po::options_description& opts) {
+  opts.add_options()("threads", po::value<unsigned>()->default_value(0), "worker threads (0: every core)")(
+      "quiet", "no progress line on stderr");
+}
+
+unsigned threads_option(const po::variables_map& vm) {
+  const unsigned t = vm["threads"].as<unsigned>();
+  if (t > 256) throw InputError(ErrorCode::BadOption, "--threads must lie in 0..256");
+  return t ? t : std::max(1u, std::thread::hardware_concurrency());
+}
+
+bool progress_option(const po::variables_map& vm) { return !vm.count("quiet") && isatty(2); }
 
 Polygon load(const std::string& path, bool quiet) {
   Polygon p = load_polygon(path);

@@ -37,6 +37,13 @@ bool parse_options(const std::vector<std::string>& args, const std::string& usag
                    po::options_description& opts, const po::positional_options_description& pos,
                    po::variables_map& vm);
 
+// --threads N (default 0: every core; results never depend on it) and --quiet (no
+// progress line; without it a refreshing line goes to stderr when that is a terminal
+// and a run takes more than ~2 s).
+void add_run_options(po::options_description& opts);
+unsigned threads_option(const po::variables_map& vm);  // 1..256
+bool progress_option(const po::variables_map& vm);
+
 // Loads and validates a polygon; warnings go to stderr unless quiet.
 Polygon load(const std::string& path, bool quiet);
 

@@ -62,10 +62,11 @@ int run(const std::vector<std::string>& args) {
       "precision", po::value<unsigned long>()->default_value(kDefaultPrecision), "MPFR bits for enclosures (32..65536)")(
       "certificate", po::value<std::string>(), "write an optimality certificate (docs/CERTIFICATE.md) to FILE")(
       "json", "print JSON instead of text");
+  add_run_options(opts);
   po::positional_options_description pos;
   pos.add("polygon", 1);
   po::variables_map vm;
-  if (!parse_options(args, "grasp optimize POLY [--metric w|f] [--method M] [--resolution K] [--json] [--certificate FILE]",
+  if (!parse_options(args, "grasp optimize POLY [--metric w|f] [--method M] [--resolution K] [--json] [--certificate FILE] [--threads N]",
                      opts, pos, vm))
     return 0;
   OptimizeOptions o;
@@ -77,13 +78,14 @@ int run(const std::vector<std::string>& args) {
   if (o.resolution < 2 || o.resolution > 2000) throw InputError(ErrorCode::BadOption, "--resolution must lie in 2..2000");
   o.precision = vm["precision"].as<unsigned long>();
   if (o.precision < 32 || o.precision > 65536) throw InputError(ErrorCode::BadOption, "--precision must lie in 32..65536");
-  o.certificate = vm.count("certificate") > 0;
-  if (o.certificate && o.method != "global")
+  o.threads = threads_option(vm);
+  o.progress = progress_option(vm);
+  if (vm.count("certificate")) o.certificate_path = vm["certificate"].as<std::string>();
+  if (!o.certificate_path.empty() && o.method != "global")
     throw InputError(ErrorCode::BadOption, "--certificate needs --method global");
   const std::string path = vm["polygon"].as<std::string>();
   Polygon P = load(path, vm.count("json") > 0);
   OptimizeResult r = optimize(P, o);
-  if (o.certificate) write_certificate(vm["certificate"].as<std::string>(), P, r);
   if (vm.count("json"))
     std::cout << to_json(P, r).dump(2) << "\n";
   else

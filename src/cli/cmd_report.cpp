@@ -1,6 +1,10 @@
 // grasp report POLY [--json] [--precision BITS]: the main job of ./run. Both optimal
 // grasps (global, M_w and M_f), each one's quality under the other metric, and both
 // optima certified by the independent checker (certify/), in one summary.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "cli.hpp"
@@ -15,13 +19,22 @@ struct Optimum {
   certify::Result cert;
 };
 
-Optimum solve(const Polygon& P, Metric m, unsigned long prec) {
+// The certificate goes to a temporary file (it is streamed, never held whole) that the
+// checker reads back and that is removed afterwards.
+Optimum solve(const Polygon& P, Metric m, unsigned long prec, unsigned threads) {
   OptimizeOptions o;
   o.metric = m;
   o.precision = prec;
-  o.certificate = true;
+  o.threads = threads;
+  o.certificate_path = (std::filesystem::temp_directory_path() /
+                        ("grasp-report-" + std::to_string(::getpid()) + "-" + metric_name(m) + ".cert"))
+                           .string();
+  struct Remove {
+    std::string path;
+    ~Remove() { std::remove(path.c_str()); }
+  } remove{o.certificate_path};
   Optimum out{optimize(P, o), {}};
-  out.cert = certify::certify_text(certificate_json(P, out.r).dump());
+  out.cert = certify::certify_file(o.certificate_path);
   return out;
 }
 
@@ -50,6 +63,7 @@ int run(const std::vector<std::string>& args) {
   opts.add_options()("polygon", po::value<std::string>()->required(), "polygon file (text or JSON)")(
       "precision", po::value<unsigned long>()->default_value(kDefaultPrecision), "MPFR bits for enclosures (32..65536)")(
       "json", "print JSON instead of text");
+  add_run_options(opts);
   po::positional_options_description pos;
   pos.add("polygon", 1);
   po::variables_map vm;
@@ -58,7 +72,8 @@ int run(const std::vector<std::string>& args) {
   if (prec < 32 || prec > 65536) throw InputError(ErrorCode::BadOption, "--precision must lie in 32..65536");
   const std::string path = vm["polygon"].as<std::string>();
   const Polygon P = load(path, vm.count("json") > 0);
-  const Optimum w = solve(P, Metric::W, prec), f = solve(P, Metric::F, prec);
+  const unsigned threads = threads_option(vm);
+  const Optimum w = solve(P, Metric::W, prec, threads), f = solve(P, Metric::F, prec, threads);
   if (!w.r.found || !f.r.found) throw std::runtime_error("no force-closure grasp found");
   // Cross qualities (floats of exact/enclosed values): each optimum under the other metric.
   const double mw_w = w.r.quality.mw_double(), mf_f = f.r.quality.mf_double();

@@ -149,6 +149,7 @@ ArcGeometry mf_geometry(const FastPolygon& F) {
     for (const W3& q : F.adversary) t = std::max(t, dot(G.dirs[i], q));
     G.tau[i] = t;
   }
+  G.adversary = F.adversary;
   G.single_bound = [pts = G.points, adv = F.adversary](const std::array<std::size_t, 4>& e) {
     W3 p[8];
     int m = 0;
@@ -172,6 +173,24 @@ ArcGeometry mf_geometry(const FastPolygon& F) {
     return any ? best : 0.0;
   };
   return G;
+}
+
+HullDirection hull_direction(const ArcGeometry& G, const std::array<std::size_t, 4>& edges, double k) {
+  W3 p[32];
+  const int m = gather_points(G, edges, p);
+  HullDirection out;
+  double best = 0;  // the largest relative violation
+  hull_facets(p, m, [&](const W3& N, double h) {
+    if (G.adversary.empty()) {
+      if (k - h > best * k) best = (k - h) / k, out = {true, N, -1};
+      return;
+    }
+    for (std::size_t v = 0; v < G.adversary.size(); ++v) {
+      const double t = k * dot(N, G.adversary[v]);
+      if (t - h > best * std::fabs(t)) best = (t - h) / std::fabs(t), out = {true, N, long(v)};
+    }
+  });
+  return out;
 }
 
 double union_bound(const ArcGeometry& G) {

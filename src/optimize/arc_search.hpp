@@ -72,6 +72,7 @@ struct ArcGeometry {
   std::vector<std::vector<W3>> points;  // per edge
   std::vector<W3> dirs;
   std::vector<double> tau;
+  std::vector<W3> adversary;  // M_f: the scaled adversaries -w_v (v = 2j + e); empty for M_w
   // The hull bound of a single assignment: an upper bound (float) on the quality of
   // every grasp on these edges (for M_w the distance from the origin to the boundary
   // of the hull of the fingers' wrench points; for M_f the largest k with every
@@ -80,6 +81,17 @@ struct ArcGeometry {
 };
 ArcGeometry mw_geometry(const FastPolygon& F);
 ArcGeometry mf_geometry(const FastPolygon& F);
+
+// The hull direction of a single assignment at level k (floats): the outward normal d
+// of a facet of the hull of its wrench points that refutes k (M_w: the facet nearest
+// the origin, at distance < k; M_f: the facet and adversary vertex v with k d . (-w_v)
+// farthest beyond it; v = -1 for M_w). found = false when no facet refutes k.
+struct HullDirection {
+  bool found = false;
+  W3 d{};
+  long vertex = -1;
+};
+HullDirection hull_direction(const ArcGeometry& G, const std::array<std::size_t, 4>& edges, double k);
 
 // An upper bound of the optimum over every tuple (min_d max_e h_e(d) / tau_d).
 double union_bound(const ArcGeometry& G);

@@ -8,11 +8,14 @@
 // Each leaf is verified before it is emitted: exactly on rational-normal polygons,
 // in MPFI (outward rounding, the polygon's true lengths) otherwise. A leaf that
 // fails is replaced by a split of the box (halving the widest finger range).
+#include <atomic>
 #include <cmath>
 #include <memory>
 
 #include "complex/glfp.hpp"
 #include "complex/small_lp.hpp"
+#include "optimize/certificate.hpp"
+#include "optimize/fast_eval.hpp"
 #include "optimize/internal.hpp"
 #include "optimize/mf_internal.hpp"
 
@@ -163,41 +166,39 @@ struct Prover {
 }  // namespace
 
 void mf_certificates(const Polygon& P, const complex::MfPolygon& M, const OptimizeOptions& o, OptimizeResult& r) {
-  r.certificates.clear();
   if (!r.found) return;
-  const Rational hi = r.quality.mf.upper_rational();
+  const Rational lo = r.quality.mf.lower_rational(), hi = r.quality.mf.upper_rational();
   // epsilon: 2^-64 hi when the optimum is known exactly (the fingers are within
   // 2^-110 of it), else 2^-30 hi (the float search is good to ~1e-14 relative).
   const unsigned shift = r.has_algebraic ? 64 : 30;
-  Rational eps = hi / Rational(Integer(1) << shift);
-  r.cert_epsilon = eps;
-  const Rational k = hi + eps;
+  r.cert_epsilon = hi / Rational(Integer(1) << shift);
+  const Rational k = hi + r.cert_epsilon;
   const double kd = to_double(k);
-  std::size_t listed = 0, failed = 0, leaves = 0, splits = 0;
-  for (const Assignment& A : all_assignments(P.size())) {
-    if (complex::cheap_bound(M, A).value() < kd * (1 - 1e-6)) continue;  // refuted by the cheap bound
+  std::atomic<std::size_t> leaves{0}, splits{0};
+  const PatternProver prover = [&](const Assignment& A, std::array<std::shared_ptr<ProofNode>, 2>& out, bool*) {
     const complex::AssignData<double> D = complex::build_double(M, A);
     std::unique_ptr<complex::AssignData<Rational>> E;
     if (M.rational_normal) E = std::make_unique<complex::AssignData<Rational>>(complex::build_exact(M, A));
-    for (int sigma : {+1, -1}) {
-      Prover pr{P, M, A, sigma, k, kd, o.precision, D, E.get(), {}, {}, false, 0, 0};
-      auto proof = pr.prove({0, 0, 0, 0}, {1, 1, 1, 1}, 0);
+    for (int pi = 0; pi < 2; ++pi) {
+      Prover pr{P, M, A, pi ? -1 : 1, k, kd, o.precision, D, E.get(), {}, {}, false, 0, 0};
+      out[pi] = pr.prove({0, 0, 0, 0}, {1, 1, 1, 1}, 0);
       leaves += pr.leaves;
       splits += pr.splits;
-      if (!proof) {
-        ++failed;
-        continue;
-      }
-      r.certificates.push_back(AssignmentCertificate{A, sigma, proof});
-      ++listed;
+      if (!out[pi]) return false;
     }
-  }
+    return true;
+  };
+  const CertificateOutcome c = write_certificate_file(o.certificate_path, P, Metric::F, r.fingers, lo, hi,
+                                                      r.cert_epsilon, mf_geometry(FastPolygon(P)), prover, o.threads);
+  if (!c.ok)
+    throw std::runtime_error("certificate: could not refute the level hi + epsilon (epsilon = hi * 2^-" +
+                             std::to_string(shift) + ") on " + c.failure);
+  r.certificate = {true, c.bytes, c.survivors, c.directions, c.proofs, c.nodes};
   r.notes.push_back("certificate: level hi + epsilon, epsilon = hi * 2^-" + std::to_string(shift) + "; " +
-                    std::to_string(listed) + " assignment/pattern proofs (" + std::to_string(leaves) + " leaves, " +
-                    std::to_string(splits) + " splits), every other assignment refuted by the cheap bounds");
-  if (failed)
-    r.notes.push_back("certificate INCOMPLETE: " + std::to_string(failed) +
-                      " assignment/pattern(s) could not be refuted at level hi + epsilon");
+                    std::to_string(c.survivors) + " survivors of " + std::to_string(c.nodes) + " arc nodes, " +
+                    std::to_string(c.directions) + " refuted by a direction, " + std::to_string(c.proofs) +
+                    " by proofs (" + std::to_string(leaves.load()) + " leaves, " + std::to_string(splits.load()) +
+                    " splits)");
 }
 
 }  // namespace grasp::optimizer

@@ -195,7 +195,7 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
     r.notes.push_back(std::string("polygon is not rational-normal: the optimum is a float (relative accuracy ") + buf +
                       "); the quality enclosure of the reported grasp is rigorous");
   }
-  if (o.certificate) mf_certificates(P, M, o, r);
+  if (!o.certificate_path.empty()) mf_certificates(P, M, o, r);
   r.seconds = sw.seconds();
   return out;
 }

@@ -7,6 +7,7 @@
 
 #include "grasp/optimize.hpp"
 #include "optimize/mw_problem.hpp"
+#include "optimize/proof.hpp"
 
 namespace grasp::optimizer::mw {
 

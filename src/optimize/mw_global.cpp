@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "optimize/arc_search.hpp"
+#include "optimize/certificate.hpp"
 #include "optimize/internal.hpp"
 #include "optimize/mw_certificate.hpp"
 #include "optimize/mw_problem.hpp"
@@ -151,53 +152,48 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   if (unresolved.load())
     r.notes.push_back(std::to_string(unresolved.load()) + " problem(s) ended with a gap above the requested accuracy");
 
-  if (o.certificate && r.found) {
+  if (!o.certificate_path.empty() && r.found) {
     // The gap starts at a relative 1e-10; on an ill-conditioned polygon (a sliver)
     // a proof at that level may need more precision than the float multipliers
     // carry, so the level is raised (x100, up to a relative 1e-6) until every
-    // assignment is refuted. A proof attempt that finds a grasp above the level
+    // survivor is refuted. A proof attempt that finds a grasp above the level
     // would mean the search missed it: that is an error, never retried.
-    const Rational hi = r.quality.mw.upper_rational();
-    const CheapBounds cheap(F);
-    std::string failure;
+    const Rational lo = r.quality.mw.lower_rational(), hi = r.quality.mw.upper_rational();
+    const ArcGeometry G = mw_geometry(F);
+    CertificateOutcome c;
     for (double relative = 1e-10; relative <= 1.01e-6; relative *= 100) {
       r.cert_epsilon = choose_epsilon(r.value, relative);
-      r.certificates.clear();
-      failure.clear();
       const Rational K = hi + r.cert_epsilon;
       const double Kd = to_double(K);
-      ProveStats st;
-      std::size_t proofs = 0;
-      for_each_assignment(poly.size(), [&](const Assignment& a) {
-        if (!failure.empty() || cheap(a) < Kd * (1 - 1e-9)) return;
-        for (int sigma : {1, -1}) {
-          const Problem p = make_problem(F, a, sigma);
-          const LeafChecker chk(poly, a, sigma, o.precision);
-          Vec4 better{-1, -1, -1, -1};
-          auto proof = prove(p, chk, K, Kd, 10, st, &better);
-          if (!proof) {
-            std::ostringstream os;
-            os << "assignment [" << a.edges[0] << ", " << a.edges[1] << ", " << a.edges[2] << ", " << a.edges[3]
-               << "] pattern " << (sigma > 0 ? "+" : "-");
-            if (better[0] >= 0)
-              throw std::runtime_error("certificate: the proof search found a grasp above the optimum on " + os.str());
-            failure = os.str();
-            return;
+      const PatternProver prover = [&](const Assignment& a, std::array<std::shared_ptr<ProofNode>, 2>& out,
+                                       bool* better) {
+        for (int pi = 0; pi < 2; ++pi) {
+          const int sigma = pi ? -1 : 1;
+          ProveStats st;
+          Vec4 b{-1, -1, -1, -1};
+          out[pi] = prove(make_problem(F, a, sigma), LeafChecker(poly, a, sigma, o.precision), K, Kd, 10, st, &b);
+          if (!out[pi]) {
+            *better = b[0] >= 0;
+            return false;
           }
-          r.certificates.push_back(AssignmentCertificate{a, sigma, proof});
-          ++proofs;
         }
-      });
-      if (failure.empty()) {
+        return true;
+      };
+      c = write_certificate_file(o.certificate_path, poly, Metric::W, r.fingers, lo, hi, r.cert_epsilon, G, prover,
+                                 o.threads);
+      if (c.better)
+        throw std::runtime_error("certificate: the proof search found a grasp above the optimum on " + c.failure);
+      if (c.ok) {
         std::ostringstream os;
-        os << "certificate: " << proofs << " proofs, " << st.leaves << " leaves, " << st.splits << " splits, epsilon "
-           << to_string(r.cert_epsilon) << " (relative " << relative << ")";
+        os << "certificate: " << c.survivors << " survivors of " << c.nodes << " arc nodes, " << c.directions
+           << " refuted by a direction, " << c.proofs << " by proofs; epsilon " << to_string(r.cert_epsilon)
+           << " (relative " << relative << ")";
         r.notes.push_back(os.str());
         break;
       }
     }
-    if (!failure.empty())
-      throw std::runtime_error("certificate: could not refute the level optimum * (1 + 1e-6) on " + failure);
+    if (!c.ok) throw std::runtime_error("certificate: could not refute the level optimum * (1 + 1e-6) on " + c.failure);
+    r.certificate = {true, c.bytes, c.survivors, c.directions, c.proofs, c.nodes};
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

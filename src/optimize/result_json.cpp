@@ -1,5 +1,4 @@
-// The one JSON schema of an optimizer result and the certificate writer
-// (include/grasp/result_json.hpp).
+// The one JSON schema of an optimizer result (include/grasp/result_json.hpp).
 #include "grasp/result_json.hpp"
 
 #include "grasp/output.hpp"
@@ -7,45 +6,6 @@
 namespace grasp {
 
 using json = nlohmann::ordered_json;
-
-namespace {
-
-json proof_json(const ProofNode& n, Metric m) {
-  if (n.split_finger >= 0)
-    return json{{"split", {{"finger", n.split_finger}, {"at", exact_json(n.split_at)}}},
-                {"low", proof_json(*n.low, m)},
-                {"high", proof_json(*n.high, m)}};
-  if (m == Metric::W) {
-    json mu = json::array(), v = json::array();
-    for (int i = 0; i < 4; ++i) {
-      mu.push_back(exact_json(n.mu[i]));
-      v.push_back(json::array({exact_json(n.v[i][0]), exact_json(n.v[i][1]), exact_json(n.v[i][2])}));
-    }
-    return json{{"mu", mu}, {"v", v}};
-  }
-  json lam = json::array();
-  for (const auto& w : n.lambda) lam.push_back(json{{"facet", w.facet}, {"vertex", w.vertex}, {"weight", exact_json(w.weight)}});
-  return json{{"lambda", lam}};
-}
-
-}  // namespace
-
-json certificate_json(const Polygon& P, const OptimizeResult& r) {
-  const Interval& q = r.metric == Metric::W ? r.quality.mw : r.quality.mf;
-  json fingers = json::array();
-  for (const auto& f : r.fingers) fingers.push_back(json{{"edge", f.edge}, {"s", exact_json(f.s)}});
-  json as = json::array();
-  for (const auto& c : r.certificates)
-    as.push_back(json{{"edges", c.assignment.edges}, {"pattern", c.pattern > 0 ? "+" : "-"},
-                      {"proof", proof_json(*c.proof, r.metric)}});
-  return json{{"format", "grasp-certificate-1"},
-              {"vertices", polygon_json(P)},
-              {"metric", metric_name(r.metric)},
-              {"fingers", fingers},
-              {"quality", {{"lo", exact_json(q.lower_rational())}, {"hi", exact_json(q.upper_rational())}}},
-              {"epsilon", exact_json(r.cert_epsilon)},
-              {"assignments", as}};
-}
 
 json to_json(const Polygon& P, const OptimizeResult& r, bool with_polygon) {
   const GraspQuality& q = r.quality;
@@ -73,23 +33,27 @@ json to_json(const Polygon& P, const OptimizeResult& r, bool with_polygon) {
            {"type", r.type ? json(r.type) : json(nullptr)},
            {"active_facets", r.active_facets},
            {"fingers_at_vertices", r.fingers_at_vertices},
-           {"counts", {{"assignments", r.assignments}, {"pruned", r.pruned}, {"evaluations", r.evaluations}}},
+           {"counts", {{"assignments", r.assignments}, {"pruned", r.pruned}, {"evaluations", r.evaluations},
+                       {"nodes", r.nodes}, {"rounds", r.rounds}}},
            {"seconds", r.seconds}});
   if (r.has_algebraic) {
     json c = json::array();
     for (const auto& k : r.algebraic_coeffs) c.push_back(k.get_str());
     out["quality_algebraic"] = json{{"polynomial", c}, {"isolating_interval", {exact_json(r.iso_lo), exact_json(r.iso_hi)}}};
   }
+  if (r.certificate.written)
+    out["certificate"] = json{{"epsilon", exact_json(r.cert_epsilon)},
+                              {"bytes", r.certificate.bytes},
+                              {"survivors", r.certificate.survivors},
+                              {"direction_records", r.certificate.direction_records},
+                              {"proof_records", r.certificate.proof_records},
+                              {"nodes", r.certificate.nodes}};
   if (!r.notes.empty()) out["notes"] = r.notes;
   out["exactness"] = json{
       {"exact", {"polygon", "fingers[].s", "fingers[].point", "quality_exact", "quality_algebraic", "sign_pattern"}},
       {"enclosure", {"quality_enclosure"}},
       {"float", {"quality", "other_metric", "fingers[].s_float", "seconds"}}};
   return out;
-}
-
-void write_certificate(const std::string& path, const Polygon& P, const OptimizeResult& r) {
-  write_file_atomic(path, certificate_json(P, r).dump(1) + "\n");
 }
 
 }  // namespace grasp

@@ -1,0 +1,133 @@
+// Format 2's arc traversal (docs/CERTIFICATE.md, "Format 2"): the direction table's
+// masks at level k, the depth-first traversal over arc tuples, and direction records.
+#include <algorithm>
+
+#include "grasp/certify.hpp"
+#include "numeric.hpp"
+
+namespace grasp::certify {
+namespace {
+
+// d . w(e, t) - k (M_w, v < 0) or d . w(e, t) + k d . w_v (M_f), w = (N / L, M / (L rho)):
+// a direction record or table bit refutes edge e's end t when this is < 0.
+template <class T>
+T excess(const Field<T>& F, const std::array<T, 3>& d, std::size_t e, int t, long v) {
+  auto dw = [&](std::size_t j, int end) {
+    const EdgeNums<T>& E = F.e[j];
+    const T M = end ? T(E.m0 + E.len2) : E.m0;
+    return (d[0] * E.nx + d[1] * E.ny + d[2] * M / F.rho) / E.L;
+  };
+  return v < 0 ? dw(e, t) - F.k : dw(e, t) + F.k * dw(std::size_t(v) / 2, int(v % 2));
+}
+
+}  // namespace
+
+Frontier::Frontier(const Polygon& P, char metric, const Rational& k, const std::vector<Direction>& table)
+    : P_(P), mw_(metric == 'w'), k_(k), n_(P.size()), words_((table.size() + 63) / 64),
+      fs_(std::make_shared<Fields>(P, k)) {
+  if (table.empty() || table.size() > 4096) invalid_ = "the table has " + std::to_string(table.size()) + " directions (1..4096)";
+  for (std::size_t i = 0; i < table.size() && invalid_.empty(); ++i)
+    if (mw_ && table[i][0] * table[i][0] + table[i][1] * table[i][1] + table[i][2] * table[i][2] < 1)
+      invalid_ = "direction " + std::to_string(i) + " is shorter than 1";
+  if (!invalid_.empty()) return;
+  const Field<DI>& F = fs_->di;
+  std::vector<std::uint64_t> base(n_ * words_, 0);
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const std::array<DI, 3> d{F.of(table[i][0]), F.of(table[i][1]), F.of(table[i][2])};
+    long v = -1;  // M_f: the adversary vertex with the largest lower bound of -d . w_v
+    if (!mw_) {
+      double best = -kInf;
+      for (std::size_t u = 0; u < 2 * n_; ++u) {
+        const DI x = excess(F, d, u / 2, int(u % 2), -1) + F.k;  // d . w_u
+        if (-x.hi > best) best = -x.hi, v = long(u);
+      }
+    }
+    for (std::size_t e = 0; e < n_; ++e)
+      if (!(lt0(excess(F, d, e, 0, v)) && lt0(excess(F, d, e, 1, v))))
+        base[e * words_ + i / 64] |= std::uint64_t(1) << (i % 64);
+  }
+  full_.assign(words_, ~std::uint64_t(0));
+  if (table.size() % 64) full_.back() = (std::uint64_t(1) << (table.size() % 64)) - 1;
+  table_.push_back(std::move(base));
+  for (std::size_t len = 2; len <= n_; len *= 2) {  // table_[l]: ORs of 2^l edges
+    const auto& prev = table_.back();
+    std::vector<std::uint64_t> next((n_ - len + 1) * words_);
+    for (std::size_t e = 0; e + len <= n_; ++e)
+      for (std::size_t w = 0; w < words_; ++w) next[e * words_ + w] = prev[e * words_ + w] | prev[(e + len / 2) * words_ + w];
+    table_.push_back(std::move(next));
+  }
+}
+
+void Frontier::range(std::size_t lo, std::size_t hi, std::uint64_t* out) const {
+  std::size_t l = 0;
+  while (std::size_t(2) << l <= hi - lo + 1) ++l;
+  const auto& t = table_[l];
+  for (std::size_t w = 0; w < words_; ++w) out[w] = t[lo * words_ + w] | t[(hi + 1 - (std::size_t(1) << l)) * words_ + w];
+}
+
+std::size_t Frontier::for_each_survivor(const std::function<bool(const Edges&)>& f) const {
+  struct Node {
+    Edges lo, hi;
+  };
+  std::size_t nodes = 0;
+  std::vector<Node> stack{{{0, 0, 0, 0}, {n_ - 1, n_ - 1, n_ - 1, n_ - 1}}};
+  std::vector<std::uint64_t> m(4 * words_);
+  while (!stack.empty()) {
+    Node a = stack.back();
+    stack.pop_back();
+    // the canonical tuples of the node: e_0 <= e_1 <= e_2 <= e_3, no edge three times
+    for (int j = 1; j < 4; ++j) a.lo[j] = std::max(a.lo[j], a.lo[j - 1]);
+    for (int j = 2; j >= 0; --j) a.hi[j] = std::min(a.hi[j], a.hi[j + 1]);
+    bool empty = false, single = true;
+    for (int j = 0; j < 4; ++j) empty = empty || a.lo[j] > a.hi[j], single = single && a.lo[j] == a.hi[j];
+    if (empty || (single && (a.lo[0] == a.lo[2] || a.lo[1] == a.lo[3]))) continue;
+    ++nodes;
+    bool refuted = false;
+    for (int j = 0; j < 4; ++j) range(a.lo[j], a.hi[j], &m[j * words_]);
+    for (std::size_t w = 0; w < words_; ++w)
+      refuted = refuted || (m[w] | m[words_ + w] | m[2 * words_ + w] | m[3 * words_ + w]) != full_[w];
+    if (refuted) continue;
+    if (single) {
+      if (!f(a.lo)) break;
+      continue;
+    }
+    // split the finger whose arc covers the most bits no other arc covers, then the
+    // widest, then the lowest index; at the middle, the lower half first
+    int best = -1;
+    std::size_t best_unique = 0, best_width = 0;
+    for (int j = 0; j < 4; ++j) {
+      if (a.lo[j] == a.hi[j]) continue;
+      std::size_t unique = 0;
+      for (std::size_t w = 0; w < words_; ++w) {
+        std::uint64_t others = 0;
+        for (int t = 0; t < 4; ++t)
+          if (t != j) others |= m[t * words_ + w];
+        unique += std::size_t(__builtin_popcountll(m[j * words_ + w] & ~others));
+      }
+      const std::size_t width = a.hi[j] - a.lo[j];
+      if (best < 0 || unique > best_unique || (unique == best_unique && width > best_width))
+        best = j, best_unique = unique, best_width = width;
+    }
+    Node low = a, high = a;
+    low.hi[best] = a.lo[best] + (a.hi[best] - a.lo[best]) / 2;
+    high.lo[best] = low.hi[best] + 1;
+    stack.push_back(high);
+    stack.push_back(low);
+  }
+  return nodes;
+}
+
+bool Frontier::refutes(const Edges& ed, const Direction& d, long vertex) const {
+  if (mw_ ? vertex != -1 || d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < 1 : vertex < 0 || vertex >= long(2 * n_))
+    return false;
+  const Fields& fs = *fs_;
+  for (int j = 0; j < 4; ++j)
+    for (int t = 0; t < 2; ++t)
+      if (!surely_negative(fs, [&](const auto& F) {
+            return excess(F, {F.of(d[0]), F.of(d[1]), F.of(d[2])}, ed[j], t, vertex);
+          }))
+        return false;
+  return true;
+}
+
+}  // namespace grasp::certify

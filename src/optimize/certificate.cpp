@@ -1,0 +1,164 @@
+#include "optimize/certificate.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include "grasp/certify.hpp"
+#include "grasp/error.hpp"
+#include "grasp/output.hpp"
+
+namespace grasp::optimizer {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// Survivors handed to the threads at a time (records are written in order after each).
+constexpr std::size_t kChunk = 1024;
+
+json proof_json(const ProofNode& n, bool mw) {
+  if (n.split_finger >= 0)
+    return json{{"split", {{"finger", n.split_finger}, {"at", exact_json(n.split_at)}}},
+                {"low", proof_json(*n.low, mw)},
+                {"high", proof_json(*n.high, mw)}};
+  if (mw) {
+    json mu = json::array(), v = json::array();
+    for (int i = 0; i < 4; ++i) {
+      mu.push_back(exact_json(n.mu[i]));
+      v.push_back(json::array({exact_json(n.v[i][0]), exact_json(n.v[i][1]), exact_json(n.v[i][2])}));
+    }
+    return json{{"mu", mu}, {"v", v}};
+  }
+  json lam = json::array();
+  for (const auto& w : n.lambda) lam.push_back(json{{"facet", w.facet}, {"vertex", w.vertex}, {"weight", exact_json(w.weight)}});
+  return json{{"lambda", lam}};
+}
+
+// x rounded to `digits` decimals, as an exact rational and its decimal string.
+std::pair<Rational, std::string> decimal(double x, int digits) {
+  const double scaled = std::nearbyint(x * std::pow(10.0, digits));
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0fe-%d", scaled, digits);
+  return {parse_rational(buf), buf};
+}
+
+// A direction rounded to decimals; for M_w first lengthened by `grow` so that it stays
+// at least 1 long (the checker tests d . d >= 1 exactly).
+std::pair<certify::Direction, json> rounded(const W3& d, int digits, double grow) {
+  certify::Direction q;
+  json j = json::array();
+  for (int c = 0; c < 3; ++c) {
+    auto [r, s] = decimal(d[c] * grow, digits);
+    q[c] = r;
+    j.push_back(s);
+  }
+  return {q, j};
+}
+
+}  // namespace
+
+CertificateOutcome write_certificate_file(const std::string& path, const Polygon& P, Metric metric,
+                                          const Grasp& fingers, const Rational& lo, const Rational& hi,
+                                          const Rational& epsilon, const ArcGeometry& G,
+                                          const PatternProver& prover, unsigned threads) {
+  CertificateOutcome out;
+  const bool mw = metric == Metric::W;
+  const Rational k = hi + epsilon;
+  const double kd = to_double(k);
+  std::vector<certify::Direction> table;
+  json dirs = json::array();
+  for (const W3& d : direction_table()) {
+    auto [q, j] = rounded(d, 6, mw ? 1 + 1e-5 : 1);
+    table.push_back(q);
+    dirs.push_back(j);
+  }
+  const certify::Frontier fr(P, mw ? 'w' : 'f', k, table);
+  if (!fr.invalid().empty()) throw std::logic_error("certificate: " + fr.invalid());
+
+  json fj = json::array();
+  for (const Finger& f : fingers) fj.push_back(json{{"edge", f.edge}, {"s", exact_json(f.s)}});
+  const json header{{"format", "grasp-certificate-2"}, {"vertices", polygon_json(P)}, {"metric", metric_name(metric)},
+                    {"fingers", fj}, {"quality", {{"lo", exact_json(lo)}, {"hi", exact_json(hi)}}},
+                    {"epsilon", exact_json(epsilon)}, {"directions", dirs}};
+  const std::string tmp = path + ".tmp~";
+  std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+  if (!f) throw InputError(ErrorCode::FileNotFound, "cannot write '" + path + "'");
+  f << header.dump() << "\n";
+
+  // One survivor's record; "" when it cannot be proved (why in *fail).
+  auto record = [&](const std::array<std::size_t, 4>& e, std::string* fail, bool* better, bool* direction) {
+    const HullDirection h = hull_direction(G, e, kd);
+    if (h.found)
+      for (int digits : {9, 16}) {
+        auto [d, dj] = rounded(h.d, digits, mw ? 1 + 1e-8 : 1);
+        if (!fr.refutes(e, d, h.vertex)) continue;
+        json r{{"edges", e}, {"direction", dj}};
+        if (!mw) r["vertex"] = h.vertex;
+        *direction = true;
+        return r.dump();
+      }
+    std::array<std::shared_ptr<ProofNode>, 2> proofs;
+    if (!prover(Assignment{e}, proofs, better)) {
+      *fail = "assignment [" + std::to_string(e[0]) + ", " + std::to_string(e[1]) + ", " + std::to_string(e[2]) + ", " +
+              std::to_string(e[3]) + "]";
+      return std::string();
+    }
+    *direction = false;
+    return json{{"edges", e}, {"proofs", {{"+", proof_json(*proofs[0], mw)}, {"-", proof_json(*proofs[1], mw)}}}}.dump();
+  };
+
+  std::vector<std::array<std::size_t, 4>> chunk;
+  auto flush = [&] {
+    std::vector<std::string> lines(chunk.size()), fails(chunk.size());
+    std::vector<char> betters(chunk.size(), 0), dirs_used(chunk.size(), 0);
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (std::size_t i; (i = next.fetch_add(1)) < chunk.size();) {
+        bool b = false, d = false;
+        lines[i] = record(chunk[i], &fails[i], &b, &d);
+        betters[i] = b;
+        dirs_used[i] = d;
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads && t < chunk.size(); ++t) pool.emplace_back(work);
+    work();
+    for (auto& th : pool) th.join();
+    for (std::size_t i = 0; i < chunk.size(); ++i) {
+      if (lines[i].empty()) {
+        out.failure = fails[i];
+        out.better = betters[i];
+        return false;
+      }
+      (dirs_used[i] ? out.directions : out.proofs)++;
+      f << lines[i] << "\n";
+    }
+    chunk.clear();
+    return true;
+  };
+  bool ok = true;
+  out.nodes = fr.for_each_survivor([&](const std::array<std::size_t, 4>& e) {
+    ++out.survivors;
+    chunk.push_back(e);
+    return chunk.size() < kChunk || (ok = flush());
+  });
+  ok = ok && flush();
+  if (ok) {
+    f << json{{"end", out.survivors}}.dump() << "\n";
+    f.flush();
+    out.bytes = static_cast<std::size_t>(f.tellp());
+  }
+  f.close();
+  if (!ok || !f || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    if (ok) throw InputError(ErrorCode::FileNotFound, "cannot write '" + path + "'");
+    return out;
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace grasp::optimizer
