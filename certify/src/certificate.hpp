@@ -40,6 +40,9 @@ struct Certificate {
   std::vector<std::pair<std::size_t, Rational>> fingers;  // (edge, s)
   Rational lo, hi, epsilon;
   std::vector<Listed> assignments;
+  bool algebraic = false;      // optional claim: the optimum is the root of `poly` in (iso_lo, iso_hi)
+  std::vector<Rational> poly;  // lowest degree first
+  Rational iso_lo, iso_hi;
 };
 
 constexpr const char* kFormat = "grasp-certificate-1";

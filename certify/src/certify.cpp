@@ -203,6 +203,60 @@ struct Prover {
   }
 };
 
+// ---- the algebraic claim: the checker's own Sturm sequences --------------------
+using Pol = std::vector<Rational>;  // lowest degree first, no trailing zeros
+void trim(Pol& p) {
+  while (!p.empty() && p.back() == 0) p.pop_back();
+}
+Rational eval(const Pol& p, const Rational& x) {
+  Rational v = 0;
+  for (auto it = p.rbegin(); it != p.rend(); ++it) v = v * x + *it;
+  return v;
+}
+Pol rem(Pol a, const Pol& b) {  // b non-zero
+  while (a.size() >= b.size()) {
+    const Rational f = a.back() / b.back();
+    for (std::size_t i = 0; i < b.size(); ++i) a[a.size() - b.size() + i] -= f * b[i];
+    a.pop_back();
+    trim(a);
+  }
+  return a;
+}
+// Sturm sequence p, p', -rem, ...; its last member is gcd(p, p') up to a constant.
+std::vector<Pol> sturm(const Pol& p) {
+  std::vector<Pol> s{p, Pol()};
+  for (std::size_t k = 1; k < p.size(); ++k) s[1].push_back(p[k] * Rational(long(k)));
+  for (Pol r; s.back().size() > 1 && !(r = rem(s[s.size() - 2], s.back())).empty(); s.push_back(r))
+    for (auto& c : r) c = -c;
+  return s;
+}
+int variations(const std::vector<Pol>& s, const Rational& x) {
+  int v = 0, last = 0;
+  for (const Pol& p : s) {
+    const int g = sgn(eval(p, x));
+    if (g != 0 && last != 0 && g != last) ++v;
+    if (g != 0) last = g;
+  }
+  return v;
+}
+// The claim holds iff the polynomial is squarefree, the interval isolates one root,
+// that root lies in [lo, k] and no other root does (so "the optimum is this root").
+void check_algebraic(const Certificate& c, const Rational& k) {
+  Pol p = c.poly;
+  trim(p);
+  if (p.size() < 2) reject("algebraic", "the polynomial is constant");
+  const std::vector<Pol> s = sturm(p);
+  if (s.back().size() > 1) reject("algebraic", "the polynomial is not squarefree");
+  auto count = [&](const Rational& a, const Rational& b) { return variations(s, a) - variations(s, b); };  // (a, b]
+  if (!(c.iso_lo < c.iso_hi) || eval(p, c.iso_lo) == 0 || eval(p, c.iso_hi) == 0 || count(c.iso_lo, c.iso_hi) != 1)
+    reject("algebraic", "the interval (" + str(c.iso_lo) + ", " + str(c.iso_hi) + ") does not isolate one root");
+  const Rational a = std::max(c.iso_lo, c.lo), b = std::min(c.iso_hi, k);
+  if (!(a <= b) || (eval(p, a) != 0 && count(a, b) != 1))
+    reject("algebraic", "the root is outside the certified bracket [" + str(c.lo) + ", " + str(k) + "]");
+  const int n = count(c.lo, k) + (eval(p, c.lo) == 0);
+  if (n != 1) reject("algebraic", "the certified bracket holds " + std::to_string(n) + " roots of the polynomial");
+}
+
 // ---- the checks ----------------------------------------------------------------
 void run_checks(const Certificate& c, Result& r) {
   // polygon: valid and stored exactly as given
@@ -304,6 +358,7 @@ void run_checks(const Certificate& c, Result& r) {
       ++r.refuted_by_cheap_bound;
     }
   }
+  if (c.algebraic) check_algebraic(c, k);
 }
 
 }  // namespace

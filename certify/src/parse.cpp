@@ -120,6 +120,15 @@ bool parse_certificate(const std::string& text, Certificate* c, std::string* for
     l.sigma = p == "+" ? 1 : -1;
     node(member(as[t], "proof", w), &l.proof, w + ".proof", 0);
   }
+  if (root.contains("algebraic")) {
+    const json& al = root["algebraic"];
+    c->algebraic = true;
+    const json& pc = array(member(al, "polynomial", "algebraic"), 0, "algebraic.polynomial");
+    for (std::size_t i = 0; i < pc.size(); ++i) c->poly.push_back(rat(pc[i], "algebraic.polynomial"));
+    const json& iv = array(member(al, "isolating_interval", "algebraic"), 2, "algebraic.isolating_interval");
+    c->iso_lo = rat(iv[0], "algebraic.isolating_interval");
+    c->iso_hi = rat(iv[1], "algebraic.isolating_interval");
+  }
   return true;
 }
 

@@ -28,6 +28,9 @@ struct OptimizeOptions {
   double rel_accuracy = 1e-12;    // global: relative accuracy of the optimum
   unsigned long precision = kDefaultPrecision;  // bits for the enclosures
   bool certificate = false;       // fill OptimizeResult::certificates
+  // M_w certificates: the relative gap epsilon / value asked for; 0 = the default
+  // (1e-15, or 2^-100 when the optimum is known exactly). Wider gaps are cheaper.
+  double gap = 0;
   unsigned threads = 1;
 };
 
@@ -71,16 +74,23 @@ struct OptimizeResult {
   std::size_t assignments = 0, pruned = 0, evaluations = 0;
   double seconds = 0;
 
-  // Optional exact algebraic optimum (M_f, rational-normal polygons): the root of
-  // sum_k coeffs[k] x^k in the isolating interval [iso_lo, iso_hi].
+  // Optional exact algebraic optimum (rational-normal polygons; M_f and, issue 13,
+  // M_w): the root of sum_k coeffs[k] x^k in the isolating interval [iso_lo, iso_hi]
+  // is the optimum itself. For M_w also M_w^2 (squared_*); `irreducible` tells
+  // whether the polynomial was proven irreducible (else it is squarefree only).
   bool has_algebraic = false;
   std::vector<Integer> algebraic_coeffs;
   Rational iso_lo, iso_hi;
+  bool has_squared = false;
+  std::vector<Integer> squared_coeffs;
+  Rational squared_lo, squared_hi;
+  bool algebraic_irreducible = false;
 
   // Certificate data (when OptimizeOptions::certificate): the optimum over every
   // assignment is < quality upper bound + cert_epsilon; every assignment not listed
   // is refuted by the cheap bounds of MATH.md §7 at that level.
   Rational cert_epsilon;
+  double cert_gap = 0;  // achieved relative gap (hi + epsilon - lo) / lo, rounded up (a float)
   std::vector<AssignmentCertificate> certificates;
 
   std::vector<std::string> notes;  // free-form remarks for the human output

@@ -43,10 +43,15 @@ void result_text(const Polygon& P, const OptimizeResult& r, const std::string& p
   for (int j : r.fingers_at_vertices) std::cout << " " << j;
   std::cout << "\n  assignments " << r.assignments << ", pruned " << r.pruned << ", evaluations " << r.evaluations
             << ", " << fmt_double(r.seconds, 4) << " s\n";
-  if (r.has_algebraic)
-    std::cout << "  exact optimum: the root of a degree-" << r.algebraic_coeffs.size() - 1
+  if (r.has_algebraic) {
+    std::cout << "  exact optimum: M_" << metric_name(r.metric) << " is the root of a degree-" << r.algebraic_coeffs.size() - 1
               << " integer polynomial isolated in an interval of width "
               << Interval(Rational(r.iso_hi - r.iso_lo), 64).upper_string(3) << " (--json prints both)\n";
+    if (r.has_squared)
+      std::cout << "  and M_w^2 the root of a degree-" << r.squared_coeffs.size() - 1 << " integer polynomial ("
+                << (r.algebraic_irreducible ? "proven irreducible" : "squarefree; irreducibility not proven") << ")\n";
+  }
+  if (r.cert_gap > 0) std::cout << "  certified gap: relative " << fmt_double(r.cert_gap, 3) << "\n";
   for (const auto& n : r.notes) std::cout << "  note: " << n << "\n";
 }
 
@@ -61,6 +66,8 @@ int run(const std::vector<std::string>& args) {
       "resolution", po::value<int>()->default_value(50), "discrete: K boundary points (2..2000), plus the vertices")(
       "precision", po::value<unsigned long>()->default_value(kDefaultPrecision), "MPFR bits for enclosures (32..65536)")(
       "certificate", po::value<std::string>(), "write an optimality certificate (docs/CERTIFICATE.md) to FILE")(
+      "gap", po::value<double>(),
+      "M_w certificate: relative gap epsilon/value (1e-30..1e-3; default 1e-15, 2^-100 with an exact optimum)")(
       "json", "print JSON instead of text");
   po::positional_options_description pos;
   pos.add("polygon", 1);
@@ -78,6 +85,11 @@ int run(const std::vector<std::string>& args) {
   o.precision = vm["precision"].as<unsigned long>();
   if (o.precision < 32 || o.precision > 65536) throw InputError(ErrorCode::BadOption, "--precision must lie in 32..65536");
   o.certificate = vm.count("certificate") > 0;
+  if (vm.count("gap")) {
+    o.gap = vm["gap"].as<double>();
+    if (!(o.gap >= 1e-30 && o.gap <= 1e-3)) throw InputError(ErrorCode::BadOption, "--gap must lie in 1e-30..1e-3");
+    if (o.metric != Metric::W) throw InputError(ErrorCode::BadOption, "--gap applies to --metric w only");
+  }
   if (o.certificate && o.method != "global")
     throw InputError(ErrorCode::BadOption, "--certificate needs --method global");
   const std::string path = vm["polygon"].as<std::string>();

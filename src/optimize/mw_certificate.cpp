@@ -1,6 +1,10 @@
 #include "optimize/mw_certificate.hpp"
 
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "optimize/mw_exact.hpp"
 
 namespace grasp::optimizer::mw {
 namespace {
@@ -258,6 +262,10 @@ ProofNode LeafChecker::make_leaf(const Dual& d) const {
 
 namespace {
 
+// Relative rounding of a float quality near the optimum: a float value above the
+// level by less is not evidence of a better grasp.
+constexpr double kFloatNoise = 1e-12;  // may decide: whether a proof attempt reports a grasp above the level
+
 struct Prover {
   const Problem& p;
   const LeafChecker& chk;
@@ -265,6 +273,8 @@ struct Prover {
   double Kd;
   ProveStats& st;
   Vec4* better;
+  const Polygon* poly;
+  double margin;
   bool found_better = false;
 
   std::shared_ptr<ProofNode> node(const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi, int depth) {
@@ -285,7 +295,8 @@ struct Prover {
       so.max_steps = 600;
       SolveResult r = solve(p, fb, so);
       ++st.solves;
-      if (r.lower > Kd) {
+      // A float value above K by more than its rounding is a grasp above the level.
+      if (r.lower > Kd * (1 + kFloatNoise)) {
         if (better) *better = r.s;
         found_better = true;
         return nullptr;
@@ -293,9 +304,35 @@ struct Prover {
       if (!r.pruned) continue;
       auto leaf = std::make_shared<ProofNode>(chk.make_leaf(r.dual));
       const Interval m = chk.leaf_max(*leaf, lo, hi, K);
-      if (m.upper() < -std::ldexp(chk.scale(*leaf, Kd), -44)) {
+      if (m.upper() < -margin * chk.scale(*leaf, Kd)) {
         ++st.leaves;
         return leaf;
+      }
+    }
+    if (poly) {
+      // The level is too close to the box's optimum for float multipliers: polish
+      // the box's KKT point in high precision and take its multipliers.
+      SolveOptions so;
+      so.rel_tol = 1e-14;
+      so.max_steps = 600;
+      const SolveResult r = solve(p, fb, so);
+      ++st.solves;
+      if (r.lower > 0) {
+        const KktPoint k = polish_kkt(*poly, p, r.s, lo, hi, 640);
+        if (k.ok) {
+          if (k.m.get_d() > Kd * Kd * (1 + kFloatNoise)) {
+            if (better) *better = r.s;
+            found_better = true;
+            return nullptr;
+          }
+          auto leaf = std::make_shared<ProofNode>(kkt_leaf(*poly, k, 240));
+          const Interval m = chk.leaf_max(*leaf, lo, hi, K);
+          if (m.upper() < -margin * chk.scale(*leaf, Kd)) {
+            ++st.leaves;
+            ++st.precise;
+            return leaf;
+          }
+        }
       }
     }
     if (depth == 0) {
@@ -326,14 +363,90 @@ struct Prover {
 }  // namespace
 
 std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, double Kd, int max_depth,
-                                 ProveStats& st, Vec4* better) {
-  Prover pr{p, chk, Interval(K, 256), Kd, st, better};
+                                 ProveStats& st, Vec4* better, const Polygon* poly, double margin) {
+  Prover pr{p, chk, Interval(K, std::max<unsigned long>(256, chk.precision())), Kd, st, better, poly, margin};
   std::array<Rational, 4> lo, hi;
   for (int j = 0; j < 4; ++j) {
     lo[j] = 0;
     hi[j] = 1;
   }
   return pr.node(lo, hi, max_depth);
+}
+
+namespace {
+
+// epsilon ~ relative * value, rounded up to three significant decimal digits.
+Rational choose_epsilon(double value, double relative) {
+  const double e = std::max(value, 1e-300) * relative;
+  const int p = static_cast<int>(std::floor(std::log10(e))) - 2;
+  const double m = std::ceil(e / std::pow(10.0, p) * (1 + 1e-12));
+  Integer ten_p;
+  mpz_ui_pow_ui(ten_p.get_mpz_t(), 10, static_cast<unsigned long>(std::abs(p)));
+  Rational q = p >= 0 ? Rational(Integer(static_cast<long>(m)) * ten_p) : Rational(Integer(static_cast<long>(m)), ten_p);
+  q.canonicalize();
+  return q;
+}
+
+}  // namespace
+
+void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const FastPolygon& F, const CheapBounds& cheap,
+                        const MwFinish& fin, OptimizeResult& r) {
+  // The gap starts at the requested relative value; where a proof at that level
+  // needs more precision than the multipliers carry (float ones fail within
+  // ~1e-12 of an assignment's optimum, polished ones only on degenerate boxes),
+  // the level is raised x100 up to a relative 1e-6. A proof attempt that finds a
+  // grasp above the level would mean the search missed it: an error, never retried.
+  mpf_set_default_prec(std::max<mp_bitcnt_t>(mpf_get_default_prec(), 1024));  // polished multipliers
+  const double requested = o.gap > 0 ? o.gap : (fin.exact ? std::ldexp(1.0, -100) : kDefaultGap);
+  const Rational hi = r.quality.mw.upper_rational(), lo = r.quality.mw.lower_rational();
+  std::string failure;
+  std::vector<double> levels{requested};
+  if (requested < kDefaultGap) levels.push_back(kDefaultGap);
+  while (levels.back() * 100 <= 1.01e-6) levels.push_back(levels.back() * 100);
+  for (const double relative : levels) {
+    r.cert_epsilon = choose_epsilon(r.value, relative);
+    r.certificates.clear();
+    failure.clear();
+    const Rational K = hi + r.cert_epsilon;
+    const double Kd = to_double(K);
+    // tight levels need leaf checks beyond 128 bits and polished multipliers
+    const bool tight = relative < 1e-11;
+    const unsigned long prec = tight ? std::max<unsigned long>(o.precision, 448) : o.precision;
+    const double margin = std::min(0x1p-44, relative * 0x1p-24);
+    ProveStats st;
+    std::size_t proofs = 0;
+    for_each_assignment(poly.size(), [&](const Assignment& a) {
+      if (!failure.empty() || cheap(a) < Kd * (1 - 1e-9)) return;
+      for (int sigma : {1, -1}) {
+        const Problem p = make_problem(F, a, sigma);
+        const LeafChecker chk(poly, a, sigma, prec);
+        Vec4 better{-1, -1, -1, -1};
+        auto proof = prove(p, chk, K, Kd, 10, st, &better, tight ? &poly : nullptr, margin);
+        if (!proof) {
+          std::ostringstream os;
+          os << "assignment [" << a.edges[0] << ", " << a.edges[1] << ", " << a.edges[2] << ", " << a.edges[3]
+             << "] pattern " << (sigma > 0 ? "+" : "-");
+          if (better[0] >= 0)
+            throw std::runtime_error("certificate: the proof search found a grasp above the optimum on " + os.str());
+          failure = os.str();
+          return;
+        }
+        r.certificates.push_back(AssignmentCertificate{a, sigma, proof});
+        ++proofs;
+      }
+    });
+    if (failure.empty()) {
+      r.cert_gap = Interval(Rational((K - lo) / lo), 64).upper();
+      std::ostringstream os;
+      os << "certificate: " << proofs << " proofs, " << st.leaves << " leaves (" << st.precise
+         << " from polished multipliers), " << st.splits << " splits, epsilon " << to_string(r.cert_epsilon)
+         << " (relative " << relative << "); certified gap (hi + epsilon - lo) / lo <= " << r.cert_gap;
+      if (relative > requested) os << "; the requested gap " << requested << " could not be proved";
+      r.notes.push_back(os.str());
+      return;
+    }
+  }
+  throw std::runtime_error("certificate: could not refute the level optimum * (1 + 1e-6) on " + failure);
 }
 
 }  // namespace grasp::optimizer::mw

@@ -34,6 +34,7 @@ class LeafChecker {
   // Converts float multipliers in wrench space (mw_problem.hpp) to a leaf: mu_i is
   // lambda_i / (rho L_a L_b L_c), v_i rounded to rationals with v_i . v_i <= 1 exactly.
   ProofNode make_leaf(const Dual& d) const;
+  unsigned long precision() const { return prec_; }
 
  private:
   unsigned long prec_;
@@ -44,13 +45,30 @@ class LeafChecker {
 };
 
 struct ProveStats {
-  std::size_t leaves = 0, splits = 0, solves = 0, failures = 0;
+  std::size_t leaves = 0, splits = 0, solves = 0, failures = 0, precise = 0;
 };
+
+constexpr double kDefaultGap = 1e-15;  // default relative certificate gap (issue 13)
 
 // A proof tree that refutes level K (as a rational and a double) for the assignment
 // and pattern on the whole box [0,1]^4, or nullptr if none was found within
 // max_depth splits. *better receives a point of quality > K if the solver met one.
+// poly (optional): enables leaves from KKT multipliers polished in high precision
+// (mw_exact.hpp) where the float ones fail: needed for levels within ~1e-12 of
+// the assignment's optimum. A leaf is accepted when its verified box maximum is
+// below -margin * (the scale of its terms).
 std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, double Kd,
-                                 int max_depth, ProveStats& st, Vec4* better = nullptr);
+                                 int max_depth, ProveStats& st, Vec4* better = nullptr, const Polygon* poly = nullptr,
+                                 double margin = 0x1p-44);
+
+struct MwFinish;
+class CheapBounds;
+// The certificate of --method global (issue 13): epsilon = the requested relative
+// gap (OptimizeOptions::gap; default 1e-15, or 2^-100 when fin holds the exact
+// optimum) of the value, raised x100 up to 1e-6 when a proof fails (a note says
+// so); fills r.cert_epsilon, r.cert_gap, r.certificates. Throws if a proof meets a
+// grasp above the level (the search would have missed it).
+void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const FastPolygon& F, const CheapBounds& cheap,
+                        const MwFinish& fin, OptimizeResult& r);
 
 }  // namespace grasp::optimizer::mw

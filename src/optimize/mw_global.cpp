@@ -9,15 +9,21 @@
 //     requested relative accuracy (quasi-concavity: its local optimum is global).
 //     Once the bound of the next assignment is below the incumbent, every remaining
 //     assignment is pruned.
-//  3. The best float optimum is rounded to rational s and evaluated exactly.
-//  4. With certificates: level K = hi + epsilon, and a verified proof tree for
-//     every assignment and pattern whose cheap bound is not below K.
+//  3. The finishing block (issue 13, mw_exact.cpp): the near-tied optima are solved
+//     exactly (rational-normal polygons: M_w^2 algebraic, compared exactly) or
+//     polished in 512-bit floats; the reported fingers are rational within 2^-110
+//     of the optimal point, evaluated exactly.
+//  4. With certificates (mw_certificate.cpp): level K = hi + epsilon, epsilon the
+//     requested gap (1e-15 relative by default, 2^-100 with an exact optimum), and a
+//     verified proof tree for every assignment and pattern whose cheap bound is not
+//     below K.
 #include <algorithm>
 #include <chrono>
 #include <sstream>
 
 #include "optimize/internal.hpp"
 #include "optimize/mw_certificate.hpp"
+#include "optimize/mw_exact.hpp"
 #include "optimize/mw_problem.hpp"
 
 namespace grasp::optimizer {
@@ -28,18 +34,6 @@ using namespace mw;
 
 bool has_repeated_edge(const Assignment& a) {
   return a.edges[0] == a.edges[1] || a.edges[1] == a.edges[2] || a.edges[2] == a.edges[3];
-}
-
-// epsilon ~ 1e-10 * value, rounded up to three significant decimal digits.
-Rational choose_epsilon(double value, double relative) {
-  const double e = std::max(value, 1e-300) * relative;
-  const int p = static_cast<int>(std::floor(std::log10(e))) - 2;
-  const double m = std::ceil(e / std::pow(10.0, p) * (1 + 1e-12));
-  Integer ten_p;
-  mpz_ui_pow_ui(ten_p.get_mpz_t(), 10, static_cast<unsigned long>(std::abs(p)));
-  Rational q = p >= 0 ? Rational(Integer(static_cast<long>(m)) * ten_p) : Rational(Integer(static_cast<long>(m)), ten_p);
-  q.canonicalize();
-  return q;
 }
 
 }  // namespace
@@ -129,9 +123,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   }
   const Grasp plain = rational_grasp(poly, best_a, best_s, o.precision);
   const Grasp tied = rational_grasp(poly, tied_a, tied_s, o.precision);
-  r.fingers = better_grasp(poly, tied, plain, o.precision);
-  finish_result(poly, o, r);
-  r.type = std::max(r.type, ties);
+  const Grasp float_grasp = better_grasp(poly, tied, plain, o.precision);
   {
     std::ostringstream os;
     os << "per-pattern problems: " << refuted << " refuted by a Lagrangian bound, " << optimised << " optimised";
@@ -140,53 +132,16 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   if (unresolved)
     r.notes.push_back(std::to_string(unresolved) + " problem(s) ended with a gap above the requested accuracy");
 
-  if (o.certificate && r.found) {
-    // The gap starts at a relative 1e-10; on an ill-conditioned polygon (a sliver)
-    // a proof at that level may need more precision than the float multipliers
-    // carry, so the level is raised (x100, up to a relative 1e-6) until every
-    // assignment is refuted. A proof attempt that finds a grasp above the level
-    // would mean the search missed it: that is an error, never retried.
-    const Rational hi = r.quality.mw.upper_rational();
-    std::string failure;
-    for (double relative = 1e-10; relative <= 1.01e-6; relative *= 100) {
-      r.cert_epsilon = choose_epsilon(r.value, relative);
-      r.certificates.clear();
-      failure.clear();
-      const Rational K = hi + r.cert_epsilon;
-      const double Kd = to_double(K);
-      ProveStats st;
-      std::size_t proofs = 0;
-      for_each_assignment(poly.size(), [&](const Assignment& a) {
-        if (!failure.empty() || cheap(a) < Kd * (1 - 1e-9)) return;
-        for (int sigma : {1, -1}) {
-          const Problem p = make_problem(F, a, sigma);
-          const LeafChecker chk(poly, a, sigma, o.precision);
-          Vec4 better{-1, -1, -1, -1};
-          auto proof = prove(p, chk, K, Kd, 10, st, &better);
-          if (!proof) {
-            std::ostringstream os;
-            os << "assignment [" << a.edges[0] << ", " << a.edges[1] << ", " << a.edges[2] << ", " << a.edges[3]
-               << "] pattern " << (sigma > 0 ? "+" : "-");
-            if (better[0] >= 0)
-              throw std::runtime_error("certificate: the proof search found a grasp above the optimum on " + os.str());
-            failure = os.str();
-            return;
-          }
-          r.certificates.push_back(AssignmentCertificate{a, sigma, proof});
-          ++proofs;
-        }
-      });
-      if (failure.empty()) {
-        std::ostringstream os;
-        os << "certificate: " << proofs << " proofs, " << st.leaves << " leaves, " << st.splits << " splits, epsilon "
-           << to_string(r.cert_epsilon) << " (relative " << relative << ")";
-        r.notes.push_back(os.str());
-        break;
-      }
-    }
-    if (!failure.empty())
-      throw std::runtime_error("certificate: could not refute the level optimum * (1 + 1e-6) on " + failure);
-  }
+  // ==== finishing block (issue 13): exact optimum, reported grasp, certificate ====
+  // Inputs from the search: `near` (optimised problems), `best`, the float grasp,
+  // the paper's type `ties`. Moves as one block into a new search.
+  const MwFinish fin = finish_mw_exact(poly, o, F, near, best, float_grasp);
+  r.fingers = fin.fingers;
+  finish_result(poly, o, r);
+  r.type = std::max(r.type, ties);
+  set_mw_algebraic(poly, fin, r);
+  if (o.certificate && r.found) mw_certificate_gap(poly, o, F, cheap, fin, r);
+  // ==== end of the finishing block ====
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -28,6 +28,12 @@ json proof_json(const ProofNode& n, Metric m) {
   return json{{"lambda", lam}};
 }
 
+json algebraic_json(const std::vector<Integer>& coeffs, const Rational& lo, const Rational& hi) {
+  json c = json::array();
+  for (const auto& k : coeffs) c.push_back(k.get_str());
+  return json{{"polynomial", c}, {"isolating_interval", {exact_json(lo), exact_json(hi)}}};
+}
+
 }  // namespace
 
 json certificate_json(const Polygon& P, const OptimizeResult& r) {
@@ -38,13 +44,16 @@ json certificate_json(const Polygon& P, const OptimizeResult& r) {
   for (const auto& c : r.certificates)
     as.push_back(json{{"edges", c.assignment.edges}, {"pattern", c.pattern > 0 ? "+" : "-"},
                       {"proof", proof_json(*c.proof, r.metric)}});
-  return json{{"format", "grasp-certificate-1"},
+  json out{{"format", "grasp-certificate-1"},
               {"vertices", polygon_json(P)},
               {"metric", metric_name(r.metric)},
               {"fingers", fingers},
               {"quality", {{"lo", exact_json(q.lower_rational())}, {"hi", exact_json(q.upper_rational())}}},
               {"epsilon", exact_json(r.cert_epsilon)},
               {"assignments", as}};
+  // the optimum as an exact algebraic number (issue 13): checked by `grasp certify`
+  if (r.has_algebraic) out["algebraic"] = algebraic_json(r.algebraic_coeffs, r.iso_lo, r.iso_hi);
+  return out;
 }
 
 json to_json(const Polygon& P, const OptimizeResult& r, bool with_polygon) {
@@ -76,15 +85,16 @@ json to_json(const Polygon& P, const OptimizeResult& r, bool with_polygon) {
            {"counts", {{"assignments", r.assignments}, {"pruned", r.pruned}, {"evaluations", r.evaluations}}},
            {"seconds", r.seconds}});
   if (r.has_algebraic) {
-    json c = json::array();
-    for (const auto& k : r.algebraic_coeffs) c.push_back(k.get_str());
-    out["quality_algebraic"] = json{{"polynomial", c}, {"isolating_interval", {exact_json(r.iso_lo), exact_json(r.iso_hi)}}};
+    out["quality_algebraic"] = algebraic_json(r.algebraic_coeffs, r.iso_lo, r.iso_hi);
+    if (r.has_squared) out["quality_algebraic"]["squared"] = algebraic_json(r.squared_coeffs, r.squared_lo, r.squared_hi);
+    out["quality_algebraic"]["irreducible"] = r.algebraic_irreducible;
   }
+  if (r.cert_gap > 0) out["certificate_gap"] = r.cert_gap;
   if (!r.notes.empty()) out["notes"] = r.notes;
   out["exactness"] = json{
       {"exact", {"polygon", "fingers[].s", "fingers[].point", "quality_exact", "quality_algebraic", "sign_pattern"}},
       {"enclosure", {"quality_enclosure"}},
-      {"float", {"quality", "other_metric", "fingers[].s_float", "seconds"}}};
+      {"float", {"quality", "other_metric", "fingers[].s_float", "certificate_gap", "seconds"}}};
   return out;
 }
 

@@ -1,0 +1,1091 @@
+#include "optimize/mw_exact.hpp"
+
+#include "optimize/mw_certificate.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace grasp::optimizer::mw {
+
+namespace {
+
+using complex::Algebraic;
+using complex::Poly;
+
+// GMP floats take the default precision when default-constructed and keep their own
+// precision on assignment: every function here works inside a scope whose default
+// is its working precision (restored on exit), so no temporary is silently short.
+struct PrecScope {
+  mp_bitcnt_t old;
+  explicit PrecScope(mp_bitcnt_t p) : old(mpf_get_default_prec()) { mpf_set_default_prec(std::max(old, p)); }
+  ~PrecScope() { mpf_set_default_prec(old); }
+  PrecScope(const PrecScope&) = delete;
+  PrecScope& operator=(const PrecScope&) = delete;
+};
+
+Big mk(const Rational& q, unsigned prec) {
+  Big r(0, prec);
+  mpf_set_q(r.get_mpf_t(), q.get_mpq_t());
+  return r;
+}
+Big mk(double d, unsigned prec) {
+  Big r(0, prec);
+  mpf_set_d(r.get_mpf_t(), d);
+  return r;
+}
+Rational exact_of(const Big& x) {
+  Rational q;
+  mpq_set_f(q.get_mpq_t(), x.get_mpf_t());
+  return q;
+}
+Integer round_big(const Big& x) {
+  Big t(x + 0.5, x.get_prec());
+  mpf_floor(t.get_mpf_t(), t.get_mpf_t());
+  Integer z;
+  mpz_set_f(z.get_mpz_t(), t.get_mpf_t());
+  return z;
+}
+Big pow2(long e, unsigned prec) {
+  Big r(1, prec);
+  if (e >= 0) mpf_mul_2exp(r.get_mpf_t(), r.get_mpf_t(), static_cast<unsigned long>(e));
+  else mpf_div_2exp(r.get_mpf_t(), r.get_mpf_t(), static_cast<unsigned long>(-e));
+  return r;
+}
+Rational two_pow(long e) {
+  Rational r(1);
+  if (e >= 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(e));
+  else mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(-e));
+  return r;
+}
+
+// The facet algebra, written once over T (the same formulas as LeafChecker).
+template <class T, class Len>
+FacetAlgebra<T> facet_algebra(const Polygon& P, const Assignment& a, int sigma, Len len, const T& zero) {
+  FacetAlgebra<T> f;
+  std::array<T, 4> nx, ny, m0, l2, L;
+  for (int j = 0; j < 4; ++j) {
+    const Edge& e = P.edge(a.edges[j]);
+    nx[j] = T(e.nx);
+    ny[j] = T(e.ny);
+    m0[j] = T(e.m0);
+    l2[j] = T(e.len2);
+    L[j] = len(a.edges[j]);
+  }
+  f.rho2 = T(P.rho2());
+  for (int i = 0; i < 4; ++i) {
+    const int A = kOthers[i][0], B = kOthers[i][1], C = kOthers[i][2];
+    const T sg(((i % 2) ? -1 : 1) * sigma);
+    auto& d = f.det[i];
+    for (auto& x : d) x = zero;
+    d[0] = nx[A] * (ny[B] * m0[C] - m0[B] * ny[C]) - ny[A] * (nx[B] * m0[C] - m0[B] * nx[C]) +
+           m0[A] * (nx[B] * ny[C] - ny[B] * nx[C]);
+    d[1 + A] = l2[A] * (nx[B] * ny[C] - ny[B] * nx[C]);
+    d[1 + B] = -l2[B] * (nx[A] * ny[C] - ny[A] * nx[C]);
+    d[1 + C] = l2[C] * (nx[A] * ny[B] - ny[A] * nx[B]);
+    for (auto& x : d) x = T(x * sg);
+    for (auto& comp : f.K[i])
+      for (auto& x : comp) x = zero;
+    auto add_cross = [&](int p, int q, const T& w) {
+      auto& K = f.K[i];
+      K[0][0] += w * (ny[p] * m0[q] - m0[p] * ny[q]);
+      K[0][1 + q] += w * ny[p] * l2[q];
+      K[0][1 + p] -= w * l2[p] * ny[q];
+      K[1][0] += w * (m0[p] * nx[q] - nx[p] * m0[q]);
+      K[1][1 + p] += w * l2[p] * nx[q];
+      K[1][1 + q] -= w * nx[p] * l2[q];
+      K[2][0] += w * (nx[p] * ny[q] - ny[p] * nx[q]);
+    };
+    add_cross(A, B, L[C]);
+    add_cross(B, C, L[A]);
+    add_cross(C, A, L[B]);
+  }
+  return f;
+}
+
+// ---- the KKT system in high precision -------------------------------------------
+constexpr long kSingular = 1L << 40;
+constexpr long kTiny = -(1L << 40);
+long log2abs(const Big& x) {
+  if (sgn(x) == 0) return kTiny;
+  long e;
+  mpf_get_d_2exp(&e, x.get_mpf_t());
+  return e;
+}
+struct Sys {
+  const FacetAlgebra<Big>& f;
+  unsigned prec;
+  std::array<int, 4> fixed;
+  std::array<bool, 4> act;
+  std::array<Big, 4> s;
+  Big m;
+  std::array<Big, 4> nu;
+  bool with_nu = true;  // false: the point alone from F_i = 0 (i in act), nv + 1 of them
+
+  Big aff(const std::array<Big, 5>& g) const {
+    Big r(g[0], prec);
+    for (int j = 0; j < 4; ++j) r += g[1 + j] * s[j];
+    return r;
+  }
+  // F_i, dF_i/ds_j, d2F_i/ds_j ds_l, dQ_i/ds_j, Q_i at the current point
+  struct Local {
+    Big det, Q, F;
+    std::array<Big, 4> dF, dQ;
+    std::array<std::array<Big, 4>, 4> H;
+  };
+  Local local(int i) const {
+    Local L;
+    const Big d = aff(f.det[i]), kx = aff(f.K[i][0]), ky = aff(f.K[i][1]), kz(f.K[i][2][0], prec);
+    L.det = d;
+    L.Q = Big(kx * kx + ky * ky + f.rho2 * kz * kz, prec);
+    L.F = Big(d * d - m * L.Q, prec);
+    for (int j = 0; j < 4; ++j) {
+      L.dQ[j] = Big(2 * (kx * f.K[i][0][1 + j] + ky * f.K[i][1][1 + j]), prec);
+      L.dF[j] = Big(2 * d * f.det[i][1 + j] - m * L.dQ[j], prec);
+    }
+    for (int j = 0; j < 4; ++j)
+      for (int l = 0; l < 4; ++l)
+        L.H[j][l] = Big(2 * f.det[i][1 + j] * f.det[i][1 + l] -
+                            2 * m * (f.K[i][0][1 + j] * f.K[i][0][1 + l] + f.K[i][1][1 + j] * f.K[i][1][1 + l]),
+                        prec);
+    return L;
+  }
+  // One Newton step; returns log2 of the largest (relative) change, kSingular
+  // when the system is singular.
+  long step() {
+    int V[4], nv = 0, A[4], na = 0;
+    for (int j = 0; j < 4; ++j)
+      if (!fixed[j]) V[nv++] = j;
+    for (int i = 0; i < 4; ++i)
+      if (act[i]) A[na++] = i;
+    const int n = with_nu ? nv + 1 + na : nv + 1;
+    if (!with_nu && na != nv + 1) return kSingular;
+    std::vector<std::vector<Big>> M(n, std::vector<Big>(n + 1, Big(0, prec)));
+    Local loc[4];
+    for (int r = 0; r < na; ++r) loc[r] = local(A[r]);
+    for (int r = 0; r < na; ++r) {
+      for (int c = 0; c < nv; ++c) M[r][c] = loc[r].dF[V[c]];
+      M[r][nv] = -loc[r].Q;
+      M[r][n] = -loc[r].F;
+    }
+    for (int q = 0; q < nv && with_nu; ++q) {
+      const int row = na + q, j = V[q];
+      Big g(0, prec), gm(0, prec);
+      for (int r = 0; r < na; ++r) {
+        g += nu[A[r]] * loc[r].dF[j];
+        gm -= nu[A[r]] * loc[r].dQ[j];
+        M[row][nv + 1 + r] = loc[r].dF[j];
+        for (int c = 0; c < nv; ++c) M[row][c] += nu[A[r]] * loc[r].H[j][V[c]];
+      }
+      M[row][nv] = gm;
+      M[row][n] = -g;
+    }
+    if (with_nu) {
+      Big g(-1, prec);
+      for (int r = 0; r < na; ++r) {
+        M[n - 1][nv + 1 + r] = 1;
+        g += nu[A[r]];
+      }
+      M[n - 1][n] = -g;
+    }
+    // Gaussian elimination with partial pivoting
+    for (int c = 0; c < n; ++c) {
+      int piv = c;
+      for (int r = c + 1; r < n; ++r)
+        if (abs(M[r][c]) > abs(M[piv][c])) piv = r;
+      if (sgn(M[piv][c]) == 0) return kSingular;
+      std::swap(M[c], M[piv]);
+      for (int r = c + 1; r < n; ++r) {
+        if (sgn(M[r][c]) == 0) continue;
+        const Big fct(M[r][c] / M[c][c], prec);
+        for (int k = c; k <= n; ++k) M[r][k] -= fct * M[c][k];
+      }
+    }
+    std::vector<Big> x(n, Big(0, prec));
+    for (int r = n - 1; r >= 0; --r) {
+      Big sum(M[r][n], prec);
+      for (int k = r + 1; k < n; ++k) sum -= M[r][k] * x[k];
+      x[r] = Big(sum / M[r][r], prec);
+    }
+    long change = kTiny;
+    for (int c = 0; c < nv; ++c) {
+      s[V[c]] += x[c];
+      change = std::max(change, log2abs(x[c]));
+    }
+    m += x[nv];
+    change = std::max(change, log2abs(x[nv]) - log2abs(m));
+    for (int r = 0; r < na && with_nu; ++r) {
+      nu[A[r]] += x[nv + 1 + r];
+      change = std::max(change, log2abs(x[nv + 1 + r]));
+    }
+    return change;
+  }
+  // Newton to full precision; false if it diverges or stalls.
+  bool converge() {
+    const long target = -static_cast<long>(prec) + 48;
+    long last = 1L << 40;
+    for (int it = 0; it < 80; ++it) {
+      const long c = step();
+      if (c == kSingular || c > 3) return false;
+      if (c <= target) return true;
+      if (it > 8 && c > last / 2 + 8 && c < -20 && last < -20) {
+        // no longer converging quadratically: accept only at full precision
+      }
+      if (it > 30 && c >= last) return false;
+      last = c;
+    }
+    return false;
+  }
+};
+
+// Float-level checks of a converged KKT point (the exact proof is exact_mw's).
+bool plausible(const Sys& y, const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi) {
+  const double tol = 1e-20;
+  for (int j = 0; j < 4; ++j) {
+    if (y.fixed[j]) continue;
+    const double sj = y.s[j].get_d();
+    if (!(sj > to_double(lo[j])) || !(sj < to_double(hi[j]))) return false;
+  }
+  if (!(y.m.get_d() > 0)) return false;
+  std::array<Sys::Local, 4> L;
+  for (int i = 0; i < 4; ++i) {
+    L[i] = y.local(i);
+    if (sgn(L[i].det) <= 0) return false;
+    const double rel = L[i].F.get_d() / (L[i].det.get_d() * L[i].det.get_d());
+    if (!y.act[i] && rel < -tol) return false;
+    if (y.act[i] && y.nu[i].get_d() < -tol) return false;
+  }
+  for (int j = 0; j < 4; ++j) {
+    if (!y.fixed[j]) continue;
+    double g = 0, scale = 0;
+    for (int i = 0; i < 4; ++i)
+      if (y.act[i]) {
+        g += y.nu[i].get_d() * L[i].dF[j].get_d();
+        scale += std::fabs(y.nu[i].get_d() * L[i].dF[j].get_d());
+      }
+    const bool at_lo = exact_of(y.s[j]) == lo[j], at_hi = exact_of(y.s[j]) == hi[j];
+    if (at_lo && !at_hi && g > tol * (scale + 1e-300)) return false;
+    if (at_hi && !at_lo && g < -tol * (scale + 1e-300)) return false;
+    if (!at_lo && !at_hi && std::fabs(g) > 1e-15 * (scale + 1e-300)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+FacetAlgebra<Rational> facet_algebra_exact(const Polygon& P, const Assignment& a, int sigma) {
+  return facet_algebra<Rational>(
+      P, a, sigma, [&](std::size_t e) { return P.edge(e).len; }, Rational(0));
+}
+
+FacetAlgebra<Big> facet_algebra_big(const Polygon& P, const Assignment& a, int sigma, unsigned prec) {
+  const PrecScope scope(prec);
+  const Big zero(0, prec);
+  FacetAlgebra<Big> f;
+  std::array<Big, 4> nx, ny, m0, l2, L;
+  for (int j = 0; j < 4; ++j) {
+    const Edge& e = P.edge(a.edges[j]);
+    nx[j] = mk(e.nx, prec);
+    ny[j] = mk(e.ny, prec);
+    m0[j] = mk(e.m0, prec);
+    l2[j] = mk(e.len2, prec);
+    L[j] = e.rational_length ? mk(e.len, prec) : Big(sqrt(l2[j]), prec);
+  }
+  // Exact (rational) coefficients where possible, then the irrational L in Big.
+  f.rho2 = mk(P.rho2(), prec);
+  for (int i = 0; i < 4; ++i) {
+    const int A = kOthers[i][0], B = kOthers[i][1], C = kOthers[i][2];
+    const int sg = ((i % 2) ? -1 : 1) * sigma;
+    auto& d = f.det[i];
+    for (auto& x : d) x = zero;
+    auto rdet = [&](const Rational& v) { return mk(Rational(v * sg), prec); };
+    const Edge &eA = P.edge(a.edges[A]), &eB = P.edge(a.edges[B]), &eC = P.edge(a.edges[C]);
+    d[0] = rdet(eA.nx * (eB.ny * eC.m0 - eB.m0 * eC.ny) - eA.ny * (eB.nx * eC.m0 - eB.m0 * eC.nx) +
+                eA.m0 * (eB.nx * eC.ny - eB.ny * eC.nx));
+    d[1 + A] = rdet(eA.len2 * (eB.nx * eC.ny - eB.ny * eC.nx));
+    d[1 + B] = rdet(-eB.len2 * (eA.nx * eC.ny - eA.ny * eC.nx));
+    d[1 + C] = rdet(eC.len2 * (eA.nx * eB.ny - eA.ny * eB.nx));
+    for (auto& comp : f.K[i])
+      for (auto& x : comp) x = zero;
+    auto add_cross = [&](int p, int q, const Big& w) {
+      const Edge &ep = P.edge(a.edges[p]), &eq = P.edge(a.edges[q]);
+      auto& K = f.K[i];
+      K[0][0] += w * mk(Rational(ep.ny * eq.m0 - ep.m0 * eq.ny), prec);
+      K[0][1 + q] += w * mk(Rational(ep.ny * eq.len2), prec);
+      K[0][1 + p] -= w * mk(Rational(ep.len2 * eq.ny), prec);
+      K[1][0] += w * mk(Rational(ep.m0 * eq.nx - ep.nx * eq.m0), prec);
+      K[1][1 + p] += w * mk(Rational(ep.len2 * eq.nx), prec);
+      K[1][1 + q] -= w * mk(Rational(ep.nx * eq.len2), prec);
+      K[2][0] += w * mk(Rational(ep.nx * eq.ny - ep.ny * eq.nx), prec);
+    };
+    add_cross(A, B, L[C]);
+    add_cross(B, C, L[A]);
+    add_cross(C, A, L[B]);
+  }
+  return f;
+}
+
+KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const std::array<Rational, 4>& lo,
+                    const std::array<Rational, 4>& hi, unsigned prec) {
+  const PrecScope scope(prec);
+  KktPoint out;
+  out.a = p.as;
+  out.sigma = p.sigma;
+  out.prec = prec;
+  const FacetAlgebra<Big> f = facet_algebra_big(P, p.as, p.sigma, prec);
+  const double q = quality(p, s0);
+  if (!(q > 0)) {
+    out.note = "not force closure";
+    return out;
+  }
+  // Tied facets and fixed fingers from the float optimum.
+  std::array<bool, 4> tied{};
+  for (int i = 0; i < 4; ++i) tied[i] = facet_value(p, i, s0) <= q * (1 + 1e-7);
+  std::array<int, 4> fixed{};
+  std::array<Rational, 4> fixed_at;
+  for (int j = 0; j < 4; ++j) {
+    const double l = to_double(lo[j]), h = to_double(hi[j]), w = h - l;
+    if (s0[j] - l < 1e-9 * w) {
+      fixed[j] = 1;
+      fixed_at[j] = lo[j];
+    } else if (h - s0[j] < 1e-9 * w) {
+      fixed[j] = 1;
+      fixed_at[j] = hi[j];
+    }
+  }
+  // A finger no tied facet depends on (at the float point, to first order) is flat:
+  // fix it at a simple rational near its float value.
+  {
+    Sys y{f, 64, fixed, tied, {}, mk(q * q, 64), {}};
+    for (int j = 0; j < 4; ++j) y.s[j] = mk(s0[j], 64);
+    for (int j = 0; j < 4; ++j) {
+      if (fixed[j]) continue;
+      bool flat = true;
+      for (int i = 0; i < 4 && flat; ++i) {
+        if (!tied[i]) continue;
+        const Sys::Local L = y.local(i);
+        const double scale = std::fabs(L.det.get_d()) * (std::fabs(f.det[i][1 + j].get_d()) + 1e-300) +
+                             std::fabs(L.Q.get_d()) * 1e-300;
+        double big = 0;
+        for (int c = 1; c < 5; ++c) big = std::max(big, std::fabs(f.det[i][c].get_d()) * std::fabs(L.det.get_d()));
+        flat = std::fabs(L.dF[j].get_d()) <= 1e-7 * big;
+        (void)scale;
+      }
+      if (flat) {
+        fixed[j] = 1;
+        fixed_at[j] = rational_s(s0[j], 20);
+        if (fixed_at[j] < lo[j]) fixed_at[j] = lo[j];
+        if (fixed_at[j] > hi[j]) fixed_at[j] = hi[j];
+      }
+    }
+  }
+  int nv = 0;
+  for (int j = 0; j < 4; ++j) nv += !fixed[j];
+  std::vector<int> tiedv;
+  for (int i = 0; i < 4; ++i)
+    if (tied[i]) tiedv.push_back(i);
+  const int nt = static_cast<int>(tiedv.size());
+  auto subsets_of = [](const std::array<bool, 4>& from, int size) {
+    std::vector<std::array<bool, 4>> out;
+    for (int mask = 1; mask < 16; ++mask) {
+      if (__builtin_popcount(mask) != size) continue;
+      std::array<bool, 4> act{};
+      bool ok = true;
+      for (int i = 0; i < 4; ++i) {
+        act[i] = (mask >> i) & 1;
+        ok = ok && (!act[i] || from[i]);
+      }
+      if (ok) out.push_back(act);
+    }
+    return out;
+  };
+  auto start = [&](Sys& y, const std::array<bool, 4>& act) {
+    int na = 0;
+    for (bool b : act) na += b;
+    for (int j = 0; j < 4; ++j) y.s[j] = fixed[j] ? mk(fixed_at[j], prec) : mk(s0[j], prec);
+    for (int i = 0; i < 4; ++i) y.nu[i] = mk(act[i] ? 1.0 / na : 0.0, prec);
+  };
+  auto accept = [&](const Sys& y) {
+    out.ok = true;
+    out.active = y.act;
+    out.tied = tied;
+    out.fixed = fixed;
+    out.fixed_at = fixed_at;
+    out.s = y.s;
+    out.nu = y.nu;
+    out.m = y.m;
+  };
+  // (after accept(y))
+  auto reduce_support = [&](const Sys& y) {
+      // A tied facet with a zero multiplier may leave the optimum non-unique (a
+      // triangle's vertical facet): drop it, fix the fingers no remaining facet
+      // depends on at simple rationals, and keep that point if it still verifies.
+      std::array<bool, 4> sup = y.act;
+      bool dropped = false;
+      for (int i = 0; i < 4; ++i)
+        if (y.act[i] && log2abs(y.nu[i]) < -static_cast<long>(prec) / 2) {
+          sup[i] = false;
+          dropped = true;
+        }
+      if (!dropped) return;
+      Sys z{f, prec, fixed, sup, {}, Big(y.m, prec), {}};
+      for (int j = 0; j < 4; ++j) z.s[j] = y.s[j];
+      for (int i = 0; i < 4; ++i) z.nu[i] = sup[i] ? Big(y.nu[i], prec) : Big(0, prec);
+      bool any = false;
+      for (int j = 0; j < 4; ++j) {
+        if (z.fixed[j]) continue;
+        bool flat = true;
+        for (int i = 0; i < 4 && flat; ++i)
+          if (sup[i]) flat = log2abs(z.local(i).dF[j]) < -static_cast<long>(prec) / 2 + log2abs(z.local(i).Q) + 8;
+        if (!flat) continue;
+        z.fixed[j] = 1;
+        any = true;
+      }
+      if (!any) return;
+      // the float search point lies inside the optimal region more often than the
+      // KKT point, which sits on its boundary
+      for (int t = 0; t < 6; ++t) {
+        const int bits = t % 3 == 0 ? 12 : (t % 3 == 1 ? 30 : 56);
+        Sys w = z;
+        std::array<Rational, 4> fa = fixed_at;
+        for (int j = 0; j < 4; ++j) {
+          if (fixed[j] || !w.fixed[j]) continue;
+          Rational at = rational_s(t < 3 ? s0[j] : y.s[j].get_d(), bits);
+          if (at <= lo[j] || at >= hi[j]) at = (lo[j] + hi[j]) / 2;
+          w.s[j] = mk(at, prec);
+          fa[j] = at;
+        }
+        if (w.converge() && plausible(w, lo, hi)) {
+          fixed = w.fixed;
+          fixed_at = fa;
+          accept(w);
+          return;
+        }
+      }
+  };
+  if (nt >= nv + 1) {
+    // Vertex case (a + b >= 5): nv + 1 tied facets determine the point; the
+    // multipliers are then a vertex of a small LP over the tied facets.
+    for (const auto& eqs : subsets_of(tied, nv + 1)) {
+      Sys y{f, prec, fixed, eqs, {}, mk(q * q, prec), {}};
+      y.with_nu = false;
+      start(y, eqs);
+      if (!y.converge()) continue;
+      std::array<Sys::Local, 4> L;
+      bool pt = sgn(y.m) > 0;
+      for (int j = 0; j < 4 && pt; ++j)
+        if (!fixed[j]) pt = y.s[j] > mk(lo[j], prec) && y.s[j] < mk(hi[j], prec);
+      for (int i = 0; i < 4; ++i) L[i] = y.local(i);
+      for (int i = 0; i < 4 && pt; ++i)
+        pt = sgn(L[i].det) > 0 && L[i].F.get_d() >= -1e-20 * L[i].det.get_d() * L[i].det.get_d();
+      if (!pt) continue;
+      // multipliers: support T of tied facets, E fixed fingers whose gradient is 0
+      for (int size = 1; size <= nt; ++size)
+        for (const auto& T : subsets_of(tied, size))
+          for (int emask = 0; emask < 16; ++emask) {
+            bool okE = true;
+            int ne = 0;
+            for (int j = 0; j < 4; ++j)
+              if ((emask >> j) & 1) {
+                okE = okE && fixed[j];
+                ++ne;
+              }
+            if (!okE || nv + ne + 1 != size) continue;
+            int Ti[4], k = 0;
+            for (int i = 0; i < 4; ++i)
+              if (T[i]) Ti[k++] = i;
+            std::vector<std::vector<Big>> M(size, std::vector<Big>(size + 1, Big(0, prec)));
+            int row = 0;
+            for (int j = 0; j < 4; ++j) {
+              if (fixed[j] && !((emask >> j) & 1)) continue;
+              for (int c = 0; c < size; ++c) M[row][c] = L[Ti[c]].dF[j];
+              ++row;
+            }
+            for (int c = 0; c < size; ++c) M[row][c] = 1;
+            M[row][size] = 1;
+            bool sing = false;
+            for (int c = 0; c < size && !sing; ++c) {
+              int piv = c;
+              for (int r = c + 1; r < size; ++r)
+                if (abs(M[r][c]) > abs(M[piv][c])) piv = r;
+              if (sgn(M[piv][c]) == 0) {
+                sing = true;
+                break;
+              }
+              std::swap(M[c], M[piv]);
+              for (int r = 0; r < size; ++r) {
+                if (r == c || sgn(M[r][c]) == 0) continue;
+                const Big fct(M[r][c] / M[c][c], prec);
+                for (int kk = c; kk <= size; ++kk) M[r][kk] -= fct * M[c][kk];
+              }
+            }
+            if (sing) continue;
+            Sys z = y;
+            z.act = T;
+            for (int i = 0; i < 4; ++i) z.nu[i] = mk(0.0, prec);
+            for (int c = 0; c < size; ++c) z.nu[Ti[c]] = Big(M[c][size] / M[c][c], prec);
+            if (!plausible(z, lo, hi)) continue;
+            accept(z);
+            reduce_support(z);
+            return out;
+          }
+    }
+    out.note = "no vertex solution with non-negative multipliers";
+    return out;
+  }
+  // Stationary case: the full KKT system on the tied facets (or a subset).
+  for (int size = nt; size >= 1; --size)
+    for (const auto& act : subsets_of(tied, size)) {
+      Sys y{f, prec, fixed, act, {}, mk(q * q, prec), {}};
+      start(y, act);
+      if (!y.converge() || !plausible(y, lo, hi)) continue;
+      accept(y);
+      reduce_support(y);
+      return out;
+    }
+  out.note = "no regular KKT system on the tied facets converged";
+  return out;
+}
+
+// ---- integer relations: LLL with floating Gram-Schmidt (Cohen, Alg. 2.6.3) ----------
+std::vector<Integer> integer_relation(const std::vector<Big>& x, long scale) {
+  const PrecScope scope(static_cast<mp_bitcnt_t>(2 * scale + 64 * x.size() + 256));
+  const int n = static_cast<int>(x.size());
+  const unsigned prec = static_cast<unsigned>(2 * scale + 64 * n + 256);
+  std::vector<std::vector<Integer>> b(n, std::vector<Integer>(n + 1, Integer(0)));
+  for (int i = 0; i < n; ++i) {
+    b[i][i] = 1;
+    b[i][n] = round_big(Big(x[i] * pow2(scale, prec), prec));
+  }
+  auto dot = [&](int i, int j) {
+    Integer s(0);
+    for (int c = 0; c <= n; ++c) s += b[i][c] * b[j][c];
+    Big r(0, prec);
+    mpf_set_z(r.get_mpf_t(), s.get_mpz_t());
+    return r;
+  };
+  std::vector<std::vector<Big>> mu(n, std::vector<Big>(n, Big(0, prec)));
+  std::vector<Big> B(n, Big(0, prec));
+  B[0] = dot(0, 0);
+  int k = 1, kmax = 0;
+  auto red = [&](int kk, int l) {
+    Big a(abs(mu[kk][l]), prec);
+    if (a <= 0.5) return;
+    const Integer qz = round_big(mu[kk][l]);
+    for (int c = 0; c <= n; ++c) b[kk][c] -= qz * b[l][c];
+    Big qf(0, prec);
+    mpf_set_z(qf.get_mpf_t(), qz.get_mpz_t());
+    mu[kk][l] -= qf;
+    for (int i = 0; i < l; ++i) mu[kk][i] -= qf * mu[l][i];
+  };
+  for (long guard = 0; k < n && guard < 200000; ++guard) {
+    if (k > kmax) {
+      kmax = k;
+      for (int j = 0; j < k; ++j) {
+        Big s = dot(k, j);
+        for (int i = 0; i < j; ++i) s -= mu[j][i] * mu[k][i] * B[i];
+        mu[k][j] = Big(s / B[j], prec);
+      }
+      Big s = dot(k, k);
+      for (int j = 0; j < k; ++j) s -= mu[k][j] * mu[k][j] * B[j];
+      B[k] = s;
+      if (sgn(B[k]) <= 0) return {};
+    }
+    red(k, k - 1);
+    const Big lhs(B[k], prec);
+    const Big rhs(Big(0.99 - mu[k][k - 1] * mu[k][k - 1], prec) * B[k - 1], prec);
+    if (lhs < rhs) {
+      std::swap(b[k], b[k - 1]);
+      for (int j = 0; j < k - 1; ++j) std::swap(mu[k][j], mu[k - 1][j]);
+      const Big m_(mu[k][k - 1], prec);
+      const Big Bn(B[k] + m_ * m_ * B[k - 1], prec);
+      mu[k][k - 1] = Big(m_ * B[k - 1] / Bn, prec);
+      B[k] = Big(B[k - 1] * B[k] / Bn, prec);
+      B[k - 1] = Bn;
+      for (int i = k + 1; i <= kmax; ++i) {
+        const Big t(mu[i][k], prec);
+        mu[i][k] = Big(mu[i][k - 1] - m_ * t, prec);
+        mu[i][k - 1] = Big(t + mu[k][k - 1] * mu[i][k], prec);
+      }
+      k = std::max(1, k - 1);
+    } else {
+      for (int l = k - 2; l >= 0; --l) red(k, l);
+      ++k;
+    }
+  }
+  if (k < n) return {};
+  std::vector<Integer> c(b[0].begin(), b[0].begin() + n);
+  return c;
+}
+
+// ---- exact verification in Q(alpha) -------------------------------------------------
+namespace {
+
+Poly reduce(const Poly& a, const Poly& P) {
+  if (a.degree() < P.degree()) return a;
+  Poly q, r;
+  Poly::divmod(a, P, q, r);
+  return r;
+}
+
+// Rigorous rational enclosure of q over [lo, hi] (Horner with interval products).
+void enclose(const Poly& q, const Rational& lo, const Rational& hi, Rational& a, Rational& b) {
+  if (q.zero()) {
+    a = b = 0;
+    return;
+  }
+  a = b = q.lead();
+  for (int k = q.degree() - 1; k >= 0; --k) {
+    const Rational p1 = a * lo, p2 = a * hi, p3 = b * lo, p4 = b * hi;
+    a = std::min({p1, p2, p3, p4}) + q.coeff(k);
+    b = std::max({p1, p2, p3, p4}) + q.coeff(k);
+  }
+}
+
+// The field element y = R(alpha), deg R < d, from an integer relation on
+// (1, alpha, ..., alpha^{d-1}, y); false if none is found.
+bool field_element(const std::vector<Big>& powers, const Big& y, long scale, Poly* R) {
+  const int d = static_cast<int>(powers.size());
+  std::vector<Big> x(powers);
+  x.push_back(y);
+  const std::vector<Integer> c = integer_relation(x, scale);
+  if (c.empty() || c[d] == 0) return false;
+  std::vector<Rational> r(d);
+  for (int i = 0; i < d; ++i) r[i] = Rational(-c[i], c[d]);
+  for (auto& v : r) v.canonicalize();
+  *R = Poly(r);
+  return true;
+}
+
+struct Attempt {
+  bool ok = false;
+  std::string why;
+  Algebraic alpha;
+  std::array<Poly, 4> S;
+};
+
+// Tries degree d at the precision of k: finds P and the coordinates, then verifies.
+Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
+  Attempt at;
+  const unsigned prec = k.prec;
+  const long scale = static_cast<long>(prec) - 96;
+  std::vector<Big> powers;
+  Big x(1, prec);
+  for (int i = 0; i <= d; ++i) {
+    powers.push_back(x);
+    x = Big(x * k.m, prec);
+  }
+  const std::vector<Integer> c = integer_relation(powers, scale);
+  if (c.empty() || c[d] == 0) {
+    at.why = "no relation";
+    return at;
+  }
+  Poly P = Poly::from_integers(c);
+  if (P.degree() != d) return at;
+  P = P.squarefree();
+  if (P.degree() != d) {
+    at.why = "not squarefree";
+    return at;
+  }
+  // isolate the root next to m
+  const Rational mq = exact_of(k.m);
+  const Rational w = two_pow(-static_cast<long>(prec) / 3);
+  Algebraic al;
+  al.p = P;
+  if (P.eval(mq) == 0) {
+    al.is_rational = true;
+    al.value = al.lo = al.hi = mq;
+  } else {
+    al.lo = mq - w;
+    al.hi = mq + w;
+    const int a = sgn(P.eval(al.lo)), b = sgn(P.eval(al.hi));
+    if (a == 0 || b == 0 || a == b || complex::Sturm(P).count(al.lo, al.hi) != 1) {
+      at.why = "no isolated root next to the float value";
+      return at;
+    }
+  }
+  if (d == 1 && !al.is_rational) {
+    al.is_rational = true;
+    al.value = Rational(-P.coeff(0) / P.coeff(1));
+    al.lo = al.hi = al.value;
+  }
+  // coordinates in Q(alpha)
+  std::vector<Big> base(powers.begin(), powers.begin() + d);
+  std::array<Poly, 4> S, Nu;
+  for (int j = 0; j < 4; ++j) {
+    if (k.fixed[j]) {
+      S[j] = Poly::constant(k.fixed_at[j]);
+    } else if (!field_element(base, k.s[j], scale, &S[j])) {
+      at.why = "finger not in Q(M_w^2)";
+      return at;
+    }
+  }
+  for (int i = 0; i < 4; ++i) {
+    if (!k.active[i]) continue;
+    if (!field_element(base, k.nu[i], scale, &Nu[i])) {
+      at.why = "multiplier not in Q(M_w^2)";
+      return at;
+    }
+  }
+  // exact verification modulo P
+  const Poly X = Poly::x();
+  auto aff = [&](const std::array<Rational, 5>& g) {
+    Poly r = Poly::constant(g[0]);
+    for (int j = 0; j < 4; ++j)
+      if (g[1 + j] != 0) r = r + S[j] * g[1 + j];
+    return reduce(r, P);
+  };
+  auto sign_at = [&](const Poly& q) { return al.is_rational ? sgn(q.eval(al.value)) : al.sign_at(q); };
+  std::array<Poly, 4> det, F;
+  std::array<std::array<Poly, 4>, 4> dF;
+  for (int i = 0; i < 4; ++i) {
+    det[i] = aff(f.det[i]);
+    const Poly kx = aff(f.K[i][0]), ky = aff(f.K[i][1]);
+    const Rational kz = f.K[i][2][0];
+    const Poly Q = reduce(kx * kx + ky * ky + Poly::constant(f.rho2 * kz * kz), P);
+    F[i] = reduce(det[i] * det[i] - X * Q, P);
+    for (int j = 0; j < 4; ++j)
+      dF[i][j] = reduce(det[i] * (2 * f.det[i][1 + j]) - X * (kx * (2 * f.K[i][0][1 + j]) + ky * (2 * f.K[i][1][1 + j])), P);
+  }
+  Poly sum;
+  for (int i = 0; i < 4; ++i)
+    if (k.active[i]) {
+      if (!F[i].zero()) {
+        at.why = "active facet equation fails";
+        return at;
+      }
+      sum = sum + Nu[i];
+    }
+  if (!(reduce(sum, P) == Poly::constant(1))) {
+    at.why = "multipliers do not sum to 1";
+    return at;
+  }
+  for (int j = 0; j < 4; ++j) {
+    Poly g;
+    for (int i = 0; i < 4; ++i)
+      if (k.active[i]) g = g + reduce(Nu[i] * dF[i][j], P);
+    g = reduce(g, P);
+    if (!k.fixed[j]) {
+      if (!g.zero()) {
+        at.why = "stationarity fails";
+        return at;
+      }
+      // the free finger strictly inside the box ... checked as 0 <= s_j <= 1 below
+      const int lo = sign_at(S[j]), hi = sign_at(Poly::constant(1) - S[j]);
+      if (lo < 0 || hi < 0) {
+        at.why = "free finger outside [0, 1]";
+        return at;
+      }
+      continue;
+    }
+    const int sg = sign_at(g);
+    if (k.fixed_at[j] == 0 && sg > 0) {
+      at.why = "a finger at s = 0 wants to move in";
+      return at;
+    }
+    if (k.fixed_at[j] == 1 && sg < 0) {
+      at.why = "a finger at s = 1 wants to move in";
+      return at;
+    }
+    if (k.fixed_at[j] != 0 && k.fixed_at[j] != 1 && sg != 0) {
+      at.why = "a fixed interior finger is not stationary";
+      return at;
+    }
+  }
+  for (int i = 0; i < 4; ++i) {
+    if (sign_at(det[i]) <= 0) {
+      at.why = "not force closure at the exact point";
+      return at;
+    }
+    if (sign_at(F[i]) < 0) {
+      at.why = "an inactive facet is nearer";
+      return at;
+    }
+    if (k.active[i] && sign_at(Nu[i]) < 0) {
+      at.why = "negative multiplier";
+      return at;
+    }
+  }
+  at.ok = true;
+  at.alpha = al;
+  at.S = S;
+  return at;
+}
+
+}  // namespace
+
+void output_interval(const Algebraic& x, Rational* lo, Rational* hi) {
+  if (x.is_rational) {
+    *lo = x.value - two_pow(-110);
+    *hi = x.value + two_pow(-110);
+  } else {
+    Algebraic y = x;
+    y.refine(two_pow(-110));
+    *lo = y.lo;
+    *hi = y.hi;
+  }
+}
+
+ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* kkt) {
+  ExactMw out;
+  if (!P.rational_normal()) {
+    out.note = "polygon is not rational-normal";
+    return out;
+  }
+  const FacetAlgebra<Rational> f = facet_algebra_exact(P, p.as, p.sigma);
+  const std::array<Rational, 4> lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
+  struct Tier {
+    unsigned prec;
+    int dmax;
+  };
+  int dmin = 1;
+  for (const Tier t : {Tier{1024, 6}, Tier{4096, 12}, Tier{12288, 20}}) {
+    const PrecScope scope(t.prec);
+    KktPoint k = polish_kkt(P, p, s0, lo, hi, t.prec);
+    if (!k.ok) {
+      out.note = k.note;
+      return out;
+    }
+    if (kkt) *kkt = k;  // (at the caller's precision)
+    for (int d = dmin; d <= t.dmax; ++d) {
+      Attempt at = try_degree(f, k, d);
+      if (!at.ok) {
+        out.note = "degree <= " + std::to_string(d) + ": " + at.why;
+        continue;
+      }
+      out.ok = true;
+      out.sq = at.alpha;
+      if (!out.sq.is_rational) out.sq.detect_rational(512);
+      // irreducibility: degree 1, or degree 2 or 3 without a rational root
+      const int deg = out.sq.p.degree();
+      bool rational_root = false;
+      if (deg >= 2 && deg <= 3)
+        for (Algebraic r : complex::real_roots(out.sq.p)) rational_root = rational_root || r.detect_rational(4096);
+      out.irreducible = deg == 1 || (deg <= 3 && !rational_root);
+      // the point
+      Algebraic al = out.sq;
+      out.point_exact = al.is_rational;
+      for (int j = 0; j < 4; ++j) {
+        if (k.fixed[j]) {
+          out.s[j] = k.fixed_at[j];
+          continue;
+        }
+        if (al.is_rational) {
+          out.s[j] = at.S[j].eval(al.value);
+          continue;
+        }
+        Algebraic b = al;
+        for (long bits = 128;; bits += 64) {
+          b.refine(two_pow(-bits));
+          if (b.is_rational) {
+            out.s[j] = at.S[j].eval(b.value);
+            break;
+          }
+          Rational lo, hi;
+          enclose(at.S[j], b.lo, b.hi, lo, hi);
+          if (hi - lo < two_pow(-112)) {
+            out.s[j] = complex::simplest_rational(lo, hi);
+            break;
+          }
+          if (bits > 4096) {
+            out.ok = false;
+            out.note = "could not enclose a finger";
+            return out;
+          }
+        }
+        if (out.s[j] < 0) out.s[j] = 0;
+        if (out.s[j] > 1) out.s[j] = 1;
+      }
+      // M_w = sqrt(M_w^2): a root of P(x^2)
+      if (out.sq.is_rational) {
+        Rational r;
+        if (rational_sqrt(out.sq.value, &r)) {
+          out.mw.is_rational = true;
+          out.mw.value = out.mw.lo = out.mw.hi = r;
+          out.mw.p = Poly({-r, Rational(1)});
+          return out;
+        }
+      }
+      const Poly& p = out.sq.p;
+      std::vector<Rational> c2(2 * p.degree() + 1, Rational(0));
+      for (int i = 0; i <= p.degree(); ++i) c2[2 * i] = p.coeff(i);
+      Algebraic mw;
+      mw.p = Poly(c2).squarefree();
+      Algebraic sq = out.sq;
+      if (sq.is_rational) {
+        // an irrational square root of a rational: isolate it directly
+        sq.lo = sq.hi = sq.value;
+      }
+      const unsigned pr = 512;
+      Big kf(sqrt(Big(k.m, pr)), pr);
+      for (long bits = 200;; bits += 100) {
+        const Rational e = two_pow(-bits);
+        const Rational klo = exact_of(kf) - e, khi = exact_of(kf) + e;
+        const int a = sgn(mw.p.eval(klo)), b = sgn(mw.p.eval(khi));
+        // (klo^2, khi^2) contains alpha's isolating interval and no other root of P,
+        // so sqrt(alpha) is the one root of P(x^2) in (klo, khi)
+        const Rational l2 = klo * klo, h2 = khi * khi;
+        if (klo > 0 && a != 0 && b != 0 && a != b && complex::Sturm(mw.p).count(klo, khi) == 1 &&
+            (sq.is_rational ? (l2 < sq.value && h2 > sq.value)
+                            : (l2 <= sq.lo && h2 >= sq.hi && complex::Sturm(sq.p).count(l2, h2) == 1))) {
+          mw.lo = klo;
+          mw.hi = khi;
+          break;
+        }
+        if (bits > 400) {
+          out.ok = false;
+          out.note = "could not isolate M_w";
+          return out;
+        }
+      }
+      out.mw = mw;
+      return out;
+    }
+    dmin = 1;
+  }
+  return out;
+}
+
+ProofNode kkt_leaf(const Polygon& P, const KktPoint& k, int bits) {
+  const PrecScope scope(std::max<unsigned>(k.prec, 2 * bits + 64));
+  ProofNode n;
+  const unsigned prec = std::max<unsigned>(k.prec, 2 * bits + 64);
+  const FacetAlgebra<Big> f = facet_algebra_big(P, k.a, k.sigma, prec);
+  const Big rho(sqrt(f.rho2), prec);
+  std::array<Big, 4> mu;
+  Big mx(0, prec);
+  std::array<std::array<Big, 3>, 4> v;
+  for (int i = 0; i < 4; ++i) {
+    Big d(f.det[i][0], prec);
+    std::array<Big, 3> K;
+    for (int c = 0; c < 3; ++c) K[c] = Big(f.K[i][c][0], prec);
+    for (int j = 0; j < 4; ++j) {
+      const Big sj(k.s[j], prec);
+      d += f.det[i][1 + j] * sj;
+      for (int c = 0; c < 3; ++c) K[c] += f.K[i][c][1 + j] * sj;
+    }
+    K[2] = Big(K[2] * rho, prec);
+    const Big nn(sqrt(K[0] * K[0] + K[1] * K[1] + K[2] * K[2]), prec);
+    for (int c = 0; c < 3; ++c) v[i][c] = Big(K[c] / nn, prec);
+    mu[i] = Big(k.active[i] && sgn(k.nu[i]) > 0 ? Big(k.nu[i] * d, prec) : Big(0, prec), prec);
+    if (mu[i] > mx) mx = mu[i];
+  }
+  const Big scale = pow2(bits, prec);
+  auto dyadic = [&](const Big& x) {
+    Rational q(round_big(Big(x * scale, prec)));
+    q /= two_pow(bits);
+    q.canonicalize();
+    return q;
+  };
+  const Rational shrink = 1 - two_pow(-(bits - 8));
+  for (int i = 0; i < 4; ++i) {
+    n.mu[i] = sgn(mx) > 0 ? dyadic(Big(mu[i] / mx, prec)) : Rational(0);
+    if (n.mu[i] < 0) n.mu[i] = 0;
+    std::array<Rational, 3> w;
+    for (int c = 0; c < 3; ++c) w[c] = dyadic(v[i][c]);
+    for (int it = 0; it < 64 && w[0] * w[0] + w[1] * w[1] + w[2] * w[2] > 1; ++it)
+      for (auto& x : w) x *= shrink;
+    n.v[i] = w;
+  }
+  return n;
+}
+
+Rational rational_near(const Big& x, long bits) {
+  const Rational c = exact_of(x), e = two_pow(-bits);
+  Rational q = complex::simplest_rational(c - e, c + e);
+  if (q < 0) q = 0;
+  if (q > 1) q = 1;
+  return q;
+}
+
+MwFinish finish_mw_exact(const Polygon& P, const OptimizeOptions& o, const FastPolygon& F,
+                         const std::vector<NearOptimum>& near, double best, const Grasp& float_grasp) {
+  // the KKT points kept here (for the certificate leaves) carry 1024 bits
+  mpf_set_default_prec(std::max<mp_bitcnt_t>(mpf_get_default_prec(), 1024));
+  MwFinish out;
+  out.fingers = float_grasp;
+  const bool rn = P.rational_normal();
+  struct Cand {
+    KktPoint k;
+    ExactMw e;
+  };
+  std::vector<Cand> got;
+  std::size_t failed = 0;
+  for (const NearOptimum& c : near) {
+    if (c.value < best * (1 - kNearTie)) continue;
+    const Problem p = make_problem(F, c.a, c.sigma);
+    Cand cd;
+    if (rn) {
+      cd.e = exact_mw(P, p, c.s, &cd.k);
+      if (!cd.e.ok) {
+        ++failed;
+        out.why = cd.e.note;
+        continue;
+      }
+    } else {
+      cd.k = polish_kkt(P, p, c.s, {0, 0, 0, 0}, {1, 1, 1, 1}, 512);
+      if (!cd.k.ok) {
+        ++failed;
+        out.why = cd.k.note;
+        continue;
+      }
+    }
+    got.push_back(std::move(cd));
+  }
+  if (got.empty()) return out;
+  std::size_t w = 0;
+  for (std::size_t t = 1; t < got.size(); ++t) {
+    const bool better = rn ? complex::compare(got[t].e.sq, got[w].e.sq) > 0 : got[t].k.m > got[w].k.m;
+    if (better) w = t;
+  }
+  const Cand& c = got[w];
+  Grasp g;
+  for (int j = 0; j < 4; ++j) g[j] = Finger{c.k.a.edges[j], rn ? c.e.s[j] : rational_near(c.k.s[j], 112)};
+  out.fingers = better_grasp(P, g, float_grasp, o.precision);
+  out.polished = true;
+  out.kkt = c.k;
+  out.failed = failed;
+  if (rn) {
+    out.exact = true;
+    out.e = c.e;
+  }
+  return out;
+}
+
+void set_mw_algebraic(const Polygon& P, const MwFinish& fin, OptimizeResult& r) {
+  if (fin.failed)
+    r.notes.push_back(std::to_string(fin.failed) + " near-tied candidate(s) could not be solved " +
+                      (P.rational_normal() ? "exactly" : "in high precision") + " (" + fin.why + ")");
+  if (!fin.exact) {
+    if (P.rational_normal())
+      r.notes.push_back("the exact M_w optimum could not be derived (" + fin.why + "); the optimum is a float");
+    return;
+  }
+  const ExactMw& e = fin.e;
+  r.has_algebraic = true;
+  r.algebraic_coeffs = e.mw.integer_coeffs();
+  output_interval(e.mw, &r.iso_lo, &r.iso_hi);
+  r.has_squared = true;
+  r.squared_coeffs = e.sq.integer_coeffs();
+  output_interval(e.sq, &r.squared_lo, &r.squared_hi);
+  r.algebraic_irreducible = e.irreducible;
+  const int d = e.sq.p.degree();
+  std::string msg = "exact optimum (rational-normal polygon): M_w^2 is ";
+  if (e.sq.is_rational)
+    msg += "the rational " + to_string(e.sq.value);
+  else
+    msg += std::string("a root of a degree-") + std::to_string(d) + " integer polynomial, " +
+           (e.irreducible ? "proven irreducible" : "squarefree (irreducibility not proven)");
+  msg += ", proved the assignment's maximum by an exact KKT point in Q(M_w^2)";
+  r.notes.push_back(msg);
+  if (e.point_exact && r.quality.exact && e.sq.is_rational && r.quality.mw_sq == e.sq.value) {
+    r.notes.push_back("the reported fingers are the exact optimal point");
+  } else if (r.quality.exact) {
+    // |M_w^2(fingers) - root| <= the larger distance to the ends of the interval
+    const Rational d1 = abs(Rational(r.squared_hi - r.quality.mw_sq)), d2 = abs(Rational(r.quality.mw_sq - r.squared_lo));
+    r.notes.push_back("the reported fingers are a rational point within 2^-110 of the optimal point; their exact M_w^2 "
+                      "differs from the root by less than " +
+                      Interval(std::max(d1, d2), 64).upper_string(3));
+  }
+}
+
+}  // namespace grasp::optimizer::mw

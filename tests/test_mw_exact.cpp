@@ -1,0 +1,193 @@
+// Issue 13: the M_w optimum as an exact algebraic number, the certified gap of
+// 1e-15 (2^-100 with an exact optimum), and the checker's algebraic claim.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_util.hpp"
+#include "grasp/algebraic.hpp"
+#include "grasp/certify.hpp"
+#include "grasp/optimize.hpp"
+#include "grasp/result_json.hpp"
+
+using namespace grasp;
+using json = nlohmann::json;
+
+namespace {
+
+OptimizeResult mw(const std::string& rel, bool certificate = false, double gap = 0) {
+  OptimizeOptions o;
+  o.metric = Metric::W;
+  o.certificate = certificate;
+  o.gap = gap;
+  return optimize(load_polygon(gt::source_path(rel)), o);
+}
+
+complex::Algebraic algebraic(const std::vector<Integer>& c, const Rational& lo, const Rational& hi) {
+  complex::Algebraic a;
+  a.p = complex::Poly::from_integers(c);
+  a.lo = lo;
+  a.hi = hi;
+  return a;
+}
+
+// The root's claim is well formed: squarefree, one sign change, one Sturm root.
+void expect_isolating(const std::vector<Integer>& c, const Rational& lo, const Rational& hi) {
+  const complex::Poly p = complex::Poly::from_integers(c);
+  ASSERT_GE(p.degree(), 1);
+  EXPECT_EQ(complex::Poly::gcd(p, p.derivative()).degree(), 0) << "not squarefree";
+  EXPECT_LT(hi - lo, Rational(1, 1) / Rational(Integer(1) << 100));
+  EXPECT_LT(sgn(p.eval(lo)) * sgn(p.eval(hi)), 0);
+  EXPECT_EQ(complex::Sturm(p).count(lo, hi), 1);
+}
+
+// M_w^2 = m exactly: the squared polynomial is (den x - num), M_w's is (den x^2 - num).
+void expect_rational_optimum(const OptimizeResult& r, const Rational& m) {
+  ASSERT_TRUE(r.has_algebraic);
+  ASSERT_TRUE(r.has_squared);
+  EXPECT_EQ(r.squared_coeffs, (std::vector<Integer>{-m.get_num(), m.get_den()}));
+  ASSERT_TRUE(r.quality.exact);
+  EXPECT_EQ(r.quality.mw_sq, m) << "the reported fingers are the exact optimal point";
+  expect_isolating(r.algebraic_coeffs, r.iso_lo, r.iso_hi);
+  EXPECT_TRUE(r.iso_lo * r.iso_lo < m && r.iso_hi * r.iso_hi > m);
+  EXPECT_TRUE(r.algebraic_irreducible);
+}
+
+}  // namespace
+
+// Unit square: fingers at two opposite corners, two per corner; every facet is at
+// distance sqrt(3/14) (docs/MW.md; the hand computation is in test_hand_values.cpp).
+TEST(Issue13Exact, UnitSquareIsThreeFourteenths) { expect_rational_optimum(mw("datasets/shapes/square.txt"), Rational(3, 14)); }
+
+// 2 x 1 rectangle: s = 1/4 on both long edges, M_w^2 = 3/17 (docs/MW.md, rational fingers).
+TEST(Issue13Exact, RectangleIsThreeSeventeenths) {
+  expect_rational_optimum(mw("datasets/shapes/rectangle_2x1.txt"), Rational(3, 17));
+}
+
+// 3-4-5 triangle: the optimum has a vertical facet (two fingers on one edge), whose
+// distance does not depend on the torques: the distance from the origin to the line
+// through the normals (0, 1) and (-3/5, -4/5) in the force plane,
+// |cross| / |difference| = (3/5) / (3 sqrt(10) / 5) = 1/sqrt(10): M_w^2 = 1/10, a
+// continuum of optimal grasps (a rational one is reported).
+TEST(Issue13Exact, Triangle345IsOneTenth) { expect_rational_optimum(mw("datasets/shapes/triangle_345.txt"), Rational(1, 10)); }
+
+// Irrational optima (paper30 polygons 0 and 1): cubic M_w^2. Cross-checked against
+// the kernel's exact M_w^2 of the reported fingers (within 2^-100 of the root), the
+// float search (1e-12) and the checker.
+TEST(Issue13Exact, IrrationalOptimaOfPaper30) {
+  for (const char* f : {"datasets/paper30/poly_000.txt", "datasets/paper30/poly_001.txt"}) {
+    SCOPED_TRACE(f);
+    const OptimizeResult r = mw(f);
+    ASSERT_TRUE(r.has_algebraic && r.has_squared);
+    EXPECT_GE(r.squared_coeffs.size(), 3u) << "irrational";
+    expect_isolating(r.squared_coeffs, r.squared_lo, r.squared_hi);
+    expect_isolating(r.algebraic_coeffs, r.iso_lo, r.iso_hi);
+    ASSERT_TRUE(r.quality.exact);
+    // the reported fingers' exact value is within 2^-100 of the root, and below it
+    const Rational eps = Rational(1) / Rational(Integer(1) << 100);
+    EXPECT_LE(r.quality.mw_sq, r.squared_hi);
+    EXPECT_GE(r.quality.mw_sq, r.squared_lo - eps);
+    const double root = algebraic(r.algebraic_coeffs, r.iso_lo, r.iso_hi).to_double();
+    EXPECT_NEAR(root, r.value, 1e-12 * r.value);
+  }
+}
+
+// Every rational-normal polygon of datasets/ (shapes, default and a fixed subset of
+// paper30; all of paper30 runs in bench_mw): exact optimum inside the certified
+// bracket, float agreement to 1e-12, certified with the algebraic claim, gap <= 1e-15.
+TEST(Issue13Exact, DatasetsCertifyTheAlgebraicClaim) {
+  const char* files[] = {"datasets/shapes/square.txt",         "datasets/shapes/rectangle_3x1.txt",
+                         "datasets/shapes/triangle_345.txt",   "datasets/shapes/L.txt",
+                         "datasets/shapes/octagon_345.txt",    "datasets/shapes/rectangle_rotated_345.txt",
+                         "datasets/default.txt",               "datasets/paper30/poly_002.txt",
+                         "datasets/paper30/poly_003.txt"};
+  for (const char* f : files) {
+    SCOPED_TRACE(f);
+    const Polygon P = load_polygon(gt::source_path(f));
+    if (!P.rational_normal()) continue;
+    const OptimizeResult r = mw(f, true);
+    ASSERT_TRUE(r.has_algebraic);
+    const Rational lo = r.quality.mw.lower_rational(), K = r.quality.mw.upper_rational() + r.cert_epsilon;
+    EXPECT_LE(r.cert_gap, 1e-15);
+    const double root = algebraic(r.algebraic_coeffs, r.iso_lo, r.iso_hi).to_double();
+    EXPECT_NEAR(root, r.value, 1e-12 * r.value);
+    EXPECT_TRUE(to_double(lo) <= root + 1e-15 && root <= to_double(K) + 1e-15);
+    const json cert = json::parse(certificate_json(P, r).dump());
+    ASSERT_TRUE(cert.contains("algebraic"));
+    const certify::Result c = certify::certify_text(cert.dump());
+    EXPECT_TRUE(c.certified) << c.summary();
+  }
+}
+
+// A polygon that is not rational-normal: no algebraic claim, but the 1e-15 gap.
+TEST(Issue13Exact, NonRationalNormalGapIsAtMostOneFemto) {
+  const OptimizeResult r = mw("datasets/shapes/pentagon_general.txt", true);
+  EXPECT_FALSE(r.has_algebraic);
+  EXPECT_GT(r.cert_gap, 0);
+  EXPECT_LE(r.cert_gap, 1e-15);
+  const Polygon P = load_polygon(gt::source_path("datasets/shapes/pentagon_general.txt"));
+  const certify::Result c = certify::certify_text(certificate_json(P, r).dump());
+  EXPECT_TRUE(c.certified) << c.summary();
+}
+
+// --gap asks for a wider gap: the certificate's epsilon follows it.
+TEST(Issue13Exact, RequestedGapIsUsed) {
+  const OptimizeResult r = mw("datasets/shapes/square.txt", true, 1e-8);
+  EXPECT_NEAR(r.cert_gap, 1e-8, 1e-10);
+}
+
+// Tampered algebraic claims are rejected by name.
+TEST(Issue13Exact, TamperedAlgebraicClaimsAreRejected) {
+  const Polygon P = load_polygon(gt::source_path("datasets/paper30/poly_000.txt"));
+  const OptimizeResult r = mw("datasets/paper30/poly_000.txt", true);
+  ASSERT_TRUE(r.has_algebraic);
+  const json good = json::parse(certificate_json(P, r).dump());
+  {
+    const certify::Result c = certify::certify_text(good.dump());
+    ASSERT_TRUE(c.certified) << c.summary();
+  }
+  auto verdict = [&](const std::function<void(json&)>& edit) {
+    json j = good;
+    edit(j);
+    return certify::certify_text(j.dump());
+  };
+  // polynomial changed: its root moves out of the interval
+  certify::Result c = verdict([](json& j) {
+    Integer k(j["algebraic"]["polynomial"][0].get<std::string>());
+    j["algebraic"]["polynomial"][0] = Integer(k + 1).get_str();
+  });
+  EXPECT_FALSE(c.certified);
+  EXPECT_EQ(c.check, "algebraic");
+  // interval shifted off the root (by ten widths)
+  c = verdict([](json& j) {
+    const Rational lo = parse_rational(j["algebraic"]["isolating_interval"][0].get<std::string>());
+    const Rational hi = parse_rational(j["algebraic"]["isolating_interval"][1].get<std::string>());
+    const Rational w = 10 * (hi - lo);
+    j["algebraic"]["isolating_interval"] = {to_string(Rational(lo + w)), to_string(Rational(hi + w))};
+  });
+  EXPECT_FALSE(c.certified);
+  EXPECT_EQ(c.check, "algebraic");
+  // interval containing two roots (M_w's polynomial is even: -root and root)
+  c = verdict([](json& j) {
+    const Rational hi = parse_rational(j["algebraic"]["isolating_interval"][1].get<std::string>());
+    j["algebraic"]["isolating_interval"] = {to_string(Rational(-hi)), to_string(hi)};
+  });
+  EXPECT_FALSE(c.certified);
+  EXPECT_EQ(c.check, "algebraic");
+  // a squared polynomial (not squarefree)
+  c = verdict([](json& j) {
+    json p = j["algebraic"]["polynomial"];
+    std::vector<Integer> a;
+    for (const auto& x : p) a.emplace_back(x.get<std::string>());
+    std::vector<Integer> sq(2 * a.size() - 1, Integer(0));
+    for (std::size_t u = 0; u < a.size(); ++u)
+      for (std::size_t v = 0; v < a.size(); ++v) sq[u + v] += a[u] * a[v];
+    json q = json::array();
+    for (const auto& x : sq) q.push_back(x.get_str());
+    j["algebraic"]["polynomial"] = q;
+  });
+  EXPECT_FALSE(c.certified);
+  EXPECT_EQ(c.check, "algebraic");
+}
