@@ -73,11 +73,12 @@ TEST(Issue13Exact, RectangleIsThreeSeventeenths) {
 // continuum of optimal grasps (a rational one is reported).
 TEST(Issue13Exact, Triangle345IsOneTenth) { expect_rational_optimum(mw("datasets/shapes/triangle_345.txt"), Rational(1, 10)); }
 
-// Irrational optima (paper30 polygons 0 and 1): cubic M_w^2. Cross-checked against
+// Irrational optima (paper30 polygons 1 and 2): cubic M_w^2 (polygon 0's optimum is
+// rational, with a 64-digit denominator). Cross-checked against
 // the kernel's exact M_w^2 of the reported fingers (within 2^-100 of the root), the
 // float search (1e-12) and the checker.
 TEST(Issue13Exact, IrrationalOptimaOfPaper30) {
-  for (const char* f : {"datasets/paper30/poly_000.txt", "datasets/paper30/poly_001.txt"}) {
+  for (const char* f : {"datasets/paper30/poly_001.txt", "datasets/paper30/poly_002.txt"}) {
     SCOPED_TRACE(f);
     const OptimizeResult r = mw(f);
     ASSERT_TRUE(r.has_algebraic && r.has_squared);
@@ -135,13 +136,14 @@ TEST(Issue13Exact, NonRationalNormalGapIsAtMostOneFemto) {
 // --gap asks for a wider gap: the certificate's epsilon follows it.
 TEST(Issue13Exact, RequestedGapIsUsed) {
   const OptimizeResult r = mw("datasets/shapes/square.txt", true, 1e-8);
-  EXPECT_NEAR(r.cert_gap, 1e-8, 1e-10);
+  EXPECT_LE(r.cert_gap, 1e-8);
+  EXPECT_GE(r.cert_gap, 0.9e-8);
 }
 
 // Tampered algebraic claims are rejected by name.
 TEST(Issue13Exact, TamperedAlgebraicClaimsAreRejected) {
-  const Polygon P = load_polygon(gt::source_path("datasets/paper30/poly_000.txt"));
-  const OptimizeResult r = mw("datasets/paper30/poly_000.txt", true);
+  const Polygon P = load_polygon(gt::source_path("datasets/paper30/poly_001.txt"));
+  const OptimizeResult r = mw("datasets/paper30/poly_001.txt", true);
   ASSERT_TRUE(r.has_algebraic);
   const json good = json::parse(certificate_json(P, r).dump());
   {
@@ -156,7 +158,7 @@ TEST(Issue13Exact, TamperedAlgebraicClaimsAreRejected) {
   // polynomial changed: its root moves out of the interval
   certify::Result c = verdict([](json& j) {
     Integer k(j["algebraic"]["polynomial"][0].get<std::string>());
-    j["algebraic"]["polynomial"][0] = Integer(k + 1).get_str();
+    j["algebraic"]["polynomial"][0] = Integer(2 * k + 1).get_str();
   });
   EXPECT_FALSE(c.certified);
   EXPECT_EQ(c.check, "algebraic");

@@ -404,7 +404,8 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
   if (requested < kDefaultGap) levels.push_back(kDefaultGap);
   while (levels.back() * 100 <= 1.01e-6) levels.push_back(levels.back() * 100);
   for (const double relative : levels) {
-    r.cert_epsilon = choose_epsilon(r.value, relative);
+    // epsilon rounds up to three digits and hi - lo adds to the gap: aim a little lower
+    r.cert_epsilon = choose_epsilon(r.value, relative * 0.98);
     r.certificates.clear();
     failure.clear();
     const Rational K = hi + r.cert_epsilon;

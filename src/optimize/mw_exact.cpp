@@ -260,12 +260,14 @@ bool plausible(const Sys& y, const std::array<Rational, 4>& lo, const std::array
     for (int i = 0; i < 4; ++i)
       if (y.act[i]) {
         g += y.nu[i].get_d() * L[i].dF[j].get_d();
-        scale += std::fabs(y.nu[i].get_d() * L[i].dF[j].get_d());
+        // the size of the two terms of dF (they cancel on a flat facet)
+        scale += std::fabs(y.nu[i].get_d()) * (std::fabs(2 * L[i].det.get_d() * y.f.det[i][1 + j].get_d()) +
+                                               std::fabs(y.m.get_d() * L[i].dQ[j].get_d()));
       }
     const bool at_lo = exact_of(y.s[j]) == lo[j], at_hi = exact_of(y.s[j]) == hi[j];
-    if (at_lo && !at_hi && g > tol * (scale + 1e-300)) return false;
-    if (at_hi && !at_lo && g < -tol * (scale + 1e-300)) return false;
-    if (!at_lo && !at_hi && std::fabs(g) > 1e-15 * (scale + 1e-300)) return false;
+    if (at_lo && !at_hi && g > tol * scale) return false;
+    if (at_hi && !at_lo && g < -tol * scale) return false;
+    if (!at_lo && !at_hi && std::fabs(g) > tol * scale) return false;
   }
   return true;
 }
@@ -489,11 +491,12 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
                 okE = okE && fixed[j];
                 ++ne;
               }
-            if (!okE || nv + ne + 1 != size) continue;
+            if (!okE || nv + ne + 1 < size) continue;
+            const int rows = nv + ne + 1;
             int Ti[4], k = 0;
             for (int i = 0; i < 4; ++i)
               if (T[i]) Ti[k++] = i;
-            std::vector<std::vector<Big>> M(size, std::vector<Big>(size + 1, Big(0, prec)));
+            std::vector<std::vector<Big>> M(rows, std::vector<Big>(size + 1, Big(0, prec)));
             int row = 0;
             for (int j = 0; j < 4; ++j) {
               if (fixed[j] && !((emask >> j) & 1)) continue;
@@ -502,22 +505,30 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
             }
             for (int c = 0; c < size; ++c) M[row][c] = 1;
             M[row][size] = 1;
+            // rows >= columns: eliminate with row pivoting; the rows left over
+            // (identically zero ones, e.g. of a flat facet) must be consistent
             bool sing = false;
+            Big scale(0, prec);
+            for (const auto& rw : M)
+              for (const auto& x : rw)
+                if (abs(x) > scale) scale = abs(x);
+            const long tiny = log2abs(scale) - static_cast<long>(prec) / 2;
             for (int c = 0; c < size && !sing; ++c) {
               int piv = c;
-              for (int r = c + 1; r < size; ++r)
+              for (int r = c + 1; r < rows; ++r)
                 if (abs(M[r][c]) > abs(M[piv][c])) piv = r;
-              if (sgn(M[piv][c]) == 0) {
+              if (log2abs(M[piv][c]) < tiny) {
                 sing = true;
                 break;
               }
               std::swap(M[c], M[piv]);
-              for (int r = 0; r < size; ++r) {
+              for (int r = 0; r < rows; ++r) {
                 if (r == c || sgn(M[r][c]) == 0) continue;
                 const Big fct(M[r][c] / M[c][c], prec);
                 for (int kk = c; kk <= size; ++kk) M[r][kk] -= fct * M[c][kk];
               }
             }
+            for (int r = size; r < rows && !sing; ++r) sing = log2abs(M[r][size]) >= tiny;
             if (sing) continue;
             Sys z = y;
             z.act = T;
