@@ -182,10 +182,10 @@ TEST(MwCertificate, IndependentVerifierAccepts) {
     SCOPED_TRACE(tag);
     cert2::File c = make_certificate(path);
     EXPECT_EQ(verify(c), "");
-    // epsilon is about 1e-10 of the value
+    // epsilon is the default gap, 1e-15 of the value (issue 13), or a little less
     const double e = to_double(q(c.header["epsilon"])), hi = to_double(q(c.header["quality"]["hi"]));
-    EXPECT_GT(e, 0.99e-10 * hi);
-    EXPECT_LT(e, 1.02e-10 * hi);
+    EXPECT_GT(e, 0.95e-15 * hi);
+    EXPECT_LE(e, 1e-15 * hi);
     // the optimum's own assignment needs (and has) a proof record
     std::array<std::size_t, 4> e0;
     for (int j = 0; j < 4; ++j) e0[j] = c.header["fingers"][j]["edge"].get<std::size_t>();

@@ -45,6 +45,9 @@ struct Certificate {
   Rational lo, hi, epsilon;
   std::vector<Listed> assignments;  // format 1
   std::vector<Direction> directions;  // format 2: the table
+  bool algebraic = false;      // optional claim: the optimum is the root of `poly` in (iso_lo, iso_hi)
+  std::vector<Rational> poly;  // lowest degree first
+  Rational iso_lo, iso_hi;
 };
 
 // A format-2 record: the survivor's edges and a direction (M_f: with the adversary

@@ -117,6 +117,15 @@ bool parse_certificate(const std::string& text, Certificate* c, std::string* for
   c->lo = rat(member(q, "lo", "quality"), "quality.lo");
   c->hi = rat(member(q, "hi", "quality"), "quality.hi");
   c->epsilon = rat(member(root, "epsilon", "top level"), "epsilon");
+  if (root.contains("algebraic")) {
+    const json& al = root["algebraic"];
+    c->algebraic = true;
+    const json& pc = array(member(al, "polynomial", "algebraic"), 0, "algebraic.polynomial");
+    for (std::size_t i = 0; i < pc.size(); ++i) c->poly.push_back(rat(pc[i], "algebraic.polynomial"));
+    const json& iv = array(member(al, "isolating_interval", "algebraic"), 2, "algebraic.isolating_interval");
+    c->iso_lo = rat(iv[0], "algebraic.isolating_interval");
+    c->iso_hi = rat(iv[1], "algebraic.isolating_interval");
+  }
   if (c->format == 2) {
     const json& ds = array(member(root, "directions", "top level"), 0, "directions");
     for (std::size_t i = 0; i < ds.size(); ++i) c->directions.push_back(direction(ds[i], "directions[" + std::to_string(i) + "]"));

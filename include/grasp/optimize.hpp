@@ -29,6 +29,12 @@ struct OptimizeOptions {
   unsigned long precision = kDefaultPrecision;  // bits for the enclosures
   std::string certificate_path;   // global methods: write the optimality certificate there
                                   // (format grasp-certificate-2, docs/CERTIFICATE.md); "" = none
+  // M_w certificates: the relative gap epsilon / value asked for; 0 = the default
+  // (1e-15, or 2^-100 when the optimum is known exactly). Wider gaps are cheaper.
+  double gap = 0;
+  // M_w, rational-normal polygons: derive the optimum as an exact algebraic number
+  // (issue 13). Off by default for now: the derivation can take minutes (docs/MW.md).
+  bool exact_mw = false;
   unsigned threads = 1;            // global methods: worker threads (0: every core); results do not depend on it
   bool progress = false;          // a refreshing progress line on stderr (a terminal only) after ~2 s
 };
@@ -49,11 +55,17 @@ struct OptimizeResult {
   std::size_t nodes = 0, rounds = 0;  // global methods: arc nodes visited, levels tried (docs/SEARCH.md)
   double seconds = 0;
 
-  // Optional exact algebraic optimum (M_f, rational-normal polygons): the root of
-  // sum_k coeffs[k] x^k in the isolating interval [iso_lo, iso_hi].
+  // Optional exact algebraic optimum (rational-normal polygons; M_f and, issue 13,
+  // M_w): the root of sum_k coeffs[k] x^k in the isolating interval [iso_lo, iso_hi]
+  // is the optimum itself. For M_w also M_w^2 (squared_*); `irreducible` tells
+  // whether the polynomial was proven irreducible (else it is squarefree only).
   bool has_algebraic = false;
   std::vector<Integer> algebraic_coeffs;
   Rational iso_lo, iso_hi;
+  bool has_squared = false;
+  std::vector<Integer> squared_coeffs;
+  Rational squared_lo, squared_hi;
+  bool algebraic_irreducible = false;
 
   // The certificate written (OptimizeOptions::certificate_path): it proves that the
   // optimum over every grasp is < quality upper bound + cert_epsilon.
@@ -62,6 +74,7 @@ struct OptimizeResult {
     bool written = false;
     std::size_t bytes = 0, survivors = 0, direction_records = 0, proof_records = 0, nodes = 0;
   } certificate;
+  double cert_gap = 0;  // achieved relative gap (hi + epsilon - lo) / lo, rounded up (a float)
 
   std::vector<std::string> notes;  // free-form remarks for the human output
 };

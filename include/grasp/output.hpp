@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "grasp/interval.hpp"
 #include "grasp/number.hpp"
@@ -17,6 +18,9 @@ nlohmann::ordered_json exact_json(const Rational& q);                          /
 nlohmann::ordered_json enclosure_json(const Interval& x, int digits = 20);     // {"lo", "hi"}, rounded outward
 nlohmann::ordered_json point_json(const Point& p);                             // ["x", "y"] (exact)
 nlohmann::ordered_json polygon_json(const Polygon& poly);                      // the stored counter-clockwise vertices
+// An algebraic number: {"polynomial": integer coefficients, lowest degree first,
+// "isolating_interval": [lo, hi]} (exact).
+nlohmann::ordered_json algebraic_json(const std::vector<Integer>& coeffs, const Rational& lo, const Rational& hi);
 
 // Writes a whole file or nothing: a temporary beside it, then rename. Throws
 // InputError(FileNotFound) naming the path when it cannot be written.

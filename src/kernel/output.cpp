@@ -23,6 +23,12 @@ json polygon_json(const Polygon& poly) {
   return v;
 }
 
+json algebraic_json(const std::vector<Integer>& coeffs, const Rational& lo, const Rational& hi) {
+  json c = json::array();
+  for (const auto& k : coeffs) c.push_back(k.get_str());
+  return json{{"polynomial", c}, {"isolating_interval", {exact_json(lo), exact_json(hi)}}};
+}
+
 void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp~";
   {

@@ -63,7 +63,7 @@ std::pair<certify::Direction, json> rounded(const W3& d, int digits, double grow
 CertificateOutcome write_certificate_file(const std::string& path, const Polygon& P, Metric metric,
                                           const Grasp& fingers, const Rational& lo, const Rational& hi,
                                           const Rational& epsilon, const ArcGeometry& G,
-                                          const PatternProver& prover, unsigned threads) {
+                                          const PatternProver& prover, unsigned threads, const json& algebraic) {
   CertificateOutcome out;
   const bool mw = metric == Metric::W;
   const Rational k = hi + epsilon;
@@ -80,9 +80,11 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
 
   json fj = json::array();
   for (const Finger& f : fingers) fj.push_back(json{{"edge", f.edge}, {"s", exact_json(f.s)}});
-  const json header{{"format", "grasp-certificate-2"}, {"vertices", polygon_json(P)}, {"metric", metric_name(metric)},
-                    {"fingers", fj}, {"quality", {{"lo", exact_json(lo)}, {"hi", exact_json(hi)}}},
-                    {"epsilon", exact_json(epsilon)}, {"directions", dirs}};
+  json header{{"format", "grasp-certificate-2"}, {"vertices", polygon_json(P)}, {"metric", metric_name(metric)},
+              {"fingers", fj}, {"quality", {{"lo", exact_json(lo)}, {"hi", exact_json(hi)}}},
+              {"epsilon", exact_json(epsilon)}};
+  if (!algebraic.is_null()) header["algebraic"] = algebraic;
+  header["directions"] = dirs;
   const std::string tmp = path + ".tmp~";
   std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
   if (!f) throw InputError(ErrorCode::FileNotFound, "cannot write '" + path + "'");

@@ -11,6 +11,8 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "grasp/optimize.hpp"
 #include "optimize/arc_search.hpp"
 #include "optimize/proof.hpp"
@@ -30,10 +32,12 @@ struct CertificateOutcome {
 };
 
 // Writes the certificate of `fingers` (quality enclosure [lo, hi]) with gap epsilon to
-// path (whole or not at all: nothing is left when ok = false).
+// path (whole or not at all: nothing is left when ok = false). `algebraic` (when not
+// null): the claim that the optimum is this algebraic number (output.hpp's form).
 CertificateOutcome write_certificate_file(const std::string& path, const Polygon& P, Metric metric,
                                           const Grasp& fingers, const Rational& lo, const Rational& hi,
                                           const Rational& epsilon, const ArcGeometry& G,
-                                          const PatternProver& prover, unsigned threads);
+                                          const PatternProver& prover, unsigned threads,
+                                          const nlohmann::ordered_json& algebraic = {});
 
 }  // namespace grasp::optimizer

@@ -14,6 +14,7 @@
 
 #include "complex/glfp.hpp"
 #include "complex/small_lp.hpp"
+#include "grasp/output.hpp"
 #include "optimize/certificate.hpp"
 #include "optimize/fast_eval.hpp"
 #include "optimize/internal.hpp"
@@ -189,7 +190,9 @@ void mf_certificates(const Polygon& P, const complex::MfPolygon& M, const Optimi
     return true;
   };
   const CertificateOutcome c = write_certificate_file(o.certificate_path, P, Metric::F, r.fingers, lo, hi,
-                                                      r.cert_epsilon, mf_geometry(FastPolygon(P)), prover, o.threads);
+                                                      r.cert_epsilon, mf_geometry(FastPolygon(P)), prover, o.threads,
+                                                      r.has_algebraic ? algebraic_json(r.algebraic_coeffs, r.iso_lo, r.iso_hi)
+                                                                      : nlohmann::ordered_json());
   if (!c.ok)
     throw std::runtime_error("certificate: could not refute the level hi + epsilon (epsilon = hi * 2^-" +
                              std::to_string(shift) + ") on " + c.failure);

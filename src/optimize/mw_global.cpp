@@ -7,18 +7,22 @@
 //     either refutes the level with an affine Lagrangian bound or optimises the
 //     assignment to the requested relative accuracy (quasi-concavity: its local
 //     optimum is global).
-//  3. The best float optimum is rounded to rational s and evaluated exactly.
-//  4. With certificates: level K = hi + epsilon, and a verified proof tree for
-//     every assignment and pattern whose cheap bound is not below K.
+//  3. The finishing block (issue 13, mw_exact.cpp): the near-tied optima are solved
+//     exactly (rational-normal polygons: M_w^2 algebraic, compared exactly) or
+//     polished in 512-bit floats; the reported fingers are rational within 2^-110
+//     of the optimal point, evaluated exactly.
+//  4. With a certificate (mw_certificate.cpp, certificate.cpp): level K = hi +
+//     epsilon, epsilon the requested gap (1e-15 relative by default, 2^-100 with an
+//     exact optimum), and a record for every survivor of the checker's traversal.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <sstream>
 
 #include "optimize/arc_search.hpp"
-#include "optimize/certificate.hpp"
 #include "optimize/internal.hpp"
 #include "optimize/mw_certificate.hpp"
+#include "optimize/mw_exact.hpp"
 #include "optimize/mw_problem.hpp"
 
 namespace grasp::optimizer {
@@ -29,18 +33,6 @@ using namespace mw;
 
 bool has_repeated_edge(const Assignment& a) {
   return a.edges[0] == a.edges[1] || a.edges[1] == a.edges[2] || a.edges[2] == a.edges[3];
-}
-
-// epsilon ~ 1e-10 * value, rounded up to three significant decimal digits.
-Rational choose_epsilon(double value, double relative) {
-  const double e = std::max(value, 1e-300) * relative;
-  const int p = static_cast<int>(std::floor(std::log10(e))) - 2;
-  const double m = std::ceil(e / std::pow(10.0, p) * (1 + 1e-12));
-  Integer ten_p;
-  mpz_ui_pow_ui(ten_p.get_mpz_t(), 10, static_cast<unsigned long>(std::abs(p)));
-  Rational q = p >= 0 ? Rational(Integer(static_cast<long>(m)) * ten_p) : Rational(Integer(static_cast<long>(m)), ten_p);
-  q.canonicalize();
-  return q;
 }
 
 }  // namespace
@@ -141,9 +133,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   }
   const Grasp plain = rational_grasp(poly, best_a, best_s, o.precision);
   const Grasp tied = rational_grasp(poly, tied_a, tied_s, o.precision);
-  r.fingers = better_grasp(poly, tied, plain, o.precision);
-  finish_result(poly, o, r);
-  r.type = std::max(r.type, ties);
+  const Grasp float_grasp = better_grasp(poly, tied, plain, o.precision);
   {
     std::ostringstream os;
     os << "per-pattern problems: " << refuted << " refuted by a Lagrangian bound, " << optimised << " optimised";
@@ -152,49 +142,14 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   if (unresolved.load())
     r.notes.push_back(std::to_string(unresolved.load()) + " problem(s) ended with a gap above the requested accuracy");
 
-  if (!o.certificate_path.empty() && r.found) {
-    // The gap starts at a relative 1e-10; on an ill-conditioned polygon (a sliver)
-    // a proof at that level may need more precision than the float multipliers
-    // carry, so the level is raised (x100, up to a relative 1e-6) until every
-    // survivor is refuted. A proof attempt that finds a grasp above the level
-    // would mean the search missed it: that is an error, never retried.
-    const Rational lo = r.quality.mw.lower_rational(), hi = r.quality.mw.upper_rational();
-    const ArcGeometry G = mw_geometry(F);
-    CertificateOutcome c;
-    for (double relative = 1e-10; relative <= 1.01e-6; relative *= 100) {
-      r.cert_epsilon = choose_epsilon(r.value, relative);
-      const Rational K = hi + r.cert_epsilon;
-      const double Kd = to_double(K);
-      const PatternProver prover = [&](const Assignment& a, std::array<std::shared_ptr<ProofNode>, 2>& out,
-                                       bool* better) {
-        for (int pi = 0; pi < 2; ++pi) {
-          const int sigma = pi ? -1 : 1;
-          ProveStats st;
-          Vec4 b{-1, -1, -1, -1};
-          out[pi] = prove(make_problem(F, a, sigma), LeafChecker(poly, a, sigma, o.precision), K, Kd, 10, st, &b);
-          if (!out[pi]) {
-            *better = b[0] >= 0;
-            return false;
-          }
-        }
-        return true;
-      };
-      c = write_certificate_file(o.certificate_path, poly, Metric::W, r.fingers, lo, hi, r.cert_epsilon, G, prover,
-                                 o.threads);
-      if (c.better)
-        throw std::runtime_error("certificate: the proof search found a grasp above the optimum on " + c.failure);
-      if (c.ok) {
-        std::ostringstream os;
-        os << "certificate: " << c.survivors << " survivors of " << c.nodes << " arc nodes, " << c.directions
-           << " refuted by a direction, " << c.proofs << " by proofs; epsilon " << to_string(r.cert_epsilon)
-           << " (relative " << relative << ")";
-        r.notes.push_back(os.str());
-        break;
-      }
-    }
-    if (!c.ok) throw std::runtime_error("certificate: could not refute the level optimum * (1 + 1e-6) on " + c.failure);
-    r.certificate = {true, c.bytes, c.survivors, c.directions, c.proofs, c.nodes};
-  }
+  // ==== finishing block (issue 13): exact optimum, reported grasp, certificate ====
+  const MwFinish fin = finish_mw_exact(poly, o, F, near, best, float_grasp);
+  r.fingers = fin.fingers;
+  finish_result(poly, o, r);
+  r.type = std::max(r.type, ties);
+  set_mw_algebraic(poly, fin, r);
+  if (!o.certificate_path.empty() && r.found) mw_certificate_gap(poly, o, F, fin, r);
+  // ==== end of the finishing block ====
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -37,9 +37,9 @@ json to_json(const Polygon& P, const OptimizeResult& r, bool with_polygon) {
                        {"nodes", r.nodes}, {"rounds", r.rounds}}},
            {"seconds", r.seconds}});
   if (r.has_algebraic) {
-    json c = json::array();
-    for (const auto& k : r.algebraic_coeffs) c.push_back(k.get_str());
-    out["quality_algebraic"] = json{{"polynomial", c}, {"isolating_interval", {exact_json(r.iso_lo), exact_json(r.iso_hi)}}};
+    out["quality_algebraic"] = algebraic_json(r.algebraic_coeffs, r.iso_lo, r.iso_hi);
+    if (r.has_squared) out["quality_algebraic"]["squared"] = algebraic_json(r.squared_coeffs, r.squared_lo, r.squared_hi);
+    out["quality_algebraic"]["irreducible"] = r.algebraic_irreducible;
   }
   if (r.certificate.written)
     out["certificate"] = json{{"epsilon", exact_json(r.cert_epsilon)},
@@ -48,11 +48,12 @@ json to_json(const Polygon& P, const OptimizeResult& r, bool with_polygon) {
                               {"direction_records", r.certificate.direction_records},
                               {"proof_records", r.certificate.proof_records},
                               {"nodes", r.certificate.nodes}};
+  if (r.cert_gap > 0) out["certificate_gap"] = r.cert_gap;
   if (!r.notes.empty()) out["notes"] = r.notes;
   out["exactness"] = json{
       {"exact", {"polygon", "fingers[].s", "fingers[].point", "quality_exact", "quality_algebraic", "sign_pattern"}},
       {"enclosure", {"quality_enclosure"}},
-      {"float", {"quality", "other_metric", "fingers[].s_float", "seconds"}}};
+      {"float", {"quality", "other_metric", "fingers[].s_float", "certificate_gap", "seconds"}}};
   return out;
 }
 

@@ -1,0 +1,185 @@
+// Issue 11: certificates of format grasp-certificate-2 written by the optimizers are
+// accepted, and each kind of tampering is rejected by the name of the failing check
+// (docs/CERTIFICATE.md): a record's bound data changed, a record removed, a record
+// for the wrong arcs (part of the tuples uncovered), a record repeated (overlapping
+// nodes), a wrong claimed level, a table direction too short, a truncated file.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "cert2_testutil.hpp"
+#include "cli_util.hpp"
+#include "grasp/certify.hpp"
+#include "grasp/optimize.hpp"
+#include "polygons.hpp"
+
+using namespace grasp;
+using cert2::json;
+
+namespace {
+
+struct Case {
+  Polygon P;
+  Metric metric;
+  cert2::File file;
+};
+
+Case make(const Polygon& P, Metric m) {
+  OptimizeOptions o;
+  o.metric = m;
+  o.certificate_path = gt::temp_path("issue11.cert");
+  const OptimizeResult r = optimize(P, o);
+  EXPECT_TRUE(r.certificate.written);
+  return Case{P, m, cert2::read(o.certificate_path)};
+}
+
+const Case& star_w() {
+  static const Case c = make(grasp::testing::star_polygon(14, 5), Metric::W);
+  return c;
+}
+const Case& star_f() {
+  static const Case c = make(grasp::testing::star_polygon(14, 5), Metric::F);
+  return c;
+}
+
+certify::Result check(const cert2::File& f) {
+  const std::string path = gt::temp_path("issue11-tampered.cert");
+  cert2::write(path, f);
+  return certify::certify_file(path);
+}
+
+certify::Result tampered(const Case& c, const std::function<void(cert2::File&)>& edit) {
+  cert2::File f = c.file;
+  edit(f);
+  return check(f);
+}
+
+std::size_t first_with(const cert2::File& f, const char* key) {
+  for (std::size_t i = 0; i < f.records.size(); ++i)
+    if (f.records[i].contains(key)) return i;
+  ADD_FAILURE() << "no record with " << key;
+  return 0;
+}
+
+#define EXPECT_REJECTED_BY(result, name)                                          \
+  do {                                                                            \
+    const certify::Result r_ = (result);                                          \
+    EXPECT_FALSE(r_.certified);                                                   \
+    EXPECT_EQ(r_.check, name) << r_.summary();                                    \
+  } while (0)
+
+}  // namespace
+
+TEST(Issue11Format2, WrittenCertificatesCertify) {
+  for (const Case* c : {&star_w(), &star_f()}) {
+    const certify::Result r = check(c->file);
+    EXPECT_TRUE(r.certified) << r.summary();
+    EXPECT_EQ(r.assignments_checked, c->file.records.size());
+    EXPECT_EQ(r.direction_records + r.refuted_by_proof, c->file.records.size());
+    EXPECT_GT(r.nodes, r.assignments_checked);
+    // the records mean what they say, by the tests' own reading (cert2_testutil.hpp)
+    const bool mw = c->metric == Metric::W;
+    const Rational k = cert2::q(c->file.header["quality"]["hi"]) + cert2::q(c->file.header["epsilon"]);
+    EXPECT_EQ(cert2::coverage(c->P, mw, c->file,
+                              [&](const json& rec) -> std::string {
+                                if (!rec.contains("direction")) return "";
+                                return cert2::direction_refutes(c->P, mw, k, rec) ? "" : "direction record";
+                              }),
+              "");
+  }
+}
+
+TEST(Issue11Format2, DirectionChanged) {
+  const std::size_t i = first_with(star_w().file, "direction");
+  EXPECT_REJECTED_BY(tampered(star_w(), [&](cert2::File& f) { f.records[i]["direction"] = {"0", "0", "1"}; }), "record");
+  const std::size_t j = first_with(star_f().file, "direction");
+  EXPECT_REJECTED_BY(tampered(star_f(), [&](cert2::File& f) { f.records[j]["direction"] = {"0", "0", "1"}; }), "record");
+}
+
+TEST(Issue11Format2, AdversaryVertexChanged) {
+  const std::size_t j = first_with(star_f().file, "direction");
+  const std::size_t v = star_f().file.records[j]["vertex"].get<std::size_t>();
+  EXPECT_REJECTED_BY(tampered(star_f(), [&](cert2::File& f) { f.records[j]["vertex"] = (v + 3) % 28; }), "record");
+}
+
+TEST(Issue11Format2, ProofLeafChanged) {
+  const std::size_t i = first_with(star_w().file, "proofs");
+  EXPECT_REJECTED_BY(tampered(star_w(),
+                              [&](cert2::File& f) {
+                                json* n = &f.records[i]["proofs"]["-"];
+                                while (n->contains("split")) n = &(*n)["high"];
+                                (*n)["mu"] = {"1", "0", "0", "0"};
+                              }),
+                     "proof");
+}
+
+TEST(Issue11Format2, RecordRemoved) {
+  for (const Case* c : {&star_w(), &star_f()}) {
+    EXPECT_REJECTED_BY(tampered(*c,
+                                [](cert2::File& f) {
+                                  f.records.erase(f.records.begin() + long(f.records.size() / 2));
+                                  f.end["end"] = f.records.size();
+                                }),
+                       "coverage");
+  }
+}
+
+TEST(Issue11Format2, RecordForOtherArcsLeavesTuplesUncovered) {
+  EXPECT_REJECTED_BY(tampered(star_w(),
+                              [](cert2::File& f) {
+                                json& e = f.records.back()["edges"];
+                                e = {0, 1, 2, 3};
+                              }),
+                     "coverage");
+}
+
+TEST(Issue11Format2, RecordRepeatedOverlaps) {
+  EXPECT_REJECTED_BY(tampered(star_w(),
+                              [](cert2::File& f) {
+                                f.records.insert(f.records.begin() + 1, f.records.front());
+                                f.end["end"] = f.records.size();
+                              }),
+                     "coverage");
+}
+
+TEST(Issue11Format2, WrongClaimedLevel) {
+  // a level below the optimum: the grasp's quality is not within the claim
+  EXPECT_REJECTED_BY(tampered(star_w(),
+                              [](cert2::File& f) {
+                                f.header["quality"] = {{"lo", "0"}, {"hi", "1/100"}};
+                              }),
+                     "quality");
+  // the level lowered by a negative gap
+  EXPECT_REJECTED_BY(tampered(star_f(), [](cert2::File& f) { f.header["epsilon"] = "-1/1000"; }), "quality");
+}
+
+TEST(Issue11Format2, ShortTableDirection) {
+  EXPECT_REJECTED_BY(tampered(star_w(), [](cert2::File& f) { f.header["directions"][7] = {"1/2", "0", "0"}; }),
+                     "directions");
+}
+
+TEST(Issue11Format2, TruncatedOrExtended) {
+  EXPECT_REJECTED_BY(tampered(star_w(), [](cert2::File& f) { f.end = json{{"end", 0}}; }), "coverage");
+  cert2::File f = star_w().file;
+  const std::string path = gt::temp_path("issue11-truncated.cert");
+  {
+    std::ofstream out(path);
+    out << f.header.dump() << "\n";
+    for (std::size_t i = 0; i + 1 < f.records.size(); ++i) out << f.records[i].dump() << "\n";
+  }
+  EXPECT_REJECTED_BY(certify::certify_file(path), "coverage");
+}
+
+// (Format-1 certificates that certify: test_certify.cpp, built by certify_testkit.hpp.)
+TEST(Issue11Format2, FormatOneIsStillJudged) {
+  // a format-1 certificate (the unit square: only the four-edge assignment is not
+  // refuted by the cheap bounds; its proof is one leaf per pattern, docs/CERTIFICATE.md)
+  const std::string text = R"({"format": "grasp-certificate-1",
+    "vertices": [["0","0"],["1","0"],["1","1"],["0","1"]], "metric": "f",
+    "fingers": [{"edge":0,"s":"1"},{"edge":1,"s":"0"},{"edge":2,"s":"1"},{"edge":3,"s":"0"}],
+    "quality": {"lo": "1/3", "hi": "1/3"}, "epsilon": "1/1000", "assignments": []})";
+  const certify::Result r = certify::certify_text(text);
+  // without the listed proof the coverage check fails: format 1 is read and judged
+  EXPECT_FALSE(r.certified);
+  EXPECT_EQ(r.check, "coverage") << r.summary();
+}
