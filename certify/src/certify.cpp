@@ -1,5 +1,8 @@
 // The checks of docs/CERTIFICATE.md, in order; the first failure is the verdict.
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <thread>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -368,36 +371,68 @@ void check_format1(const Certificate& c, const Polygon& P, Result& r) {
   if (c.algebraic) check_algebraic(c, k);
 }
 
-// Format 2: the records, one per survivor of the table's traversal, in its order.
-void check_format2(std::istream& in, const Certificate& c, const Polygon& P, Result& r) {
+// Format 2: the records, one per survivor of the table's traversal, in its order;
+// verified in chunks by `threads` threads (the first failure in order is the verdict).
+void check_format2(std::istream& in, const Certificate& c, const Polygon& P, Result& r, unsigned threads) {
   const bool mw = c.metric == "w";
   const Rational k = c.hi + c.epsilon;
   const Frontier fr(P, mw ? 'w' : 'f', k, c.directions);
   if (!fr.invalid().empty()) reject("directions", fr.invalid());
   const Fields fs(P, k);
-  std::size_t count = 0;
-  std::string line;
-  r.nodes = fr.for_each_survivor([&](const Edges& ed) {
-    ++r.assignments_checked;
-    if (!std::getline(in, line) || parse_end(line) >= 0) reject("coverage", edges_str(ed) + ": no record where the traversal needs one");
-    const std::string w = "record " + std::to_string(++count);
+  auto verify = [&](const Edges& ed, const std::string& line, std::size_t index, Result& part) {
+    const std::string w = "record " + std::to_string(index);
     Record rec;
     parse_record(line, w, &rec);
     if (rec.edges != ed) reject("coverage", w + " is for " + edges_str(rec.edges) + ", the traversal needs " + edges_str(ed));
     if (rec.direction) {
       if (!fr.refutes(ed, rec.d, rec.vertex)) reject("record", w + " " + edges_str(ed) + ": the direction does not refute k = " + str(k));
-      ++r.direction_records;
-      return true;
+      ++part.direction_records;
+      return;
     }
     for (int p = 0; p < 2; ++p) {
-      Prover pr{fs, mw, 2 * P.size(), ed, p ? -1 : 1, facets(fs.di, ed, true), r};
+      Prover pr{fs, mw, 2 * P.size(), ed, p ? -1 : 1, facets(fs.di, ed, true), part};
       Box box;
       const std::string why = pr.verify(rec.proof[p], box);
       if (!why.empty()) reject("proof", w + " " + edges_str(ed) + " pattern " + (p ? "-" : "+") + ": " + why);
     }
-    ++r.refuted_by_proof;
+    ++part.refuted_by_proof;
+  };
+  std::vector<std::pair<Edges, std::string>> chunk;
+  std::size_t count = 0;
+  auto flush = [&] {
+    std::vector<std::exception_ptr> err(chunk.size());
+    std::vector<Result> parts(threads);
+    std::atomic<std::size_t> next{0};
+    auto work = [&](Result& part) {
+      for (std::size_t i; (i = next++) < chunk.size();) try {
+          verify(chunk[i].first, chunk[i].second, count - chunk.size() + i + 1, part);
+        } catch (...) {
+          err[i] = std::current_exception();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, std::ref(parts[t]));
+    work(parts[0]);
+    for (auto& th : pool) th.join();
+    for (const auto& e : err)
+      if (e) std::rethrow_exception(e);
+    for (const Result& p : parts) {
+      r.direction_records += p.direction_records;
+      r.refuted_by_proof += p.refuted_by_proof;
+      r.leaves += p.leaves;
+      r.interval_fallbacks += p.interval_fallbacks;
+    }
+    chunk.clear();
+  };
+  std::string line;
+  r.nodes = fr.for_each_survivor([&](const Edges& ed) {
+    ++r.assignments_checked;
+    if (!std::getline(in, line) || parse_end(line) >= 0) reject("coverage", edges_str(ed) + ": no record where the traversal needs one");
+    chunk.emplace_back(ed, line);
+    if (++count % 1024 == 0) flush();
     return true;
   });
+  flush();
   if (!std::getline(in, line) || parse_end(line) != long(count))
     reject("coverage", "expected the end line {\"end\": " + std::to_string(count) + "} after the last record");
   while (std::getline(in, line))
@@ -407,7 +442,7 @@ void check_format2(std::istream& in, const Certificate& c, const Polygon& P, Res
 
 }  // namespace
 
-Result certify_stream(std::istream& in) {
+Result certify_stream(std::istream& in, unsigned threads) {
   const auto t0 = std::chrono::steady_clock::now();
   Result r;
   Certificate c;
@@ -431,7 +466,7 @@ Result certify_stream(std::istream& in) {
     r.epsilon = c.epsilon;
     const std::unique_ptr<Polygon> P = check_grasp(c);
     if (c.format == 1) check_format1(c, *P, r);
-    else check_format2(in, c, *P, r);
+    else check_format2(in, c, *P, r, std::max(1u, threads));
     r.certified = true;
   } catch (const Reject& e) {
     r.check = e.check;
@@ -441,15 +476,15 @@ Result certify_stream(std::istream& in) {
   return r;
 }
 
-Result certify_text(const std::string& text) {
+Result certify_text(const std::string& text, unsigned threads) {
   std::istringstream in(text);
-  return certify_stream(in);
+  return certify_stream(in, threads);
 }
 
-Result certify_file(const std::string& path) {
+Result certify_file(const std::string& path, unsigned threads) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(ErrorCode::FileNotFound, "cannot read certificate '" + path + "'");
-  return certify_stream(f);
+  return certify_stream(f, threads);
 }
 
 std::string Result::summary() const {

@@ -121,9 +121,11 @@ bool Frontier::refutes(const Edges& ed, const Direction& d, long vertex) const {
   if (mw_ ? vertex != -1 || d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < 1 : vertex < 0 || vertex >= long(2 * n_))
     return false;
   const Fields& fs = *fs_;
+  const std::array<DI, 3> dd{fs.di.of(d[0]), fs.di.of(d[1]), fs.di.of(d[2])};
   for (int j = 0; j < 4; ++j)
     for (int t = 0; t < 2; ++t)
-      if (!surely_negative(fs, [&](const auto& F) {
+      if (!lt0(excess(fs.di, dd, ed[j], t, vertex)) &&  // the double intervals first, then MPFI
+          !surely_negative(fs, [&](const auto& F) {
             return excess(F, {F.of(d[0]), F.of(d[1]), F.of(d[2])}, ed[j], t, vertex);
           }))
         return false;

@@ -39,9 +39,10 @@ struct Result {
 // Check a certificate. A file that cannot be read, is not JSON or does not have the
 // documented shape throws InputError (exit 2 on the command line); every other
 // failure is a REJECTED result.
-Result certify_file(const std::string& path);
-Result certify_text(const std::string& json_text);
-Result certify_stream(std::istream& in);  // read line by line: format 2 is never held whole
+// threads: format 2's records are verified by this many threads (the verdict is the same).
+Result certify_file(const std::string& path, unsigned threads = 1);
+Result certify_text(const std::string& json_text, unsigned threads = 1);
+Result certify_stream(std::istream& in, unsigned threads = 1);  // line by line: format 2 is never held whole
 
 // The cheap bounds of docs/CERTIFICATE.md at level k > 0 for metric 'w' or 'f',
 // as the checker applies them. refutes(edges) is true only when it is proved that no

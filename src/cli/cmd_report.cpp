@@ -34,7 +34,7 @@ Optimum solve(const Polygon& P, Metric m, unsigned long prec, unsigned threads) 
     ~Remove() { std::remove(path.c_str()); }
   } remove{o.certificate_path};
   Optimum out{optimize(P, o), {}};
-  out.cert = certify::certify_file(o.certificate_path);
+  out.cert = certify::certify_file(o.certificate_path, threads);
   return out;
 }
 
