@@ -7,3 +7,7 @@ foreach(src ${GRASP_BENCH_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/bench)
   target_link_libraries(${name} PRIVATE grasp::grasp grasp::certify benchmark::benchmark)
 endforeach()
+# The benchmark polygons as files, for whole-process runs of the CLI.
+add_executable(star_polygon_file star_polygon_file.cpp)
+target_include_directories(star_polygon_file PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+target_link_libraries(star_polygon_file PRIVATE grasp::grasp)

@@ -65,7 +65,8 @@ TEST(Issue11ArcBounds, NeverBelowTheQualityOfAGraspInsideTheArcs) {
                                           std::tuple<const ArcGeometry&, double, double>{Fg, uf, q.mf.lower()}}) {
           const double below = value * (1 - 1e-9);  // floats: a relative margin far above their rounding
           EXPECT_GE(U, below);
-          EXPECT_GE(G.single_bound(e), below) << "n " << n << " seed " << seed;
+          EXPECT_GE(single_bound(G, e), below) << "n " << n << " seed " << seed;
+          EXPECT_FALSE(single_refutes(G, e, below));
           ArcNode a = s.node;
           ASSERT_TRUE(normalize(a, 4, 2));  // the grasp's own tuple is inside
           EXPECT_FALSE(ArcMasks(G, below).refutes(a)) << "n " << n << " seed " << seed;

@@ -1,5 +1,6 @@
 #include "cli.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -37,13 +38,27 @@ bool parse_options(const std::vector<std::string>& args, const std::string& usag
 
 void add_run_options(po::options_description& opts) {
   opts.add_options()("threads", po::value<unsigned>()->default_value(0), "worker threads (0: every core)")(
-      "quiet", "no progress line on stderr");
+      "quiet", "no progress line on stderr")(
+      "max-memory", po::value<unsigned long>()->default_value(0),
+      "address-space limit in MB (0: none); reaching it is an error with exit status 2");
 }
 
 unsigned threads_option(const po::variables_map& vm) {
+  if (const unsigned long mb = vm["max-memory"].as<unsigned long>()) {
+    if (mb < 64) throw InputError(ErrorCode::BadOption, "--max-memory must be at least 64 (MB)");
+    const rlim_t bytes = static_cast<rlim_t>(mb) << 20;
+    rlimit lim{bytes, bytes};
+    setrlimit(RLIMIT_AS, &lim);
+    memory_limit_mb() = mb;
+  }
   const unsigned t = vm["threads"].as<unsigned>();
   if (t > 256) throw InputError(ErrorCode::BadOption, "--threads must lie in 0..256");
   return t ? t : std::max(1u, std::thread::hardware_concurrency());
+}
+
+unsigned long& memory_limit_mb() {
+  static unsigned long mb = 0;
+  return mb;
 }
 
 bool progress_option(const po::variables_map& vm) { return !vm.count("quiet") && isatty(2); }

@@ -40,8 +40,11 @@ bool parse_options(const std::vector<std::string>& args, const std::string& usag
 // --threads N (default 0: every core; results never depend on it) and --quiet (no
 // progress line; without it a refreshing line goes to stderr when that is a terminal
 // and a run takes more than ~2 s).
+// --max-memory MB (default 0: none) sets an address-space limit; running out of
+// memory is then an error with exit status 2 naming the limit.
 void add_run_options(po::options_description& opts);
-unsigned threads_option(const po::variables_map& vm);  // 1..256
+unsigned threads_option(const po::variables_map& vm);  // 1..256; applies --max-memory
+unsigned long& memory_limit_mb();                      // the limit set (0: none)
 bool progress_option(const po::variables_map& vm);
 
 // Loads and validates a polygon; warnings go to stderr unless quiet.

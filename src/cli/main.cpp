@@ -3,6 +3,7 @@
 #include <cstring>
 #include <iostream>
 #include <new>
+#include <system_error>
 
 #include "cli.hpp"
 #include "grasp/error.hpp"
@@ -38,7 +39,20 @@ int main(int argc, char** argv) {
       std::cerr << "grasp " << name << ": error: " << e.what() << "\n";
       return 2;
     } catch (const std::bad_alloc&) {
-      std::cerr << "grasp " << name << ": error: out of memory\n";
+      if (cli::memory_limit_mb()) {
+        std::cerr << "grasp " << name << ": error: out of memory: the input needs more than --max-memory "
+                  << cli::memory_limit_mb() << " MB\n";
+        return 2;
+      }
+      std::cerr << "grasp " << name << ": internal error: out of memory\n";
+      return 3;
+    } catch (const std::system_error& e) {  // no memory left for a thread under --max-memory
+      if (cli::memory_limit_mb() && e.code() == std::errc::resource_unavailable_try_again) {
+        std::cerr << "grasp " << name << ": error: out of memory: the input needs more than --max-memory "
+                  << cli::memory_limit_mb() << " MB\n";
+        return 2;
+      }
+      std::cerr << "grasp " << name << ": internal error: " << e.what() << "\n";
       return 3;
     } catch (const std::exception& e) {
       std::cerr << "grasp " << name << ": internal error: " << e.what() << "\n";

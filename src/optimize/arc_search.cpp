@@ -70,7 +70,8 @@ std::vector<W3> direction_table() {
 namespace {
 
 // Facets of the hull of a few points: for every triple spanning a plane with every
-// point on one side, its outward unit normal and offset (h = n . p on the facet).
+// point on one side, visit(its outward unit normal, its offset h = n . p on the
+// facet), until visit returns false.
 // Fewer than 4 affinely independent points: no facet (the hull is flat, the origin
 // cannot be interior). Every facet of the hull is spanned by some triple of its
 // vertices, so the minimum over the facets found is the minimum over the hull's facets.
@@ -99,7 +100,7 @@ void hull_facets(const W3* p, int m, Visit&& visit) {
           for (double& x : N) x = -x;
           h = -h;
         }
-        visit(N, h);
+        if (!visit(N, h)) return;
       }
 }
 
@@ -120,21 +121,6 @@ ArcGeometry mw_geometry(const FastPolygon& F) {
   for (std::size_t e = 0; e < F.n; ++e) G.points[e] = {F.wrench(e, 0), F.wrench(e, 1)};
   G.dirs = direction_table();
   G.tau.assign(G.dirs.size(), 1.0);  // unit directions: the ball of radius level
-  G.single_bound = [pts = G.points](const std::array<std::size_t, 4>& e) {
-    W3 p[8];
-    int m = 0;
-    for (int j = 0; j < 4; ++j) {
-      if (j > 0 && e[j] == e[j - 1]) continue;
-      for (const W3& w : pts[e[j]]) p[m++] = w;
-    }
-    double best = kInf;
-    bool any = false;
-    hull_facets(p, m, [&](const W3&, double h) {
-      any = true;
-      best = std::min(best, h);
-    });
-    return any ? std::max(best, 0.0) : 0.0;
-  };
   return G;
 }
 
@@ -150,29 +136,49 @@ ArcGeometry mf_geometry(const FastPolygon& F) {
     G.tau[i] = t;
   }
   G.adversary = F.adversary;
-  G.single_bound = [pts = G.points, adv = F.adversary](const std::array<std::size_t, 4>& e) {
-    W3 p[8];
-    int m = 0;
-    for (int j = 0; j < 4; ++j) {
-      if (j > 0 && e[j] == e[j - 1]) continue;
-      for (const W3& w : pts[e[j]]) p[m++] = w;
-    }
-    // every -k w_v in the hull: k max_v (N . -w_v) <= h on every facet
-    double best = kInf;
-    bool any = false;
-    hull_facets(p, m, [&](const W3& N, double h) {
-      any = true;
-      if (!(h > 0)) {
-        best = 0;
-        return;
-      }
-      double t = -kInf;
-      for (const W3& q : adv) t = std::max(t, dot(N, q));
-      if (t > 0) best = std::min(best, h / t);
-    });
-    return any ? best : 0.0;
-  };
   return G;
+}
+
+double single_bound(const ArcGeometry& G, const std::array<std::size_t, 4>& edges) {
+  W3 p[32];
+  const int m = gather_points(G, edges, p);
+  double best = kInf;
+  bool any = false;
+  hull_facets(p, m, [&](const W3& N, double h) {
+    any = true;
+    if (G.adversary.empty()) {
+      best = std::min(best, std::max(h, 0.0));
+    } else if (!(h > 0)) {  // the origin is not inside
+      best = 0;
+    } else {  // every -k w_v in the hull: k max_v (N . -w_v) <= h
+      double t = -kInf;
+      for (const W3& q : G.adversary) t = std::max(t, dot(N, q));
+      if (t > 0) best = std::min(best, h / t);
+    }
+    return true;
+  });
+  return any ? best : 0.0;
+}
+
+bool single_refutes(const ArcGeometry& G, const std::array<std::size_t, 4>& edges, double level) {
+  W3 p[32];
+  const int m = gather_points(G, edges, p);
+  const double k = level * (1 - kHullMargin);
+  thread_local std::size_t hot = 0;  // the adversary that refuted last: tried first (speed only)
+  bool any = false, refuted = false;
+  hull_facets(p, m, [&](const W3& N, double h) {
+    any = true;
+    if (G.adversary.empty()) return !(refuted = h < k);
+    if (!(h > 0)) return !(refuted = true);
+    const std::size_t na = G.adversary.size(), start = hot < na ? hot : 0;
+    const double hk = h / k;
+    for (std::size_t v = start; v < na; ++v)
+      if (dot(N, G.adversary[v]) > hk) return hot = v, !(refuted = true);
+    for (std::size_t v = 0; v < start; ++v)
+      if (dot(N, G.adversary[v]) > hk) return hot = v, !(refuted = true);
+    return true;
+  });
+  return refuted || !any;
 }
 
 HullDirection hull_direction(const ArcGeometry& G, const std::array<std::size_t, 4>& edges, double k) {
@@ -183,12 +189,13 @@ HullDirection hull_direction(const ArcGeometry& G, const std::array<std::size_t,
   hull_facets(p, m, [&](const W3& N, double h) {
     if (G.adversary.empty()) {
       if (k - h > best * k) best = (k - h) / k, out = {true, N, -1};
-      return;
+      return true;
     }
     for (std::size_t v = 0; v < G.adversary.size(); ++v) {
       const double t = k * dot(N, G.adversary[v]);
       if (t - h > best * std::fabs(t)) best = (t - h) / std::fabs(t), out = {true, N, long(v)};
     }
+    return true;
   });
   return out;
 }
@@ -403,7 +410,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
           ++r.singles;
           const std::array<std::size_t, 4> e = edges_of(a);
           const double p = std::max(level, std::max(inherited, r.best) * (1 - o.tie));
-          if (G.single_bound(e) < p * (1 - kHullMargin)) {
+          if (single_refutes(G, e, p)) {
             ++r.hull_pruned;
             return;
           }

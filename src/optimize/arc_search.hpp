@@ -73,14 +73,17 @@ struct ArcGeometry {
   std::vector<W3> dirs;
   std::vector<double> tau;
   std::vector<W3> adversary;  // M_f: the scaled adversaries -w_v (v = 2j + e); empty for M_w
-  // The hull bound of a single assignment: an upper bound (float) on the quality of
-  // every grasp on these edges (for M_w the distance from the origin to the boundary
-  // of the hull of the fingers' wrench points; for M_f the largest k with every
-  // scaled adversary -k w_v inside that hull).
-  std::function<double(const std::array<std::size_t, 4>&)> single_bound;
 };
 ArcGeometry mw_geometry(const FastPolygon& F);
 ArcGeometry mf_geometry(const FastPolygon& F);
+
+// The hull bound of a single assignment: an upper bound (float) on the quality of
+// every grasp on these edges (M_w: the distance from the origin to the boundary of
+// the hull of the fingers' wrench points; M_f: the largest k with every scaled
+// adversary -k w_v inside that hull). single_refutes(e, level): bound < level, with
+// the first facet (and adversary) that shows it.
+double single_bound(const ArcGeometry& G, const std::array<std::size_t, 4>& edges);
+bool single_refutes(const ArcGeometry& G, const std::array<std::size_t, 4>& edges, double level);
 
 // The hull direction of a single assignment at level k (floats): the outward normal d
 // of a facet of the hull of its wrench points that refutes k (M_w: the facet nearest
@@ -128,6 +131,10 @@ struct LeafCounts {
   std::size_t refuted = 0;  // of which refuted at the prune level
   double primal = 0;        // the best quality of any grasp the leaf evaluated (a hint for the next level)
 };
+// Whether a leaf should still look for hints (grasp values near the level, for the next
+// round's level): not once its subtree has seen one within 1% of the level.
+inline bool want_hint(const LeafCounts& c, double level) { return c.primal < 0.99 * level; }
+
 // leaf(a, level, out, counts): append every pattern of `a` whose optimum is >= level
 // (optimised), refuting the others. Must be deterministic and thread-safe.
 using LeafFn = std::function<void(const Assignment&, double, std::vector<Finding>&, LeafCounts&)>;

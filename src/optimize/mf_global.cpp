@@ -106,7 +106,7 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
     const complex::AssignData<double> D = complex::build_double(M, A);
     for (int sigma : complex::search_patterns(A)) {
       // a hint for the next level: the box corners (optima often have fingers at vertices)
-      for (int m = 0; m < 16; ++m)
+      for (int m = 0; m < 16 && want_hint(c, level); ++m)
         c.primal = std::max(c.primal, complex::mf_value(D, sigma, {double(m & 1), double(m >> 1 & 1),
                                                                     double(m >> 2 & 1), double(m >> 3 & 1)}));
       complex::LevelTest t = complex::level_feasible(D, sigma, level, center);

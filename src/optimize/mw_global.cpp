@@ -62,7 +62,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
       // A hint for the search's next level: the best grasp seen, and the box corners
       // (optima often have fingers at vertices).
       c.primal = std::max(c.primal, res.lower);
-      for (int m = 0; m < 16; ++m)
+      for (int m = 0; m < 16 && want_hint(c, level); ++m)
         c.primal = std::max(c.primal, quality(p, Vec4{double(m & 1), double(m >> 1 & 1), double(m >> 2 & 1), double(m >> 3 & 1)}));
       if (res.pruned) {
         ++c.refuted;

@@ -486,7 +486,7 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
     for (int sigma : {1, -1}) {
       if (repeated && sigma < 0) continue;
       const Problem p = make_problem(F, a, sigma);
-      for (int m = 0; m < 16; ++m)
+      for (int m = 0; m < 16 && want_hint(c, level); ++m)
         c.primal = std::max(c.primal, quality(p, Vec4{double(m & 1), double(m >> 1 & 1), double(m >> 2 & 1), double(m >> 3 & 1)}));
       PaperSearch ps(p);
       ps.best = level;
