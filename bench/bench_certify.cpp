@@ -1,30 +1,28 @@
-// Certificates (issue 5): checking against optimizing, both metrics, on random star
-// polygons (bench/polygons.hpp, seed 1), one core.
-//   BM_Optimize{W,F}/n                 optimize(method global), no certificate
-//   BM_Optimize{W,F}WithCertificate/n  the same with OptimizeOptions::certificate
-//                                      (the proofs; not their JSON serialization)
-//   BM_Certify{W,F}/n                  certify_text on the certificate JSON
-// The certificate JSON is written by the library (grasp/result_json.hpp) once per
-// polygon and metric, before the first BM_Certify iteration. Counters of BM_Certify: proofs (pairs refuted by a listed
-// proof), cheap (pairs refuted by the cheap bounds), leaves, bytes (file size).
-//   ./build/bench/bench_certify [--benchmark_filter=Certify]
+// Certified optima at scale (issues 5 and 11): plain optimization, optimization with
+// a certificate, and checking it, both metrics, on random star polygons
+// (bench/polygons.hpp, seed 1), side by side in one run.
+//   BM_Optimize{W,F}/n/threads             optimize(method global), no certificate
+//   BM_Optimize{W,F}WithCertificate/n/t    the same, writing the certificate (format 2)
+//   BM_Certify{W,F}/n/threads              certify_file on that certificate
+// Counters: quality; nodes (arc nodes of the search); for certificates bytes (file
+// size), survivors, direction and proof records; for certify the nodes it traversed.
+//   ./build/bench/bench_certify [--benchmark_filter=...] [--benchmark_repetitions=3]
+// The certificates go to a temporary directory, removed at exit.
 #include <benchmark/benchmark.h>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <map>
-#include <sstream>
-#include <stdexcept>
-#include <string>
 #include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
 
 #include "grasp/certify.hpp"
 #include "grasp/optimize.hpp"
-#include "grasp/result_json.hpp"
 #include "polygons.hpp"
 
 namespace {
+
+namespace fs = std::filesystem;
 
 const grasp::Polygon& polygon(std::size_t n) {
   static std::map<std::size_t, grasp::Polygon> cache;
@@ -33,79 +31,78 @@ const grasp::Polygon& polygon(std::size_t n) {
   return it->second;
 }
 
+const fs::path& work_dir() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("grasp_bench_certify_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
 
-// The certificate of star_polygon(n, 1) under metric m, as the library writes it.
-const std::string& certificate(std::size_t n, char m) {
-  static std::map<std::pair<std::size_t, char>, std::string> cache;
-  const auto key = std::make_pair(n, m);
-  auto it = cache.find(key);
-  if (it != cache.end()) return it->second;
-  grasp::OptimizeOptions o;
-  o.metric = m == 'w' ? grasp::Metric::W : grasp::Metric::F;
-  o.certificate = true;
-  const grasp::Polygon& P = polygon(n);
-  const grasp::OptimizeResult r = grasp::optimize(P, o);
-  std::stringstream ss;
-  ss << grasp::certificate_json(P, r).dump(1) << "\n";
-  return cache.emplace(key, ss.str()).first->second;
+std::string cert_path(std::size_t n, grasp::Metric m) {
+  return (work_dir() / ("star" + std::to_string(n) + grasp::metric_name(m) + ".cert")).string();
 }
 
 void optimize(benchmark::State& state, grasp::Metric metric, bool cert) {
-  const grasp::Polygon& P = polygon(static_cast<std::size_t>(state.range(0)));
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const grasp::Polygon& P = polygon(n);
   grasp::OptimizeOptions o;
   o.metric = metric;
-  o.method = "global";
-  o.certificate = cert;
+  o.threads = static_cast<unsigned>(state.range(1));
+  if (cert) o.certificate_path = cert_path(n, metric);
   grasp::OptimizeResult r;
   for (auto _ : state) {
     r = grasp::optimize(P, o);
     benchmark::ClobberMemory();  // (no DoNotOptimize on doubles: see bench_mw.cpp)
   }
   state.counters["quality"] = r.value;
-  state.counters["assignments"] = static_cast<double>(r.assignments);
-  state.counters["pruned"] = static_cast<double>(r.pruned);
+  state.counters["nodes"] = static_cast<double>(r.nodes);
   if (cert) {
-    state.counters["proofs"] = static_cast<double>(r.certificates.size());
-    state.counters["epsilon"] = grasp::to_double(r.cert_epsilon);
+    state.counters["bytes"] = static_cast<double>(r.certificate.bytes);
+    state.counters["survivors"] = static_cast<double>(r.certificate.survivors);
+    state.counters["directions"] = static_cast<double>(r.certificate.direction_records);
+    state.counters["proofs"] = static_cast<double>(r.certificate.proof_records);
   }
 }
 
-void check(benchmark::State& state, char m) {
-  const std::string& text = certificate(static_cast<std::size_t>(state.range(0)), m);
+void check(benchmark::State& state, grasp::Metric metric) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const std::string path = cert_path(n, metric);
+  if (!fs::exists(path)) {  // written by the WithCertificate benchmark, or here
+    grasp::OptimizeOptions o;
+    o.metric = metric;
+    o.certificate_path = path;
+    grasp::optimize(polygon(n), o);
+  }
   grasp::certify::Result r;
   for (auto _ : state) {
-    r = grasp::certify::certify_text(text);
+    r = grasp::certify::certify_file(path, static_cast<unsigned>(state.range(1)));
     benchmark::ClobberMemory();
   }
   if (!r.certified) state.SkipWithError(("not certified: " + r.summary()).c_str());
-  state.counters["proofs"] = static_cast<double>(r.refuted_by_proof);
-  state.counters["cheap"] = static_cast<double>(r.refuted_by_cheap_bound);
-  state.counters["pairs"] = static_cast<double>(r.assignments_checked);
-  state.counters["leaves"] = static_cast<double>(r.leaves);
+  state.counters["nodes"] = static_cast<double>(r.nodes);
+  state.counters["survivors"] = static_cast<double>(r.assignments_checked);
   state.counters["fallbacks"] = static_cast<double>(r.interval_fallbacks);
-  state.counters["bytes"] = static_cast<double>(text.size());
+  state.counters["bytes"] = static_cast<double>(fs::file_size(path));
 }
 
 void BM_OptimizeW(benchmark::State& s) { optimize(s, grasp::Metric::W, false); }
 void BM_OptimizeWWithCertificate(benchmark::State& s) { optimize(s, grasp::Metric::W, true); }
-void BM_CertifyW(benchmark::State& s) { check(s, 'w'); }
+void BM_CertifyW(benchmark::State& s) { check(s, grasp::Metric::W); }
 void BM_OptimizeF(benchmark::State& s) { optimize(s, grasp::Metric::F, false); }
 void BM_OptimizeFWithCertificate(benchmark::State& s) { optimize(s, grasp::Metric::F, true); }
-void BM_CertifyF(benchmark::State& s) { check(s, 'f'); }
+void BM_CertifyF(benchmark::State& s) { check(s, grasp::Metric::F); }
 
-#define OPTS ->Unit(benchmark::kMillisecond)->UseRealTime()
-// Sizes whose benchmarks take more than about a minute in all are left out: M_w at
-// n = 100 (the certificate at n = 60 takes ~13 s of CPU, with 49 k proofs and a 51 MB
-// file; ~n^4 growth makes n = 100 several minutes), M_f at n = 60 and 100 (a
-// certificate at n = 30 takes ~6-8 s and grows about as n^4).
-#define W_SIZES ->Arg(6)->Arg(10)->Arg(20)->Arg(30)->Arg(60) OPTS
-#define F_SIZES ->Arg(6)->Arg(10)->Arg(20)->Arg(30) OPTS
-BENCHMARK(BM_OptimizeW) W_SIZES;
-BENCHMARK(BM_OptimizeWWithCertificate) W_SIZES;
-BENCHMARK(BM_CertifyW) W_SIZES;
-BENCHMARK(BM_OptimizeF) F_SIZES;
-BENCHMARK(BM_OptimizeFWithCertificate) F_SIZES;
-BENCHMARK(BM_CertifyF) F_SIZES;
+#define SIZES                                                                                                   \
+  ->ArgsProduct({{30, 60, 100, 200}, {1}})->Args({100, 2})->Args({200, 2})->Unit(benchmark::kMillisecond) \
+      ->UseRealTime()
+BENCHMARK(BM_OptimizeW) SIZES;
+BENCHMARK(BM_OptimizeWWithCertificate) SIZES;
+BENCHMARK(BM_CertifyW) SIZES;
+BENCHMARK(BM_OptimizeF) SIZES;
+BENCHMARK(BM_OptimizeFWithCertificate) SIZES;
+BENCHMARK(BM_CertifyF) SIZES;
 
 }  // namespace
 
@@ -114,5 +111,7 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  std::error_code ec;
+  fs::remove_all(work_dir(), ec);
   return 0;
 }

@@ -13,12 +13,11 @@ using namespace grasp;
 
 namespace {
 
-OptimizeResult run(const Polygon& P, const std::string& method, bool cert = false) {
+OptimizeResult run(const Polygon& P, const std::string& method) {
   OptimizeOptions o;
   o.metric = Metric::F;
   o.method = method;
   o.resolution = 50;
-  o.certificate = cert;
   return optimize(P, o);
 }
 
@@ -96,13 +95,7 @@ void BM_MfGlobalExact(benchmark::State& st) {
 }
 BENCHMARK(BM_MfGlobalExact)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-void BM_MfCertificate(benchmark::State& st) {
-  const Polygon& P = star(st.range(0));
-  OptimizeResult r;
-  for (auto _ : st) r = run(P, "global", true);
-  st.counters["proofs"] = static_cast<double>(r.certificates.size());
-}
-BENCHMARK(BM_MfCertificate)->Arg(10)->Arg(20)->Arg(30)->Iterations(1)->Unit(benchmark::kMillisecond);
+// (Certificates: bench_certify.cpp.)
 
 }  // namespace
 

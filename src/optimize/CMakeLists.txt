@@ -2,4 +2,6 @@
 file(GLOB GRASP_OPTIMIZE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(grasp_optimize STATIC ${GRASP_OPTIMIZE_SOURCES})
 target_include_directories(grasp_optimize PUBLIC ${GRASP_PUBLIC_INCLUDE} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(grasp_optimize PUBLIC grasp_kernel grasp_complex)
+# The certificate writer walks the checker's own traversal (certify::Frontier), so that
+# its records are exactly the ones the checker asks for.
+target_link_libraries(grasp_optimize PUBLIC grasp_kernel grasp_complex grasp_certify)
