@@ -8,16 +8,23 @@
 namespace grasp::certify {
 namespace {
 
-// d . w(e, t) - k (M_w, v < 0) or d . w(e, t) + k d . w_v (M_f), w = (N / L, M / (L rho)):
-// a direction record or table bit refutes edge e's end t when this is < 0.
+// Edge j's wrench at its end t: w = (N / L, M / (L rho)), M = m0 + t L^2.
+template <class T>
+std::array<T, 3> wrench(const Field<T>& F, std::size_t j, int t) {
+  const EdgeNums<T>& E = F.e[j];
+  const T M = t ? T(E.m0 + E.len2) : E.m0;
+  return {E.nx / E.L, E.ny / E.L, M / (E.L * F.rho)};
+}
+template <class T>
+T dot3(const std::array<T, 3>& d, const std::array<T, 3>& w) {
+  return d[0] * w[0] + d[1] * w[1] + d[2] * w[2];
+}
+// d . w(e, t) - k (M_w, v < 0) or d . w(e, t) + k d . w_v (M_f): a direction record or a
+// table bit refutes edge e's end t when this is < 0.
 template <class T>
 T excess(const Field<T>& F, const std::array<T, 3>& d, std::size_t e, int t, long v) {
-  auto dw = [&](std::size_t j, int end) {
-    const EdgeNums<T>& E = F.e[j];
-    const T M = end ? T(E.m0 + E.len2) : E.m0;
-    return (d[0] * E.nx + d[1] * E.ny + d[2] * M / F.rho) / E.L;
-  };
-  return v < 0 ? dw(e, t) - F.k : dw(e, t) + F.k * dw(std::size_t(v) / 2, int(v % 2));
+  const T x = dot3(d, wrench(F, e, t));
+  return v < 0 ? x - F.k : x + F.k * dot3(d, wrench(F, std::size_t(v) / 2, int(v % 2)));
 }
 
 }  // namespace
@@ -32,18 +39,20 @@ Frontier::Frontier(const Polygon& P, char metric, const Rational& k, const std::
   if (!invalid_.empty()) return;
   const Field<DI>& F = fs_->di;
   std::vector<std::uint64_t> base(n_ * words_, 0);
+  std::vector<std::array<DI, 3>> w(2 * n_);  // the end wrenches, u = 2j + t
+  for (std::size_t u = 0; u < 2 * n_; ++u) w[u] = wrench(F, u / 2, int(u % 2));
   for (std::size_t i = 0; i < table.size(); ++i) {
     const std::array<DI, 3> d{F.of(table[i][0]), F.of(table[i][1]), F.of(table[i][2])};
-    long v = -1;  // M_f: the adversary vertex with the largest lower bound of -d . w_v
+    DI thr = F.k;  // M_w: k; M_f: -k d . w_v for the v with the largest lower bound of -d . w_v
     if (!mw_) {
       double best = -kInf;
       for (std::size_t u = 0; u < 2 * n_; ++u) {
-        const DI x = excess(F, d, u / 2, int(u % 2), -1) + F.k;  // d . w_u
-        if (-x.hi > best) best = -x.hi, v = long(u);
+        const DI x = dot3(d, w[u]);
+        if (-x.hi > best) best = -x.hi, thr = -(F.k * x);
       }
     }
     for (std::size_t e = 0; e < n_; ++e)
-      if (!(lt0(excess(F, d, e, 0, v)) && lt0(excess(F, d, e, 1, v))))
+      if (!(lt0(dot3(d, w[2 * e]) - thr) && lt0(dot3(d, w[2 * e + 1]) - thr)))
         base[e * words_ + i / 64] |= std::uint64_t(1) << (i % 64);
   }
   full_.assign(words_, ~std::uint64_t(0));

@@ -165,6 +165,18 @@ std::array<FacetCross, 4> facet_crosses(const MfPolygon& M, const Assignment& A)
   return out;
 }
 
+std::array<Aff<Rational>, 4> facet_dets(const MfPolygon& M, const Assignment& A) {
+  std::array<AffVec<Rational>, 4> r;
+  for (int j = 0; j < 4; ++j) {
+    const std::size_t e = A.edges[j];
+    r[j] = {Aff<Rational>::constant(M.R[e][0]), Aff<Rational>::constant(M.R[e][1]),
+            Aff<Rational>::variable(j, M.len2[e], M.R[e][2])};
+  }
+  std::array<Aff<Rational>, 4> det;
+  for (int i = 0; i < 4; ++i) det[i] = dot(r[kOthers[i][0]], cross(r[kOthers[i][1]], r[kOthers[i][2]]));
+  return det;
+}
+
 std::vector<int> search_patterns(const Assignment& A) {
   for (int j = 0; j < 3; ++j)
     if (A.edges[j] == A.edges[j + 1]) return {+1};

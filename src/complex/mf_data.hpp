@@ -40,6 +40,8 @@ struct FacetCross {
   AffVec<Rational> ab, bc, ca;
 };
 std::array<FacetCross, 4> facet_crosses(const MfPolygon& M, const Assignment& A);
+// det'_i(s) alone (exact, no edge length involved): build_exact's det without its K.
+std::array<Aff<Rational>, 4> facet_dets(const MfPolygon& M, const Assignment& A);
 
 inline int facet_sign(int sigma, int i) { return (i % 2) ? -sigma : sigma; }
 

@@ -39,10 +39,12 @@ json proof_json(const ProofNode& n, bool mw) {
 
 // x rounded to `digits` decimals, as an exact rational and its decimal string.
 std::pair<Rational, std::string> decimal(double x, int digits) {
-  const double scaled = std::nearbyint(x * std::pow(10.0, digits));
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.0fe-%d", scaled, digits);
-  return {parse_rational(buf), buf};
+  const long long m = std::llround(x * std::pow(10.0, digits));
+  Integer den;
+  mpz_ui_pow_ui(den.get_mpz_t(), 10, static_cast<unsigned long>(digits));
+  Rational q{Integer(std::to_string(m)), den};
+  q.canonicalize();
+  return {q, std::to_string(m) + "e-" + std::to_string(digits)};
 }
 
 // A direction rounded to decimals; for M_w first lengthened by `grow` so that it stays

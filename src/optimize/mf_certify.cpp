@@ -55,8 +55,7 @@ struct Prover {
     }
     if (!have_cross) {
       X = complex::facet_crosses(M, A);
-      const auto Ed = complex::build_exact(M, A, false);
-      det = Ed.det;
+      det = complex::facet_dets(M, A);
       have_cross = true;
     }
     std::array<Interval, 4> Lf;
@@ -180,8 +179,15 @@ void mf_certificates(const Polygon& P, const complex::MfPolygon& M, const Optimi
     const complex::AssignData<double> D = complex::build_double(M, A);
     std::unique_ptr<complex::AssignData<Rational>> E;
     if (M.rational_normal) E = std::make_unique<complex::AssignData<Rational>>(complex::build_exact(M, A));
+    // the interval check's facet data, shared by both patterns
+    std::array<complex::FacetCross, 4> X;
+    std::array<complex::Aff<Rational>, 4> det;
+    if (!M.rational_normal) {
+      X = complex::facet_crosses(M, A);
+      det = complex::facet_dets(M, A);
+    }
     for (int pi = 0; pi < 2; ++pi) {
-      Prover pr{P, M, A, pi ? -1 : 1, k, kd, o.precision, D, E.get(), {}, {}, false, 0, 0};
+      Prover pr{P, M, A, pi ? -1 : 1, k, kd, o.precision, D, E.get(), X, det, !M.rational_normal, 0, 0};
       out[pi] = pr.prove({0, 0, 0, 0}, {1, 1, 1, 1}, 0);
       leaves += pr.leaves;
       splits += pr.splits;
