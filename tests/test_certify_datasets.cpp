@@ -51,7 +51,7 @@ TEST(CertifyDatasets, EveryOptimumOfBothMetricsCertifies) {
 
 TEST(CertifyDatasets, CheckerUsesOnlyKernelTypes) {
   const std::regex include("#include\\s*[<\"]([^>\"]+)[>\"]");
-  const std::vector<std::string> allowed = {"grasp/number.hpp", "grasp/interval.hpp", "grasp/polygon.hpp",
+  const std::vector<std::string> allowed = {"grasp/number.hpp", "grasp/interval.hpp", "grasp/double_interval.hpp", "grasp/polygon.hpp",
                                             "grasp/error.hpp",  "grasp/certify.hpp",  "certificate.hpp",
                                             "numeric.hpp",      "nlohmann/json.hpp",  "mpfr.h"};
   for (const auto& e : fs::recursive_directory_iterator(fs::path(GRASP_SOURCE_DIR) / "certify")) {

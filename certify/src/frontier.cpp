@@ -8,6 +8,20 @@
 namespace grasp::certify {
 namespace {
 
+// Bits of arc j's mask (m holds 4 masks of `words` words) that no other arc has;
+// popcnt where the CPU has it (dispatched at load time), generic code elsewhere.
+__attribute__((target_clones("popcnt", "default"))) std::size_t unique_bits(const std::uint64_t* m,
+                                                                            std::size_t words, int j) {
+  std::size_t unique = 0;
+  for (std::size_t w = 0; w < words; ++w) {
+    std::uint64_t others = 0;
+    for (int t = 0; t < 4; ++t)
+      if (t != j) others |= m[t * words + w];
+    unique += std::size_t(__builtin_popcountll(m[j * words + w] & ~others));
+  }
+  return unique;
+}
+
 // Edge j's wrench at its end t: w = (N / L, M / (L rho)), M = m0 + t L^2.
 template <class T>
 std::array<T, 3> wrench(const Field<T>& F, std::size_t j, int t) {
@@ -106,13 +120,7 @@ std::size_t Frontier::for_each_survivor(const std::function<bool(const Edges&)>&
     std::size_t best_unique = 0, best_width = 0;
     for (int j = 0; j < 4; ++j) {
       if (a.lo[j] == a.hi[j]) continue;
-      std::size_t unique = 0;
-      for (std::size_t w = 0; w < words_; ++w) {
-        std::uint64_t others = 0;
-        for (int t = 0; t < 4; ++t)
-          if (t != j) others |= m[t * words_ + w];
-        unique += std::size_t(__builtin_popcountll(m[j * words_ + w] & ~others));
-      }
+      const std::size_t unique = unique_bits(m.data(), words_, j);
       const std::size_t width = a.hi[j] - a.lo[j];
       if (best < 0 || unique > best_unique || (unique == best_unique && width > best_width))
         best = j, best_unique = unique, best_width = width;

@@ -162,6 +162,7 @@ void parse_record(const std::string& line, const std::string& where, Record* r) 
 }
 
 long parse_end(const std::string& line) {
+  if (line.find("\"end\"") == std::string::npos) return -1;  // a record: no key "end"
   const json j = json::parse(line, nullptr, false);
   if (!j.is_object() || j.size() != 1 || !j.contains("end") || !j["end"].is_number_unsigned()) return -1;
   return j["end"].get<long>();

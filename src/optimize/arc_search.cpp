@@ -248,7 +248,8 @@ bool ArcMasks::refutes(const ArcNode& a) const {
   return !m.full();
 }
 
-int ArcMasks::split_finger(const ArcNode& a) const {
+// popcnt where the CPU has it (dispatched at load time), the generic code elsewhere.
+__attribute__((target_clones("popcnt", "default"))) int ArcMasks::split_finger(const ArcNode& a) const {
   Mask q[4];
   for (int j = 0; j < k_; ++j) q[j] = range(a.lo[j], a.hi[j]);
   int best = -1;

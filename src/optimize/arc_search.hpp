@@ -45,7 +45,7 @@ inline bool is_single(const ArcNode& a, int k) {
 }
 
 // ---- direction masks -------------------------------------------------------------------
-constexpr int kMaskWords = 8;                  // 512 directions
+constexpr int kMaskWords = 32;                 // 2048 directions
 constexpr int kMaskBits = 64 * kMaskWords;
 struct Mask {
   std::array<std::uint64_t, kMaskWords> w{};

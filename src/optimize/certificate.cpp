@@ -19,6 +19,15 @@ using json = nlohmann::ordered_json;
 // Survivors handed to the threads at a time (records are written in order after each).
 constexpr std::size_t kChunk = 1024;
 
+// A rational as "Me-9" when 10^9 q is an integer (the short leaves), else "p/q".
+json compact_json(const Rational& q) {
+  static const Rational billion(1000000000);
+  if (q.get_den() == 1) return exact_json(q);
+  const Rational t = q * billion;
+  if (t.get_den() != 1) return exact_json(q);
+  return t.get_num().get_str() + "e-9";
+}
+
 json proof_json(const ProofNode& n, bool mw) {
   if (n.split_finger >= 0)
     return json{{"split", {{"finger", n.split_finger}, {"at", exact_json(n.split_at)}}},
@@ -27,13 +36,13 @@ json proof_json(const ProofNode& n, bool mw) {
   if (mw) {
     json mu = json::array(), v = json::array();
     for (int i = 0; i < 4; ++i) {
-      mu.push_back(exact_json(n.mu[i]));
-      v.push_back(json::array({exact_json(n.v[i][0]), exact_json(n.v[i][1]), exact_json(n.v[i][2])}));
+      mu.push_back(compact_json(n.mu[i]));
+      v.push_back(json::array({compact_json(n.v[i][0]), compact_json(n.v[i][1]), compact_json(n.v[i][2])}));
     }
     return json{{"mu", mu}, {"v", v}};
   }
   json lam = json::array();
-  for (const auto& w : n.lambda) lam.push_back(json{{"facet", w.facet}, {"vertex", w.vertex}, {"weight", exact_json(w.weight)}});
+  for (const auto& w : n.lambda) lam.push_back(json{{"facet", w.facet}, {"vertex", w.vertex}, {"weight", compact_json(w.weight)}});
   return json{{"lambda", lam}};
 }
 

@@ -1,6 +1,7 @@
 #include "optimize/mw_certificate.hpp"
 
 #include <atomic>
+#include <type_traits>
 #include <sstream>
 
 #include "grasp/output.hpp"
@@ -28,15 +29,6 @@ Rational simplest_in(const Rational& a, const Rational& b, int depth = 0) {
   if (fl + 1 <= b || depth > 200) return fl + 1;
   Rational inner = simplest_in(1 / (b - fl), 1 / (a - fl), depth + 1);
   return fl + 1 / inner;
-}
-
-// x rounded to a multiple of 2^-60 (|x| <= 2).
-Rational dyadic60(double x) {
-  const double y = std::ldexp(x, 60);
-  Rational q(Integer(static_cast<long>(std::llround(y))), Integer(1));
-  q /= Rational(Integer(1) << 60);
-  q.canonicalize();
-  return q;
 }
 
 }  // namespace
@@ -149,77 +141,132 @@ const Grasp& better_grasp(const Polygon& P, const Grasp& a, const Grasp& b, unsi
   return mw_better(mw_value(P, b, prec), mw_value(P, a, prec)) ? b : a;
 }
 
-LeafChecker::LeafChecker(const Polygon& P, const Assignment& a, int sigma, unsigned long prec)
-    : prec_(prec), rho_(P.rho(prec)) {
-  std::array<Rational, 4> nx, ny, m0, l2;
-  std::array<Interval, 4> L;
-  std::array<double, 4> Ld;
-  for (int j = 0; j < 4; ++j) {
-    const Edge& e = P.edge(a.edges[j]);
-    nx[j] = e.nx;
-    ny[j] = e.ny;
-    m0[j] = e.m0;
-    l2[j] = e.len2;
-    L[j] = P.length(a.edges[j], prec);
-    Ld[j] = e.L;
+LeafEdges::LeafEdges(const Polygon& P) {
+  e.reserve(P.size());
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Edge& d = P.edge(i);
+    const Interval L = P.length(i, 64);
+    e.push_back({make_di(d.nx), make_di(d.ny), make_di(d.m0), make_di(d.len2), DI{L.lower(), L.upper()}});
   }
-  const Interval zero(0L, prec);
+  const Interval r = P.rho(64);
+  rho = {r.lower(), r.upper()};
+}
+
+// The MPFI facet algebra: the same formulas as the DI one, from exact rationals.
+struct LeafChecker::Mp {
+  Interval rho;
+  std::array<std::array<Rational, 5>, 4> det;
+  std::array<std::array<std::array<Interval, 5>, 3>, 4> K;
+};
+
+namespace {
+
+// The facet algebra of MATH.md §3-4 for one assignment over T (DI or Interval):
+// det'_i(s) = det(r_A, r_B, r_C) with third column m0 + s L^2, the coefficient of s_j
+// being L_j^2 times the cofactor; K_i = L_C r_A x r_B + L_A r_B x r_C + L_B r_C x r_A,
+// each cross product affine in s: (x, y, z) of r_P x r_Q with M = m0 + s L^2.
+// Num: the polygon data's arithmetic (DI, or exact Rational for the MPFI path, whose
+// products are converted by conv).
+template <class T, class Num, class Conv>
+void facet_algebra(const std::array<Num, 4>& nx, const std::array<Num, 4>& ny, const std::array<Num, 4>& m0,
+                   const std::array<Num, 4>& l2, const std::array<T, 4>& L, int sigma,
+                   std::array<std::array<Num, 5>, 4>& det, std::array<std::array<std::array<T, 5>, 3>, 4>& K,
+                   const T& zero, const Num& nzero, Conv conv) {
   for (int i = 0; i < 4; ++i) {
     const int A = kOthers[i][0], B = kOthers[i][1], C = kOthers[i][2];
-    const int sg = ((i % 2) ? -1 : 1) * sigma;
-    // det'_i(s) = det(r_A, r_B, r_C) with third column m0 + s L^2; the coefficient
-    // of s_j is L_j^2 times the cofactor of that entry.
-    auto det3q = [](const Rational& a1, const Rational& a2, const Rational& a3, const Rational& b1,
-                    const Rational& b2, const Rational& b3, const Rational& c1, const Rational& c2,
-                    const Rational& c3) -> Rational {
-      return a1 * (b2 * c3 - b3 * c2) - a2 * (b1 * c3 - b3 * c1) + a3 * (b1 * c2 - b2 * c1);
-    };
-    std::array<Rational, 5> d;
-    for (auto& x : d) x = 0;
-    d[0] = det3q(nx[A], ny[A], m0[A], nx[B], ny[B], m0[B], nx[C], ny[C], m0[C]);
+    const bool neg = ((i % 2) ? -1 : 1) * sigma < 0;
+    std::array<Num, 5> d;
+    for (auto& x : d) x = nzero;
+    d[0] = nx[A] * (ny[B] * m0[C] - m0[B] * ny[C]) - ny[A] * (nx[B] * m0[C] - m0[B] * nx[C]) +
+           m0[A] * (nx[B] * ny[C] - ny[B] * nx[C]);
     d[1 + A] = l2[A] * (nx[B] * ny[C] - ny[B] * nx[C]);
-    d[1 + B] = -l2[B] * (nx[A] * ny[C] - ny[A] * nx[C]);
+    d[1 + B] = -(l2[B] * (nx[A] * ny[C] - ny[A] * nx[C]));
     d[1 + C] = l2[C] * (nx[A] * ny[B] - ny[A] * nx[B]);
-    for (auto& x : d) x *= sg;
-    det_[i] = d;
-    // K_i = L_C r_A x r_B + L_A r_B x r_C + L_B r_C x r_A; each cross product is
-    // affine in s: (x, y, z) of r_P x r_Q with M = m0 + s L^2.
-    for (int c = 0; c < 3; ++c)
-      for (int t = 0; t < 5; ++t) K_[i][c][t] = zero;
-    auto add_cross = [&](int Pp, int Qq, const Interval& Lw) {
-      std::array<std::array<Rational, 5>, 3> cr;
+    if (neg)
+      for (auto& x : d) x = -x;
+    det[i] = d;
+    for (auto& comp : K[i])
+      for (auto& x : comp) x = zero;
+    auto add_cross = [&](int p, int q, const T& w) {
+      std::array<std::array<Num, 5>, 3> cr;
       for (auto& row : cr)
-        for (auto& x : row) x = 0;
-      // x = Ny_P M_Q - M_P Ny_Q ; y = M_P Nx_Q - Nx_P M_Q ; z = Nx_P Ny_Q - Ny_P Nx_Q
-      cr[0][0] = ny[Pp] * m0[Qq] - m0[Pp] * ny[Qq];
-      cr[0][1 + Qq] += ny[Pp] * l2[Qq];
-      cr[0][1 + Pp] -= l2[Pp] * ny[Qq];
-      cr[1][0] = m0[Pp] * nx[Qq] - nx[Pp] * m0[Qq];
-      cr[1][1 + Pp] += l2[Pp] * nx[Qq];
-      cr[1][1 + Qq] -= nx[Pp] * l2[Qq];
-      cr[2][0] = nx[Pp] * ny[Qq] - ny[Pp] * nx[Qq];
+        for (auto& x : row) x = nzero;
+      cr[0][0] = ny[p] * m0[q] - m0[p] * ny[q];
+      cr[0][1 + q] = ny[p] * l2[q];
+      cr[0][1 + p] = -(l2[p] * ny[q]);
+      cr[1][0] = m0[p] * nx[q] - nx[p] * m0[q];
+      cr[1][1 + p] = l2[p] * nx[q];
+      cr[1][1 + q] = -(nx[p] * l2[q]);
+      cr[2][0] = nx[p] * ny[q] - ny[p] * nx[q];
       for (int c = 0; c < 3; ++c)
-        for (int t = 0; t < 5; ++t)
-          if (cr[c][t] != 0) K_[i][c][t] += Lw * Interval(cr[c][t], prec);
+        for (int t = 0; t < 5; ++t) {
+          if constexpr (std::is_same_v<Num, Rational>)
+            if (sgn(cr[c][t]) == 0) continue;  // most entries: skip the conversion
+          K[i][c][t] = K[i][c][t] + w * conv(cr[c][t]);
+        }
     };
     add_cross(A, B, L[C]);
     add_cross(B, C, L[A]);
     add_cross(C, A, L[B]);
-    facet_scale_[i] = P.rho_double() * Ld[A] * Ld[B] * Ld[C];
   }
 }
 
-Interval LeafChecker::leaf_max(const ProofNode& leaf, const std::array<Rational, 4>& lo,
-                               const std::array<Rational, 4>& hi, const Interval& k) const {
+DI di_of(const Interval& x) { return {x.lower(), x.upper()}; }
+
+}  // namespace
+
+LeafChecker::LeafChecker(const Polygon& P, const LeafEdges& E, const Assignment& a, int sigma, unsigned long prec)
+    : P_(P), a_(a), sigma_(sigma), prec_(prec), rho_(E.rho) {
+  std::array<DI, 4> nx, ny, m0, l2, L;
+  for (int j = 0; j < 4; ++j) {
+    const LeafEdges::E& e = E.e[a.edges[j]];
+    nx[j] = e.nx;
+    ny[j] = e.ny;
+    m0[j] = e.m0;
+    l2[j] = e.l2;
+    L[j] = e.L;
+  }
+  facet_algebra<DI, DI>(nx, ny, m0, l2, L, sigma, det_, K_, DI{}, DI{}, [](const DI& x) { return x; });
+  for (int i = 0; i < 4; ++i) {
+    const int A = kOthers[i][0], B = kOthers[i][1], C = kOthers[i][2];
+    facet_scale_[i] = P.rho_double() * P.edge(a.edges[A]).L * P.edge(a.edges[B]).L * P.edge(a.edges[C]).L;
+  }
+}
+
+LeafChecker::~LeafChecker() = default;
+
+const LeafChecker::Mp& LeafChecker::mp() const {
+  if (mp_) return *mp_;
+  auto m = std::make_unique<Mp>();
+  m->rho = P_.rho(prec_);
+  std::array<Rational, 4> nx, ny, m0, l2;
+  std::array<Interval, 4> L;
+  for (int j = 0; j < 4; ++j) {
+    const Edge& e = P_.edge(a_.edges[j]);
+    nx[j] = e.nx;
+    ny[j] = e.ny;
+    m0[j] = e.m0;
+    l2[j] = e.len2;
+    L[j] = P_.length(a_.edges[j], prec_);
+  }
+  facet_algebra<Interval, Rational>(nx, ny, m0, l2, L, sigma_, m->det, m->K, Interval(0L, prec_), Rational(0),
+                                    [&](const Rational& q) { return Interval(q, prec_); });
+  mp_ = std::move(m);
+  return *mp_;
+}
+
+Interval LeafChecker::leaf_max_mp(const ProofNode& leaf, const std::array<Rational, 4>& lo,
+                                  const std::array<Rational, 4>& hi, const Interval& k) const {
+  const Mp& M = mp();
   std::array<Interval, 5> coef;
   for (auto& c : coef) c = Interval(0L, prec_);
   for (int i = 0; i < 4; ++i) {
     if (leaf.mu[i] == 0) continue;
     const Interval mu(leaf.mu[i], prec_);
     const Interval vx(leaf.v[i][0], prec_), vy(leaf.v[i][1], prec_), vz(leaf.v[i][2], prec_);
-    const Interval rvz = rho_ * vz;
+    const Interval rvz = M.rho * vz;
     for (int t = 0; t < 5; ++t) {
-      Interval term = Interval(det_[i][t], prec_) - k * (vx * K_[i][0][t] + vy * K_[i][1][t] + rvz * K_[i][2][t]);
+      Interval term = Interval(M.det[i][t], prec_) - k * (vx * M.K[i][0][t] + vy * M.K[i][1][t] + rvz * M.K[i][2][t]);
       coef[t] += mu * term;
     }
   }
@@ -228,25 +275,56 @@ Interval LeafChecker::leaf_max(const ProofNode& leaf, const std::array<Rational,
   return m;
 }
 
+bool LeafChecker::refutes(const ProofNode& leaf, const std::array<Rational, 4>& lo,
+                          const std::array<Rational, 4>& hi, const Interval& k, double threshold) const {
+  // g(s) = sum_i mu_i (sgn_i det'_i(s) - k v_i . (K_x, K_y, rho K_z)(s)), affine in s.
+  const DI kd = di_of(k);
+  std::array<DI, 5> coef{};
+  for (int i = 0; i < 4; ++i) {
+    if (leaf.mu[i] == 0) continue;
+    const DI mu = make_di(leaf.mu[i]);
+    const DI vx = make_di(leaf.v[i][0]), vy = make_di(leaf.v[i][1]), rvz = rho_ * make_di(leaf.v[i][2]);
+    for (int t = 0; t < 5; ++t)
+      coef[t] = coef[t] + mu * (det_[i][t] - kd * (vx * K_[i][0][t] + vy * K_[i][1][t] + rvz * K_[i][2][t]));
+  }
+  DI m = coef[0];
+  for (int j = 0; j < 4; ++j) m = m + max(coef[1 + j] * make_di(lo[j]), coef[1 + j] * make_di(hi[j]));
+  if (m.hi < -threshold) return true;
+  if (m.lo >= -threshold) return false;  // the MPFI value lies in m too
+  return leaf_max_mp(leaf, lo, hi, k).upper() < -threshold;
+}
+
 double LeafChecker::scale(const ProofNode& leaf, double k) const {
+  auto mid = [](const DI& x) { return 0.5 * (x.lo + x.hi); };
   double sum = 0;
   for (int i = 0; i < 4; ++i) {
     const double mu = to_double(leaf.mu[i]);
     if (mu == 0) continue;
-    double d = std::fabs(to_double(det_[i][0]));
+    double d = std::fabs(mid(det_[i][0]));
     double kk[3];
-    for (int c = 0; c < 3; ++c) kk[c] = K_[i][c][0].mid();
+    for (int c = 0; c < 3; ++c) kk[c] = mid(K_[i][c][0]);
     for (int t = 1; t < 5; ++t) {
-      d += 0.5 * std::fabs(to_double(det_[i][t]));
-      for (int c = 0; c < 3; ++c) kk[c] += 0.5 * K_[i][c][t].mid();
+      d += 0.5 * std::fabs(mid(det_[i][t]));
+      for (int c = 0; c < 3; ++c) kk[c] += 0.5 * mid(K_[i][c][t]);
     }
-    const double r = rho_.mid();
+    const double r = mid(rho_);
     sum += mu * (d + k * std::sqrt(kk[0] * kk[0] + kk[1] * kk[1] + r * r * kk[2] * kk[2]));
   }
   return sum;
 }
 
-ProofNode LeafChecker::make_leaf(const Dual& d) const {
+ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
+  // coarse: 9 decimals (short certificate lines; enough away from the optimum);
+  // else multiples of 2^-60. v_i is rounded toward zero after scaling it to length
+  // <= 1, then shrunk until v_i . v_i <= 1 holds exactly.
+  const double unit = coarse ? 1e9 : 0x1p60;
+  auto round = [&](double x, bool toward_zero) {
+    const double y = x * unit;
+    const Integer m(toward_zero ? std::trunc(y) : std::nearbyint(y));
+    Rational q(m, coarse ? Integer(1000000000) : Integer(Integer(1) << 60));
+    q.canonicalize();
+    return q;
+  };
   ProofNode n;
   double mu[4], mx = 0;
   for (int i = 0; i < 4; ++i) {
@@ -254,13 +332,16 @@ ProofNode LeafChecker::make_leaf(const Dual& d) const {
     mx = std::max(mx, mu[i]);
   }
   for (int i = 0; i < 4; ++i) {
-    n.mu[i] = mx > 0 ? dyadic60(mu[i] / mx) : Rational(0);
+    n.mu[i] = mx > 0 ? round(mu[i] / mx, false) : Rational(0);
     if (n.mu[i] < 0) n.mu[i] = 0;
+    const double len = std::sqrt(d.v[i][0] * d.v[i][0] + d.v[i][1] * d.v[i][1] + d.v[i][2] * d.v[i][2]);
+    double f = len > 1 ? 1 / len : 1.0;
     std::array<Rational, 3> v;
-    for (int c = 0; c < 3; ++c) v[c] = dyadic60(d.v[i][c]);
-    const Rational shrink(Integer((Integer(1) << 52) - 1), Integer(Integer(1) << 52));
-    for (int it = 0; it < 64 && v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 1; ++it)
-      for (auto& x : v) x *= shrink;
+    for (int it = 0; it < 8; ++it, f *= 1 - 4 / unit) {
+      for (int c = 0; c < 3; ++c) v[c] = round(d.v[i][c] * f, true);
+      if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] <= 1) break;
+    }
+    if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 1) v = {Rational(0), Rational(0), Rational(0)};  // still valid
     n.v[i] = v;
   }
   return n;
@@ -308,11 +389,13 @@ struct Prover {
         return nullptr;
       }
       if (!r.pruned) continue;
-      auto leaf = std::make_shared<ProofNode>(chk.make_leaf(r.dual));
-      const Interval m = chk.leaf_max(*leaf, lo, hi, K);
-      if (m.upper() < -margin * chk.scale(*leaf, Kd)) {
-        ++st.leaves;
-        return leaf;
+      // the short leaf first, the 2^-60 one where it is not enough
+      for (const bool coarse : {true, false}) {
+        auto leaf = std::make_shared<ProofNode>(chk.make_leaf(r.dual, coarse));
+        if (chk.refutes(*leaf, lo, hi, K, margin * chk.scale(*leaf, Kd))) {
+          ++st.leaves;
+          return leaf;
+        }
       }
     }
     if (poly) {
@@ -332,8 +415,7 @@ struct Prover {
             return nullptr;
           }
           auto leaf = std::make_shared<ProofNode>(kkt_leaf(*poly, k, 240));
-          const Interval m = chk.leaf_max(*leaf, lo, hi, K);
-          if (m.upper() < -margin * chk.scale(*leaf, Kd)) {
+          if (chk.refutes(*leaf, lo, hi, K, margin * chk.scale(*leaf, Kd))) {
             ++st.leaves;
             ++st.precise;
             return leaf;
@@ -406,6 +488,7 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
   const double requested = o.gap > 0 ? o.gap : (fin.exact ? std::ldexp(1.0, -100) : kDefaultGap);
   const Rational hi = r.quality.mw.upper_rational(), lo = r.quality.mw.lower_rational();
   const ArcGeometry G = mw_geometry(F);
+  const LeafEdges E(poly);
   std::string failure;
   std::vector<double> levels{requested};
   if (requested < kDefaultGap) levels.push_back(kDefaultGap);
@@ -426,7 +509,7 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
         const int sigma = pi ? -1 : 1;
         ProveStats st;
         Vec4 b{-1, -1, -1, -1};
-        out[pi] = prove(make_problem(F, a, sigma), LeafChecker(poly, a, sigma, prec), K, Kd, 10, st, &b,
+        out[pi] = prove(make_problem(F, a, sigma), LeafChecker(poly, E, a, sigma, prec), K, Kd, 10, st, &b,
                         tight ? &poly : nullptr, margin);
         leaves += st.leaves;
         precise += st.precise;

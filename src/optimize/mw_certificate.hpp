@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "grasp/double_interval.hpp"
 #include "grasp/optimize.hpp"
 #include "optimize/mw_problem.hpp"
 #include "optimize/proof.hpp"
@@ -23,26 +24,51 @@ Grasp rational_grasp(const Polygon& P, const Assignment& a, const Vec4& s, unsig
 // The better of two grasps by exact M_w (the kernel decides); `a` on ties.
 const Grasp& better_grasp(const Polygon& P, const Grasp& a, const Grasp& b, unsigned long prec);
 
-// Exact data of one assignment and pattern for leaf checks.
+// The polygon's edge data as double intervals, built once per certificate: the
+// leaf checks' cheap filter (grasp/double_interval.hpp).
+struct LeafEdges {
+  struct E {
+    DI nx, ny, m0, l2, L;
+  };
+  explicit LeafEdges(const Polygon& P);
+  std::vector<E> e;
+  DI rho;
+};
+
+// Data of one assignment and pattern for leaf checks: the facet algebra in double
+// intervals, and (built on first need, by the one thread using the checker) in MPFI
+// from the exact rationals.
 class LeafChecker {
  public:
-  LeafChecker(const Polygon& P, const Assignment& a, int sigma, unsigned long prec);
-  // Upper bound (rounded up) of max over the box of the leaf function g(s) at level k.
-  Interval leaf_max(const ProofNode& leaf, const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi,
-                    const Interval& k) const;
+  LeafChecker(const Polygon& P, const LeafEdges& E, const Assignment& a, int sigma, unsigned long prec);
+  ~LeafChecker();
+  // Is the maximum over the box of the leaf function g(s) at level k below
+  // -threshold? Decided in double intervals when they can, else in MPFI at
+  // precision() bits; "false" means not proved.
+  bool refutes(const ProofNode& leaf, const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi,
+               const Interval& k, double threshold) const;
   // A rough positive scale of the terms of g (a double), for relative margins.
   double scale(const ProofNode& leaf, double k) const;
   // Converts float multipliers in wrench space (mw_problem.hpp) to a leaf: mu_i is
-  // lambda_i / (rho L_a L_b L_c), v_i rounded to rationals with v_i . v_i <= 1 exactly.
-  ProofNode make_leaf(const Dual& d) const;
+  // lambda_i / (rho L_a L_b L_c), v_i rounded to rationals with v_i . v_i <= 1 exactly;
+  // coarse: to 9 decimals (short), else to multiples of 2^-60.
+  ProofNode make_leaf(const Dual& d, bool coarse = false) const;
   unsigned long precision() const { return prec_; }
 
  private:
+  struct Mp;  // the MPFI facet algebra
+  const Mp& mp() const;
+  Interval leaf_max_mp(const ProofNode& leaf, const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi,
+                       const Interval& k) const;
+  const Polygon& P_;
+  Assignment a_;
+  int sigma_;
   unsigned long prec_;
-  Interval rho_;
-  std::array<std::array<Rational, 5>, 4> det_;               // sgn_i det'_i(s): constant, then d/ds_j
-  std::array<std::array<std::array<Interval, 5>, 3>, 4> K_;  // K_i(s) components, same layout
-  std::array<double, 4> facet_scale_;                        // rho L_a L_b L_c (double)
+  DI rho_;
+  std::array<std::array<DI, 5>, 4> det_;               // sgn_i det'_i(s): constant, then d/ds_j
+  std::array<std::array<std::array<DI, 5>, 3>, 4> K_;  // K_i(s) components, same layout
+  std::array<double, 4> facet_scale_;                  // rho L_a L_b L_c (double)
+  mutable std::unique_ptr<Mp> mp_;
 };
 
 struct ProveStats {

@@ -1,0 +1,80 @@
+// Double intervals: [lo, hi] in IEEE binary64, widened by one ulp after every
+// rounded operation, so they enclose the exact result in any rounding mode (no
+// contraction: the project compiles without -ffast-math / -ffp-contract=fast).
+// The cheap filter in front of MPFI: the checker (certify/) and the certificate
+// writer (src/optimize) use it; a decision it cannot make falls back to MPFI or GMP.
+#pragma once
+
+#include <mpfr.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+#include "grasp/number.hpp"
+
+namespace grasp {
+
+struct DI {
+  double lo = 0, hi = 0;
+};
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// The next double above x, as std::nextafter(x, +inf) but inlined (x not NaN).
+inline double up(double x) {
+  if (x == kInf) return x;
+  if (x == 0) return std::numeric_limits<double>::denorm_min();
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  b = x > 0 ? b + 1 : b - 1;  // the magnitude grows for x > 0, shrinks for x < 0
+  std::memcpy(&x, &b, sizeof b);
+  return x;
+}
+inline double dn(double x) { return -up(-x); }
+inline DI make_di(const Rational& q) {  // exact outward bounds through MPFR
+  mpfr_t f;
+  mpfr_init2(f, 53);
+  mpfr_set_q(f, q.get_mpq_t(), MPFR_RNDD);
+  double lo = mpfr_get_d(f, MPFR_RNDD);
+  mpfr_set_q(f, q.get_mpq_t(), MPFR_RNDU);
+  double hi = mpfr_get_d(f, MPFR_RNDU);
+  mpfr_clear(f);
+  return {lo, hi};
+}
+// Endpoints satisfy lo < +inf and hi > -inf, so sums never form inf - inf.
+inline DI operator+(DI a, DI b) { return {dn(a.lo + b.lo), up(a.hi + b.hi)}; }
+inline DI operator-(DI a, DI b) { return {dn(a.lo - b.hi), up(a.hi - b.lo)}; }
+inline DI operator-(DI a) { return {-a.hi, -a.lo}; }
+inline DI operator*(DI a, DI b) {
+  const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+  double lo = p[0], hi = p[0];
+  for (double x : p) {
+    if (std::isnan(x)) return {-kInf, kInf};  // 0 * inf
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  return {dn(lo), up(hi)};
+}
+inline DI operator/(DI a, DI b) {  // only positive divisors occur (edge lengths)
+  if (!(b.lo > 0)) return {-kInf, kInf};
+  const double p[4] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
+  double lo = p[0], hi = p[0];
+  for (double x : p) {
+    if (std::isnan(x)) return {-kInf, kInf};
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  return {dn(lo), up(hi)};
+}
+inline DI sqrt(DI a) { return {dn(std::sqrt(std::max(a.lo, 0.0))), up(std::sqrt(a.hi))}; }
+inline DI max(DI a, DI b) { return {std::max(a.lo, b.lo), std::max(a.hi, b.hi)}; }
+inline DI min(DI a, DI b) { return {std::min(a.lo, b.lo), std::min(a.hi, b.hi)}; }
+
+// certain signs (false when undecided)
+inline bool lt0(const DI& x) { return x.hi < 0; }
+inline bool le0(const DI& x) { return x.hi <= 0; }
+inline bool gt0(const DI& x) { return x.lo > 0; }
+inline bool ge0(const DI& x) { return x.lo >= 0; }
+
+}  // namespace grasp
