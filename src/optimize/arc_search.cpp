@@ -57,15 +57,18 @@ bool normalize(ArcNode& a, int k, int max_per_edge) {
   return true;
 }
 
-std::vector<W3> direction_table() {
-  std::vector<W3> d(kMaskBits);
+std::vector<W3> direction_table(std::size_t count) {
+  count = std::min<std::size_t>(count, kMaskBits);
+  std::vector<W3> d(count);
   const double golden = M_PI * (3 - std::sqrt(5.0));
-  for (int i = 0; i < kMaskBits; ++i) {
-    const double z = 1 - 2 * (i + 0.5) / kMaskBits, r = std::sqrt(1 - z * z), phi = i * golden;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double z = 1 - 2 * (i + 0.5) / count, r = std::sqrt(1 - z * z), phi = i * golden;
     d[i] = {r * std::cos(phi), r * std::sin(phi), z};
   }
   return d;
 }
+
+std::size_t direction_count(std::size_t n) { return n <= 64 ? 512 : n <= 128 ? 1024 : 2048; }
 
 namespace {
 
@@ -119,7 +122,7 @@ ArcGeometry mw_geometry(const FastPolygon& F) {
   ArcGeometry G;
   G.points.resize(F.n);
   for (std::size_t e = 0; e < F.n; ++e) G.points[e] = {F.wrench(e, 0), F.wrench(e, 1)};
-  G.dirs = direction_table();
+  G.dirs = direction_table(direction_count(F.n));
   G.tau.assign(G.dirs.size(), 1.0);  // unit directions: the ball of radius level
   return G;
 }
@@ -128,7 +131,7 @@ ArcGeometry mf_geometry(const FastPolygon& F) {
   ArcGeometry G;
   G.points.resize(F.n);
   for (std::size_t e = 0; e < F.n; ++e) G.points[e] = {F.wrench(e, 0), F.wrench(e, 1)};
-  G.dirs = direction_table();
+  G.dirs = direction_table(direction_count(F.n));
   G.tau.resize(G.dirs.size());
   for (std::size_t i = 0; i < G.dirs.size(); ++i) {
     double t = -kInf;
@@ -214,7 +217,9 @@ double union_bound(const ArcGeometry& G) {
 
 ArcMasks::ArcMasks(const ArcGeometry& G, double level) : k_(G.k) {
   const std::size_t n = G.points.size();
-  std::vector<Mask> base(n);
+  Mask unused;  // bits past the table: never a refutation
+  for (std::size_t i = G.dirs.size(); i < std::size_t(kMaskBits); ++i) unused.w[i / 64] |= std::uint64_t(1) << (i % 64);
+  std::vector<Mask> base(n, unused);
   for (std::size_t e = 0; e < n; ++e)
     for (std::size_t i = 0; i < G.dirs.size(); ++i) {
       bool reach = !(G.tau[i] > 0);

@@ -60,8 +60,12 @@ struct Mask {
   }
 };
 
-// kMaskBits directions spread evenly over the unit sphere (a Fibonacci lattice).
-std::vector<W3> direction_table();
+// `count` (<= kMaskBits) directions spread evenly over the unit sphere (a Fibonacci
+// lattice). direction_count(n): the table size the searches use for an n-gon: more
+// directions refute more arc tuples (fewer certificate records) but cost a fixed
+// n * count to set up (and count lines of the certificate header).
+std::vector<W3> direction_table(std::size_t count = kMaskBits);
+std::size_t direction_count(std::size_t n);
 
 // The metric's wrench data for the arc bounds: per edge its wrench points (the
 // segment end points; more for frictional contacts), and per direction of the table
