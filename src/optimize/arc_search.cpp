@@ -58,7 +58,6 @@ bool normalize(ArcNode& a, int k, int max_per_edge) {
 }
 
 std::vector<W3> direction_table(std::size_t count) {
-  count = std::min<std::size_t>(count, kMaskBits);
   std::vector<W3> d(count);
   const double golden = M_PI * (3 - std::sqrt(5.0));
   for (std::size_t i = 0; i < count; ++i) {
@@ -68,7 +67,7 @@ std::vector<W3> direction_table(std::size_t count) {
   return d;
 }
 
-std::size_t direction_count(std::size_t n) { return n <= 64 ? 512 : n <= 128 ? 1024 : 2048; }
+std::size_t certificate_direction_count(std::size_t n) { return n <= 64 ? 512 : n <= 128 ? 1024 : 2048; }
 
 namespace {
 
@@ -122,7 +121,7 @@ ArcGeometry mw_geometry(const FastPolygon& F) {
   ArcGeometry G;
   G.points.resize(F.n);
   for (std::size_t e = 0; e < F.n; ++e) G.points[e] = {F.wrench(e, 0), F.wrench(e, 1)};
-  G.dirs = direction_table(direction_count(F.n));
+  G.dirs = direction_table();
   G.tau.assign(G.dirs.size(), 1.0);  // unit directions: the ball of radius level
   return G;
 }
@@ -131,7 +130,7 @@ ArcGeometry mf_geometry(const FastPolygon& F) {
   ArcGeometry G;
   G.points.resize(F.n);
   for (std::size_t e = 0; e < F.n; ++e) G.points[e] = {F.wrench(e, 0), F.wrench(e, 1)};
-  G.dirs = direction_table(direction_count(F.n));
+  G.dirs = direction_table();
   G.tau.resize(G.dirs.size());
   for (std::size_t i = 0; i < G.dirs.size(); ++i) {
     double t = -kInf;
@@ -300,6 +299,40 @@ std::array<std::size_t, 4> edges_of(const ArcNode& a) {
   return {a.lo[0], a.lo[1], a.lo[2], a.lo[3]};
 }
 
+}  // namespace
+
+__attribute__((target_clones("popcnt", "default"))) int ArcMasks::classify(const ArcNode& a) const {
+  std::array<Mask, 4> q;
+  for (int j = 0; j < k_; ++j) q[j] = range(a.lo[j], a.hi[j]);
+  // pre[j]: OR of q[0..j-1]; suf[j]: OR of q[j+1..k-1]
+  std::array<Mask, 5> pre, suf;
+  for (int j = 0; j < k_; ++j) {
+    pre[j + 1] = pre[j];
+    pre[j + 1] |= q[j];
+  }
+  for (int j = k_ - 1; j >= 0; --j) {
+    suf[j] = suf[j + 1];
+    suf[j] |= q[j];
+  }
+  if (!pre[k_].full()) return kRefuted;
+  if (is_single(a, k_)) return kSingle;
+  int best = -1;
+  long best_score = -1;
+  for (int j = 0; j < k_; ++j) {
+    if (a.lo[j] == a.hi[j]) continue;
+    long unique = 0;
+    for (int i = 0; i < kMaskWords; ++i) unique += __builtin_popcountll(q[j].w[i] & ~(pre[j].w[i] | suf[j + 1].w[i]));
+    const long score = unique * (1L << 32) + (a.hi[j] - a.lo[j]);
+    if (score > best_score) {
+      best_score = score;
+      best = j;
+    }
+  }
+  return best;
+}
+
+namespace {
+
 // Depth-first over one subtree; f(node) for every surviving single assignment.
 template <class F>
 std::size_t traverse(const ArcMasks& masks, const ArcGeometry& G, const ArcNode& top, F&& f) {
@@ -310,12 +343,13 @@ std::size_t traverse(const ArcMasks& masks, const ArcGeometry& G, const ArcNode&
     stack.pop_back();
     if (!normalize(a, G.k, G.max_per_edge)) continue;
     ++nodes;
-    if (masks.refutes(a)) continue;
-    if (is_single(a, G.k)) {
+    const int c = masks.classify(a);
+    if (c == ArcMasks::kRefuted) continue;
+    if (c == ArcMasks::kSingle) {
       f(a);
       continue;
     }
-    const auto [low, high] = split(a, masks.split_finger(a));
+    const auto [low, high] = split(a, c);
     stack.push_back(high);
     stack.push_back(low);
   }

@@ -45,7 +45,7 @@ inline bool is_single(const ArcNode& a, int k) {
 }
 
 // ---- direction masks -------------------------------------------------------------------
-constexpr int kMaskWords = 32;                 // 2048 directions
+constexpr int kMaskWords = 8;                  // 512 directions
 constexpr int kMaskBits = 64 * kMaskWords;
 struct Mask {
   std::array<std::uint64_t, kMaskWords> w{};
@@ -60,12 +60,12 @@ struct Mask {
   }
 };
 
-// `count` (<= kMaskBits) directions spread evenly over the unit sphere (a Fibonacci
-// lattice). direction_count(n): the table size the searches use for an n-gon: more
-// directions refute more arc tuples (fewer certificate records) but cost a fixed
-// n * count to set up (and count lines of the certificate header).
+// `count` directions spread evenly over the unit sphere (a Fibonacci lattice); the
+// searches use kMaskBits of them. certificate_direction_count(n): the table of an
+// n-gon's certificate: more directions refute more single assignments (fewer, shorter
+// records) but cost n * count to set up and count entries of the header.
 std::vector<W3> direction_table(std::size_t count = kMaskBits);
-std::size_t direction_count(std::size_t n);
+std::size_t certificate_direction_count(std::size_t n);
 
 // The metric's wrench data for the arc bounds: per edge its wrench points (the
 // segment end points; more for frictional contacts), and per direction of the table
@@ -111,6 +111,10 @@ class ArcMasks {
   // The finger to split: the one whose arc covers the most bits no other arc covers
   // (splitting it is the likeliest to lose one), then the widest, then the lowest index.
   int split_finger(const ArcNode& a) const;
+  // Both in one pass over the arcs' masks: kRefuted, kSingle (a surviving single
+  // assignment), else the finger to split.
+  static constexpr int kRefuted = -1, kSingle = -2;
+  int classify(const ArcNode& a) const;
 
  private:
   Mask range(std::uint32_t lo, std::uint32_t hi) const;

@@ -81,7 +81,7 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
   const double kd = to_double(k);
   std::vector<certify::Direction> table;
   json dirs = json::array();
-  for (const W3& d : G.dirs) {
+  for (const W3& d : direction_table(certificate_direction_count(P.size()))) {
     auto [q, j] = rounded(d, 6, mw ? 1 + 1e-5 : 1);
     table.push_back(q);
     dirs.push_back(j);
