@@ -32,8 +32,14 @@ inline double up(double x) {
   return x;
 }
 inline double dn(double x) { return -up(-x); }
-inline DI make_di(const Rational& q) {  // exact outward bounds through MPFR
-  mpfr_t f;
+inline DI make_di(const Rational& q) {  // outward bounds of q
+  // Numerator and denominator exact as doubles: one correctly rounded division, so q
+  // lies within one ulp of the quotient.
+  if (mpz_sizeinbase(q.get_num_mpz_t(), 2) <= 53 && mpz_sizeinbase(q.get_den_mpz_t(), 2) <= 53) {
+    const double x = mpz_get_d(q.get_num_mpz_t()) / mpz_get_d(q.get_den_mpz_t());
+    return {dn(x), up(x)};
+  }
+  mpfr_t f;  // otherwise exactly rounded through MPFR
   mpfr_init2(f, 53);
   mpfr_set_q(f, q.get_mpq_t(), MPFR_RNDD);
   double lo = mpfr_get_d(f, MPFR_RNDD);
