@@ -23,9 +23,13 @@ if(NOT TARGET grasp_mpfi)
   set_target_properties(grasp_mpfi PROPERTIES IMPORTED_LOCATION "${MPFI_LIBRARY}"
                                               INTERFACE_INCLUDE_DIRECTORIES "${MPFI_INCLUDE_DIR}")
 endif()
-find_package(CGAL 5.5 REQUIRED)
-find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-find_package(nlohmann_json 3.10 REQUIRED)
+# The minimum versions, also written into the installed graspConfig.cmake.
+set(GRASP_CGAL_MIN 5.5)
+set(GRASP_BOOST_MIN 1.74)
+set(GRASP_JSON_MIN 3.10)
+find_package(CGAL ${GRASP_CGAL_MIN} REQUIRED)
+find_package(Boost ${GRASP_BOOST_MIN} REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json ${GRASP_JSON_MIN} REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 # CGAL's assertions stay on in Release unless NDEBUG-style flags say otherwise.
@@ -54,9 +58,47 @@ add_executable(grasp ${GRASP_CLI_SOURCES})
 target_include_directories(grasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
 target_link_libraries(grasp PRIVATE grasp::grasp grasp::certify Boost::program_options nlohmann_json::nlohmann_json)
 
+# ---- install: headers, static libraries, the executable, the CMake package -----
+# cmake --install build --prefix P; then find_package(grasp CONFIG REQUIRED) with
+# CMAKE_PREFIX_PATH=P gives grasp::grasp and grasp::certify (examples/consumer/).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(GRASP_LIBRARIES grasp_kernel grasp_complex grasp_optimize grasp_draw grasp_generate grasp_experiment grasp_certify)
+foreach(lib ${GRASP_LIBRARIES})
+  string(REPLACE "grasp_" "" short ${lib})
+  set_target_properties(${lib} PROPERTIES EXPORT_NAME ${short})  # grasp::kernel, ..., grasp::certify
+endforeach()
+set_target_properties(grasp_all PROPERTIES EXPORT_NAME grasp)     # grasp::grasp
+install(TARGETS ${GRASP_LIBRARIES} grasp_all EXPORT graspTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS grasp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/grasp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(GRASP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/grasp)
+install(EXPORT graspTargets NAMESPACE grasp:: DESTINATION ${GRASP_CMAKE_DIR})
+configure_package_config_file(cmake/graspConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/graspConfig.cmake
+                              INSTALL_DESTINATION ${GRASP_CMAKE_DIR} PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/graspConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/graspConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/graspConfigVersion.cmake
+        DESTINATION ${GRASP_CMAKE_DIR})
+
+# ---- the Python module (python/): default ON when pybind11 is found ---------------
+# The Debian interpreter, whose python3-numpy/-pytest/-distributed tools/setup.sh installs.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 CONFIG QUIET)
+option(GRASP_BUILD_PYTHON "Build the Python module grasp (python/)" ${pybind11_FOUND})
+# The static libraries also go into the Python extension (a shared object).
+set_target_properties(${GRASP_LIBRARIES} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 if(GRASP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GRASP_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(GRASP_BUILD_BENCH)
   add_subdirectory(bench)

@@ -14,3 +14,10 @@ add_dependencies(grasp_tests grasp)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.cpp PROPERTIES
   OBJECT_DEPENDS ${PROJECT_SOURCE_DIR}/datasets/bad/expected.tsv)
 gtest_discover_tests(grasp_tests DISCOVERY_TIMEOUT 60)
+
+# Issue 9: install into a temporary prefix and build examples/consumer/ against it.
+find_program(GRASP_CCACHE ccache)
+add_test(NAME Issue9Install.Consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test_tmp -DLAUNCHER=${GRASP_CCACHE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)

@@ -38,4 +38,11 @@ class InputError : public std::runtime_error {
   std::vector<std::size_t> indices_;
 };
 
+// A computation stopped on request (OptimizeOptions::cancel, e.g. Ctrl-C in Python):
+// neither a bad input nor a result.
+class Cancelled : public std::runtime_error {
+ public:
+  Cancelled() : std::runtime_error("cancelled") {}
+};
+
 }  // namespace grasp

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -37,6 +38,9 @@ struct OptimizeOptions {
   bool exact_mw = false;
   unsigned threads = 1;            // global methods: worker threads (0: every core); results do not depend on it
   bool progress = false;          // a refreshing progress line on stderr (a terminal only) after ~2 s
+  // When set and it becomes true, the global methods' arc search stops between subtrees
+  // and single assignments and optimize() throws grasp::Cancelled (error.hpp).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct OptimizeResult {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "grasp/grasp.hpp"
 #include "grasp/interval.hpp"
 #include "grasp/number.hpp"
 #include "grasp/polygon.hpp"
@@ -21,6 +22,10 @@ nlohmann::ordered_json polygon_json(const Polygon& poly);                      /
 // An algebraic number: {"polynomial": integer coefficients, lowest degree first,
 // "isolating_interval": [lo, hi]} (exact).
 nlohmann::ordered_json algebraic_json(const std::vector<Integer>& coeffs, const Rational& lo, const Rational& hi);
+
+// The result of evaluating one grasp: what `grasp eval --json` prints and the Python
+// module's Evaluation.to_dict() returns (keys listed by kind under "exactness").
+nlohmann::ordered_json eval_json(const Polygon& poly, const GraspQuality& q);
 
 // Writes a whole file or nothing: a temporary beside it, then rename. Throws
 // InputError(FileNotFound) naming the path when it cannot be written.

@@ -1,5 +1,7 @@
 #include "optimize/arc_search.hpp"
 
+#include "grasp/error.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -397,16 +399,18 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     std::vector<double> prefix_best(T + 1, 0);  // prefix_best[m]: best of subtrees < m
     std::size_t prefix = 0;                     // subtrees < prefix are finished
     std::atomic<std::size_t> next{0}, nodes{0};
+    auto stop = [&] { return o.cancel && o.cancel->load(std::memory_order_relaxed); };
     auto work = [&] {
       for (std::size_t t; (t = next.fetch_add(1)) < T;) {
         double inherited = 0;
-        if (t >= kWave) {
+        if (t >= kWave && !stop()) {
           std::unique_lock<std::mutex> lock(mu);
           cv.wait(lock, [&] { return prefix > t - kWave; });
           inherited = prefix_best[t - kWave + 1];
         }
         SubtreeResult& r = res[t];
-        r.nodes = traverse(masks, G, tops[t], [&](const ArcNode& a) {
+        if (!stop()) r.nodes = traverse(masks, G, tops[t], [&](const ArcNode& a) {
+          if (stop()) return;
           ++r.singles;
           const std::array<std::size_t, 4> e = edges_of(a);
           const double p = std::max(level, std::max(inherited, r.best) * (1 - o.tie));
@@ -447,6 +451,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
       work();
     }
     for (auto& th : pool) th.join();
+    if (stop()) throw Cancelled();
 
     double q = 0;
     out.last_singles = out.last_hull_pruned = 0;

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -144,6 +145,7 @@ struct ArcSearchOptions {
   double tie = 1e-9;        // relative: findings this close to the best are all kept
   bool progress = false;    // a refreshing stderr line after ~2 s (never in stdout)
   std::string label;        // for the progress line
+  const std::atomic<bool>* cancel = nullptr;  // true: stop, arc_search throws grasp::Cancelled
 };
 
 struct ArcSearchResult {

@@ -110,6 +110,7 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
   ArcSearchOptions ao;
   ao.threads = o.threads;
   ao.progress = o.progress;
+  ao.cancel = o.cancel;
   ao.label = "grasp optimize --method complex";
   ao.tie = tie;
   const ArcSearchResult S = arc_search(mf_geometry(FastPolygon(P)), leaf, ao);

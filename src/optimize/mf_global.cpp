@@ -127,6 +127,7 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
   ArcSearchOptions ao;
   ao.threads = o.threads;
   ao.progress = o.progress;
+  ao.cancel = o.cancel;
   ao.label = "grasp optimize --metric f";
   // In exact mode near-ties are kept (their exact values are compared below).
   ao.tie = exact_mode ? 1e-9 : 0.0;

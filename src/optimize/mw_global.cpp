@@ -89,6 +89,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   ArcSearchOptions ao;
   ao.threads = o.threads;
   ao.progress = o.progress;
+  ao.cancel = o.cancel;
   ao.label = "grasp optimize --metric w";
   const ArcSearchResult S = arc_search(mw_geometry(F), leaf, ao);
   r.evaluations = S.leaf.solves;

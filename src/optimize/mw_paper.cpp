@@ -506,6 +506,7 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
   ArcSearchOptions ao;
   ao.threads = o.threads;
   ao.progress = o.progress;
+  ao.cancel = o.cancel;
   ao.label = "grasp optimize --method paper";
   ao.tie = 1e-12;
   const ArcSearchResult S = arc_search(mw_geometry(F), leaf, ao);

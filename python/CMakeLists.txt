@@ -1,0 +1,29 @@
+# The Python module `grasp` (issue 9): the pybind11 extension _grasp plus the pure-Python
+# package files, assembled in ${PROJECT_BINARY_DIR}/python/grasp/ (PYTHONPATH=build/python)
+# and installed by cmake --install into GRASP_PYTHON_INSTALL_DIR.
+find_package(pybind11 2.6 CONFIG REQUIRED)
+
+pybind11_add_module(_grasp MODULE grasp_module.cpp)
+target_link_libraries(_grasp PRIVATE grasp::grasp grasp::certify)
+set(GRASP_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/grasp)
+set_target_properties(_grasp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GRASP_PYTHON_PACKAGE_DIR})
+
+set(GRASP_PYTHON_FILES __init__.py batch.py __init__.pyi batch.pyi py.typed)
+foreach(f ${GRASP_PYTHON_FILES})
+  configure_file(grasp/${f} ${GRASP_PYTHON_PACKAGE_DIR}/${f} COPYONLY)
+  list(APPEND GRASP_PYTHON_BUILT ${GRASP_PYTHON_PACKAGE_DIR}/${f})
+endforeach()
+
+set(GRASP_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages"
+    CACHE STRING "where cmake --install puts the package grasp (relative to the prefix)")
+install(TARGETS _grasp LIBRARY DESTINATION ${GRASP_PYTHON_INSTALL_DIR}/grasp)
+install(FILES ${GRASP_PYTHON_BUILT} DESTINATION ${GRASP_PYTHON_INSTALL_DIR}/grasp)
+
+if(GRASP_BUILD_TESTS)
+  # One ctest entry for the pytest suite in tests/python/ (<= 60 s).
+  add_test(NAME Issue9Python.Pytest
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(Issue9Python.Pytest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRASP_EXE=$<TARGET_FILE:grasp>;GRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    TIMEOUT 300)
+endif()
