@@ -90,6 +90,8 @@ endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.6 CONFIG QUIET)
 option(GRASP_BUILD_PYTHON "Build the Python module grasp (python/)" ${pybind11_FOUND})
+set(GRASP_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages"
+    CACHE STRING "where cmake --install puts the package grasp (relative to the prefix)")
 # The static libraries also go into the Python extension (a shared object).
 set_target_properties(${GRASP_LIBRARIES} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -14,8 +14,6 @@ foreach(f ${GRASP_PYTHON_FILES})
   list(APPEND GRASP_PYTHON_BUILT ${GRASP_PYTHON_PACKAGE_DIR}/${f})
 endforeach()
 
-set(GRASP_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages"
-    CACHE STRING "where cmake --install puts the package grasp (relative to the prefix)")
 install(TARGETS _grasp LIBRARY DESTINATION ${GRASP_PYTHON_INSTALL_DIR}/grasp)
 install(FILES ${GRASP_PYTHON_BUILT} DESTINATION ${GRASP_PYTHON_INSTALL_DIR}/grasp)
 

@@ -105,7 +105,8 @@ std::vector<grasp::Point> to_points(py::object obj) {
       for (py::ssize_t i = 0; i < v.shape(0); ++i) {
         grasp::Point p;
         for (int c = 0; c < 2; ++c) {
-          if (!std::isfinite(v(i, c))) bad_number(coord(i, c), "not finite");
+          if (!std::isfinite(v(i, c)))
+            throw InputError(ErrorCode::BadNumber, "invalid " + coord(i, c) + ": not finite", {std::size_t(i)});
           (c ? p.y : p.x) = Rational(v(i, c));
         }
         pts.push_back(p);
@@ -123,7 +124,11 @@ std::vector<grasp::Point> to_points(py::object obj) {
     if (py::isinstance<py::str>(v) || !py::hasattr(v, "__len__") || py::len(v) != 2)
       throw InputError(ErrorCode::BadSyntax, "vertex " + std::to_string(i) + " is not a pair (x, y)", {i});
     py::sequence s = py::reinterpret_borrow<py::sequence>(v);
-    pts.push_back({to_rational(s[0], coord(i, 0)), to_rational(s[1], coord(i, 1))});
+    try {
+      pts.push_back({to_rational(s[0], coord(i, 0)), to_rational(s[1], coord(i, 1))});
+    } catch (const InputError& e) {  // name the vertex in `indices` too
+      throw InputError(e.code(), e.what(), {i});
+    }
     ++i;
   }
   return pts;
@@ -466,11 +471,14 @@ An optimal grasp (Polygon.optimize). Attribute names are the keys of `grasp opti
       .def_property_readonly("sign_pattern", [](const Result& x) { return pattern(x.r.sign_pattern); }, "'+', '-' or None.")
       .def_property_readonly("type", [](const Result& x) { return x.r.type ? py::object(py::int_(x.r.type)) : py::object(py::none()); },
                              "M_w: the paper's type 1-4; None otherwise.")
-      .def_property_readonly("active_facets", [](const Result& x) { return x.r.active_facets; })
-      .def_property_readonly("fingers_at_vertices", [](const Result& x) { return x.r.fingers_at_vertices; })
+      .def_property_readonly("active_facets", [](const Result& x) { return x.r.active_facets; },
+                             "Facets whose value equals the optimum.")
+      .def_property_readonly("fingers_at_vertices", [](const Result& x) { return x.r.fingers_at_vertices; },
+                             "Fingers with s = 0 or s = 1.")
       .def_property_readonly("seconds", [](const Result& x) { return x.r.seconds; }, "Run time (float).")
-      .def_property_readonly("notes", [](const Result& x) { return x.r.notes; })
-      .def_property_readonly("certificate_written", [](const Result& x) { return x.r.certificate.written; })
+      .def_property_readonly("notes", [](const Result& x) { return x.r.notes; }, "Remarks of the optimizer (str).")
+      .def_property_readonly("certificate_written", [](const Result& x) { return x.r.certificate.written; },
+                             "True when a certificate was written (optimize(certificate=PATH)).")
       .def_property_readonly("certificate_epsilon",
                              [](const Result& x) { return opt_fraction(x.r.certificate.written, x.r.cert_epsilon); },
                              "The certificate's epsilon (exact), None without a certificate.")
@@ -481,7 +489,7 @@ An optimal grasp (Polygon.optimize). Attribute names are the keys of `grasp opti
         return std::string("<grasp.OptimizeResult M_") + grasp::metric_name(x.r.metric) + " = " +
                std::to_string(x.r.value) + ", method " + x.r.method + ">";
       });
-  m.def("_optimize", &optimize, py::arg("polygon"), py::arg("metric"), py::arg("method"), py::arg("certificate"),
+  m.def("_optimize", &optimize, "Polygon.optimize's core (use that).", py::arg("polygon"), py::arg("metric"), py::arg("method"), py::arg("certificate"),
         py::arg("threads"), py::arg("gap"), py::arg("resolution"), py::arg("precision"), py::arg("exact"),
         py::arg("rel_accuracy"));
 
@@ -509,8 +517,8 @@ An optimal grasp (Polygon.optimize). Attribute names are the keys of `grasp opti
 
   // ---- the M_f cell complex ----
   py::class_<Complex>(m, "MfComplex", "The M_f cell complex C of one assignment and sign pattern (Polygon.mf_complex).")
-      .def_property_readonly("assignment", [](const Complex& c) { return c.X.A.edges; })
-      .def_property_readonly("pattern", [](const Complex& c) { return pattern(c.X.sigma); })
+      .def_property_readonly("assignment", [](const Complex& c) { return c.X.A.edges; }, "The four edges, sorted.")
+      .def_property_readonly("pattern", [](const Complex& c) { return pattern(c.X.sigma); }, "The sign pattern, '+' or '-'.")
       .def_property_readonly("exact", [](const Complex& c) { return c.X.exact; },
                              "True on rational-normal polygons; else the walls are exact for edge lengths rounded "
                              "within 2^-50 (docs/MF.md).")
@@ -546,7 +554,8 @@ An optimal grasp (Polygon.optimize). Attribute names are the keys of `grasp opti
                              "The complex's vertices in s-space (exact 4-tuples of Fractions).")
       .def_property_readonly("f_vector", [](const Complex& c) { return c.X.f; },
                              "Faces of dimension 0..3, then the number of cells.")
-      .def_property_readonly("euler_characteristic", [](const Complex& c) { return c.X.euler; })
+      .def_property_readonly("euler_characteristic", [](const Complex& c) { return c.X.euler; },
+                             "f0 - f1 + f2 - f3 + cells (1 for a non-empty complex).")
       .def_property_readonly("lps", [](const Complex& c) { return c.X.lps; }, "LPs solved.")
       .def("__repr__", [](const Complex& c) {
         return "<grasp.MfComplex with " + std::to_string(c.X.cells.size()) + " cells>";

@@ -17,7 +17,11 @@ gtest_discover_tests(grasp_tests DISCOVERY_TIMEOUT 60)
 
 # Issue 9: install into a temporary prefix and build examples/consumer/ against it.
 find_program(GRASP_CCACHE ccache)
+set(GRASP_INSTALL_TEST_PYTHON "")
+if(GRASP_BUILD_PYTHON)  # the installed Python package is checked too
+  set(GRASP_INSTALL_TEST_PYTHON -DPYTHON=${Python_EXECUTABLE} -DPYTHON_DIR=${GRASP_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME Issue9Install.Consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test_tmp -DLAUNCHER=${GRASP_CCACHE}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+                 ${GRASP_INSTALL_TEST_PYTHON} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)

@@ -59,5 +59,18 @@ string(JSON hi GET "${step_output}" quality_enclosure hi)
 if(NOT consumer_enclosure STREQUAL "{\"lo\":\"${lo}\",\"hi\":\"${hi}\"}")
   fail("the consumer's optimum ${consumer_enclosure} differs from grasp optimize's [${lo}, ${hi}]")
 endif()
+# With the Python module built (-DPYTHON=interpreter -DPYTHON_DIR=its install folder):
+# the installed package imports from the prefix, with its stubs beside it.
+if(DEFINED PYTHON AND NOT PYTHON STREQUAL "")
+  set(site "${prefix}/${PYTHON_DIR}")
+  foreach(f grasp/__init__.py grasp/__init__.pyi grasp/batch.py grasp/py.typed)
+    if(NOT EXISTS "${site}/${f}")
+      fail("the Python package file ${f} was not installed into ${site}")
+    endif()
+  endforeach()
+  run_step("importing the installed grasp" ${CMAKE_COMMAND} -E env "PYTHONPATH=${site}" "${PYTHON}" -c
+           "import grasp, os; from fractions import Fraction as F; P = grasp.Polygon.read('${poly}'); \
+assert grasp.__file__.startswith('${site}'), grasp.__file__; assert (P.area, P.rho2) == (F(2), F(5, 12)); print('ok')")
+endif()
 file(REMOVE_RECURSE "${WORK_DIR}")
 message(STATUS "Issue9Install: consumer built against ${prefix}: area 2, rho^2 5/12, M_w in [${lo}, ${hi}]")

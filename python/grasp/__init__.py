@@ -118,9 +118,11 @@ class CertifyResult:
         self._json = d["json"]
 
     def to_dict(self) -> Dict[str, Any]:
+        """The same dictionary as ``grasp certify --json``."""
         return _json.loads(self._json)
 
     def __bool__(self) -> bool:
+        """True when certified."""
         return bool(self.certified)
 
     def __str__(self) -> str:

@@ -51,7 +51,7 @@ def expect(code, f, *args, **kw):
 
 
 def test_issue9_python_inputs():
-    expect("bad-number", grasp.Polygon, [(0, 0), (1, 0), (float("nan"), 1)])
+    assert expect("bad-number", grasp.Polygon, [(0, 0), (1, 0), (float("nan"), 1)]).indices == [2]
     expect("bad-number", grasp.Polygon, [(0, 0), (1, 0), (math.inf, 1)])
     expect("bad-number", grasp.Polygon, [(0, 0), (1, 0), ("1/0", 1)])
     expect("bad-number", grasp.Polygon, [(0, 0), (1, 0), (True, 1)])
@@ -59,10 +59,10 @@ def test_issue9_python_inputs():
     expect("bad-syntax", grasp.Polygon, [(0, 0), (1, 0), (1,)])
     expect("bad-syntax", grasp.Polygon, [(0, 0), (1, 0), "ab"])
     expect("bad-syntax", grasp.Polygon, np.zeros((3, 3)))
-    expect("bad-number", grasp.Polygon, np.array([[0, 0], [1, 0], [np.nan, 1]]))
+    assert expect("bad-number", grasp.Polygon, np.array([[0, 0], [1, 0], [np.nan, 1]])).indices == [2]
     expect("too-few-vertices", grasp.Polygon, [(0, 0), (1, 0)])
     expect("empty-input", grasp.Polygon, [])
-    e = expect("self-intersection", grasp.Polygon, [(0, 0), (1, 1), (1, 0), (0, 1)])
+    expect("self-intersection", grasp.Polygon, [(0, 0), (1, 1), (1, 0), (0, 1)])
     expect("file-not-found", grasp.Polygon.read, "/nonexistent/polygon.txt")
 
 

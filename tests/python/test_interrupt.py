@@ -24,6 +24,9 @@ try:
     print("finished", time.monotonic() - t, flush=True)
 except KeyboardInterrupt:
     print("interrupted", time.monotonic() - t, flush=True)
+# The module stays usable after an interrupt.
+sq = grasp.Polygon([(0, 0), (1, 0), (1, 1), (0, 1)])
+print("after", sq.optimize(metric="w", threads=1).quality_exact, flush=True)
 """
 
 
@@ -41,4 +44,8 @@ def test_issue9_sigint_interrupts_optimize():
         if p.poll() is None:
             p.kill()
     assert out.startswith("interrupted"), (out, err)
+    lines = out.splitlines()
+    # The unit square's M_w optimum has M_w^2 = 3/14 (README's example grasp): the module
+    # still computes correctly after a cancelled run.
+    assert len(lines) == 2 and lines[1] == "after 3/14", out
     assert p.returncode == 0 and latency < 10, (latency, err)
