@@ -177,6 +177,7 @@ struct Result {
 struct Complex {
   PolygonPtr P;
   grasp::complex::CellComplex X;
+  bool faces = true;
 };
 
 py::object opt_fraction(bool present, const Rational& q) { return present ? fraction(q) : py::none(); }
@@ -557,6 +558,8 @@ An optimal grasp (Polygon.optimize). Attribute names are the keys of `grasp opti
       .def_property_readonly("euler_characteristic", [](const Complex& c) { return c.X.euler; },
                              "f0 - f1 + f2 - f3 + cells (1 for a non-empty complex).")
       .def_property_readonly("lps", [](const Complex& c) { return c.X.lps; }, "LPs solved.")
+      .def("to_dict", [](const Complex& c) { return json_to_py(grasp::complex::complex_json(*c.P, c.X, c.faces)); },
+           "The same dictionary as `grasp mf-complex --json` (with --no-faces when faces=False).")
       .def("__repr__", [](const Complex& c) {
         return "<grasp.MfComplex with " + std::to_string(c.X.cells.size()) + " cells>";
       });
@@ -579,7 +582,7 @@ An optimal grasp (Polygon.optimize). Attribute names are the keys of `grasp opti
         return interruptible(
             [&] {
               const grasp::complex::MfPolygon M = grasp::complex::make_mf_polygon(*P);
-              return Complex{P, grasp::complex::build_complex(M, A, pat == "+" ? 1 : -1, o)};
+              return Complex{P, grasp::complex::build_complex(M, A, pat == "+" ? 1 : -1, o), faces};
             },
             nullptr);
       },

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cassert>
+#include <nlohmann/json.hpp>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -240,6 +241,11 @@ struct CellComplex {
 };
 
 CellComplex build_complex(const MfPolygon& M, const Assignment& A, int sigma, const ComplexOptions& o = {});
+
+// The complex as `grasp mf-complex --json` prints it: the four power diagrams, the
+// cells with exact H-representations and interior points, and (faces) the vertices,
+// adjacency and skeleton; exact rationals as "p/q" strings, an "exactness" key.
+nlohmann::ordered_json complex_json(const Polygon& P, const CellComplex& X, bool faces);
 
 // Exact interior test of { s : f(s) >= 0 for all f } (box included): a point and
 // its depth when the interior is non-empty.

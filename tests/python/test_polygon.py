@@ -118,4 +118,7 @@ def test_issue9_mf_complex_equals_cli():
     assert list(X.f_vector[:4]) == [j["skeleton"]["counts"][k] for k in "0123"]
     assert X.euler_characteristic == j["skeleton"]["euler_characteristic"]
     assert [[str(q) for q in c["interior_point"]] for c in X.cells] == [c["interior_point"] for c in j["cells"]]
+    assert X.to_dict() == j
+    lean = P.mf_complex([0, 1, 2, 3], "-", faces=False)
+    assert lean.to_dict() == cli_json("mf-complex", path, "--edges", "0,1,2,3", "--pattern", "-", "--no-faces", "--json")
 
