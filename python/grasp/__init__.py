@@ -165,8 +165,10 @@ def generate(lines: int = 100, count: int = 30, seed: int = 1, directions: str =
     """Random polygons, as ``grasp generate``: closed walks on an arrangement of `lines`
     random lines (directions ``"pythagorean"``: rational-normal polygons, or
     ``"general"``). The same seed gives the same polygons as the command line. With
-    outdir (an existing folder) the files poly_000.txt ... are written there too.
-    Returns a list of :class:`Polygon`."""
+    outdir (created if missing) the files poly_000.txt ... are written there too, each
+    atomically, as the command line writes them. Returns a list of :class:`Polygon`."""
+    if outdir is not None:
+        _os.makedirs(_os.fspath(outdir), exist_ok=True)
     return _grasp._generate(int(lines), int(count), int(seed), directions, int(min_vertices),
                             int(max_vertices), int(box),
                             None if outdir is None else _os.fspath(outdir))

@@ -101,10 +101,11 @@ def test_issue9_friction_not_built_yet():
 def test_issue9_generate_equals_cli(tmp_path):
     out = tmp_path / "gen"
     cli("generate", "--outdir", out, "--count", 3, "--seed", 7, "--lines", 30, "--quiet")
-    polys = grasp.generate(lines=30, count=3, seed=7)
+    polys = grasp.generate(lines=30, count=3, seed=7, outdir=tmp_path / "py")
     assert len(polys) == 3
     for k, P in enumerate(polys):
         assert P.exact_vertices == grasp.Polygon.read(out / f"poly_{k:03d}.txt").exact_vertices
+        assert (tmp_path / "py" / f"poly_{k:03d}.txt").read_text() == (out / f"poly_{k:03d}.txt").read_text()
         assert P.rational_normal
 
 
