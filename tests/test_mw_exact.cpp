@@ -12,6 +12,7 @@
 #include "grasp/certify.hpp"
 #include "grasp/optimize.hpp"
 #include "grasp/result_json.hpp"
+#include "optimize/mw_exact.hpp"
 
 using namespace grasp;
 using json = nlohmann::json;
@@ -198,4 +199,83 @@ TEST(Issue13Exact, TamperedAlgebraicClaimsAreRejected) {
   });
   EXPECT_FALSE(c.certified);
   EXPECT_EQ(c.check, "algebraic");
+}
+
+// ---- issue 13, second part: the derivation made cheap and on by default ----------------
+
+namespace {
+std::vector<Integer> ints(std::initializer_list<long> c) {
+  std::vector<Integer> v;
+  for (long x : c) v.emplace_back(x);
+  return v;
+}
+}  // namespace
+
+// Irreducibility by reduction mod p: proven for irreducible polynomials, never for
+// reducible ones (whatever p), and not for x^4 + 1 (reducible mod every prime).
+TEST(Issue13Irreducible, ModularTestIsSoundAndUseful) {
+  using optimizer::mw::proven_irreducible;
+  EXPECT_TRUE(proven_irreducible(ints({-2, 0, 1})));         // x^2 - 2
+  EXPECT_TRUE(proven_irreducible(ints({-2, 0, 0, 1})));      // x^3 - 2
+  EXPECT_TRUE(proven_irreducible(ints({-1, -1, 0, 0, 0, 1})));  // x^5 - x - 1 (Galois group S5)
+  EXPECT_TRUE(proven_irreducible(ints({3, 7})));             // degree 1
+  EXPECT_FALSE(proven_irreducible(ints({-1, 0, 1})));        // (x - 1)(x + 1)
+  EXPECT_FALSE(proven_irreducible(ints({2, -3, 1, 0, 0})));  // (x - 1)(x - 2) x^2 (not squarefree)
+  EXPECT_FALSE(proven_irreducible(ints({-1, 1, -1, 1})));    // (x - 1)(x^2 + 1)
+  EXPECT_FALSE(proven_irreducible(ints({2, 0, 3, 0, 1})));   // (x^2 + 1)(x^2 + 2)
+  EXPECT_FALSE(proven_irreducible(ints({1, 0, 0, 0, 1})));   // x^4 + 1: irreducible, not provable mod p
+  // a product of two cubics with 40-digit coefficients
+  const complex::Poly a = complex::Poly::from_integers({Integer("1234567890123456789012345678901234567891"), Integer(5),
+                                                        Integer(0), Integer(3)});
+  const complex::Poly b = complex::Poly::from_integers({Integer(7), Integer("-98765432109876543210987654321"), Integer(1),
+                                                        Integer(11)});
+  EXPECT_FALSE(proven_irreducible((a * b).primitive_integer()));
+}
+
+// The significance filter: a true relation of small height is taken, the LLL vector
+// of numbers without one (at that precision) is not.
+TEST(Issue13Relations, SignificanceSeparatesRealRelations) {
+  using optimizer::mw::Big;
+  const unsigned prec = 1200;
+  mpf_set_default_prec(prec);
+  Big r2(2, prec);
+  r2 = sqrt(r2);  // x^2 - 2: the relation (-2, 0, 1) on (1, x, x^2)
+  std::vector<Big> pw{Big(1, prec), r2, Big(r2 * r2, prec)};
+  std::vector<Integer> c = optimizer::mw::integer_relation(pw, 1000);
+  ASSERT_EQ(c.size(), 3u);
+  if (c[2] < 0)
+    for (auto& x : c) x = -x;
+  EXPECT_EQ(c, ints({-2, 0, 1}));
+  EXPECT_TRUE(optimizer::mw::relation_significant(c, 1000));
+  // (1, sqrt 2): no relation; LLL's vector has height about 2^(1000/2)
+  std::vector<Big> two{Big(1, prec), r2};
+  const std::vector<Integer> d = optimizer::mw::integer_relation(two, 1000);
+  EXPECT_FALSE(optimizer::mw::relation_significant(d, 1000));
+}
+
+// The default: exact on rational-normal polygons; --no-exact and the non-rational-normal
+// case say why there is no quality_algebraic.
+TEST(Issue13Default, ExactByDefaultAndNoExactSaysWhy) {
+  EXPECT_TRUE(OptimizeOptions{}.exact_mw);
+  const std::string sq = gt::shell_quote(gt::source_path("datasets/shapes/square.txt"));
+  gt::CliResult r = gt::run_cli("optimize " + sq + " --json --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  json j = json::parse(r.out);
+  ASSERT_TRUE(j.contains("quality_algebraic"));
+  EXPECT_EQ(j["quality_algebraic"]["squared"]["polynomial"], json({"-3", "14"}));
+  r = gt::run_cli("optimize " + sq + " --json --quiet --no-exact");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = json::parse(r.out);
+  EXPECT_FALSE(j.contains("quality_algebraic"));
+  EXPECT_EQ(j["quality_algebraic_missing"], "not requested (--no-exact)");
+  r = gt::run_cli("optimize " + gt::shell_quote(gt::source_path("datasets/shapes/pentagon_general.txt")) + " --json --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = json::parse(r.out);
+  EXPECT_EQ(j["quality_algebraic_missing"], "the polygon is not rational-normal");
+  // bad combinations: one line, exit 2
+  r = gt::run_cli("optimize " + sq + " --exact --no-exact");
+  EXPECT_EQ(r.status, 2);
+  r = gt::run_cli("optimize " + sq + " --metric f --no-exact");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--metric w"), std::string::npos) << r.err;
 }

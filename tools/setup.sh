@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(g++ make cmake pkg-config libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev
           libboost-program-options-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
           python3-dev python3-pybind11 python3-numpy python3-pytest python3-distributed
-          libqhull-dev clang)
+          libqhull-dev clang libfplll-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -32,9 +32,9 @@ struct OptimizeOptions {
   // M_w certificates: the relative gap epsilon / value asked for; 0 = the default
   // (1e-15, or 2^-100 when the optimum is known exactly). Wider gaps are cheaper.
   double gap = 0;
-  // M_w, rational-normal polygons: derive the optimum as an exact algebraic number
-  // (issue 13). Off by default for now: the derivation can take minutes (docs/MW.md).
-  bool exact_mw = false;
+  // M_w (method global), rational-normal polygons: derive the optimum as an exact
+  // algebraic number (issue 13, docs/MW.md; bounded work, beyond it the float optimum).
+  bool exact_mw = true;
   unsigned threads = 1;            // global methods: worker threads (0: every core); results do not depend on it
   bool progress = false;          // a refreshing progress line on stderr (a terminal only) after ~2 s
 };
@@ -66,6 +66,10 @@ struct OptimizeResult {
   std::vector<Integer> squared_coeffs;
   Rational squared_lo, squared_hi;
   bool algebraic_irreducible = false;
+  // M_w (method global), when has_algebraic is false: why (JSON quality_algebraic_missing):
+  // "not requested (--no-exact)", "the polygon is not rational-normal", or the exact
+  // derivation's failure, e.g. beyond its budget (the optimum is then the float one).
+  std::string algebraic_missing;
 
   // The certificate written (OptimizeOptions::certificate_path): it proves that the
   // optimum over every grasp is < quality upper bound + cert_epsilon.

@@ -5,3 +5,6 @@ target_include_directories(grasp_optimize PUBLIC ${GRASP_PUBLIC_INCLUDE} PRIVATE
 # The certificate writer walks the checker's own traversal (certify::Frontier), so that
 # its records are exactly the ones the checker asks for.
 target_link_libraries(grasp_optimize PUBLIC grasp_kernel grasp_complex grasp_certify)
+# Integer relations for the exact M_w optimum (mw_exact.cpp, issue 13): fplll's LLL.
+pkg_check_modules(GRASP_FPLLL REQUIRED IMPORTED_TARGET fplll)
+target_link_libraries(grasp_optimize PRIVATE PkgConfig::GRASP_FPLLL)

@@ -2,8 +2,11 @@
 
 #include "optimize/mw_certificate.hpp"
 
+#include <fplll.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace grasp::optimizer::mw {
 
@@ -557,75 +560,138 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
   return out;
 }
 
-// ---- integer relations: LLL with floating Gram-Schmidt (Cohen, Alg. 2.6.3) ----------
+// ---- irreducibility over Q by reduction mod p ----------------------------------------
+// If p does not divide the leading coefficient of P in Z[x] and P mod p is irreducible
+// over F_p, P is irreducible over Q (a factorisation over Z keeps its degrees mod p).
+// P mod p is tested by Ben-Or: no gcd(x^(p^i) - x, P) for i <= deg/2 is non-trivial.
+namespace {
+
+using PolyP = std::vector<std::uint64_t>;  // coefficients mod p, lowest degree first
+
+void trim(PolyP& a) {
+  while (!a.empty() && a.back() == 0) a.pop_back();
+}
+std::uint64_t inv_mod(std::uint64_t a, std::uint64_t p) {
+  std::uint64_t r = 1, e = p - 2;
+  for (; e; e >>= 1, a = a * a % p)
+    if (e & 1) r = r * a % p;
+  return r;
+}
+PolyP rem_mod(PolyP a, const PolyP& m, std::uint64_t p) {  // m monic
+  trim(a);
+  while (a.size() >= m.size()) {
+    const std::uint64_t c = a.back(), sh = a.size() - m.size();
+    for (std::size_t i = 0; i < m.size(); ++i) a[sh + i] = (a[sh + i] + (p - c) * m[i]) % p;
+    trim(a);
+  }
+  return a;
+}
+PolyP mulmod(const PolyP& a, const PolyP& b, const PolyP& m, std::uint64_t p) {
+  if (a.empty() || b.empty()) return {};
+  PolyP c(a.size() + b.size() - 1, 0);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) c[i + j] = (c[i + j] + a[i] * b[j]) % p;
+  return rem_mod(c, m, p);
+}
+std::size_t gcd_degree(PolyP a, PolyP b, std::uint64_t p) {
+  trim(a);
+  trim(b);
+  while (!b.empty()) {
+    const std::uint64_t il = inv_mod(b.back(), p);
+    for (auto& x : b) x = x * il % p;
+    a = rem_mod(a, b, p);
+    std::swap(a, b);
+  }
+  return a.empty() ? 0 : a.size() - 1;
+}
+
+}  // namespace
+
+bool proven_irreducible(const std::vector<Integer>& c) {
+  const std::size_t n = c.size();
+  if (n < 2) return false;
+  if (n == 2) return c[1] != 0;
+  const int d = static_cast<int>(n) - 1;
+  int tried = 0;
+  for (std::uint64_t p = 1009; tried < kIrreduciblePrimes; p += 2) {
+    bool prime = true;
+    for (std::uint64_t q = 3; q * q <= p && prime; q += 2) prime = p % q != 0;
+    if (!prime) continue;
+    const Integer lr = c.back() % p;
+    if (lr == 0) continue;
+    ++tried;
+    PolyP m(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      Integer r = c[i] % p;
+      if (r < 0) r += p;
+      m[i] = r.get_ui();
+    }
+    const std::uint64_t il = inv_mod(m.back(), p);
+    for (auto& x : m) x = x * il % p;
+    PolyP h{0, 1};  // x^(p^i) mod m
+    bool irreducible = true;
+    for (int i = 1; i <= d / 2 && irreducible; ++i) {
+      // h <- h^p
+      PolyP r{1}, b = h;
+      for (std::uint64_t e = p; e; e >>= 1) {
+        if (e & 1) r = mulmod(r, b, m, p);
+        b = mulmod(b, b, m, p);
+      }
+      h = r;
+      PolyP t = h;
+      t.resize(std::max<std::size_t>(t.size(), 2), 0);
+      t[1] = (t[1] + p - 1) % p;
+      irreducible = gcd_degree(m, t, p) == 0;
+    }
+    if (irreducible) return true;
+  }
+  return false;
+}
+
+// ---- integer relations: LLL by fplll (Debian libfplll-dev) ------------------------
+// The lattice of (e_i, round(2^scale x_i)); fplll's wrapper (floating Gram-Schmidt in
+// doubles, long doubles, dpe or MPFR as the entries need, with early reduction) is two
+// orders of magnitude faster than the textbook LLL in GMP floats that was here before
+// (issue 13: 4 numbers of 2^1800, 60 ms -> 1 ms). A heuristic: every use is verified.
 std::vector<Integer> integer_relation(const std::vector<Big>& x, long scale) {
-  const PrecScope scope(static_cast<mp_bitcnt_t>(2 * scale + 64 * x.size() + 256));
+  return integer_relations(x, scale).front();
+}
+
+std::vector<std::vector<Integer>> integer_relations(const std::vector<Big>& x, long scale) {
   const int n = static_cast<int>(x.size());
-  const unsigned prec = static_cast<unsigned>(2 * scale + 64 * n + 256);
-  std::vector<std::vector<Integer>> b(n, std::vector<Integer>(n + 1, Integer(0)));
+  unsigned prec = 64;
+  for (const Big& v : x) prec = std::max<unsigned>(prec, static_cast<unsigned>(v.get_prec()));
+  prec = std::max<unsigned>(prec, static_cast<unsigned>(scale) + 64);
+  const PrecScope scope(prec);
+  fplll::ZZ_mat<mpz_t> B(n, n + 1);
   for (int i = 0; i < n; ++i) {
-    b[i][i] = 1;
-    b[i][n] = round_big(Big(x[i] * pow2(scale, prec), prec));
+    for (int j = 0; j <= n; ++j) B[i][j] = 0L;
+    B[i][i] = 1L;
+    const Integer z = round_big(Big(x[i] * pow2(scale, prec), prec));
+    mpz_set(B[i][n].get_data(), z.get_mpz_t());
   }
-  auto dot = [&](int i, int j) {
-    Integer s(0);
-    for (int c = 0; c <= n; ++c) s += b[i][c] * b[j][c];
-    Big r(0, prec);
-    mpf_set_z(r.get_mpf_t(), s.get_mpz_t());
-    return r;
-  };
-  std::vector<std::vector<Big>> mu(n, std::vector<Big>(n, Big(0, prec)));
-  std::vector<Big> B(n, Big(0, prec));
-  B[0] = dot(0, 0);
-  int k = 1, kmax = 0;
-  auto red = [&](int kk, int l) {
-    Big a(abs(mu[kk][l]), prec);
-    if (a <= 0.5) return;
-    const Integer qz = round_big(mu[kk][l]);
-    for (int c = 0; c <= n; ++c) b[kk][c] -= qz * b[l][c];
-    Big qf(0, prec);
-    mpf_set_z(qf.get_mpf_t(), qz.get_mpz_t());
-    mu[kk][l] -= qf;
-    for (int i = 0; i < l; ++i) mu[kk][i] -= qf * mu[l][i];
-  };
-  for (long guard = 0; k < n && guard < 200000; ++guard) {
-    if (k > kmax) {
-      kmax = k;
-      for (int j = 0; j < k; ++j) {
-        Big s = dot(k, j);
-        for (int i = 0; i < j; ++i) s -= mu[j][i] * mu[k][i] * B[i];
-        mu[k][j] = Big(s / B[j], prec);
-      }
-      Big s = dot(k, k);
-      for (int j = 0; j < k; ++j) s -= mu[k][j] * mu[k][j] * B[j];
-      B[k] = s;
-      if (sgn(B[k]) <= 0) return {};
-    }
-    red(k, k - 1);
-    const Big lhs(B[k], prec);
-    const Big rhs(Big(0.99 - mu[k][k - 1] * mu[k][k - 1], prec) * B[k - 1], prec);
-    if (lhs < rhs) {
-      std::swap(b[k], b[k - 1]);
-      for (int j = 0; j < k - 1; ++j) std::swap(mu[k][j], mu[k - 1][j]);
-      const Big m_(mu[k][k - 1], prec);
-      const Big Bn(B[k] + m_ * m_ * B[k - 1], prec);
-      mu[k][k - 1] = Big(m_ * B[k - 1] / Bn, prec);
-      B[k] = Big(B[k - 1] * B[k] / Bn, prec);
-      B[k - 1] = Bn;
-      for (int i = k + 1; i <= kmax; ++i) {
-        const Big t(mu[i][k], prec);
-        mu[i][k] = Big(mu[i][k - 1] - m_ * t, prec);
-        mu[i][k - 1] = Big(t + mu[k][k - 1] * mu[i][k], prec);
-      }
-      k = std::max(1, k - 1);
-    } else {
-      for (int l = k - 2; l >= 0; --l) red(k, l);
-      ++k;
-    }
+  std::vector<std::vector<Integer>> out;
+  if (fplll::lll_reduction(B, 0.99, 0.51, fplll::LM_WRAPPER) != fplll::RED_SUCCESS) return {{}};
+  for (int i = 0; i < n; ++i) {
+    std::vector<Integer> c(n);
+    for (int j = 0; j < n; ++j) mpz_set(c[j].get_mpz_t(), B[i][j].get_data());
+    out.push_back(std::move(c));
   }
-  if (k < n) return {};
-  std::vector<Integer> c(b[0].begin(), b[0].begin() + n);
-  return c;
+  return out;
+}
+
+bool relation_significant(const std::vector<Integer>& c, long scale) {
+  // For n generic reals the reduced lattice's vectors have norm ~ 2^(scale/n); a true
+  // relation of height H is found (and is no accident) when H << 2^(scale/n).
+  const long n = static_cast<long>(c.size());
+  if (n == 0) return false;
+  long bits = 0;
+  bool nonzero = false;
+  for (const Integer& v : c) {
+    if (v != 0) nonzero = true;
+    bits = std::max<long>(bits, static_cast<long>(mpz_sizeinbase(v.get_mpz_t(), 2)));
+  }
+  return nonzero && bits + n + kRelationMargin < scale / n;
 }
 
 // ---- exact verification in Q(alpha) -------------------------------------------------
@@ -654,12 +720,16 @@ void enclose(const Poly& q, const Rational& lo, const Rational& hi, Rational& a,
 
 // The field element y = R(alpha), deg R < d, from an integer relation on
 // (1, alpha, ..., alpha^{d-1}, y); false if none is found.
-bool field_element(const std::vector<Big>& powers, const Big& y, long scale, Poly* R) {
+bool field_element(const std::vector<Big>& powers, const Big& y, long scale, Poly* R, bool* insignificant) {
   const int d = static_cast<int>(powers.size());
   std::vector<Big> x(powers);
   x.push_back(y);
   const std::vector<Integer> c = integer_relation(x, scale);
-  if (c.empty() || c[d] == 0) return false;
+  if (!relation_significant(c, scale)) {
+    *insignificant = true;
+    return false;
+  }
+  if (c[d] == 0) return false;
   std::vector<Rational> r(d);
   for (int i = 0; i < d; ++i) r[i] = Rational(-c[i], c[d]);
   for (auto& v : r) v.canonicalize();
@@ -669,6 +739,8 @@ bool field_element(const std::vector<Big>& powers, const Big& y, long scale, Pol
 
 struct Attempt {
   bool ok = false;
+  bool no_relation = false;   // no significant degree-d relation at this precision
+  bool more_bits = false;     // a relation, but a coordinate needs more precision
   std::string why;
   Algebraic alpha;
   std::array<Poly, 4> S;
@@ -686,8 +758,9 @@ Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
     x = Big(x * k.m, prec);
   }
   const std::vector<Integer> c = integer_relation(powers, scale);
-  if (c.empty() || c[d] == 0) {
-    at.why = "no relation";
+  if (!relation_significant(c, scale) || c[d] == 0) {
+    at.no_relation = true;
+    at.why = "no integer relation of degree " + std::to_string(d) + " at " + std::to_string(prec) + " bits";
     return at;
   }
   Poly P = Poly::from_integers(c);
@@ -698,18 +771,27 @@ Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
     return at;
   }
   // isolate the root next to m
+  // (narrow from the start: 2^-(prec/2) around the Newton value, accurate to about
+  // 2^-(prec-48), so that enclosures at alpha need no bisection; 2^-(prec/3) if not)
   const Rational mq = exact_of(k.m);
-  const Rational w = two_pow(-static_cast<long>(prec) / 3);
   Algebraic al;
   al.p = P;
   if (P.eval(mq) == 0) {
     al.is_rational = true;
     al.value = al.lo = al.hi = mq;
   } else {
-    al.lo = mq - w;
-    al.hi = mq + w;
-    const int a = sgn(P.eval(al.lo)), b = sgn(P.eval(al.hi));
-    if (a == 0 || b == 0 || a == b || complex::Sturm(P).count(al.lo, al.hi) != 1) {
+    bool isolated = false;
+    for (const long div : {2L, 3L}) {
+      const Rational w = two_pow(-static_cast<long>(prec) / div);
+      al.lo = mq - w;
+      al.hi = mq + w;
+      const int a = sgn(P.eval(al.lo)), b = sgn(P.eval(al.hi));
+      if (a != 0 && b != 0 && a != b && complex::Sturm(P).count(al.lo, al.hi) == 1) {
+        isolated = true;
+        break;
+      }
+    }
+    if (!isolated) {
       at.why = "no isolated root next to the float value";
       return at;
     }
@@ -725,15 +807,15 @@ Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
   for (int j = 0; j < 4; ++j) {
     if (k.fixed[j]) {
       S[j] = Poly::constant(k.fixed_at[j]);
-    } else if (!field_element(base, k.s[j], scale, &S[j])) {
-      at.why = "finger not in Q(M_w^2)";
+    } else if (!field_element(base, k.s[j], scale, &S[j], &at.more_bits)) {
+      at.why = at.more_bits ? "a finger needs more than " + std::to_string(prec) + " bits" : "finger not in Q(M_w^2)";
       return at;
     }
   }
   for (int i = 0; i < 4; ++i) {
     if (!k.active[i]) continue;
-    if (!field_element(base, k.nu[i], scale, &Nu[i])) {
-      at.why = "multiplier not in Q(M_w^2)";
+    if (!field_element(base, k.nu[i], scale, &Nu[i], &at.more_bits)) {
+      at.why = at.more_bits ? "a multiplier needs more than " + std::to_string(prec) + " bits" : "multiplier not in Q(M_w^2)";
       return at;
     }
   }
@@ -844,12 +926,9 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
   }
   const FacetAlgebra<Rational> f = facet_algebra_exact(P, p.as, p.sigma);
   const std::array<Rational, 4> lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
-  struct Tier {
-    unsigned prec;
-    int dmax;
-  };
-  int dmin = 1;
-  for (const Tier t : {Tier{1024, 6}, Tier{4096, 12}, Tier{12288, 20}}) {
+  // Precision and degree grow together (a degree-d relation of height H needs about
+  // (d + 1) log2 H bits); a degree is tried only when a significant relation shows.
+  for (const ExactTier& t : kExactTiers) {
     const PrecScope scope(t.prec);
     KktPoint k = polish_kkt(P, p, s0, lo, hi, t.prec);
     if (!k.ok) {
@@ -857,21 +936,21 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
       return out;
     }
     if (kkt) *kkt = k;  // (at the caller's precision)
-    for (int d = dmin; d <= t.dmax; ++d) {
+    bool more_bits = false;
+    for (int d = 1; d <= t.dmax && !more_bits; ++d) {
       Attempt at = try_degree(f, k, d);
       if (!at.ok) {
-        out.note = "degree <= " + std::to_string(d) + ": " + at.why;
+        if (!at.no_relation) out.note = "degree " + std::to_string(d) + ": " + at.why;
+        more_bits = at.more_bits;
         continue;
       }
       out.ok = true;
       out.sq = at.alpha;
-      if (!out.sq.is_rational) out.sq.detect_rational(512);
-      // irreducibility: degree 1, or degree 2 or 3 without a rational root
-      const int deg = out.sq.p.degree();
-      bool rational_root = false;
-      if (deg >= 2 && deg <= 3)
-        for (Algebraic r : complex::real_roots(out.sq.p)) rational_root = rational_root || r.detect_rational(4096);
-      out.irreducible = deg == 1 || (deg <= 3 && !rational_root);
+      // irreducibility: degree 1, or irreducible mod a prime (then alpha is not
+      // rational either); otherwise a rational alpha is looked for
+      out.irreducible = out.sq.is_rational || proven_irreducible(out.sq.p.primitive_integer());
+      if (!out.irreducible) out.sq.detect_rational(512);
+      out.irreducible = out.irreducible || out.sq.is_rational;
       // the point
       Algebraic al = out.sq;
       out.point_exact = al.is_rational;
@@ -951,8 +1030,10 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
       out.mw = mw;
       return out;
     }
-    dmin = 1;
   }
+  out.budget = true;
+  out.note = "beyond the exact derivation's budget (degree <= " + std::to_string(kExactTiers.back().dmax) + ", " +
+             std::to_string(kExactTiers.back().prec) + " bits)" + (out.note.empty() ? std::string() : "; last: " + out.note);
   return out;
 }
 
@@ -1056,7 +1137,9 @@ MwFinish finish_mw_exact(const Polygon& P, const OptimizeOptions& o, const FastP
   out.polished = true;
   out.kkt = c.k;
   out.failed = failed;
-  if (rn) {
+  if (rn && failed == 0) {
+    // (a near-tied candidate that could not be solved might be the larger one: then
+    // no exact claim; the float optimum keeps its certified gap)
     out.exact = true;
     out.e = c.e;
   }
@@ -1068,8 +1151,14 @@ void set_mw_algebraic(const Polygon& P, const MwFinish& fin, OptimizeResult& r) 
     r.notes.push_back(std::to_string(fin.failed) + " near-tied candidate(s) could not be solved " +
                       (P.rational_normal() ? "exactly" : "in high precision") + " (" + fin.why + ")");
   if (!fin.exact) {
-    if (P.rational_normal() && fin.requested)
+    if (!P.rational_normal()) {
+      r.algebraic_missing = "the polygon is not rational-normal";
+    } else if (!fin.requested) {
+      r.algebraic_missing = "not requested (--no-exact)";
+    } else {
+      r.algebraic_missing = "could not be derived: " + fin.why;
       r.notes.push_back("the exact M_w optimum could not be derived (" + fin.why + "); the optimum is a float");
+    }
     return;
   }
   const ExactMw& e = fin.e;

@@ -88,9 +88,18 @@ struct ExactMw {
   bool irreducible = false;  // proven irreducible (degree <= 3 without a rational root)
   std::array<Rational, 4> s;  // the optimal point if rational, else a rational point within 2^-110 of it
   bool point_exact = false;
+  bool budget = false;  // not derived: beyond the tiers below (the note says so)
 };
-// Polishes the float optimum s0 of p (box [0,1]^4) at increasing precision until the
-// integer-relation guess verifies (degrees up to 20); *kkt receives the last KKT point.
+// The exact derivation's tiers: Newton to `prec` bits, then integer relations of
+// degree 1..dmax; the last tier bounds the work (never a hang: beyond it the optimum
+// stays the float one with its certified gap, and the output says why).
+struct ExactTier {
+  unsigned prec;
+  int dmax;
+};
+inline constexpr std::array<ExactTier, 5> kExactTiers{{{1024, 3}, {2048, 5}, {4096, 7}, {8192, 10}, {16384, 14}}};
+// Polishes the float optimum s0 of p (box [0,1]^4) at the tiers' precisions until an
+// integer-relation guess verifies; *kkt receives the last KKT point.
 ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* kkt = nullptr);
 
 // Isolating interval of an algebraic number for output: (lo, hi) with hi - lo <= 2^-110
@@ -102,9 +111,24 @@ void output_interval(const complex::Algebraic& x, Rational* lo, Rational* hi);
 // 2^-bits, v shrunk until v . v <= 1 exactly).
 ProofNode kkt_leaf(const Polygon& P, const KktPoint& k, int bits = 240);
 
-// Integer relation (heuristic, LLL on 2^scale x): c with sum c_i x_i ~ 0, or empty.
-// Exposed for the tests; every use is verified exactly.
+// Integer relation (heuristic, fplll's LLL on (I | 2^scale x)): c with sum c_i x_i ~ 0
+// (the reduced basis's first vector; integer_relations: all of them), or empty when
+// LLL fails. Exposed for the tests; every use is verified exactly.
 std::vector<Integer> integer_relation(const std::vector<Big>& x, long scale);
+std::vector<std::vector<Integer>> integer_relations(const std::vector<Big>& x, long scale);
+
+// A relation is taken only when its height is far below the lattice's generic
+// 2^(scale/n): log2 max|c_i| + n + kRelationMargin < scale / n. (A heuristic filter;
+// what it lets through is verified.)
+constexpr long kRelationMargin = 16;  // may decide: which relations are tried (never a result)
+bool relation_significant(const std::vector<Integer>& c, long scale);
+
+// P (integer coefficients, lowest degree first) is irreducible over Q: degree 1, or
+// P mod p irreducible over F_p (Ben-Or) for one of the first kIrreduciblePrimes primes
+// above 1000 not dividing the leading coefficient. false: not proven (a polynomial
+// reducible mod every prime, e.g. x^4 + 1, stays unproven).
+constexpr int kIrreduciblePrimes = 24;  // may decide: whether irreducibility is proven (never wrongly)
+bool proven_irreducible(const std::vector<Integer>& c);
 
 // The simplest rational within 2^-bits of x, clamped to [0, 1].
 Rational rational_near(const Big& x, long bits);

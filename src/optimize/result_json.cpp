@@ -40,6 +40,8 @@ json to_json(const Polygon& P, const OptimizeResult& r, bool with_polygon) {
     out["quality_algebraic"] = algebraic_json(r.algebraic_coeffs, r.iso_lo, r.iso_hi);
     if (r.has_squared) out["quality_algebraic"]["squared"] = algebraic_json(r.squared_coeffs, r.squared_lo, r.squared_hi);
     out["quality_algebraic"]["irreducible"] = r.algebraic_irreducible;
+  } else if (!r.algebraic_missing.empty()) {
+    out["quality_algebraic_missing"] = r.algebraic_missing;
   }
   if (r.certificate.written)
     out["certificate"] = json{{"epsilon", exact_json(r.cert_epsilon)},
