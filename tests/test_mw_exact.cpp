@@ -220,7 +220,8 @@ TEST(Issue13Irreducible, ModularTestIsSoundAndUseful) {
   EXPECT_TRUE(proven_irreducible(ints({-1, -1, 0, 0, 0, 1})));  // x^5 - x - 1 (Galois group S5)
   EXPECT_TRUE(proven_irreducible(ints({3, 7})));             // degree 1
   EXPECT_FALSE(proven_irreducible(ints({-1, 0, 1})));        // (x - 1)(x + 1)
-  EXPECT_FALSE(proven_irreducible(ints({2, -3, 1, 0, 0})));  // (x - 1)(x - 2) x^2 (not squarefree)
+  EXPECT_FALSE(proven_irreducible(ints({0, 0, 2, -3, 1})));  // x^2 (x - 1)(x - 2), not squarefree
+  EXPECT_TRUE(proven_irreducible(ints({-2, 0, 1, 0})));      // x^2 - 2 with a zero leading entry
   EXPECT_FALSE(proven_irreducible(ints({-1, 1, -1, 1})));    // (x - 1)(x^2 + 1)
   EXPECT_FALSE(proven_irreducible(ints({2, 0, 3, 0, 1})));   // (x^2 + 1)(x^2 + 2)
   EXPECT_FALSE(proven_irreducible(ints({1, 0, 0, 0, 1})));   // x^4 + 1: irreducible, not provable mod p

@@ -607,13 +607,14 @@ std::size_t gcd_degree(PolyP a, PolyP b, std::uint64_t p) {
 
 }  // namespace
 
-bool proven_irreducible(const std::vector<Integer>& c) {
+bool proven_irreducible(std::vector<Integer> c) {
+  while (!c.empty() && c.back() == 0) c.pop_back();
   const std::size_t n = c.size();
   if (n < 2) return false;
   if (n == 2) return c[1] != 0;
   const int d = static_cast<int>(n) - 1;
   int tried = 0;
-  for (std::uint64_t p = 1009; tried < kIrreduciblePrimes; p += 2) {
+  for (std::uint64_t p = 1009; tried < kIrreduciblePrimes && p < 100000; p += 2) {
     bool prime = true;
     for (std::uint64_t q = 3; q * q <= p && prime; q += 2) prime = p % q != 0;
     if (!prime) continue;

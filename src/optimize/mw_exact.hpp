@@ -128,7 +128,7 @@ bool relation_significant(const std::vector<Integer>& c, long scale);
 // above 1000 not dividing the leading coefficient. false: not proven (a polynomial
 // reducible mod every prime, e.g. x^4 + 1, stays unproven).
 constexpr int kIrreduciblePrimes = 24;  // may decide: whether irreducibility is proven (never wrongly)
-bool proven_irreducible(const std::vector<Integer>& c);
+bool proven_irreducible(std::vector<Integer> c);
 
 // The simplest rational within 2^-bits of x, clamped to [0, 1].
 Rational rational_near(const Big& x, long bits);
