@@ -254,29 +254,29 @@ TEST(Issue13Relations, SignificanceSeparatesRealRelations) {
   EXPECT_FALSE(optimizer::mw::relation_significant(d, 1000));
 }
 
-// The default: exact on rational-normal polygons; --no-exact and the non-rational-normal
-// case say why there is no quality_algebraic.
-TEST(Issue13Default, ExactByDefaultAndNoExactSaysWhy) {
-  EXPECT_TRUE(OptimizeOptions{}.exact_mw);
+// The option: exact only with --exact (still opt-in, docs/MW.md); without it, and on a
+// polygon that is not rational-normal, quality_algebraic_missing says why.
+TEST(Issue13Default, ExactOnRequestAndMissingSaysWhy) {
+  EXPECT_FALSE(OptimizeOptions{}.exact_mw);
   const std::string sq = gt::shell_quote(gt::source_path("datasets/shapes/square.txt"));
-  gt::CliResult r = gt::run_cli("optimize " + sq + " --json --quiet");
+  gt::CliResult r = gt::run_cli("optimize " + sq + " --json --quiet --exact");
   ASSERT_EQ(r.status, 0) << r.err;
   json j = json::parse(r.out);
   ASSERT_TRUE(j.contains("quality_algebraic"));
   EXPECT_EQ(j["quality_algebraic"]["squared"]["polynomial"], json({"-3", "14"}));
-  r = gt::run_cli("optimize " + sq + " --json --quiet --no-exact");
+  EXPECT_FALSE(j.contains("quality_algebraic_missing"));
+  r = gt::run_cli("optimize " + sq + " --json --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   j = json::parse(r.out);
   EXPECT_FALSE(j.contains("quality_algebraic"));
-  EXPECT_EQ(j["quality_algebraic_missing"], "not requested (--no-exact)");
-  r = gt::run_cli("optimize " + gt::shell_quote(gt::source_path("datasets/shapes/pentagon_general.txt")) + " --json --quiet");
+  EXPECT_EQ(j["quality_algebraic_missing"], "not requested (--exact)");
+  r = gt::run_cli("optimize " + gt::shell_quote(gt::source_path("datasets/shapes/pentagon_general.txt")) +
+                  " --json --quiet --exact");
   ASSERT_EQ(r.status, 0) << r.err;
   j = json::parse(r.out);
   EXPECT_EQ(j["quality_algebraic_missing"], "the polygon is not rational-normal");
-  // bad combinations: one line, exit 2
-  r = gt::run_cli("optimize " + sq + " --exact --no-exact");
-  EXPECT_EQ(r.status, 2);
-  r = gt::run_cli("optimize " + sq + " --metric f --no-exact");
+  // a bad combination: one line, exit 2
+  r = gt::run_cli("optimize " + sq + " --metric f --exact");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--metric w"), std::string::npos) << r.err;
 }

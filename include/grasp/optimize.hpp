@@ -34,7 +34,8 @@ struct OptimizeOptions {
   double gap = 0;
   // M_w (method global), rational-normal polygons: derive the optimum as an exact
   // algebraic number (issue 13, docs/MW.md; bounded work, beyond it the float optimum).
-  bool exact_mw = true;
+  // Off by default: it costs 2-4x the float optimum with certificate (docs/PERFORMANCE.md).
+  bool exact_mw = false;
   unsigned threads = 1;            // global methods: worker threads (0: every core); results do not depend on it
   bool progress = false;          // a refreshing progress line on stderr (a terminal only) after ~2 s
 };
@@ -67,7 +68,7 @@ struct OptimizeResult {
   Rational squared_lo, squared_hi;
   bool algebraic_irreducible = false;
   // M_w (method global), when has_algebraic is false: why (JSON quality_algebraic_missing):
-  // "not requested (--no-exact)", "the polygon is not rational-normal", or the exact
+  // "not requested (--exact)", "the polygon is not rational-normal", or the exact
   // derivation's failure, e.g. beyond its budget (the optimum is then the float one).
   std::string algebraic_missing;
 

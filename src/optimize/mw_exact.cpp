@@ -330,7 +330,7 @@ FacetAlgebra<Big> facet_algebra_big(const Polygon& P, const Assignment& a, int s
 }
 
 KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const std::array<Rational, 4>& lo,
-                    const std::array<Rational, 4>& hi, unsigned prec) {
+                    const std::array<Rational, 4>& hi, unsigned prec, const KktPoint* warm) {
   const PrecScope scope(prec);
   KktPoint out;
   out.a = p.as;
@@ -408,6 +408,14 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
     for (bool b : act) na += b;
     for (int j = 0; j < 4; ++j) y.s[j] = fixed[j] ? mk(fixed_at[j], prec) : mk(s0[j], prec);
     for (int i = 0; i < 4; ++i) y.nu[i] = mk(act[i] ? 1.0 / na : 0.0, prec);
+    if (warm && warm->ok) {
+      // the previous tier's point: Newton doubles its bits per step
+      for (int j = 0; j < 4; ++j)
+        if (!fixed[j]) y.s[j] = Big(warm->s[j], prec);
+      if (warm->active == act)
+        for (int i = 0; i < 4; ++i) y.nu[i] = Big(warm->nu[i], prec);
+      y.m = Big(warm->m, prec);
+    }
   };
   auto accept = [&](const Sys& y) {
     out.ok = true;
@@ -927,15 +935,18 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
   }
   const FacetAlgebra<Rational> f = facet_algebra_exact(P, p.as, p.sigma);
   const std::array<Rational, 4> lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
+  KktPoint prev;
   // Precision and degree grow together (a degree-d relation of height H needs about
   // (d + 1) log2 H bits); a degree is tried only when a significant relation shows.
   for (const ExactTier& t : kExactTiers) {
     const PrecScope scope(t.prec);
-    KktPoint k = polish_kkt(P, p, s0, lo, hi, t.prec);
+    KktPoint k = polish_kkt(P, p, s0, lo, hi, t.prec, prev.ok ? &prev : nullptr);
+    if (!k.ok && prev.ok) k = polish_kkt(P, p, s0, lo, hi, t.prec);  // (cold, as at the first tier)
     if (!k.ok) {
       out.note = k.note;
       return out;
     }
+    prev = k;
     if (kkt) *kkt = k;  // (at the caller's precision)
     bool more_bits = false;
     for (int d = 1; d <= t.dmax && !more_bits; ++d) {
@@ -1155,7 +1166,7 @@ void set_mw_algebraic(const Polygon& P, const MwFinish& fin, OptimizeResult& r) 
     if (!P.rational_normal()) {
       r.algebraic_missing = "the polygon is not rational-normal";
     } else if (!fin.requested) {
-      r.algebraic_missing = "not requested (--no-exact)";
+      r.algebraic_missing = "not requested (--exact)";
     } else {
       r.algebraic_missing = "could not be derived: " + fin.why;
       r.notes.push_back("the exact M_w optimum could not be derived (" + fin.why + "); the optimum is a float");

@@ -75,9 +75,10 @@ struct KktPoint {
   Big m;  // M_w^2
 };
 
-// From a float optimum s (value ~ q) of the problem on `box` (rational bounds lo, hi).
+// From a float optimum s (value ~ q) of the problem on `box` (rational bounds lo, hi);
+// `warm`: a KKT point of the same problem at lower precision to start Newton from.
 KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s, const std::array<Rational, 4>& lo,
-                    const std::array<Rational, 4>& hi, unsigned prec = 1024);
+                    const std::array<Rational, 4>& hi, unsigned prec = 1024, const KktPoint* warm = nullptr);
 
 // The exact optimum on a rational-normal polygon (from a successful polish).
 struct ExactMw {
