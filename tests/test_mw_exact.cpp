@@ -99,6 +99,91 @@ TEST(Issue13Exact, IrrationalOptimaOfPaper30) {
   }
 }
 
+// Two irrational optima compared exactly with an independent derivation: M_w^2's
+// minimal polynomial computed by the sympy script below from the polygon, the optimal
+// fingers' edges (the ones at vertices) and the tied facets only (from MATH.md 1 and 3,
+// no grasp code), run as
+//   python3 mw_poly.py datasets/paper30/poly_002.txt '[[3,0],[4,null],[5,0],[7,null]]' '[1,2,3]' 0.39397737520138953
+//   python3 mw_poly.py datasets/paper30/poly_003.txt '[[4,0],[5,0],[6,null],[12,null]]' '[0,2,3]' 0.38851281142823757
+// (both cubics, printed lowest degree first). The script:
+//   # python3 mw_poly.py POLY FINGERS ACTIVE MW   (sympy 1.14; independent of grasp's code)
+//   # FINGERS: [[edge, s or null (free)], x4], ACTIVE: the tied facets (facet i = opposite
+//   # finger i), MW: the float optimum (to pick the factor). From MATH.md 1 and 3 only:
+//   # w' = (N, cross(p - c, N)) / L (L rational: rational-normal), facet distance^2 =
+//   # det'^2 / (N'x^2 + N'y^2 + rho^2 N'z^2). Two free fingers x1, x3 and three tied facets,
+//   # one on x3 only (F1), one on x1 only (F3), one on both (F2): res_x3(F1, F2) without its
+//   # common factor with F3, then res_x1 with F3, factored over Q.
+//   import sys, json
+//   from fractions import Fraction as Fr
+//   import sympy as sp
+//   poly_file, fingers, active = sys.argv[1], json.loads(sys.argv[2]), json.loads(sys.argv[3])
+//   V = []
+//   for line in open(poly_file):
+//       t = line.split('#')[0].split()
+//       if len(t) == 2: V.append((Fr(t[0]), Fr(t[1])))
+//   n = len(V)
+//   cr = [V[i][0] * V[(i+1) % n][1] - V[(i+1) % n][0] * V[i][1] for i in range(n)]
+//   A = sum(cr) / 2
+//   cx = sum((V[i][0] + V[(i+1) % n][0]) * cr[i] for i in range(n)) / (6 * A)
+//   cy = sum((V[i][1] + V[(i+1) % n][1]) * cr[i] for i in range(n)) / (6 * A)
+//   JO = sum(cr[i] * (V[i][0]**2 + V[i][0] * V[(i+1) % n][0] + V[(i+1) % n][0]**2 + V[i][1]**2 +
+//                     V[i][1] * V[(i+1) % n][1] + V[(i+1) % n][1]**2) for i in range(n)) / 12
+//   rho2 = (JO - A * (cx * cx + cy * cy)) / A
+//   m, R = sp.Symbol('m'), sp.Rational
+//   syms, W = [], []
+//   for k, (e, s) in enumerate(fingers):
+//       a, b = V[e], V[(e+1) % n]
+//       d = (b[0] - a[0], b[1] - a[1])
+//       L = sp.sqrt(R(d[0] * d[0] + d[1] * d[1]))
+//       t = sp.Symbol('s%d' % k) if s is None else R(s)
+//       if s is None: syms.append(t)
+//       px, py = R(a[0]) + t * R(d[0]), R(a[1]) + t * R(d[1])
+//       Nx, Ny = -R(d[1]), R(d[0])
+//       W.append(sp.Matrix([Nx / L, Ny / L, ((px - R(cx)) * Ny - (py - R(cy)) * Nx) / L]))
+//   F = []
+//   for i in active:
+//       a, b, c = [W[j] for j in range(4) if j != i]
+//       N = (b - a).cross(c - a)
+//       F.append(sp.expand(sp.numer(sp.together(sp.Matrix.hstack(a, b, c).det()**2 -
+//                                                m * (N[0]**2 + N[1]**2 + R(rho2) * N[2]**2)))))
+//   x1, x3 = syms
+//   F1 = [f for f in F if f.free_symbols == {x3, m}][0]
+//   F3 = [f for f in F if f.free_symbols == {x1, m}][0]
+//   F2 = [f for f in F if f.free_symbols == {x1, x3, m}][0]
+//   R13 = sp.Poly(sp.resultant(F1, F2, x3), x1, m)
+//   R13 = sp.quo(R13, sp.gcd(R13, sp.Poly(F3, x1, m)))
+//   E = sp.Poly(sp.resultant(R13.as_expr(), F3, x1), m)
+//   target = float(sys.argv[4])**2
+//   for fac, _ in sp.factor_list(E)[1]:
+//       p = sp.Poly(fac, m)
+//       if p.degree() >= 1 and any(abs(complex(r) - target) < 1e-9 * target for r in p.nroots(n=50, maxsteps=500)):
+//           print([str(c) for c in reversed(p.all_coeffs())])
+TEST(Issue13Exact, IrrationalOptimaMatchIndependentComputerAlgebra) {
+  const std::vector<std::pair<const char*, std::vector<const char*>>> cases = {
+      {"datasets/paper30/poly_002.txt",
+       {"-2311638581688954280978464001747482466438420142345717961136949561352688499219284763746935948",
+       "19669997741986426779055232905303416785670162226266411710913193940506225808132853505026136078",
+       "-34918065099068831610654156924241930161009404399399322440193145275679119184009485785636744375",
+       "26678442567868803413848665222998106516617596722884820847640233487814495003899840979667968750"}},
+      {"datasets/paper30/poly_003.txt",
+       {"-418826224999260283436756130735170677343758805835489773515056944590886554591027018354557038269170456319611757404969984",
+       "2582402909636290501009199916407413460825774533087246715964113027931935103704476497905048879234940720507343440444562112",
+       "1252158837129249444947576777930856191476649991571060954312934599667915769034325430713440809766182099471391288803733312",
+       "146558379234279187358067062450912926754445236603535917672430710997090298176125702419655210392554382963993795708180565"}}};
+  for (const auto& [f, coeffs] : cases) {
+    SCOPED_TRACE(f);
+    const OptimizeResult r = mw(f);
+    ASSERT_TRUE(r.has_squared);
+    std::vector<Integer> want;
+    for (const char* c : coeffs) want.emplace_back(c);
+    EXPECT_EQ(r.squared_coeffs, want);
+    EXPECT_TRUE(r.algebraic_irreducible);
+    expect_isolating(r.squared_coeffs, r.squared_lo, r.squared_hi);
+    EXPECT_NEAR(algebraic(r.squared_coeffs, r.squared_lo, r.squared_hi).to_double(), r.value * r.value,
+                1e-12 * r.value * r.value);
+  }
+}
+
 // Every rational-normal polygon of datasets/ (shapes, default and a fixed subset of
 // paper30; all of paper30 runs in bench_mw): exact optimum inside the certified
 // bracket, float agreement to 1e-12, certified with the algebraic claim, gap <= 1e-15.
