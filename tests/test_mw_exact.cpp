@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -209,6 +210,46 @@ TEST(Issue13Exact, DatasetsCertifyTheAlgebraicClaim) {
     const certify::Result c = certify::certify_file(path);
     EXPECT_TRUE(c.certified) << c.summary();
   }
+}
+
+// All of datasets/paper30 and every rational-normal polygon of datasets/shapes (the
+// exact derivation is cheap enough now): an exact optimum for each, inside the
+// certificate's bracket [lo, hi + epsilon], equal to the float search to 1e-12. (The
+// checker runs on the subset above only, to keep the suite fast.)
+TEST(Issue13Exact, EveryRationalNormalDatasetPolygon) {
+  std::vector<std::string> files;
+  for (int i = 0; i < 30; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "datasets/paper30/poly_%03d.txt", i);
+    files.push_back(name);
+  }
+  for (const char* f : {"L.txt", "T.txt", "U.txt", "comb_parallel.txt", "hexagon_parallel.txt", "l_shape.txt",
+                        "nonconvex_7.txt", "octagon_20_21_29.txt", "octagon_345.txt", "pentagon_general.txt",
+                        "rectangle_2x1.txt", "rectangle_3x1.txt", "rectangle_5x1.txt", "rectangle_5x2.txt",
+                        "rectangle_rotated_345.txt", "sliver_quad.txt", "sliver_triangle.txt",
+                        "sliver_triangle_rational.txt", "square.txt", "star4_rational.txt", "star5.txt", "star_5.txt",
+                        "triangle_345.txt", "triangle_5_12_13.txt", "triangle_isosceles_556.txt",
+                        "triangle_scalene.txt", "u_shape.txt"})
+    files.push_back(std::string("datasets/shapes/") + f);
+  int exact = 0;
+  for (const std::string& f : files) {
+    SCOPED_TRACE(f);
+    if (!load_polygon(gt::source_path(f)).rational_normal()) continue;
+    std::string path;
+    const OptimizeResult r = mw(f, &path);
+    ASSERT_TRUE(r.has_algebraic) << r.algebraic_missing;
+    ++exact;
+    expect_isolating(r.squared_coeffs, r.squared_lo, r.squared_hi);
+    const Rational lo = r.quality.mw.lower_rational(), K = r.quality.mw.upper_rational() + r.cert_epsilon;
+    const double root = algebraic(r.algebraic_coeffs, r.iso_lo, r.iso_hi).to_double();
+    EXPECT_NEAR(root, r.value, 1e-12 * r.value);
+    // the root inside [lo, K], decided exactly: its isolating interval refined to 2^-400
+    complex::Algebraic a = algebraic(r.algebraic_coeffs, r.iso_lo, r.iso_hi);
+    a.refine(Rational(1) / Rational(Integer(1) << 400));
+    EXPECT_GE(a.is_rational ? a.value : a.lo, lo);
+    EXPECT_LE(a.is_rational ? a.value : a.hi, K);
+  }
+  EXPECT_GE(exact, 50);
 }
 
 // A polygon that is not rational-normal: no algebraic claim, but the 1e-15 gap.
