@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "grasp/certify.hpp"
 #include "grasp/optimize.hpp"
 #include "grasp/result_json.hpp"
+#include "optimize/mw_exact.hpp"
 
 using namespace grasp;
 using json = nlohmann::json;
@@ -98,6 +100,91 @@ TEST(Issue13Exact, IrrationalOptimaOfPaper30) {
   }
 }
 
+// Two irrational optima compared exactly with an independent derivation: M_w^2's
+// minimal polynomial computed by the sympy script below from the polygon, the optimal
+// fingers' edges (the ones at vertices) and the tied facets only (from MATH.md 1 and 3,
+// no grasp code), run as
+//   python3 mw_poly.py datasets/paper30/poly_002.txt '[[3,0],[4,null],[5,0],[7,null]]' '[1,2,3]' 0.39397737520138953
+//   python3 mw_poly.py datasets/paper30/poly_003.txt '[[4,0],[5,0],[6,null],[12,null]]' '[0,2,3]' 0.38851281142823757
+// (both cubics, printed lowest degree first). The script:
+//   # python3 mw_poly.py POLY FINGERS ACTIVE MW   (sympy 1.14; independent of grasp's code)
+//   # FINGERS: [[edge, s or null (free)], x4], ACTIVE: the tied facets (facet i = opposite
+//   # finger i), MW: the float optimum (to pick the factor). From MATH.md 1 and 3 only:
+//   # w' = (N, cross(p - c, N)) / L (L rational: rational-normal), facet distance^2 =
+//   # det'^2 / (N'x^2 + N'y^2 + rho^2 N'z^2). Two free fingers x1, x3 and three tied facets,
+//   # one on x3 only (F1), one on x1 only (F3), one on both (F2): res_x3(F1, F2) without its
+//   # common factor with F3, then res_x1 with F3, factored over Q.
+//   import sys, json
+//   from fractions import Fraction as Fr
+//   import sympy as sp
+//   poly_file, fingers, active = sys.argv[1], json.loads(sys.argv[2]), json.loads(sys.argv[3])
+//   V = []
+//   for line in open(poly_file):
+//       t = line.split('#')[0].split()
+//       if len(t) == 2: V.append((Fr(t[0]), Fr(t[1])))
+//   n = len(V)
+//   cr = [V[i][0] * V[(i+1) % n][1] - V[(i+1) % n][0] * V[i][1] for i in range(n)]
+//   A = sum(cr) / 2
+//   cx = sum((V[i][0] + V[(i+1) % n][0]) * cr[i] for i in range(n)) / (6 * A)
+//   cy = sum((V[i][1] + V[(i+1) % n][1]) * cr[i] for i in range(n)) / (6 * A)
+//   JO = sum(cr[i] * (V[i][0]**2 + V[i][0] * V[(i+1) % n][0] + V[(i+1) % n][0]**2 + V[i][1]**2 +
+//                     V[i][1] * V[(i+1) % n][1] + V[(i+1) % n][1]**2) for i in range(n)) / 12
+//   rho2 = (JO - A * (cx * cx + cy * cy)) / A
+//   m, R = sp.Symbol('m'), sp.Rational
+//   syms, W = [], []
+//   for k, (e, s) in enumerate(fingers):
+//       a, b = V[e], V[(e+1) % n]
+//       d = (b[0] - a[0], b[1] - a[1])
+//       L = sp.sqrt(R(d[0] * d[0] + d[1] * d[1]))
+//       t = sp.Symbol('s%d' % k) if s is None else R(s)
+//       if s is None: syms.append(t)
+//       px, py = R(a[0]) + t * R(d[0]), R(a[1]) + t * R(d[1])
+//       Nx, Ny = -R(d[1]), R(d[0])
+//       W.append(sp.Matrix([Nx / L, Ny / L, ((px - R(cx)) * Ny - (py - R(cy)) * Nx) / L]))
+//   F = []
+//   for i in active:
+//       a, b, c = [W[j] for j in range(4) if j != i]
+//       N = (b - a).cross(c - a)
+//       F.append(sp.expand(sp.numer(sp.together(sp.Matrix.hstack(a, b, c).det()**2 -
+//                                                m * (N[0]**2 + N[1]**2 + R(rho2) * N[2]**2)))))
+//   x1, x3 = syms
+//   F1 = [f for f in F if f.free_symbols == {x3, m}][0]
+//   F3 = [f for f in F if f.free_symbols == {x1, m}][0]
+//   F2 = [f for f in F if f.free_symbols == {x1, x3, m}][0]
+//   R13 = sp.Poly(sp.resultant(F1, F2, x3), x1, m)
+//   R13 = sp.quo(R13, sp.gcd(R13, sp.Poly(F3, x1, m)))
+//   E = sp.Poly(sp.resultant(R13.as_expr(), F3, x1), m)
+//   target = float(sys.argv[4])**2
+//   for fac, _ in sp.factor_list(E)[1]:
+//       p = sp.Poly(fac, m)
+//       if p.degree() >= 1 and any(abs(complex(r) - target) < 1e-9 * target for r in p.nroots(n=50, maxsteps=500)):
+//           print([str(c) for c in reversed(p.all_coeffs())])
+TEST(Issue13Exact, IrrationalOptimaMatchIndependentComputerAlgebra) {
+  const std::vector<std::pair<const char*, std::vector<const char*>>> cases = {
+      {"datasets/paper30/poly_002.txt",
+       {"-2311638581688954280978464001747482466438420142345717961136949561352688499219284763746935948",
+       "19669997741986426779055232905303416785670162226266411710913193940506225808132853505026136078",
+       "-34918065099068831610654156924241930161009404399399322440193145275679119184009485785636744375",
+       "26678442567868803413848665222998106516617596722884820847640233487814495003899840979667968750"}},
+      {"datasets/paper30/poly_003.txt",
+       {"-418826224999260283436756130735170677343758805835489773515056944590886554591027018354557038269170456319611757404969984",
+       "2582402909636290501009199916407413460825774533087246715964113027931935103704476497905048879234940720507343440444562112",
+       "1252158837129249444947576777930856191476649991571060954312934599667915769034325430713440809766182099471391288803733312",
+       "146558379234279187358067062450912926754445236603535917672430710997090298176125702419655210392554382963993795708180565"}}};
+  for (const auto& [f, coeffs] : cases) {
+    SCOPED_TRACE(f);
+    const OptimizeResult r = mw(f);
+    ASSERT_TRUE(r.has_squared);
+    std::vector<Integer> want;
+    for (const char* c : coeffs) want.emplace_back(c);
+    EXPECT_EQ(r.squared_coeffs, want);
+    EXPECT_TRUE(r.algebraic_irreducible);
+    expect_isolating(r.squared_coeffs, r.squared_lo, r.squared_hi);
+    EXPECT_NEAR(algebraic(r.squared_coeffs, r.squared_lo, r.squared_hi).to_double(), r.value * r.value,
+                1e-12 * r.value * r.value);
+  }
+}
+
 // Every rational-normal polygon of datasets/ (shapes, default and a fixed subset of
 // paper30; all of paper30 runs in bench_mw): exact optimum inside the certified
 // bracket, float agreement to 1e-12, certified with the algebraic claim, gap <= 1e-15.
@@ -123,6 +210,46 @@ TEST(Issue13Exact, DatasetsCertifyTheAlgebraicClaim) {
     const certify::Result c = certify::certify_file(path);
     EXPECT_TRUE(c.certified) << c.summary();
   }
+}
+
+// All of datasets/paper30 and every rational-normal polygon of datasets/shapes (the
+// exact derivation is cheap enough now): an exact optimum for each, inside the
+// certificate's bracket [lo, hi + epsilon], equal to the float search to 1e-12. (The
+// checker runs on the subset above only, to keep the suite fast.)
+TEST(Issue13Exact, EveryRationalNormalDatasetPolygon) {
+  std::vector<std::string> files;
+  for (int i = 0; i < 30; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "datasets/paper30/poly_%03d.txt", i);
+    files.push_back(name);
+  }
+  for (const char* f : {"L.txt", "T.txt", "U.txt", "comb_parallel.txt", "hexagon_parallel.txt", "l_shape.txt",
+                        "nonconvex_7.txt", "octagon_20_21_29.txt", "octagon_345.txt", "pentagon_general.txt",
+                        "rectangle_2x1.txt", "rectangle_3x1.txt", "rectangle_5x1.txt", "rectangle_5x2.txt",
+                        "rectangle_rotated_345.txt", "sliver_quad.txt", "sliver_triangle.txt",
+                        "sliver_triangle_rational.txt", "square.txt", "star4_rational.txt", "star5.txt", "star_5.txt",
+                        "triangle_345.txt", "triangle_5_12_13.txt", "triangle_isosceles_556.txt",
+                        "triangle_scalene.txt", "u_shape.txt"})
+    files.push_back(std::string("datasets/shapes/") + f);
+  int exact = 0;
+  for (const std::string& f : files) {
+    SCOPED_TRACE(f);
+    if (!load_polygon(gt::source_path(f)).rational_normal()) continue;
+    std::string path;
+    const OptimizeResult r = mw(f, &path);
+    ASSERT_TRUE(r.has_algebraic) << r.algebraic_missing;
+    ++exact;
+    expect_isolating(r.squared_coeffs, r.squared_lo, r.squared_hi);
+    const Rational lo = r.quality.mw.lower_rational(), K = r.quality.mw.upper_rational() + r.cert_epsilon;
+    const double root = algebraic(r.algebraic_coeffs, r.iso_lo, r.iso_hi).to_double();
+    EXPECT_NEAR(root, r.value, 1e-12 * r.value);
+    // the root inside [lo, K], decided exactly: its isolating interval refined to 2^-400
+    complex::Algebraic a = algebraic(r.algebraic_coeffs, r.iso_lo, r.iso_hi);
+    a.refine(Rational(1) / Rational(Integer(1) << 400));
+    EXPECT_GE(a.is_rational ? a.value : a.lo, lo);
+    EXPECT_LE(a.is_rational ? a.value : a.hi, K);
+  }
+  EXPECT_GE(exact, 50);
 }
 
 // A polygon that is not rational-normal: no algebraic claim, but the 1e-15 gap.
@@ -198,4 +325,84 @@ TEST(Issue13Exact, TamperedAlgebraicClaimsAreRejected) {
   });
   EXPECT_FALSE(c.certified);
   EXPECT_EQ(c.check, "algebraic");
+}
+
+// ---- issue 13, second part: the derivation made cheap and on by default ----------------
+
+namespace {
+std::vector<Integer> ints(std::initializer_list<long> c) {
+  std::vector<Integer> v;
+  for (long x : c) v.emplace_back(x);
+  return v;
+}
+}  // namespace
+
+// Irreducibility by reduction mod p: proven for irreducible polynomials, never for
+// reducible ones (whatever p), and not for x^4 + 1 (reducible mod every prime).
+TEST(Issue13Irreducible, ModularTestIsSoundAndUseful) {
+  using optimizer::mw::proven_irreducible;
+  EXPECT_TRUE(proven_irreducible(ints({-2, 0, 1})));         // x^2 - 2
+  EXPECT_TRUE(proven_irreducible(ints({-2, 0, 0, 1})));      // x^3 - 2
+  EXPECT_TRUE(proven_irreducible(ints({-1, -1, 0, 0, 0, 1})));  // x^5 - x - 1 (Galois group S5)
+  EXPECT_TRUE(proven_irreducible(ints({3, 7})));             // degree 1
+  EXPECT_FALSE(proven_irreducible(ints({-1, 0, 1})));        // (x - 1)(x + 1)
+  EXPECT_FALSE(proven_irreducible(ints({0, 0, 2, -3, 1})));  // x^2 (x - 1)(x - 2), not squarefree
+  EXPECT_TRUE(proven_irreducible(ints({-2, 0, 1, 0})));      // x^2 - 2 with a zero leading entry
+  EXPECT_FALSE(proven_irreducible(ints({-1, 1, -1, 1})));    // (x - 1)(x^2 + 1)
+  EXPECT_FALSE(proven_irreducible(ints({2, 0, 3, 0, 1})));   // (x^2 + 1)(x^2 + 2)
+  EXPECT_FALSE(proven_irreducible(ints({1, 0, 0, 0, 1})));   // x^4 + 1: irreducible, not provable mod p
+  // a product of two cubics with 40-digit coefficients
+  const complex::Poly a = complex::Poly::from_integers({Integer("1234567890123456789012345678901234567891"), Integer(5),
+                                                        Integer(0), Integer(3)});
+  const complex::Poly b = complex::Poly::from_integers({Integer(7), Integer("-98765432109876543210987654321"), Integer(1),
+                                                        Integer(11)});
+  EXPECT_FALSE(proven_irreducible((a * b).primitive_integer()));
+}
+
+// The significance filter: a true relation of small height is taken, the LLL vector
+// of numbers without one (at that precision) is not.
+TEST(Issue13Relations, SignificanceSeparatesRealRelations) {
+  using optimizer::mw::Big;
+  const unsigned prec = 1200;
+  mpf_set_default_prec(prec);
+  Big r2(2, prec);
+  r2 = sqrt(r2);  // x^2 - 2: the relation (-2, 0, 1) on (1, x, x^2)
+  std::vector<Big> pw{Big(1, prec), r2, Big(r2 * r2, prec)};
+  std::vector<Integer> c = optimizer::mw::integer_relation(pw, 1000);
+  ASSERT_EQ(c.size(), 3u);
+  if (c[2] < 0)
+    for (auto& x : c) x = -x;
+  EXPECT_EQ(c, ints({-2, 0, 1}));
+  EXPECT_TRUE(optimizer::mw::relation_significant(c, 1000));
+  // (1, sqrt 2): no relation; LLL's vector has height about 2^(1000/2)
+  std::vector<Big> two{Big(1, prec), r2};
+  const std::vector<Integer> d = optimizer::mw::integer_relation(two, 1000);
+  EXPECT_FALSE(optimizer::mw::relation_significant(d, 1000));
+}
+
+// The option: exact only with --exact (still opt-in, docs/MW.md); without it, and on a
+// polygon that is not rational-normal, quality_algebraic_missing says why.
+TEST(Issue13Default, ExactOnRequestAndMissingSaysWhy) {
+  EXPECT_FALSE(OptimizeOptions{}.exact_mw);
+  const std::string sq = gt::shell_quote(gt::source_path("datasets/shapes/square.txt"));
+  gt::CliResult r = gt::run_cli("optimize " + sq + " --json --quiet --exact");
+  ASSERT_EQ(r.status, 0) << r.err;
+  json j = json::parse(r.out);
+  ASSERT_TRUE(j.contains("quality_algebraic"));
+  EXPECT_EQ(j["quality_algebraic"]["squared"]["polynomial"], json({"-3", "14"}));
+  EXPECT_FALSE(j.contains("quality_algebraic_missing"));
+  r = gt::run_cli("optimize " + sq + " --json --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = json::parse(r.out);
+  EXPECT_FALSE(j.contains("quality_algebraic"));
+  EXPECT_EQ(j["quality_algebraic_missing"], "not requested (--exact)");
+  r = gt::run_cli("optimize " + gt::shell_quote(gt::source_path("datasets/shapes/pentagon_general.txt")) +
+                  " --json --quiet --exact");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = json::parse(r.out);
+  EXPECT_EQ(j["quality_algebraic_missing"], "the polygon is not rational-normal");
+  // a bad combination: one line, exit 2
+  r = gt::run_cli("optimize " + sq + " --metric f --exact");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--metric w"), std::string::npos) << r.err;
 }

@@ -68,7 +68,7 @@ int run(const std::vector<std::string>& args) {
       "certificate", po::value<std::string>(), "write an optimality certificate (docs/CERTIFICATE.md) to FILE")(
       "gap", po::value<double>(),
       "M_w certificate: relative gap epsilon/value (1e-30..1e-3; default 1e-15, 2^-100 with an exact optimum)")(
-      "exact", "M_w on a rational-normal polygon: the optimum as an exact algebraic number (slow, docs/MW.md)")(
+      "exact", "M_w on a rational-normal polygon: the optimum as an exact algebraic number (2-4x the time, docs/MW.md)")(
       "json", "print JSON instead of text");
   add_run_options(opts);
   po::positional_options_description pos;
