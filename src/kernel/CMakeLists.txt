@@ -1,6 +1,6 @@
 # The kernel: exact numbers, MPFI enclosures, polygon input and validation, the
-# exact force-closure predicate and the grasp metrics. CGAL only in
-# simple_cgal.cpp and predicates.cpp.
+# exact force-closure predicate, the grasp metrics and frictional grasps. CGAL only in
+# simple_cgal.cpp, predicates.cpp and friction.cpp (its interval filter).
 add_library(grasp_kernel STATIC
   number.cpp
   interval.cpp
@@ -9,6 +9,7 @@ add_library(grasp_kernel STATIC
   simple_cgal.cpp
   predicates.cpp
   grasp.cpp
+  friction.cpp
   output.cpp
 )
 target_include_directories(grasp_kernel PUBLIC ${GRASP_PUBLIC_INCLUDE}

@@ -1,0 +1,102 @@
+// Frictional point contacts (Coulomb, MATH.md §9): exact force closure, the epsilon
+// quality eps_mu with its facets, and the minimal friction mu* of a grasp.
+//
+// Contact j = (edge i, s), E = v_{i+1} - v_i, L = |E|, N = (-E.y, E.x). Its primitive
+// forces are f = (N + sigma mu E) / L, sigma = +1, -1 (normal component 1; a single
+// force when mu = 0), with true wrench w = (f.x, f.y, cross(p - c, f) / rho).
+// Primitive wrench index: 2j (sigma = +1) and 2j + 1 (sigma = -1) when mu > 0, j when
+// mu = 0. The kernel works with the rational rows
+//   r = (N + sigma mu E, cross(p - c, N + sigma mu E)) = L diag(1, 1, rho) w,
+// and with q = r / L = diag(1, 1, rho) w (a linear image of W, so conv(Q) has the
+// facets of conv(W); but q is irrational unless L is rational).
+//
+// What is exact:
+//  - force_closure: exact (signs of rational 3x3 determinants of the rows r: a
+//    certified double filter, then GMP; positive scalings do not change it).
+//  - the facets of conv(W) (which primitive wrenches span each facet): exact; the side
+//    of a point is the sign of a sum of <= 4 terms det' * L, decided by a certified
+//    double interval filter, then exactly by repeated squaring (no rounding).
+//  - eps_sq (eps_mu^2) and every facet's squared distance: exact rationals when the
+//    polygon is rational-normal; eps / facet distances are MPFI enclosures always.
+//  - mu*: exact. A rational, or the unique root of an integer polynomial of degree
+//    <= 3 (irreducible over Q) in a rational isolating interval; or +inf.
+//  - doubles (wrenches, eps_double(), friction_eps_double()) are floats, never used
+//    for a decision.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "grasp/grasp.hpp"
+#include "grasp/interval.hpp"
+#include "grasp/number.hpp"
+#include "grasp/polygon.hpp"
+
+namespace grasp {
+
+constexpr std::size_t kMinFrictionFingers = 2;
+constexpr std::size_t kMaxFrictionFingers = 6;
+
+// The primitive wrenches of contacts at friction mu (rows r as above).
+struct PrimitiveWrenches {
+  std::vector<Row> rows;
+  std::vector<std::size_t> contact;  // contact index j of each primitive wrench
+  std::vector<int> side;             // sigma: +1, -1, or 0 when mu = 0
+};
+PrimitiveWrenches primitive_wrenches(const Polygon& poly, const std::vector<Finger>& fingers,
+                                     const Rational& mu);
+
+// Exact: is the origin strictly interior to conv(rows) (do the rows positively span R^3)?
+bool positively_spanning(const std::vector<Row>& rows);
+bool friction_force_closure(const Polygon& poly, const std::vector<Finger>& fingers, const Rational& mu);
+
+struct FrictionFacet {
+  std::vector<std::size_t> wrenches;  // primitive wrenches on the facet plane, increasing
+  Interval distance;                  // enclosure of the distance from the origin
+  bool exact = false;                 // rational-normal polygon: distance_sq is exact
+  Rational distance_sq;
+};
+
+// mu* = inf { mu >= 0 : force closure at mu } (force closure is monotone in mu).
+struct MuStar {
+  bool infinite = false;    // no mu gives force closure
+  bool attained = false;    // force closure already at mu = 0 (then value = 0)
+  bool is_rational = false;
+  Rational value;           // when is_rational
+  // When irrational: the unique root in the open interval (lo, hi) of the polynomial
+  // with integer coefficients `polynomial` (highest degree first, irreducible over Q).
+  std::vector<Integer> polynomial;
+  Rational lo, hi;
+  double approx = 0;        // a float near mu* (+inf when infinite)
+};
+
+struct FrictionQuality {
+  std::vector<Finger> fingers;
+  Rational mu;
+  std::vector<Point> points;
+  PrimitiveWrenches prim;
+  std::vector<std::array<double, 3>> wrenches;  // floats: the true primitive wrenches
+  bool force_closure = false;
+  std::vector<FrictionFacet> facets;  // facets of conv(W), when force closure
+  unsigned long precision = kDefaultPrecision;
+  Interval eps;                        // enclosure of eps_mu (0 without force closure)
+  bool exact = false;                  // eps_sq exact (rational-normal and force closure)
+  Rational eps_sq;
+  std::size_t eps_facet = 0;           // a facet attaining eps (by enclosure midpoints)
+  bool has_mu_star = false;
+  MuStar mu_star;
+  double eps_double() const { return force_closure ? eps.mid() : 0.0; }
+};
+
+// Throws InputError(BadFinger/BadOption) for fewer than 2 or more than 6 fingers, mu < 0.
+FrictionQuality evaluate_friction(const Polygon& poly, const std::vector<Finger>& fingers, const Rational& mu,
+                                  unsigned long prec = kDefaultPrecision, bool with_mu_star = true);
+
+MuStar minimal_friction(const Polygon& poly, const std::vector<Finger>& fingers);
+
+// Float path (doubles only, no certificate): eps_mu by brute-force facet enumeration.
+// Near the force-closure boundary it may be wrong; for optimizer fast paths and benches.
+double friction_eps_double(const Polygon& poly, const std::vector<Finger>& fingers, double mu);
+
+}  // namespace grasp

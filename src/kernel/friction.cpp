@@ -1,0 +1,693 @@
+// Frictional contacts (MATH.md §9): exact force closure, facets and eps_mu, mu*.
+// CGAL is used only for its certified double interval type (the filters).
+#include "grasp/friction.hpp"
+
+#include <CGAL/Interval_nt.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "grasp/error.hpp"
+
+namespace grasp {
+
+namespace {
+
+using I = CGAL::Interval_nt<false>;
+
+// An interval of doubles containing q (mpq_get_d truncates toward zero).
+bool to_interval(const Rational& q, I* out) {
+  double d = mpq_get_d(q.get_mpq_t());
+  if (!std::isfinite(d)) return false;
+  int s = sgn(q);
+  if (s == 0) {
+    *out = I(0.0);
+    return true;
+  }
+  double e = std::nextafter(d, s > 0 ? HUGE_VAL : -HUGE_VAL);
+  if (!std::isfinite(e)) return false;
+  *out = s > 0 ? I(d, e) : I(e, d);
+  return true;
+}
+
+// ---- exact sign of sum_i c_i sqrt(s_i), s_i >= 0 rational, at most 4 distinct s_i ----
+struct Term {
+  Rational c, s;
+};
+
+std::vector<Term> merge_terms(const std::vector<Term>& t) {
+  std::vector<Term> m;
+  for (const auto& x : t) {
+    if (sgn(x.c) == 0 || sgn(x.s) == 0) continue;
+    bool found = false;
+    for (auto& y : m)
+      if (y.s == x.s) {
+        y.c += x.c;
+        found = true;
+        break;
+      }
+    if (!found) m.push_back(x);
+  }
+  m.erase(std::remove_if(m.begin(), m.end(), [](const Term& x) { return sgn(x.c) == 0; }), m.end());
+  return m;
+}
+
+std::vector<Term> square_terms(const std::vector<Term>& a) {
+  std::vector<Term> r;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    r.push_back({a[i].c * a[i].c * a[i].s, Rational(1)});
+    for (std::size_t j = i + 1; j < a.size(); ++j) r.push_back({2 * a[i].c * a[j].c, a[i].s * a[j].s});
+  }
+  return r;
+}
+
+// Exact, by repeated squaring: sign(A + B) = sign(A) * sign(A^2 - B^2) when the halves
+// A, B have opposite signs. With <= 4 distinct radicands the term count decreases.
+int sqrt_sum_sign_exact(const std::vector<Term>& raw) {
+  std::vector<Term> m = merge_terms(raw);
+  if (m.empty()) return 0;
+  if (m.size() == 1) return sgn(m[0].c);
+  if (m.size() > 4) throw std::logic_error("sqrt_sum_sign_exact: more than 4 radicands");
+  const std::size_t h = m.size() / 2;
+  std::vector<Term> A(m.begin(), m.begin() + static_cast<long>(h)), B(m.begin() + static_cast<long>(h), m.end());
+  const int sa = sqrt_sum_sign_exact(A), sb = sqrt_sum_sign_exact(B);
+  if (sa == 0) return sb;
+  if (sb == 0 || sa == sb) return sa;
+  std::vector<Term> d = square_terms(A);
+  for (const auto& x : square_terms(B)) d.push_back({-x.c, x.s});
+  return sa * sqrt_sum_sign_exact(d);
+}
+
+// Filtered: certified double intervals first, then the exact procedure.
+int sqrt_sum_sign(const std::vector<Term>& t) {
+  bool ok = true;
+  I iv[4][2];
+  if (t.size() > 4) ok = false;
+  for (std::size_t i = 0; ok && i < t.size(); ++i) ok = to_interval(t[i].c, &iv[i][0]) && to_interval(t[i].s, &iv[i][1]);
+  if (ok) {
+    int s = 0;
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      I sum(0.0);
+      for (std::size_t i = 0; i < t.size(); ++i) sum += iv[i][0] * CGAL::sqrt(iv[i][1]);
+      s = sum.inf() > 0 ? 1 : (sum.sup() < 0 ? -1 : 0);
+    }
+    if (s != 0) return s;
+  }
+  return sqrt_sum_sign_exact(t);
+}
+
+// ---- small exact polynomials (degree <= 3 in practice), coefficients low to high ----
+using P = std::vector<Rational>;
+
+void trim(P& p) {
+  while (!p.empty() && sgn(p.back()) == 0) p.pop_back();
+}
+int deg(const P& p) { return static_cast<int>(p.size()) - 1; }
+Rational eval(const P& p, const Rational& x) {
+  Rational r = 0;
+  for (std::size_t i = p.size(); i-- > 0;) r = r * x + p[i];
+  return r;
+}
+P deriv(const P& p) {
+  P d;
+  for (std::size_t i = 1; i < p.size(); ++i) d.push_back(p[i] * static_cast<long>(i));
+  trim(d);
+  return d;
+}
+P pmod(P a, const P& b) {  // remainder of a / b, b != 0
+  while (deg(a) >= deg(b) && !a.empty()) {
+    const Rational f = a.back() / b.back();
+    const int sh = deg(a) - deg(b);
+    for (std::size_t i = 0; i < b.size(); ++i) a[i + sh] -= f * b[i];
+    a.pop_back();
+    trim(a);
+  }
+  return a;
+}
+P pdiv(P a, const P& b) {  // exact quotient a / b
+  P q(static_cast<std::size_t>(std::max(0, deg(a) - deg(b) + 1)));
+  while (deg(a) >= deg(b) && !a.empty()) {
+    const Rational f = a.back() / b.back();
+    const int sh = deg(a) - deg(b);
+    q[sh] = f;
+    for (std::size_t i = 0; i < b.size(); ++i) a[i + sh] -= f * b[i];
+    a.pop_back();
+    trim(a);
+  }
+  trim(q);
+  return q;
+}
+P monic(P p) {
+  if (p.empty()) return p;
+  const Rational l = p.back();
+  for (auto& c : p) c /= l;
+  return p;
+}
+P pgcd(P a, P b) {
+  trim(a);
+  trim(b);
+  while (!b.empty()) {
+    P r = pmod(a, b);
+    a = std::move(b);
+    b = std::move(r);
+  }
+  return monic(a);
+}
+P squarefree(const P& p) { return monic(pdiv(p, pgcd(p, deriv(p)))); }
+
+struct SturmSeq {
+  std::vector<P> s;
+  explicit SturmSeq(const P& p) {
+    s.push_back(p);
+    s.push_back(deriv(p));
+    while (!s.back().empty()) {
+      P r = pmod(s[s.size() - 2], s.back());
+      for (auto& c : r) c = -c;
+      s.push_back(r);
+    }
+    s.pop_back();
+  }
+  int variations(const Rational& x) const {
+    int v = 0, last = 0;
+    for (const auto& q : s) {
+      const int sg = sgn(eval(q, x));
+      if (sg == 0) continue;
+      if (last != 0 && sg != last) ++v;
+      last = sg;
+    }
+    return v;
+  }
+  int count(const Rational& a, const Rational& b) const { return variations(a) - variations(b); }  // (a, b]
+};
+
+Rational cauchy_bound(const P& p) {
+  Rational m = 0;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) m = std::max(m, Rational(abs(p[i] / p.back())));
+  return m + 1;
+}
+
+std::vector<Integer> primitive_integer(const P& p) {
+  Integer l = 1;
+  for (const auto& c : p) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
+  std::vector<Integer> z;
+  Integer g = 0;
+  for (const auto& c : p) {
+    Integer v = c.get_num() * (l / c.get_den());
+    z.push_back(v);
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), v.get_mpz_t());
+  }
+  if (g != 0)
+    for (auto& v : z) v /= g;
+  if (!z.empty() && z.back() < 0)
+    for (auto& v : z) v = -v;
+  return z;  // low to high
+}
+
+Rational floor_q(const Rational& a) {
+  Integer f;
+  mpz_fdiv_q(f.get_mpz_t(), a.get_num_mpz_t(), a.get_den_mpz_t());
+  return Rational(f);
+}
+
+// The rational with the smallest denominator in [a, b], a <= b.
+Rational simplest_in(const Rational& a, const Rational& b) {
+  if (sgn(a) <= 0 && sgn(b) >= 0) return Rational(0);
+  if (sgn(b) < 0) return -simplest_in(-b, -a);
+  const Rational fl = floor_q(a);
+  if (fl == a) return a;
+  if (fl + 1 <= b) return fl + 1;
+  Rational r = fl + 1 / simplest_in(1 / (b - fl), 1 / (a - fl));
+  r.canonicalize();
+  return r;
+}
+
+// Refines an isolating interval (lo, hi) of a simple root of p (p(lo) p(hi) < 0) until
+// hi - lo <= width; returns true and sets *root when the midpoint hits the root.
+bool refine_root(const P& p, Rational& lo, Rational& hi, const Rational& width, Rational* root) {
+  const int slo = sgn(eval(p, lo));
+  while (hi - lo > width) {
+    Rational m = (lo + hi) / 2;
+    const int sm = sgn(eval(p, m));
+    if (sm == 0) {
+      *root = m;
+      return true;
+    }
+    (sm == slo ? lo : hi) = m;
+  }
+  return false;
+}
+
+// Is the simple root of squarefree p in (lo, hi) (sign change) rational? Then *r.
+bool rational_root_in(const P& p, Rational lo, Rational hi, Rational* r) {
+  if (deg(p) == 1) {
+    *r = -p[0] / p[1];
+    return true;
+  }
+  const std::vector<Integer> z = primitive_integer(p);
+  const Rational lead2 = Rational(z.back() * z.back());
+  if (refine_root(p, lo, hi, Rational(1) / (2 * lead2), r)) return true;
+  const Rational s = simplest_in(lo, hi);
+  if (sgn(eval(p, s)) == 0) {
+    *r = s;
+    return true;
+  }
+  return false;
+}
+
+// Isolating intervals (with sign change, or exact rational roots) of every real root.
+struct RootBox {
+  Rational lo, hi;
+  bool exact = false;
+};
+std::vector<RootBox> real_root_boxes(const P& p) {
+  SturmSeq st(p);
+  const Rational B = cauchy_bound(p);
+  std::vector<RootBox> out;
+  std::vector<std::pair<Rational, Rational>> work{{-B, B}};
+  while (!work.empty()) {
+    auto [a, b] = work.back();
+    work.pop_back();
+    const int n = st.count(a, b);
+    if (n == 0) continue;
+    if (sgn(eval(p, b)) == 0) {
+      out.push_back({b, b, true});
+      if (n > 1) work.push_back({a, (a + b) / 2}), work.push_back({(a + b) / 2, b});
+      continue;
+    }
+    if (n == 1 && sgn(eval(p, a)) != 0) {
+      out.push_back({a, b, false});
+      continue;
+    }
+    const Rational m = (a + b) / 2;
+    work.push_back({a, m});
+    work.push_back({m, b});
+  }
+  // Exact roots found twice (as the right end of two boxes) are merged.
+  std::vector<RootBox> r;
+  for (auto& x : out) {
+    bool dup = false;
+    for (auto& y : r)
+      if (x.exact && y.exact && x.lo == y.lo) dup = true;
+    if (!dup) r.push_back(x);
+  }
+  return r;
+}
+
+// Rows as polynomials in mu: r(mu) = r0 + sigma mu e.
+struct SymRow {
+  Row r0, e;
+  int sigma;
+};
+
+std::vector<SymRow> symbolic_rows(const Polygon& poly, const std::vector<Finger>& fingers) {
+  std::vector<SymRow> out;
+  const Point& c = poly.centroid();
+  for (const auto& f : fingers) {
+    const Edge& e = poly.edge(f.edge);
+    const Point p = poly.point(f.edge, f.s);
+    const Rational px = p.x - c.x, py = p.y - c.y;
+    Row r0{e.nx, e.ny, px * e.ny - py * e.nx};
+    Row ev{e.dx, e.dy, px * e.dy - py * e.dx};
+    out.push_back({r0, ev, +1});
+    out.push_back({r0, ev, -1});
+  }
+  return out;
+}
+
+Row row_at(const SymRow& s, const Rational& mu) {
+  Row r;
+  for (int k = 0; k < 3; ++k) r[k] = s.r0[k] + s.sigma * mu * s.e[k];
+  return r;
+}
+
+bool closure_at(const std::vector<SymRow>& sym, const Rational& mu) {
+  std::vector<Row> rows;
+  if (sgn(mu) == 0) {
+    for (std::size_t j = 0; j < sym.size(); j += 2) rows.push_back(sym[j].r0);
+  } else {
+    for (const auto& s : sym) rows.push_back(row_at(s, mu));
+  }
+  return positively_spanning(rows);
+}
+
+void check_fingers(const std::vector<Finger>& fingers, const Rational& mu) {
+  if (fingers.size() < kMinFrictionFingers || fingers.size() > kMaxFrictionFingers)
+    throw InputError(ErrorCode::BadFinger, "frictional grasps need 2..6 fingers, got " + std::to_string(fingers.size()));
+  if (sgn(mu) < 0) throw InputError(ErrorCode::BadOption, "friction coefficient must be >= 0, got " + to_string(mu));
+}
+
+}  // namespace
+
+PrimitiveWrenches primitive_wrenches(const Polygon& poly, const std::vector<Finger>& fingers, const Rational& mu) {
+  PrimitiveWrenches w;
+  const std::vector<SymRow> sym = symbolic_rows(poly, fingers);
+  for (std::size_t j = 0; j < fingers.size(); ++j) {
+    if (sgn(mu) == 0) {
+      w.rows.push_back(sym[2 * j].r0);
+      w.contact.push_back(j);
+      w.side.push_back(0);
+    } else {
+      for (int k = 0; k < 2; ++k) {
+        w.rows.push_back(row_at(sym[2 * j + k], mu));
+        w.contact.push_back(j);
+        w.side.push_back(sym[2 * j + k].sigma);
+      }
+    }
+  }
+  return w;
+}
+
+bool positively_spanning(const std::vector<Row>& rows) {
+  // If the rows span R^3 but not positively, the (pointed) dual cone has an extreme ray
+  // v = +-(a x b) for two independent rows a, b, and then det(a, b, w) has one sign
+  // (or 0) for every row w. So: positive spanning iff some pair is independent and
+  // for every pair the determinants det(a, b, w) take both strict signs or all vanish
+  // with a x b = 0.
+  const std::size_t m = rows.size();
+  bool independent_pair = false;
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b) {
+      bool pos = false, neg = false;
+      for (std::size_t w = 0; w < m && !(pos && neg); ++w) {
+        if (w == a || w == b) continue;
+        const Sign s = det3_sign(rows[a], rows[b], rows[w]);
+        pos = pos || s == Sign::Positive;
+        neg = neg || s == Sign::Negative;
+      }
+      if (pos && neg) {
+        independent_pair = true;
+        continue;
+      }
+      if (pos || neg) return false;  // a, b independent and every row on one side
+      const Row& x = rows[a];
+      const Row& y = rows[b];
+      const bool dependent = x[1] * y[2] == x[2] * y[1] && x[2] * y[0] == x[0] * y[2] && x[0] * y[1] == x[1] * y[0];
+      if (!dependent) return false;  // every row in the plane of a, b: rank 2
+    }
+  return independent_pair;
+}
+
+bool friction_force_closure(const Polygon& poly, const std::vector<Finger>& fingers, const Rational& mu) {
+  check_fingers(fingers, mu);
+  return closure_at(symbolic_rows(poly, fingers), mu);
+}
+
+MuStar minimal_friction(const Polygon& poly, const std::vector<Finger>& fingers) {
+  check_fingers(fingers, Rational(0));
+  const std::vector<SymRow> sym = symbolic_rows(poly, fingers);
+  MuStar r;
+  if (closure_at(sym, Rational(0))) {
+    r.attained = true;
+    r.is_rational = true;
+    r.value = 0;
+    r.lo = r.hi = 0;
+    r.approx = 0;
+    return r;
+  }
+  // The determinants of three primitive rows as polynomials in mu (degree <= 3):
+  // force closure is constant between their roots, and switches on at one of them.
+  std::vector<P> polys;
+  const std::size_t m = sym.size();
+  auto d3 = [](const Row& a, const Row& b, const Row& c) { return det3(a, b, c); };
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b)
+      for (std::size_t c = b + 1; c < m; ++c) {
+        const Row u[3] = {sym[a].r0, sym[b].r0, sym[c].r0};
+        Row v[3];
+        const std::size_t idx[3] = {a, b, c};
+        for (int i = 0; i < 3; ++i)
+          for (int k = 0; k < 3; ++k) v[i][k] = sym[idx[i]].sigma * sym[idx[i]].e[k];
+        P p(4);
+        p[0] = d3(u[0], u[1], u[2]);
+        p[1] = d3(v[0], u[1], u[2]) + d3(u[0], v[1], u[2]) + d3(u[0], u[1], v[2]);
+        p[2] = d3(v[0], v[1], u[2]) + d3(v[0], u[1], v[2]) + d3(u[0], v[1], v[2]);
+        p[3] = d3(v[0], v[1], v[2]);
+        trim(p);
+        if (deg(p) < 1) continue;
+        P s = squarefree(p);
+        if (std::find(polys.begin(), polys.end(), s) == polys.end()) polys.push_back(s);
+      }
+  Rational B = 1;
+  for (const auto& p : polys) B = std::max(B, cauchy_bound(p));
+  B += 1;
+  if (!closure_at(sym, B)) {  // above every root: the verdict for every large mu
+    r.infinite = true;
+    r.approx = std::numeric_limits<double>::infinity();
+    return r;
+  }
+  std::vector<SturmSeq> sturm;
+  for (const auto& p : polys) sturm.emplace_back(p);
+  // Invariant: no closure at lo, closure at hi, so mu* in [lo, hi).
+  Rational lo = 0, hi = B;
+  auto roots_in = [&](std::size_t i) {  // number of roots of polys[i] in [lo, hi)
+    return (sgn(eval(polys[i], lo)) == 0 ? 1 : 0) + sturm[i].count(lo, hi) - (sgn(eval(polys[i], hi)) == 0 ? 1 : 0);
+  };
+  P g;
+  for (;;) {
+    std::vector<std::size_t> cand;
+    bool single = true;
+    for (std::size_t i = 0; i < polys.size(); ++i) {
+      const int n = roots_in(i);
+      if (n > 0) cand.push_back(i);
+      if (n > 1) single = false;
+    }
+    if (cand.empty()) throw std::logic_error("minimal_friction: no candidate root");
+    if (single) {
+      g = polys[cand[0]];
+      for (std::size_t k = 1; k < cand.size() && deg(g) >= 1; ++k) g = pgcd(g, polys[cand[k]]);
+      if (deg(g) >= 1) {
+        SturmSeq sg(g);
+        const int n = (sgn(eval(g, lo)) == 0 ? 1 : 0) + sg.count(lo, hi) - (sgn(eval(g, hi)) == 0 ? 1 : 0);
+        if (n == 1) break;  // every candidate's root here is the root of g: mu*
+      }
+    }
+    const Rational mid = (lo + hi) / 2;
+    (closure_at(sym, mid) ? hi : lo) = mid;
+  }
+  // mu* is the unique root of g in [lo, hi).
+  if (sgn(eval(g, lo)) == 0) {
+    r.is_rational = true;
+    r.value = r.lo = r.hi = lo;
+  } else {
+    // mu* is the only root of g in (lo, hi): shrink until g(b) != 0 (a sign change).
+    SturmSeq sg(g);
+    Rational a = lo, b = hi, root;
+    bool hit = false;
+    while (sgn(eval(g, b)) == 0) {
+      const Rational mm = (a + b) / 2;
+      if (sg.count(a, mm) >= 1) {
+        if (sgn(eval(g, mm)) == 0) {
+          root = mm;
+          hit = true;
+          break;
+        }
+        b = mm;
+      } else {
+        a = mm;
+      }
+    }
+    if (!hit && rational_root_in(g, a, b, &root)) hit = true;
+    if (hit) {
+      r.is_rational = true;
+      r.value = r.lo = r.hi = root;
+    } else {
+      // Irrational: divide out g's rational roots to leave its irreducible factor.
+      P f = g;
+      for (const auto& box : real_root_boxes(g)) {
+        Rational q;
+        const bool rat = box.exact ? (q = box.lo, true) : rational_root_in(g, box.lo, box.hi, &q);
+        if (rat) f = pdiv(f, P{-q, Rational(1)});
+      }
+      Rational root2;
+      if (refine_root(f, a, b, Rational(1, 1) / Rational(Integer(1) << 64), &root2))
+        throw std::logic_error("minimal_friction: irrational root hit exactly");
+      const std::vector<Integer> z = primitive_integer(f);
+      r.polynomial.assign(z.rbegin(), z.rend());
+      r.lo = a;
+      r.hi = b;
+    }
+  }
+  r.approx = r.is_rational ? to_double(r.value) : to_double((r.lo + r.hi) / 2);
+  return r;
+}
+
+FrictionQuality evaluate_friction(const Polygon& poly, const std::vector<Finger>& fingers, const Rational& mu,
+                                  unsigned long prec, bool with_mu_star) {
+  check_fingers(fingers, mu);
+  FrictionQuality q;
+  q.fingers = fingers;
+  q.mu = mu;
+  q.precision = prec;
+  for (const auto& f : fingers) q.points.push_back(poly.point(f.edge, f.s));
+  q.prim = primitive_wrenches(poly, fingers, mu);
+  const std::vector<Row>& R = q.prim.rows;
+  const std::size_t m = R.size();
+  const Interval rho = poly.rho(prec);
+  for (std::size_t i = 0; i < m; ++i) {
+    const Interval L = poly.length(fingers[q.prim.contact[i]].edge, prec);
+    q.wrenches.push_back({(Interval(R[i][0], prec) / L).mid(), (Interval(R[i][1], prec) / L).mid(),
+                          (Interval(R[i][2], prec) / (L * rho)).mid()});
+  }
+  q.force_closure = positively_spanning(R);
+  q.eps = Interval(0L, prec);
+  if (with_mu_star) {
+    q.mu_star = minimal_friction(poly, fingers);
+    q.has_mu_star = true;
+  }
+  if (!q.force_closure) return q;
+
+  // Facets of conv(Q), Q = {r_i / L_i}: triples (a, b, c) with det(r_a, r_b, r_c) != 0 (the
+  // plane misses the origin) and no point strictly beyond the plane. The side of q_d is the
+  // sign of L_a L_b L_c L_d det(q_b - q_a, q_c - q_a, q_d - q_a) =
+  //   L_a det(r_b,r_c,r_d) - L_d det(r_a,r_b,r_c) + L_c det(r_a,r_b,r_d) - L_b det(r_a,r_c,r_d).
+  std::vector<Rational> len2(m), len(m);
+  std::vector<Interval> Li;
+  const bool rn = poly.rational_normal();
+  for (std::size_t i = 0; i < m; ++i) {
+    const Edge& e = poly.edge(fingers[q.prim.contact[i]].edge);
+    len2[i] = e.len2;
+    len[i] = e.len;
+    Li.push_back(poly.length(fingers[q.prim.contact[i]].edge, prec));
+  }
+  std::vector<Rational> dt(m * m * m);
+  auto D = [&](std::size_t a, std::size_t b, std::size_t c) -> Rational& { return dt[(a * m + b) * m + c]; };
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b)
+      for (std::size_t c = b + 1; c < m; ++c) D(a, b, c) = det3(R[a], R[b], R[c]);
+  auto det_any = [&](std::size_t a, std::size_t b, std::size_t c) -> Rational {
+    std::size_t x[3] = {a, b, c};
+    int par = 1;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j + 1 < 3 - i; ++j)
+        if (x[j] > x[j + 1]) std::swap(x[j], x[j + 1]), par = -par;
+    if (x[0] == x[1] || x[1] == x[2]) return Rational(0);
+    return par > 0 ? D(x[0], x[1], x[2]) : Rational(-D(x[0], x[1], x[2]));
+  };
+  const Interval rho2(poly.rho2(), prec);
+  std::vector<std::vector<bool>> seen;
+  auto crossr = [](const Row& a, const Row& b) {
+    return Row{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b)
+      for (std::size_t c = b + 1; c < m; ++c) {
+        const Rational& h = D(a, b, c);
+        if (sgn(h) == 0) continue;
+        const int s0 = -sgn(h);
+        std::vector<bool> on(m, false);
+        on[a] = on[b] = on[c] = true;
+        bool facet = true;
+        for (std::size_t d = 0; d < m && facet; ++d) {
+          if (d == a || d == b || d == c) continue;
+          std::vector<Term> t{{det_any(b, c, d), len2[a]},
+                              {-h, len2[d]},
+                              {det_any(a, b, d), len2[c]},
+                              {-det_any(a, c, d), len2[b]}};
+          int sd;
+          if (rn) {
+            Rational v = 0;
+            const std::size_t who[4] = {a, d, c, b};
+            for (int k = 0; k < 4; ++k) v += t[k].c * len[who[k]];
+            sd = sgn(v);
+          } else {
+            sd = sqrt_sum_sign(t);
+          }
+          if (sd == -s0) facet = false;
+          if (sd == 0) on[d] = true;
+        }
+        if (!facet) continue;
+        if (std::find(seen.begin(), seen.end(), on) != seen.end()) continue;
+        seen.push_back(on);
+        FrictionFacet f;
+        for (std::size_t i = 0; i < m; ++i)
+          if (on[i]) f.wrenches.push_back(i);
+        const Row ab = crossr(R[a], R[b]), bc = crossr(R[b], R[c]), ca = crossr(R[c], R[a]);
+        if (rn) {
+          Row K;
+          for (int k = 0; k < 3; ++k) K[k] = len[c] * ab[k] + len[a] * bc[k] + len[b] * ca[k];
+          f.exact = true;
+          f.distance_sq = h * h / (K[0] * K[0] + K[1] * K[1] + poly.rho2() * K[2] * K[2]);
+          f.distance = sqrt(Interval(f.distance_sq, prec));
+        } else {
+          std::array<Interval, 3> K;
+          for (int k = 0; k < 3; ++k)
+            K[k] = Li[c] * Interval(ab[k], prec) + Li[a] * Interval(bc[k], prec) + Li[b] * Interval(ca[k], prec);
+          f.distance = Interval(Rational(abs(h)), prec) / sqrt(K[0] * K[0] + K[1] * K[1] + rho2 * K[2] * K[2]);
+        }
+        q.facets.push_back(std::move(f));
+      }
+  if (q.facets.empty()) throw std::logic_error("evaluate_friction: force closure without facets");
+  q.eps = q.facets[0].distance;
+  q.eps_facet = 0;
+  for (std::size_t i = 1; i < q.facets.size(); ++i) {
+    if (q.facets[i].distance.mid() < q.facets[q.eps_facet].distance.mid()) q.eps_facet = i;
+    q.eps = min(q.eps, q.facets[i].distance);
+  }
+  if (rn) {
+    q.exact = true;
+    q.eps_sq = q.facets[0].distance_sq;
+    for (const auto& f : q.facets)
+      if (f.distance_sq < q.eps_sq) q.eps_sq = f.distance_sq;
+  }
+  return q;
+}
+
+namespace {
+// Float path only: a point counts as on a candidate facet plane when its signed offset
+// is within this relative tolerance (so that coplanar primitive wrenches do not hide a
+// facet). It decides nothing exact.
+constexpr double kFloatFacetTolerance = 1e-12;
+}  // namespace
+
+double friction_eps_double(const Polygon& poly, const std::vector<Finger>& fingers, double mu) {
+  std::array<std::array<double, 3>, 2 * kMaxFrictionFingers> w{};
+  std::size_t m = 0;
+  const double rho = poly.rho_double();
+  const double cx = to_double(poly.centroid().x), cy = to_double(poly.centroid().y);
+  for (const auto& f : fingers) {
+    const Edge& e = poly.edge(f.edge);
+    const double s = to_double(f.s);
+    const double px = to_double(e.a.x) + s * to_double(e.dx) - cx, py = to_double(e.a.y) + s * to_double(e.dy) - cy;
+    const double tx = e.uny, ty = -e.unx;  // unit tangent E / L (n = (-E.y, E.x) / L)
+    const int sides = mu > 0 ? 2 : 1;
+    for (int k = 0; k < sides; ++k) {
+      const double sg = k == 0 ? 1.0 : -1.0;
+      const double fx = e.unx + sg * mu * tx, fy = e.uny + sg * mu * ty;
+      w[m++] = {fx, fy, (px * fy - py * fx) / rho};
+    }
+  }
+  double best = std::numeric_limits<double>::infinity();
+  bool any = false;
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b)
+      for (std::size_t c = b + 1; c < m; ++c) {
+        const double ux = w[b][0] - w[a][0], uy = w[b][1] - w[a][1], uz = w[b][2] - w[a][2];
+        const double vx = w[c][0] - w[a][0], vy = w[c][1] - w[a][1], vz = w[c][2] - w[a][2];
+        double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+        const double nn = std::sqrt(nx * nx + ny * ny + nz * nz);
+        if (!(nn > 0)) continue;
+        nx /= nn, ny /= nn, nz /= nn;
+        const double off = nx * w[a][0] + ny * w[a][1] + nz * w[a][2];
+        int side = 0;
+        bool ok = true;
+        for (std::size_t d = 0; d < m && ok; ++d) {
+          const double v = nx * w[d][0] + ny * w[d][1] + nz * w[d][2] - off;
+          if (std::fabs(v) <= kFloatFacetTolerance) continue;
+          const int s = v > 0 ? 1 : -1;
+          if (side == 0) side = s;
+          else if (s != side) ok = false;
+        }
+        if (!ok || side == 0) continue;
+        any = true;
+        // Signed distance of the origin to the inner side: positive when inside.
+        const double dist = side < 0 ? off : -off;
+        best = std::min(best, dist);
+      }
+  if (!any || !(best > 0)) return 0.0;
+  return best;
+}
+
+}  // namespace grasp
