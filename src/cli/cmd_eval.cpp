@@ -1,8 +1,11 @@
 // grasp eval POLY --finger i:s (x4) [--json] [--precision BITS]
+// grasp eval POLY --friction MU --finger i:s (x2..6) [--json] [--precision BITS]
+#include <cmath>
 #include <iostream>
 
 #include "cli.hpp"
 #include "grasp/error.hpp"
+#include "grasp/friction.hpp"
 
 namespace grasp::cli {
 namespace {
@@ -108,13 +111,121 @@ void eval_text(const Polygon& P, const GraspQuality& q) {
                                           std::to_string(q.precision) + " bits\n");
 }
 
+// ---- frictional grasps (issue 12, MATH.md §9) ----
+
+json mu_star_float(const MuStar& m) {
+  if (m.infinite) return json("inf");
+  return json(m.approx);
+}
+
+json friction_json(const Polygon& P, const FrictionQuality& q) {
+  json fingers = json::array();
+  for (std::size_t j = 0; j < q.fingers.size(); ++j)
+    fingers.push_back(json{{"edge", q.fingers[j].edge}, {"s", exact_json(q.fingers[j].s)}, {"point", point_json(q.points[j])}});
+  json wrenches = json::array();
+  for (std::size_t i = 0; i < q.prim.rows.size(); ++i) {
+    const Row& r = q.prim.rows[i];
+    wrenches.push_back(json{{"index", i},
+                            {"finger", q.prim.contact[i]},
+                            {"side", q.prim.side[i] > 0 ? "+" : (q.prim.side[i] < 0 ? "-" : "0")},
+                            {"wrench", json::array({q.wrenches[i][0], q.wrenches[i][1], q.wrenches[i][2]})},
+                            {"row", json::array({exact_json(r[0]), exact_json(r[1]), exact_json(r[2])})}});
+  }
+  json facets = json::array();
+  for (const auto& f : q.facets)
+    facets.push_back(json{{"wrenches", f.wrenches},
+                          {"distance", f.distance.mid()},
+                          {"distance_enclosure", enclosure_json(f.distance)},
+                          {"distance_squared_exact", f.exact ? exact_json(f.distance_sq) : json(nullptr)}});
+  const MuStar& m = q.mu_star;
+  json poly = nullptr;
+  if (!m.infinite && !m.is_rational) {
+    json c = json::array();
+    for (const auto& z : m.polynomial) c.push_back(z.get_str());
+    poly = json{{"coefficients", c}, {"isolating_interval", {{"lo", exact_json(m.lo)}, {"hi", exact_json(m.hi)}}}};
+  }
+  json warnings = json::array();
+  for (const auto& w : P.warnings()) warnings.push_back(w);
+  return json{{"polygon", polygon_json(P)},
+              {"reversed", P.reversed()},
+              {"warnings", warnings},
+              {"rational_normal", P.rational_normal()},
+              {"mu", exact_json(q.mu)},
+              {"fingers", fingers},
+              {"primitive_wrenches", wrenches},
+              {"force_closure", q.force_closure},
+              {"eps", q.eps_double()},
+              {"eps_enclosure", enclosure_json(q.eps)},
+              {"eps_squared_exact", q.force_closure && q.exact ? exact_json(q.eps_sq)
+                                    : (q.force_closure ? json(nullptr) : exact_json(Rational(0)))},
+              {"mu_star", mu_star_float(m)},
+              {"mu_star_exact", !m.infinite && m.is_rational ? exact_json(m.value) : json(nullptr)},
+              {"mu_star_polynomial", poly},
+              {"mu_star_attained", m.attained},
+              {"facets", facets},
+              {"precision_bits", q.precision},
+              {"exactness",
+               {{"exact", {"polygon", "mu", "fingers[].s", "fingers[].point", "primitive_wrenches[].row", "force_closure",
+                           "eps_squared_exact", "facets[].wrenches", "facets[].distance_squared_exact", "mu_star_exact",
+                           "mu_star_polynomial", "mu_star_attained", "mu_star (when \"inf\")"}},
+                {"enclosure", {"eps_enclosure", "facets[].distance_enclosure"}},
+                {"float", {"eps", "mu_star", "primitive_wrenches[].wrench", "facets[].distance"}}}}};
+}
+
+std::string mu_star_text(const MuStar& m) {
+  if (m.infinite) return "mu* = inf (no friction coefficient gives force closure)";
+  std::string s = "mu* = ";
+  if (m.is_rational)
+    s += to_string(m.value) + " (exact)";
+  else {
+    s += fmt_double(m.approx) + ", the root in (" + to_string(m.lo) + ", " + to_string(m.hi) + ") of";
+    const int d = static_cast<int>(m.polynomial.size()) - 1;
+    for (int k = 0; k <= d; ++k) s += " " + m.polynomial[k].get_str() + (d - k > 0 ? " x^" + std::to_string(d - k) + " +" : "");
+    s += " (exact algebraic)";
+  }
+  s += m.attained ? "; attained: force closure already without friction"
+                  : "; not attained: force closure for every mu > mu*, not at mu*";
+  return s;
+}
+
+void friction_text(const Polygon& P, const FrictionQuality& q) {
+  std::cout << "friction mu = " << to_string(q.mu) << " (exact), " << q.fingers.size() << " contacts, "
+            << q.prim.rows.size() << " primitive wrenches\n";
+  for (std::size_t i = 0; i < q.prim.rows.size(); ++i) {
+    const auto& w = q.wrenches[i];
+    const std::size_t j = q.prim.contact[i];
+    std::cout << "wrench " << i << ": finger " << j << " (edge " << q.fingers[j].edge << ", s = " << to_string(q.fingers[j].s)
+              << ") " << (q.prim.side[i] > 0 ? "n + mu t" : (q.prim.side[i] < 0 ? "n - mu t" : "n")) << " = ("
+              << fmt_double(w[0], 6) << ", " << fmt_double(w[1], 6) << ", " << fmt_double(w[2], 6) << ")\n";
+  }
+  std::cout << "force closure (exact): " << (q.force_closure ? "yes" : "no") << "\n";
+  std::cout << "eps_mu = " << fmt_double(q.eps_double()) << "  enclosure " << fmt_enclosure(q.eps);
+  if (q.force_closure && q.exact) std::cout << "  exact eps_mu^2 = " << to_string(q.eps_sq);
+  std::cout << "\n" << mu_star_text(q.mu_star) << "\n";
+  if (q.force_closure) {
+    std::cout << "facets of the wrench hull: " << q.facets.size() << "\n";
+    for (const auto& f : q.facets) {
+      std::cout << "  wrenches";
+      for (auto i : f.wrenches) std::cout << " " << i;
+      std::cout << ": distance " << fmt_double(f.distance.mid(), 12);
+      if (f.exact) std::cout << ", squared " << to_string(f.distance_sq) << " (exact)";
+      std::cout << "\n";
+    }
+  }
+  std::cout << (P.rational_normal() ? "polygon is rational-normal: exact squared distances given\n"
+                                    : "polygon is not rational-normal: enclosures at " +
+                                          std::to_string(q.precision) + " bits\n");
+}
+
 int run(const std::vector<std::string>& args) {
   po::options_description opts("grasp eval options");
   opts.add_options()("polygon", po::value<std::string>()->required(), "polygon file (text or JSON)")(
       "finger", po::value<std::vector<std::string>>()->required()->composing(),
       "a finger EDGE:S (S a decimal or p/q in [0,1]); give exactly four")(
       "precision", po::value<std::string>()->default_value(std::to_string(kDefaultPrecision)),
-      "MPFR precision in bits for the enclosures (32..65536)")("json", "print JSON instead of text");
+      "MPFR precision in bits for the enclosures (32..65536)")("json", "print JSON instead of text")(
+      "friction", po::value<std::string>(),
+      "Coulomb friction coefficient MU >= 0 (decimal or p/q): frictional evaluation with 2..6 fingers");
   po::positional_options_description pos;
   pos.add("polygon", 1);
   po::variables_map vm;
@@ -130,6 +241,21 @@ int run(const std::vector<std::string>& args) {
   if (prec < 32 || prec > 65536) throw InputError(ErrorCode::BadOption, "--precision must lie in 32..65536");
   Polygon P = load(vm["polygon"].as<std::string>(), vm.count("json") > 0);
   const auto& specs = vm["finger"].as<std::vector<std::string>>();
+  if (vm.count("friction")) {
+    const Rational mu = parse_rational(vm["friction"].as<std::string>(), "friction coefficient --friction");
+    if (sgn(mu) < 0)
+      throw InputError(ErrorCode::BadOption, "--friction must be >= 0, got " + vm["friction"].as<std::string>());
+    if (specs.size() < kMinFrictionFingers || specs.size() > kMaxFrictionFingers)
+      throw InputError(ErrorCode::BadFinger, "--friction needs 2..6 --finger options, got " + std::to_string(specs.size()));
+    std::vector<Finger> fs;
+    for (const auto& sp : specs) fs.push_back(parse_finger(sp, P));
+    FrictionQuality fq = evaluate_friction(P, fs, mu, prec);
+    if (vm.count("json"))
+      std::cout << friction_json(P, fq).dump(2) << "\n";
+    else
+      friction_text(P, fq);
+    return 0;
+  }
   if (specs.size() != 4)
     throw InputError(ErrorCode::BadFinger, "exactly four --finger options are needed, got " +
                                                std::to_string(specs.size()));
@@ -143,7 +269,7 @@ int run(const std::vector<std::string>& args) {
   return 0;
 }
 
-Registration reg({"eval", "quality of a given four-finger grasp: force closure, M_w, M_f", run});
+Registration reg({"eval", "quality of a given grasp: force closure, M_w, M_f; with --friction: eps_mu, mu*", run});
 
 }  // namespace
 }  // namespace grasp::cli

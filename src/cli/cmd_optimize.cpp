@@ -5,6 +5,7 @@
 
 #include "cli.hpp"
 #include "grasp/error.hpp"
+#include "grasp/friction_optimize.hpp"
 #include "grasp/optimize.hpp"
 
 namespace grasp::cli {
@@ -57,6 +58,98 @@ void result_text(const Polygon& P, const OptimizeResult& r, const std::string& p
 
 namespace {
 
+// ---- frictional grasps (issue 12): --friction MU --fingers K ----
+int run_friction(const po::variables_map& vm) {
+  FrictionOptimizeOptions fo;
+  fo.mu = parse_rational(vm["friction"].as<std::string>(), "friction coefficient --friction");
+  if (sgn(fo.mu) < 0) throw InputError(ErrorCode::BadOption, "--friction must be >= 0, got " + vm["friction"].as<std::string>());
+  fo.fingers = vm["fingers"].as<int>();
+  if (fo.fingers < 2 || fo.fingers > 4)
+    throw InputError(ErrorCode::BadOption, "--fingers must lie in 2..4, got " + std::to_string(fo.fingers));
+  const std::string objective = vm["objective"].as<std::string>();
+  if (objective != "eps" && objective != "mustar")
+    throw InputError(ErrorCode::BadOption, "--objective must be eps or mustar");
+  if (objective == "mustar" && fo.fingers == 4)
+    throw InputError(ErrorCode::BadOption, "--objective mustar needs --fingers 2 or 3");
+  if (objective == "mustar")
+    throw InputError(ErrorCode::BadOption, "--objective mustar is not implemented yet (issue 12)");
+  if (vm.count("certificate"))
+    throw InputError(ErrorCode::BadOption, "--certificate is not available with --friction yet (issue 12)");
+  fo.precision = vm["precision"].as<unsigned long>();
+  if (fo.precision < 32 || fo.precision > 65536) throw InputError(ErrorCode::BadOption, "--precision must lie in 32..65536");
+  fo.threads = threads_option(vm);
+  fo.progress = progress_option(vm);
+  const std::string path = vm["polygon"].as<std::string>();
+  Polygon P = load(path, vm.count("json") > 0);
+  const FrictionOptimizeResult r = optimize_friction(P, fo);
+  const FrictionQuality& q = r.quality;
+  if (vm.count("json")) {
+    json fingers = json::array();
+    for (std::size_t j = 0; j < r.fingers.size(); ++j)
+      fingers.push_back(json{{"edge", r.fingers[j].edge}, {"s", exact_json(r.fingers[j].s)}, {"point", point_json(q.points[j])}});
+    json ms = nullptr;
+    if (r.found) {
+      const MuStar& m = q.mu_star;
+      json poly = nullptr;
+      if (!m.infinite && !m.is_rational) {
+        json c = json::array();
+        for (const auto& z : m.polynomial) c.push_back(z.get_str());
+        poly = json{{"coefficients", c}, {"isolating_interval", {{"lo", exact_json(m.lo)}, {"hi", exact_json(m.hi)}}}};
+      }
+      ms = json{{"mu_star", m.infinite ? json("inf") : json(m.approx)},
+                {"mu_star_exact", !m.infinite && m.is_rational ? exact_json(m.value) : json(nullptr)},
+                {"mu_star_polynomial", poly},
+                {"mu_star_attained", m.attained}};
+    }
+    json out{{"polygon", polygon_json(P)},
+             {"objective", "eps"},
+             {"mu", exact_json(fo.mu)},
+             {"fingers_count", fo.fingers},
+             {"found", r.found},
+             {"quality", r.found ? q.eps_double() : 0.0},
+             {"quality_enclosure", enclosure_json(q.eps)},
+             {"eps_squared_exact", r.found && q.exact ? exact_json(q.eps_sq) : json(nullptr)},
+             {"search_value", r.float_value},
+             {"fingers", fingers},
+             {"force_closure", q.force_closure},
+             {"optimum_mu_star", ms},
+             {"certified", false},
+             {"nodes", r.nodes},
+             {"rounds", r.rounds},
+             {"assignments_reaching_hull_bound", r.singles},
+             {"leaf_boxes", r.leaf_boxes},
+             {"seconds", r.seconds},
+             {"notes", r.notes},
+             {"exactness",
+              {{"exact", {"polygon", "mu", "fingers[].s", "fingers[].point", "force_closure", "eps_squared_exact",
+                          "optimum_mu_star.mu_star_exact", "optimum_mu_star.mu_star_polynomial"}},
+               {"enclosure", {"quality_enclosure"}},
+               {"float", {"quality", "search_value", "optimum_mu_star.mu_star", "seconds"}}}}};
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "polygon " << path << " (" << P.size() << " vertices" << (P.reversed() ? ", reversed to counter-clockwise" : "")
+            << "): eps_mu-optimal " << fo.fingers << "-finger grasp at friction mu = " << to_string(fo.mu) << "\n";
+  if (!r.found) {
+    std::cout << "  no force-closure grasp found\n";
+    return 0;
+  }
+  std::cout << "  quality eps_mu = " << fmt_double(q.eps_double()) << "  enclosure " << fmt_enclosure(q.eps);
+  if (q.exact) std::cout << "\n  exact, for these rational fingers: eps_mu^2 = " << short_rational(q.eps_sq);
+  std::cout << "\n";
+  for (std::size_t j = 0; j < r.fingers.size(); ++j)
+    std::cout << "  finger " << j << ": edge " << r.fingers[j].edge << ", s = " << short_rational(r.fingers[j].s) << " (~"
+              << fmt_double(to_double(r.fingers[j].s), 10) << ")\n";
+  const MuStar& m = q.mu_star;
+  std::cout << "  this grasp needs mu* = "
+            << (m.infinite ? std::string("inf") : (m.is_rational ? to_string(m.value) : fmt_double(m.approx)))
+            << (m.attained ? " (closure without friction)" : "") << "\n";
+  std::cout << "  nodes " << r.nodes << ", rounds " << r.rounds << ", leaf boxes " << r.leaf_boxes << ", "
+            << fmt_double(r.seconds, 4) << " s\n";
+  for (const auto& n : r.notes) std::cout << "  note: " << n << "\n";
+  return 0;
+}
+
 int run(const std::vector<std::string>& args) {
   po::options_description opts("grasp optimize options");
   opts.add_options()("polygon", po::value<std::string>()->required(), "polygon file (text or JSON)")(
@@ -69,7 +162,10 @@ int run(const std::vector<std::string>& args) {
       "gap", po::value<double>(),
       "M_w certificate: relative gap epsilon/value (1e-30..1e-3; default 1e-15, 2^-100 with an exact optimum)")(
       "exact", "M_w on a rational-normal polygon: the optimum as an exact algebraic number (slow, docs/MW.md)")(
-      "json", "print JSON instead of text");
+      "json", "print JSON instead of text")(
+      "friction", po::value<std::string>(), "frictional grasps: Coulomb coefficient MU >= 0 (decimal or p/q)")(
+      "fingers", po::value<int>()->default_value(3), "with --friction: number of fingers K (2..4)")(
+      "objective", po::value<std::string>()->default_value("eps"), "with --friction: eps (maximise eps_mu) | mustar");
   add_run_options(opts);
   po::positional_options_description pos;
   pos.add("polygon", 1);
@@ -77,6 +173,9 @@ int run(const std::vector<std::string>& args) {
   if (!parse_options(args, "grasp optimize POLY [--metric w|f] [--method M] [--resolution K] [--json] [--certificate FILE] [--threads N]",
                      opts, pos, vm))
     return 0;
+  if (vm.count("friction")) return run_friction(vm);
+  if (!vm["fingers"].defaulted() || !vm["objective"].defaulted())
+    throw InputError(ErrorCode::BadOption, "--fingers and --objective need --friction");
   OptimizeOptions o;
   const std::string metric = vm["metric"].as<std::string>();
   if (metric != "w" && metric != "f") throw InputError(ErrorCode::BadOption, "--metric must be w or f");

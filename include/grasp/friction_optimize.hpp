@@ -1,0 +1,37 @@
+// The optimizer for frictional grasps (issue 12, docs/FRICTION.md), owned by
+// grasp_optimize (src/optimize/friction_opt.cpp).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "grasp/friction.hpp"
+#include "grasp/polygon.hpp"
+
+namespace grasp {
+
+// Frictional grasps (issue 12, docs/FRICTION.md; src/optimize/friction_opt.cpp): the
+// global optimum of eps_mu over K-finger grasps (K = 2..4) by the arc search with a
+// frictional hull bound and a box branch and bound per assignment. A float search
+// (relative accuracy ~1e-9, not certified); the grasp is then evaluated exactly.
+struct FrictionOptimizeOptions {
+  Rational mu;
+  int fingers = 3;
+  unsigned threads = 1;
+  bool progress = false;
+  unsigned long precision = kDefaultPrecision;
+};
+struct FrictionOptimizeResult {
+  bool found = false;
+  std::vector<Finger> fingers;  // exact rational positions
+  FrictionQuality quality;      // the kernel's exact evaluation of `fingers` (with mu*)
+  double float_value = 0;       // the search's float optimum
+  std::size_t nodes = 0, rounds = 0, singles = 0, leaf_boxes = 0;
+  double seconds = 0;
+  std::vector<std::string> notes;
+};
+// Throws InputError(BadOption) for fingers outside 2..4 or mu < 0.
+FrictionOptimizeResult optimize_friction(const Polygon& poly, const FrictionOptimizeOptions& options);
+
+}  // namespace grasp

@@ -1,0 +1,271 @@
+// The global optimum of eps_mu over K-finger frictional grasps (issue 12, docs/FRICTION.md),
+// on the arc search skeleton (docs/SEARCH.md).
+//
+// Node bound: a finger on edge e with friction mu has the two primitive wrenches
+// w_sigma(s) = (f_sigma, cross(p(s) - c, f_sigma) / rho), f_sigma = n + sigma mu t, affine in
+// s. Over s in [a, b] each lies on the segment between its values at a and b, so for every
+// grasp with fingers in given arcs / s-boxes conv(W) lies inside the hull of those end
+// points, and eps_mu (the distance from the origin to the boundary of conv(W)) is at most
+// that hull's. The arc search uses 4 points per edge (2 when mu = 0); the leaf is a
+// best-first branch and bound over the box [0,1]^K of finger parameters with the same
+// bound on sub-boxes and the float eps_mu at box centres as incumbents.
+//
+// Floats throughout the search; the reported grasp (rational fingers) is evaluated exactly
+// by the kernel (grasp/friction.hpp). Not certified: no certificate is written yet.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <sstream>
+
+#include "grasp/algebraic.hpp"
+#include "grasp/error.hpp"
+#include "grasp/friction.hpp"
+#include "grasp/friction_optimize.hpp"
+#include "optimize/arc_search.hpp"
+
+namespace grasp {
+
+namespace {
+
+using optimizer::W3;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// May decide (floats, search only): the leaf stops refining an assignment when its best
+// box bound is within this relative distance of its incumbent.
+constexpr double kLeafRelTol = 1e-9;
+// May decide: boxes narrower than this (in s) are not split further (their bound is
+// taken as final; it stays a valid upper bound).
+constexpr double kMinBoxWidth = 1e-12;
+// Work limit per assignment and level (boxes); reaching it is reported in the notes.
+constexpr std::size_t kMaxLeafBoxes = 200000;
+// May decide: coplanarity in the float hull enumeration (relative to the points' scale);
+// a skipped near-degenerate triple only weakens a bound when another triple spans the
+// same facet.
+constexpr double kFacetTol = 1e-12;
+// Snap a finger parameter to the simplest rational within this distance when that does
+// not lower the float quality (readable optima such as 1/2; a search choice only).
+constexpr double kSnap = 1e-9;
+
+// Per edge: the primitive forces and the torque of each as an affine function of s.
+struct FEdge {
+  int sides = 2;
+  std::array<double, 2> fx{}, fy{}, t0{}, t1{};
+};
+
+std::vector<FEdge> friction_edges(const Polygon& P, double mu) {
+  std::vector<FEdge> out;
+  const double rho = P.rho_double();
+  const double cx = to_double(P.centroid().x), cy = to_double(P.centroid().y);
+  for (const Edge& e : P.edges()) {
+    FEdge f;
+    f.sides = mu > 0 ? 2 : 1;
+    const double tx = e.uny, ty = -e.unx;  // E / L
+    const double ax = to_double(e.a.x) - cx, ay = to_double(e.a.y) - cy, Ex = to_double(e.dx), Ey = to_double(e.dy);
+    for (int k = 0; k < f.sides; ++k) {
+      const double sg = k == 0 ? 1.0 : -1.0;
+      f.fx[k] = e.unx + sg * mu * tx;
+      f.fy[k] = e.uny + sg * mu * ty;
+      f.t0[k] = (ax * f.fy[k] - ay * f.fx[k]) / rho;
+      f.t1[k] = (Ex * f.fy[k] - Ey * f.fx[k]) / rho;
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+// The distance from the origin to the boundary of conv(p[0..m)), 0 if the origin is
+// not interior (floats). Every facet is spanned by a triple of points.
+double hull_depth(const W3* p, int m) {
+  double scale = 0;
+  for (int q = 0; q < m; ++q) scale = std::max({scale, std::fabs(p[q][0]), std::fabs(p[q][1]), std::fabs(p[q][2])});
+  double best = kInf;
+  bool any = false;
+  for (int a = 0; a < m; ++a)
+    for (int b = a + 1; b < m; ++b)
+      for (int c = b + 1; c < m; ++c) {
+        const W3 u{p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2]};
+        const W3 v{p[c][0] - p[a][0], p[c][1] - p[a][1], p[c][2] - p[a][2]};
+        W3 N = optimizer::crossw(u, v);
+        const double nn = std::sqrt(optimizer::dot(N, N));
+        if (!(nn > kFacetTol * scale * scale)) continue;
+        for (double& x : N) x /= nn;
+        double h = optimizer::dot(N, p[a]);
+        int pos = 0, neg = 0;
+        for (int q = 0; q < m && !(pos && neg); ++q) {
+          const double t = optimizer::dot(N, p[q]) - h;
+          pos += t > kFacetTol * scale;
+          neg += t < -kFacetTol * scale;
+        }
+        if (pos && neg) continue;
+        if (!pos && !neg) return 0.0;  // every point on one plane: a flat hull, no interior
+        if (pos) h = -h;  // outward normal is -N
+        any = true;
+        best = std::min(best, h);
+        if (!(best > 0)) return 0.0;
+      }
+  return any ? std::max(best, 0.0) : 0.0;
+}
+
+struct Leaf {
+  const std::vector<FEdge>& E;
+  int K;
+  // Points of the fingers at the box corners lo / hi (both when lo != hi).
+  double bound(const std::size_t* edges, const double* lo, const double* hi) const {
+    W3 p[16];
+    int m = 0;
+    for (int j = 0; j < K; ++j) {
+      const FEdge& f = E[edges[j]];
+      for (int k = 0; k < f.sides; ++k) {
+        p[m++] = {f.fx[k], f.fy[k], f.t0[k] + lo[j] * f.t1[k]};
+        if (hi[j] != lo[j]) p[m++] = {f.fx[k], f.fy[k], f.t0[k] + hi[j] * f.t1[k]};
+      }
+    }
+    return hull_depth(p, m);
+  }
+  double value(const std::size_t* edges, const double* s) const { return bound(edges, s, s); }
+};
+
+struct Box {
+  std::array<double, 4> lo{}, hi{};
+  double ub = 0;
+  bool operator<(const Box& o) const { return ub < o.ub; }
+};
+
+}  // namespace
+
+FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimizeOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (o.fingers < 2 || o.fingers > 4)
+    throw InputError(ErrorCode::BadOption, "--fingers must lie in 2..4, got " + std::to_string(o.fingers));
+  if (sgn(o.mu) < 0) throw InputError(ErrorCode::BadOption, "--friction must be >= 0");
+  FrictionOptimizeResult r;
+  const int K = o.fingers;
+  const double mu = to_double(o.mu);
+  const std::vector<FEdge> E = friction_edges(P, mu);
+  const Leaf L{E, K};
+
+  optimizer::ArcGeometry G;
+  G.k = K;
+  G.max_per_edge = K - 1;  // K fingers on one edge: every force has n . f = 1 > 0, never closure
+  G.points.resize(P.size());
+  for (std::size_t e = 0; e < P.size(); ++e)
+    for (int k = 0; k < E[e].sides; ++k) {
+      G.points[e].push_back({E[e].fx[k], E[e].fy[k], E[e].t0[k]});
+      G.points[e].push_back({E[e].fx[k], E[e].fy[k], E[e].t0[k] + E[e].t1[k]});
+    }
+  G.dirs = optimizer::direction_table();
+  G.tau.assign(G.dirs.size(), 1.0);  // the ball of radius level inside the hull
+
+  std::atomic<std::size_t> boxes{0}, capped{0};
+  const optimizer::LeafFn leaf = [&](const Assignment& a, double level, std::vector<optimizer::Finding>& out,
+                                     optimizer::LeafCounts& c) {
+    ++c.solves;
+    const std::size_t* e = a.edges.data();
+    Box root;
+    for (int j = 0; j < K; ++j) root.lo[j] = 0, root.hi[j] = 1;
+    root.ub = L.bound(e, root.lo.data(), root.hi.data());
+    std::array<double, 4> best_s{};
+    double inc = 0;
+    auto try_point = [&](const Box& b) {
+      std::array<double, 4> s{};
+      for (int j = 0; j < K; ++j) s[j] = 0.5 * (b.lo[j] + b.hi[j]);
+      const double v = L.value(e, s.data());
+      if (v > inc) inc = v, best_s = s;
+    };
+    try_point(root);
+    for (int m = 0; m < (1 << K); ++m) {  // the corners (optima often have fingers at vertices)
+      std::array<double, 4> s{};
+      for (int j = 0; j < K; ++j) s[j] = (m >> j) & 1;
+      const double v = L.value(e, s.data());
+      if (v > inc) inc = v, best_s = s;
+    }
+    c.primal = std::max(c.primal, inc);
+    std::priority_queue<Box> q;
+    if (root.ub >= level) q.push(root);
+    std::size_t n = 0;
+    while (!q.empty()) {
+      const Box b = q.top();
+      if (b.ub < std::max(level, inc) || b.ub <= inc * (1 + kLeafRelTol)) break;
+      q.pop();
+      int w = 0;
+      for (int j = 1; j < K; ++j)
+        if (b.hi[j] - b.lo[j] > b.hi[w] - b.lo[w]) w = j;
+      if (b.hi[w] - b.lo[w] < kMinBoxWidth) continue;  // final: its bound stays as stated
+      if (++n > kMaxLeafBoxes) {
+        ++capped;
+        break;
+      }
+      const double mid = 0.5 * (b.lo[w] + b.hi[w]);
+      for (int half = 0; half < 2; ++half) {
+        Box ch = b;
+        (half ? ch.lo[w] : ch.hi[w]) = mid;
+        ch.ub = std::min(b.ub, L.bound(e, ch.lo.data(), ch.hi.data()));
+        try_point(ch);
+        if (ch.ub >= std::max(level, inc)) q.push(ch);
+      }
+    }
+    boxes += n;
+    c.primal = std::max(c.primal, inc);
+    if (inc < level) {
+      ++c.refuted;
+      return;
+    }
+    optimizer::Finding f;
+    f.value = inc;
+    f.a = a;
+    f.s = best_s;
+    out.push_back(f);
+  };
+  optimizer::ArcSearchOptions ao;
+  ao.threads = o.threads;
+  ao.progress = o.progress;
+  ao.label = "grasp optimize --friction";
+  const optimizer::ArcSearchResult S = optimizer::arc_search(G, leaf, ao);
+  r.nodes = S.nodes;
+  r.rounds = S.rounds;
+  r.singles = S.singles;
+  r.leaf_boxes = boxes.load();
+  r.float_value = S.best;
+  const optimizer::Finding* best = nullptr;
+  for (const auto& f : S.near)
+    if (!best || f.value > best->value) best = &f;
+  if (!best) {
+    r.found = false;
+    r.notes.push_back("no force-closure grasp found");
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  }
+  // Rational fingers: the float parameters exactly, or a simpler rational nearby when
+  // that is no worse in floats.
+  std::array<double, 4> s = best->s;
+  const double v0 = L.value(best->a.edges.data(), s.data());
+  std::vector<Finger> fingers;
+  for (int j = 0; j < K; ++j) {
+    const double x = std::min(1.0, std::max(0.0, s[j]));
+    Rational exact(x);
+    const Rational simple = complex::simplest_rational(Rational(std::max(0.0, x - kSnap)), Rational(std::min(1.0, x + kSnap)));
+    std::array<double, 4> t = s;
+    t[j] = to_double(simple);
+    if (L.value(best->a.edges.data(), t.data()) >= v0) {
+      s = t;
+      exact = simple;
+    }
+    fingers.push_back(Finger{best->a.edges[j], exact});
+  }
+  r.fingers = fingers;
+  r.quality = evaluate_friction(P, fingers, o.mu, o.precision, true);
+  r.found = r.quality.force_closure;
+  if (capped.load()) r.notes.push_back(std::to_string(capped.load()) + " leaf searches reached the box limit");
+  {
+    std::ostringstream os;
+    os << "float search: optimum " << S.best << " within relative " << kLeafRelTol
+       << " (not certified; the value reported is the exact evaluation of these fingers)";
+    r.notes.push_back(os.str());
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace grasp
