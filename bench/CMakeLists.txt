@@ -11,3 +11,6 @@ endforeach()
 add_executable(star_polygon_file star_polygon_file.cpp)
 target_include_directories(star_polygon_file PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(star_polygon_file PRIVATE grasp::grasp)
+# bench_friction compares with a qhull evaluator (Debian libqhull-dev, reentrant libqhull_r).
+find_library(GRASP_QHULL_R qhull_r REQUIRED)
+target_link_libraries(bench_friction PRIVATE ${GRASP_QHULL_R})

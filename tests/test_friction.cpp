@@ -452,3 +452,30 @@ TEST(Issue12Friction, CliBadInput) {
 }
 
 }  // namespace
+
+namespace {
+// The filtered closure test (double intervals from the input) against the exact sign-table
+// test on the GMP rows, on random grasps and on grasps exactly at their mu* (where the
+// filter cannot decide and the exact path must).
+TEST(Issue12Friction, FilteredClosureEqualsExact) {
+  std::mt19937 rng(4242);
+  int at_boundary = 0;
+  for (const auto& shape : {gt::hexagon_345(), gt::l_shape(), gt::quad_irrational(), slot()}) {
+    Polygon P = make(shape);
+    for (int t = 0; t < 60; ++t) {
+      const auto f = random_fingers(rng, shape.size(), 2 + t % 4);
+      std::vector<Rational> mus = {q(0), q(1, 3), q(1)};
+      const MuStar m = minimal_friction(P, f);
+      if (!m.infinite && m.is_rational && m.value > 0) {
+        mus.push_back(m.value);
+        ++at_boundary;
+      }
+      for (const auto& mu : mus) {
+        const bool exact = grasp::positively_spanning(grasp::primitive_wrenches(P, f, mu).rows);
+        EXPECT_EQ(fc(P, f, mu), exact) << grasp::to_string(mu);
+      }
+    }
+  }
+  EXPECT_GT(at_boundary, 10);
+}
+}  // namespace

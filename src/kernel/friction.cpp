@@ -366,16 +366,56 @@ bool positively_spanning(const std::vector<Row>& rows) {
   // (or 0) for every row w. So: positive spanning iff some pair is independent and
   // for every pair the determinants det(a, b, w) take both strict signs or all vanish
   // with a x b = 0.
+  // The signs of all triple determinants are computed once: a certified double interval
+  // filter on rows converted once, then exact GMP for the undecided ones.
   const std::size_t m = rows.size();
+  if (m < 4) return false;  // fewer than 4 vectors never positively span R^3
+  std::vector<std::array<I, 3>> iv(m);
+  bool conv = true;
+  for (std::size_t i = 0; i < m && conv; ++i)
+    for (int k = 0; k < 3 && conv; ++k) conv = to_interval(rows[i][k], &iv[i][k]);
+  std::vector<signed char> sg(m * m * m, 0);
+  auto at = [&](std::size_t a, std::size_t b, std::size_t c) -> signed char& { return sg[(a * m + b) * m + c]; };
+  {
+    std::vector<std::array<std::size_t, 3>> undecided;
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      for (std::size_t a = 0; a < m; ++a)
+        for (std::size_t b = a + 1; b < m; ++b) {
+          if (!conv) break;
+          const I c0 = iv[a][1] * iv[b][2] - iv[a][2] * iv[b][1], c1 = iv[a][2] * iv[b][0] - iv[a][0] * iv[b][2],
+                  c2 = iv[a][0] * iv[b][1] - iv[a][1] * iv[b][0];
+          for (std::size_t c = b + 1; c < m; ++c) {
+            const I d = c0 * iv[c][0] + c1 * iv[c][1] + c2 * iv[c][2];
+            if (d.inf() > 0) at(a, b, c) = 1;
+            else if (d.sup() < 0) at(a, b, c) = -1;
+            else undecided.push_back({a, b, c});
+          }
+        }
+    }
+    if (!conv) {
+      undecided.clear();
+      for (std::size_t a = 0; a < m; ++a)
+        for (std::size_t b = a + 1; b < m; ++b)
+          for (std::size_t c = b + 1; c < m; ++c) undecided.push_back({a, b, c});
+    }
+    for (const auto& t : undecided) at(t[0], t[1], t[2]) = static_cast<signed char>(sgn(det3(rows[t[0]], rows[t[1]], rows[t[2]])));
+  }
+  // det(a, b, w) for a < b from the table of increasing triples (with the permutation sign).
+  auto sign_ab = [&](std::size_t a, std::size_t b, std::size_t w) -> int {
+    if (w > b) return at(a, b, w);
+    if (w > a) return -at(a, w, b);
+    return at(w, a, b);
+  };
   bool independent_pair = false;
   for (std::size_t a = 0; a < m; ++a)
     for (std::size_t b = a + 1; b < m; ++b) {
       bool pos = false, neg = false;
       for (std::size_t w = 0; w < m && !(pos && neg); ++w) {
         if (w == a || w == b) continue;
-        const Sign s = det3_sign(rows[a], rows[b], rows[w]);
-        pos = pos || s == Sign::Positive;
-        neg = neg || s == Sign::Negative;
+        const int s = sign_ab(a, b, w);
+        pos = pos || s > 0;
+        neg = neg || s < 0;
       }
       if (pos && neg) {
         independent_pair = true;
@@ -390,8 +430,74 @@ bool positively_spanning(const std::vector<Row>& rows) {
   return independent_pair;
 }
 
+namespace {
+
+// The fast path of friction_force_closure: the rows in certified double intervals straight
+// from the input rationals (no GMP arithmetic). Returns 1 / 0 when every triple sign is
+// decided by the filter (then the verdict is exact), -1 when the exact path must decide.
+int closure_filter(const Polygon& poly, const std::vector<Finger>& fingers, const Rational& mu) {
+  const std::size_t k = fingers.size();
+  const bool fric = sgn(mu) != 0;
+  const std::size_t m = fric ? 2 * k : k;
+  if (m < 4) return 0;
+  std::array<std::array<I, 3>, 2 * kMaxFrictionFingers> r;
+  I cx, cy, imu;
+  if (!to_interval(poly.centroid().x, &cx) || !to_interval(poly.centroid().y, &cy) || !to_interval(mu, &imu)) return -1;
+  // Conversions in the default rounding mode, then the arithmetic rounding upward.
+  std::array<std::array<I, 5>, kMaxFrictionFingers> in;
+  for (std::size_t j = 0; j < k; ++j) {
+    const Edge& e = poly.edge(fingers[j].edge);
+    if (!to_interval(e.a.x, &in[j][0]) || !to_interval(e.a.y, &in[j][1]) || !to_interval(e.dx, &in[j][2]) ||
+        !to_interval(e.dy, &in[j][3]) || !to_interval(fingers[j].s, &in[j][4]))
+      return -1;
+  }
+  CGAL::Protect_FPU_rounding<true> guard;
+  for (std::size_t j = 0; j < k; ++j) {
+    const I &ax = in[j][0], &ay = in[j][1], &dx = in[j][2], &dy = in[j][3], &sj = in[j][4];
+    const I px = ax + sj * dx - cx, py = ay + sj * dy - cy;
+    const I nx = -dy, ny = dx;
+    const I m0 = px * ny - py * nx, m1 = px * dy - py * dx;
+    if (!fric) {
+      r[j] = {nx, ny, m0};
+    } else {
+      r[2 * j] = {nx + imu * dx, ny + imu * dy, m0 + imu * m1};
+      r[2 * j + 1] = {nx - imu * dx, ny - imu * dy, m0 - imu * m1};
+    }
+  }
+  signed char sg[2 * kMaxFrictionFingers][2 * kMaxFrictionFingers][2 * kMaxFrictionFingers];
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b) {
+      const I c0 = r[a][1] * r[b][2] - r[a][2] * r[b][1], c1 = r[a][2] * r[b][0] - r[a][0] * r[b][2],
+              c2 = r[a][0] * r[b][1] - r[a][1] * r[b][0];
+      for (std::size_t c = b + 1; c < m; ++c) {
+        const I d = c0 * r[c][0] + c1 * r[c][1] + c2 * r[c][2];
+        if (d.inf() > 0) sg[a][b][c] = 1;
+        else if (d.sup() < 0) sg[a][b][c] = -1;
+        else return -1;
+      }
+    }
+  // Every sign is non-zero: the rows span R^3, and positive spanning fails iff some pair
+  // has every other row strictly on one side.
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b) {
+      bool pos = false, neg = false;
+      for (std::size_t w = 0; w < m && !(pos && neg); ++w) {
+        if (w == a || w == b) continue;
+        const int x = w > b ? sg[a][b][w] : (w > a ? -sg[a][w][b] : sg[w][a][b]);
+        pos = pos || x > 0;
+        neg = neg || x < 0;
+      }
+      if (!(pos && neg)) return 0;
+    }
+  return 1;
+}
+
+}  // namespace
+
 bool friction_force_closure(const Polygon& poly, const std::vector<Finger>& fingers, const Rational& mu) {
   check_fingers(fingers, mu);
+  const int f = closure_filter(poly, fingers, mu);
+  if (f >= 0) return f == 1;
   return closure_at(symbolic_rows(poly, fingers), mu);
 }
 
@@ -646,11 +752,14 @@ double friction_eps_double(const Polygon& poly, const std::vector<Finger>& finge
   std::array<std::array<double, 3>, 2 * kMaxFrictionFingers> w{};
   std::size_t m = 0;
   const double rho = poly.rho_double();
-  const double cx = to_double(poly.centroid().x), cy = to_double(poly.centroid().y);
+  // Floats only: mpq_get_d (truncation) is plenty for a float path and far cheaper than
+  // correct rounding.
+  auto d = [](const Rational& x) { return mpq_get_d(x.get_mpq_t()); };
+  const double cx = d(poly.centroid().x), cy = d(poly.centroid().y);
   for (const auto& f : fingers) {
     const Edge& e = poly.edge(f.edge);
-    const double s = to_double(f.s);
-    const double px = to_double(e.a.x) + s * to_double(e.dx) - cx, py = to_double(e.a.y) + s * to_double(e.dy) - cy;
+    const double s = d(f.s);
+    const double px = d(e.a.x) + s * d(e.dx) - cx, py = d(e.a.y) + s * d(e.dy) - cy;
     const double tx = e.uny, ty = -e.unx;  // unit tangent E / L (n = (-E.y, E.x) / L)
     const int sides = mu > 0 ? 2 : 1;
     for (int k = 0; k < sides; ++k) {
