@@ -63,6 +63,7 @@ TEST(Issue12Friction, OptimumAtLeastDenseDiscrete) {
       // simpler rationals never loses), and close to it.
       EXPECT_GE(r.quality.eps.upper(), r.float_value * (1 - 1e-12));
       EXPECT_NEAR(r.quality.eps.mid(), r.float_value, 1e-6 * r.float_value);
+      EXPECT_LT(r.leaf_boxes, 100000u);
       if (P.rational_normal()) {
         EXPECT_TRUE(r.quality.exact);
       }
@@ -79,7 +80,10 @@ TEST(Issue12Friction, FrictionlessFourFingerOptimumIsMw) {
     o.metric = grasp::Metric::W;
     const auto w = grasp::optimize(P, o);
     ASSERT_TRUE(r.found);
-    EXPECT_NEAR(r.quality.eps.mid(), w.value, 1e-8 * w.value);
+    // The M_w optimum is certified: the frictional search cannot exceed it, and reaches it
+    // within its documented relative tolerance.
+    EXPECT_LE(r.quality.eps.lower(), w.value * (1 + 1e-9));
+    EXPECT_GE(r.quality.eps.upper(), w.value * (1 - r.rel_tolerance));
   }
 }
 

@@ -14,7 +14,7 @@ namespace grasp {
 // Frictional grasps (issue 12, docs/FRICTION.md; src/optimize/friction_opt.cpp): the
 // global optimum of eps_mu over K-finger grasps (K = 2..4) by the arc search with a
 // frictional hull bound and a box branch and bound per assignment. A float search
-// (relative accuracy ~1e-9, not certified); the grasp is then evaluated exactly.
+// (relative accuracy ~1e-7, not certified); the grasp is then evaluated exactly.
 struct FrictionOptimizeOptions {
   Rational mu;
   int fingers = 3;
@@ -26,7 +26,8 @@ struct FrictionOptimizeResult {
   bool found = false;
   std::vector<Finger> fingers;  // exact rational positions
   FrictionQuality quality;      // the kernel's exact evaluation of `fingers` (with mu*)
-  double float_value = 0;       // the search's float optimum
+  double float_value = 0;       // the search's float optimum (before polishing)
+  double rel_tolerance = 0;     // the leaf's relative stopping gap (float search)
   std::size_t nodes = 0, rounds = 0, singles = 0, leaf_boxes = 0;
   double seconds = 0;
   std::vector<std::string> notes;

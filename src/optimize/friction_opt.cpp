@@ -33,13 +33,16 @@ namespace {
 using optimizer::W3;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // May decide (floats, search only): the leaf stops refining an assignment when its best
-// box bound is within this relative distance of its incumbent.
-constexpr double kLeafRelTol = 1e-9;
+// box bound is within this relative distance of its incumbent. The bound is first order
+// in the box width, so near a smooth optimum the work grows like tol^(-1/2) per direction:
+// 1e-7 keeps it in the thousands of boxes. The optimum found is then polished by a local
+// pattern search (a lower value only: it cannot overstate the optimum).
+constexpr double kLeafRelTol = 1e-7;
 // May decide: boxes narrower than this (in s) are not split further (their bound is
 // taken as final; it stays a valid upper bound).
 constexpr double kMinBoxWidth = 1e-12;
 // Work limit per assignment and level (boxes); reaching it is reported in the notes.
-constexpr std::size_t kMaxLeafBoxes = 200000;
+constexpr std::size_t kMaxLeafBoxes = 50000;
 // May decide: coplanarity in the float hull enumeration (relative to the points' scale);
 // a skipped near-degenerate triple only weakens a bound when another triple spans the
 // same facet.
@@ -189,19 +192,27 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
       const Box b = q.top();
       if (b.ub < std::max(level, inc) || b.ub <= inc * (1 + kLeafRelTol)) break;
       q.pop();
-      int w = 0;
-      for (int j = 1; j < K; ++j)
-        if (b.hi[j] - b.lo[j] > b.hi[w] - b.lo[w]) w = j;
-      if (b.hi[w] - b.lo[w] < kMinBoxWidth) continue;  // final: its bound stays as stated
+      // Strong branching: split the parameter whose halves have the lowest larger bound
+      // (on a plateau of optima, splitting a free finger does not lower the bound).
+      int w = -1;
+      double score = kInf;
+      std::array<Box, 2> best_kids;
+      for (int j = 0; j < K; ++j) {
+        if (b.hi[j] - b.lo[j] < kMinBoxWidth) continue;
+        std::array<Box, 2> kids{b, b};
+        const double mid = 0.5 * (b.lo[j] + b.hi[j]);
+        kids[0].hi[j] = mid;
+        kids[1].lo[j] = mid;
+        for (auto& ch : kids) ch.ub = std::min(b.ub, L.bound(e, ch.lo.data(), ch.hi.data()));
+        const double sc = std::max(kids[0].ub, kids[1].ub) - 1e-3 * (b.hi[j] - b.lo[j]) * b.ub;  // ties: the wider
+        if (sc < score) score = sc, w = j, best_kids = kids;
+      }
+      if (w < 0) continue;  // final: its bound stays as stated
       if (++n > kMaxLeafBoxes) {
         ++capped;
         break;
       }
-      const double mid = 0.5 * (b.lo[w] + b.hi[w]);
-      for (int half = 0; half < 2; ++half) {
-        Box ch = b;
-        (half ? ch.lo[w] : ch.hi[w]) = mid;
-        ch.ub = std::min(b.ub, L.bound(e, ch.lo.data(), ch.hi.data()));
+      for (const Box& ch : best_kids) {
         try_point(ch);
         if (ch.ub >= std::max(level, inc)) q.push(ch);
       }
@@ -228,6 +239,7 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
   r.singles = S.singles;
   r.leaf_boxes = boxes.load();
   r.float_value = S.best;
+  r.rel_tolerance = kLeafRelTol;
   const optimizer::Finding* best = nullptr;
   for (const auto& f : S.near)
     if (!best || f.value > best->value) best = &f;
@@ -237,9 +249,26 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   }
+  // Polish: coordinate pattern search on the float eps_mu (steps 1e-3 down to 1e-12).
+  std::array<double, 4> s = best->s;
+  {
+    double v = L.value(best->a.edges.data(), s.data());
+    for (double step = 1e-3; step >= 1e-12; step *= 0.5) {
+      bool improved = true;
+      while (improved) {
+        improved = false;
+        for (int j = 0; j < K; ++j)
+          for (double dir : {1.0, -1.0}) {
+            std::array<double, 4> t = s;
+            t[j] = std::min(1.0, std::max(0.0, t[j] + dir * step));
+            const double vt = L.value(best->a.edges.data(), t.data());
+            if (vt > v) v = vt, s = t, improved = true;
+          }
+      }
+    }
+  }
   // Rational fingers: the float parameters exactly, or a simpler rational nearby when
   // that is no worse in floats.
-  std::array<double, 4> s = best->s;
   const double v0 = L.value(best->a.edges.data(), s.data());
   std::vector<Finger> fingers;
   for (int j = 0; j < K; ++j) {
