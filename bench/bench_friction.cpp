@@ -179,7 +179,7 @@ BENCHMARK(BM_mu_star_exact)->Arg(2)->Arg(3);
 BENCHMARK(BM_optimize)->Args({2, 30})->Args({3, 30})->Args({3, 10})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Near the boundary: grasps with a positive finite mu*, evaluated at mu = mu* (exactly:
-// no closure), mu* (1 + 1e-9) (closure, tiny eps) and mu* (1 - 1e-9) (no closure). The mu
+// no closure), mu* (1 +- 1e-13, 1e-9, 1e-6) (closure with tiny eps / no closure). The mu
 // used is the double nearest to the target and the exact verdict is for that double.
 void near_boundary_report() {
   struct Count {
@@ -196,7 +196,10 @@ void near_boundary_report() {
     const grasp::MuStar m = grasp::minimal_friction(P, f);
     if (m.infinite || m.attained || !(m.approx > 1e-3) || m.approx > 3) continue;
     ++found;
-    const std::pair<const char*, double> at[3] = {{"at mu*", 1.0}, {"mu*(1+1e-9)", 1 + 1e-9}, {"mu*(1-1e-9)", 1 - 1e-9}};
+    const std::pair<const char*, double> at[7] = {{"at mu*", 1.0},           {"mu*(1+1e-13)", 1 + 1e-13},
+                                                  {"mu*(1-1e-13)", 1 - 1e-13}, {"mu*(1+1e-9)", 1 + 1e-9},
+                                                  {"mu*(1-1e-9)", 1 - 1e-9},   {"mu*(1+1e-6)", 1 + 1e-6},
+                                                  {"mu*(1-1e-6)", 1 - 1e-6}};
     for (const auto& [name, factor] : at) {
       const double mu = m.approx * factor;
       const bool exact = grasp::friction_force_closure(P, f, Rational(mu));

@@ -479,3 +479,31 @@ TEST(Issue12Friction, FilteredClosureEqualsExact) {
   EXPECT_GT(at_boundary, 10);
 }
 }  // namespace
+
+namespace {
+// grasp draw --friction: one cone per finger, 2K primitive wrenches, the hull edges, and
+// the exact verdict in the legend; bad input one line, exit 2.
+TEST(Issue12Friction, DrawFrictionCones) {
+  const std::string sq = gt::write_temp("sq.txt", "0 0\n1 0\n1 1\n0 1\n");
+  const std::string svg = gt::temp_path("f.svg");
+  gt::CliResult r = gt::run_cli("draw " + gt::shell_quote(sq) + " --friction 1/2 --finger 0:1/2 --finger 2:1/2 -o " +
+                                gt::shell_quote(svg));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string s = gt::read_file(svg);
+  auto count = [&](const std::string& needle) {
+    std::size_t n = 0;
+    for (std::size_t p = s.find(needle); p != std::string::npos; p = s.find(needle, p + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("class=\"friction-cone\""), 2u);
+  EXPECT_EQ(count("class=\"primitive-wrench\""), 4u);
+  EXPECT_EQ(count("class=\"hull-edge\""), 12u);  // a tetrahedron: 4 triangles, each edge drawn twice
+  EXPECT_NE(s.find("force closure (exact) yes"), std::string::npos);
+  EXPECT_NE(s.find("eps^2 = 3/23 exact"), std::string::npos);
+  EXPECT_NE(s.find("mu* = 0 (not attained)"), std::string::npos);
+  gt::CliResult b = gt::run_cli("draw " + gt::shell_quote(sq) + " --friction 1/2 --finger 0:1/2 -o " + gt::shell_quote(svg + "x"));
+  EXPECT_EQ(b.status, 2);
+  EXPECT_NE(b.err.find("2..6"), std::string::npos) << b.err;
+  EXPECT_EQ(b.err.find('\n'), b.err.size() - 1);
+}
+}  // namespace

@@ -37,6 +37,13 @@ struct DrawOptions {
 // The whole SVG document. Qualities in the legend come from evaluate_grasp.
 std::string draw_svg(const Polygon& P, const std::vector<DrawnGrasp>& grasps, const DrawOptions& o);
 
+// Frictional grasps (issue 12, src/draw/friction_draw.cpp): the polygon with the friction
+// cones at 2..6 fingers (path.friction-cone) and the wrench space with the primitive
+// wrenches (circle.primitive-wrench) and the edges of their hull (line.hull-edge); the
+// legend gives the exact force-closure verdict, eps_mu and mu*.
+std::string draw_friction_svg(const Polygon& P, const std::vector<Finger>& fingers, const Rational& mu,
+                              const DrawOptions& o);
+
 // A histogram of values in [0, 1] (as percentages), `bins` equal bins; an optional
 // shaded band [band_lo, band_hi] (e.g. the paper's range) with its label.
 struct HistogramOptions {

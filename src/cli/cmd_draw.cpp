@@ -20,6 +20,8 @@ int run(const std::vector<std::string>& args) {
       "resolution", po::value<int>()->default_value(50), "boundary points for --method discrete")(
       "wrench-space", "add the wrench-space panels (Figs. 2 and 6) for the first grasp")(
       "title", po::value<std::string>(), "title above the polygon (default: the file name)")(
+      "friction", po::value<std::string>(),
+      "friction coefficient MU >= 0: draw the --finger grasp (2..6 fingers) with its friction cones and wrench hull")(
       "output,o", po::value<std::string>()->required(), "the SVG file to write");
   po::positional_options_description pos;
   pos.add("polygon", 1);
@@ -30,6 +32,20 @@ int run(const std::vector<std::string>& args) {
     return 0;
   const std::string path = vm["polygon"].as<std::string>();
   Polygon P = load(path, false);
+  if (vm.count("friction")) {
+    const Rational mu = parse_rational(vm["friction"].as<std::string>(), "friction coefficient --friction");
+    if (sgn(mu) < 0) throw InputError(ErrorCode::BadOption, "--friction must be >= 0, got " + vm["friction"].as<std::string>());
+    if (vm.count("optimum")) throw InputError(ErrorCode::BadOption, "--friction draws a --finger grasp; --optimum does not apply");
+    const std::vector<std::string> f = vm.count("finger") ? vm["finger"].as<std::vector<std::string>>() : std::vector<std::string>{};
+    if (f.size() < 2 || f.size() > 6)
+      throw InputError(ErrorCode::BadFinger, "--friction needs 2..6 --finger options, got " + std::to_string(f.size()));
+    std::vector<Finger> fs;
+    for (const auto& x : f) fs.push_back(parse_finger(x, P));
+    DrawOptions o;
+    o.title = vm.count("title") ? vm["title"].as<std::string>() : path;
+    write_file_atomic(vm["output"].as<std::string>(), draw_friction_svg(P, fs, mu, o));
+    return 0;
+  }
   std::vector<DrawnGrasp> grasps;
   if (vm.count("finger")) {
     const auto& f = vm["finger"].as<std::vector<std::string>>();
