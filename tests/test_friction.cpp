@@ -507,3 +507,37 @@ TEST(Issue12Friction, DrawFrictionCones) {
   EXPECT_EQ(b.err.find('\n'), b.err.size() - 1);
 }
 }  // namespace
+
+namespace {
+// Every path listed under "exactness" ("a", "a[].b") names a key of the output (as
+// test_json_output.cpp requires of the other commands), for eval and optimize --friction.
+void expect_paths(const nlohmann::json& out) {
+  ASSERT_TRUE(out.contains("exactness"));
+  int paths = 0;
+  for (const char* kind : {"exact", "enclosure", "float"})
+    for (const auto& p : out["exactness"][kind]) {
+      ++paths;
+      const std::string s = p.get<std::string>();
+      const auto br = s.find("[].");
+      if (br == std::string::npos) {
+        EXPECT_TRUE(out.contains(s)) << s;
+        continue;
+      }
+      const std::string arr = s.substr(0, br), key = s.substr(br + 3);
+      ASSERT_TRUE(out.contains(arr) && out[arr].is_array() && !out[arr].empty()) << s;
+      for (const auto& item : out[arr]) EXPECT_TRUE(item.contains(key)) << s;
+    }
+  EXPECT_GT(paths, 5);
+}
+TEST(Issue12Friction, JsonExactnessPathsExist) {
+  const std::string sq = gt::write_temp("sq.txt", "0 0\n1 0\n1 1\n0 1\n");
+  gt::CliResult e = gt::run_cli("eval " + gt::shell_quote(sq) + " --friction 1/3 --finger 0:1/4 --finger 1:1/2 --finger 2:1/2 --finger 3:1/2 --json");
+  ASSERT_EQ(e.status, 0) << e.err;
+  expect_paths(nlohmann::json::parse(e.out));
+  gt::CliResult o = gt::run_cli("optimize " + gt::shell_quote(sq) + " --friction 1/3 --fingers 2 --json --quiet");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const auto j = nlohmann::json::parse(o.out);
+  expect_paths(j);
+  EXPECT_EQ(j["optimum_mu_star_attained"], false);  // two fingers never close without friction
+}
+}  // namespace

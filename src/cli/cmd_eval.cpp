@@ -162,12 +162,13 @@ json friction_json(const Polygon& P, const FrictionQuality& q) {
               {"mu_star_exact", !m.infinite && m.is_rational ? exact_json(m.value) : json(nullptr)},
               {"mu_star_polynomial", poly},
               {"mu_star_attained", m.attained},
+              {"mu_star_infinite", m.infinite},
               {"facets", facets},
               {"precision_bits", q.precision},
               {"exactness",
                {{"exact", {"polygon", "mu", "fingers[].s", "fingers[].point", "primitive_wrenches[].row", "force_closure",
                            "eps_squared_exact", "facets[].wrenches", "facets[].distance_squared_exact", "mu_star_exact",
-                           "mu_star_polynomial", "mu_star_attained", "mu_star (when \"inf\")"}},
+                           "mu_star_polynomial", "mu_star_attained", "mu_star_infinite"}},
                 {"enclosure", {"eps_enclosure", "facets[].distance_enclosure"}},
                 {"float", {"eps", "mu_star", "primitive_wrenches[].wrench", "facets[].distance"}}}}};
 }

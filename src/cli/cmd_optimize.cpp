@@ -87,19 +87,12 @@ int run_friction(const po::variables_map& vm) {
     json fingers = json::array();
     for (std::size_t j = 0; j < r.fingers.size(); ++j)
       fingers.push_back(json{{"edge", r.fingers[j].edge}, {"s", exact_json(r.fingers[j].s)}, {"point", point_json(q.points[j])}});
-    json ms = nullptr;
-    if (r.found) {
-      const MuStar& m = q.mu_star;
-      json poly = nullptr;
-      if (!m.infinite && !m.is_rational) {
-        json c = json::array();
-        for (const auto& z : m.polynomial) c.push_back(z.get_str());
-        poly = json{{"coefficients", c}, {"isolating_interval", {{"lo", exact_json(m.lo)}, {"hi", exact_json(m.hi)}}}};
-      }
-      ms = json{{"mu_star", m.infinite ? json("inf") : json(m.approx)},
-                {"mu_star_exact", !m.infinite && m.is_rational ? exact_json(m.value) : json(nullptr)},
-                {"mu_star_polynomial", poly},
-                {"mu_star_attained", m.attained}};
+    const MuStar& m = q.mu_star;
+    json poly = nullptr;
+    if (r.found && !m.infinite && !m.is_rational) {
+      json c = json::array();
+      for (const auto& z : m.polynomial) c.push_back(z.get_str());
+      poly = json{{"coefficients", c}, {"isolating_interval", {{"lo", exact_json(m.lo)}, {"hi", exact_json(m.hi)}}}};
     }
     json out{{"polygon", polygon_json(P)},
              {"objective", "eps"},
@@ -112,7 +105,10 @@ int run_friction(const po::variables_map& vm) {
              {"search_value", r.float_value},
              {"fingers", fingers},
              {"force_closure", q.force_closure},
-             {"optimum_mu_star", ms},
+             {"optimum_mu_star", !r.found ? json(nullptr) : (m.infinite ? json("inf") : json(m.approx))},
+             {"optimum_mu_star_exact", r.found && !m.infinite && m.is_rational ? exact_json(m.value) : json(nullptr)},
+             {"optimum_mu_star_polynomial", poly},
+             {"optimum_mu_star_attained", r.found && m.attained},
              {"certified", false},
              {"nodes", r.nodes},
              {"rounds", r.rounds},
@@ -122,9 +118,9 @@ int run_friction(const po::variables_map& vm) {
              {"notes", r.notes},
              {"exactness",
               {{"exact", {"polygon", "mu", "fingers[].s", "fingers[].point", "force_closure", "eps_squared_exact",
-                          "optimum_mu_star.mu_star_exact", "optimum_mu_star.mu_star_polynomial"}},
+                          "optimum_mu_star_exact", "optimum_mu_star_polynomial", "optimum_mu_star_attained"}},
                {"enclosure", {"quality_enclosure"}},
-               {"float", {"quality", "search_value", "optimum_mu_star.mu_star", "seconds"}}}}};
+               {"float", {"quality", "search_value", "optimum_mu_star", "seconds"}}}}};
     std::cout << out.dump(2) << "\n";
     return 0;
   }
