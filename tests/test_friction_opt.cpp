@@ -64,6 +64,10 @@ TEST(Issue12Friction, OptimumAtLeastDenseDiscrete) {
       EXPECT_GE(r.quality.eps.upper(), r.float_value * (1 - 1e-12));
       EXPECT_NEAR(r.quality.eps.mid(), r.float_value, 1e-6 * r.float_value);
       EXPECT_LT(r.leaf_boxes, 100000u);
+      // The search's float upper bound is above the grasp it reports and above every
+      // discrete grasp.
+      EXPECT_GE(r.upper_bound, r.quality.eps.mid() * (1 - 1e-12));
+      EXPECT_GE(r.upper_bound, d * (1 - 1e-12));
       if (P.rational_normal()) {
         EXPECT_TRUE(r.quality.exact);
       }

@@ -28,6 +28,9 @@ struct FrictionOptimizeResult {
   FrictionQuality quality;      // the kernel's exact evaluation of `fingers` (with mu*)
   double float_value = 0;       // the search's float optimum (before polishing)
   double rel_tolerance = 0;     // the leaf's relative stopping gap (float search)
+  // A float upper bound on the optimum from the search (not certified): the search value
+  // times (1 + rel_tolerance), or more where a leaf stopped at its box cap.
+  double upper_bound = 0;
   std::size_t nodes = 0, rounds = 0, singles = 0, leaf_boxes = 0;
   double seconds = 0;
   std::vector<std::string> notes;

@@ -103,6 +103,7 @@ int run_friction(const po::variables_map& vm) {
              {"quality_enclosure", enclosure_json(q.eps)},
              {"eps_squared_exact", r.found && q.exact ? exact_json(q.eps_sq) : json(nullptr)},
              {"search_value", r.float_value},
+             {"search_upper_bound", r.upper_bound},
              {"fingers", fingers},
              {"force_closure", q.force_closure},
              {"optimum_mu_star", !r.found ? json(nullptr) : (m.infinite ? json("inf") : json(m.approx))},
@@ -120,7 +121,7 @@ int run_friction(const po::variables_map& vm) {
               {{"exact", {"polygon", "mu", "fingers[].s", "fingers[].point", "force_closure", "eps_squared_exact",
                           "optimum_mu_star_exact", "optimum_mu_star_polynomial", "optimum_mu_star_attained"}},
                {"enclosure", {"quality_enclosure"}},
-               {"float", {"quality", "search_value", "optimum_mu_star", "seconds"}}}}};
+               {"float", {"quality", "search_value", "search_upper_bound", "optimum_mu_star", "seconds"}}}}};
     std::cout << out.dump(2) << "\n";
     return 0;
   }
@@ -140,6 +141,7 @@ int run_friction(const po::variables_map& vm) {
   std::cout << "  this grasp needs mu* = "
             << (m.infinite ? std::string("inf") : (m.is_rational ? to_string(m.value) : fmt_double(m.approx)))
             << (m.attained ? " (closure without friction)" : "") << "\n";
+  std::cout << "  search: float upper bound " << fmt_double(r.upper_bound) << " (not certified)\n";
   std::cout << "  nodes " << r.nodes << ", rounds " << r.rounds << ", leaf boxes " << r.leaf_boxes << ", "
             << fmt_double(r.seconds, 4) << " s\n";
   for (const auto& n : r.notes) std::cout << "  note: " << n << "\n";

@@ -14,6 +14,7 @@
 // by the kernel (grasp/friction.hpp). Not certified: no certificate is written yet.
 #include <algorithm>
 #include <atomic>
+#include <mutex>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -162,6 +163,11 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
   G.tau.assign(G.dirs.size(), 1.0);  // the ball of radius level inside the hull
 
   std::atomic<std::size_t> boxes{0}, capped{0};
+  // Bounds of what a leaf left unrefined (a box too narrow to split, or the rest of its queue
+  // at the box cap), with the prune level of the call: the final round's calls are those
+  // with level <= the optimum found, and their leftovers bound the optimum from above.
+  std::mutex left_mu;
+  std::vector<std::pair<double, double>> leftovers;
   const optimizer::LeafFn leaf = [&](const Assignment& a, double level, std::vector<optimizer::Finding>& out,
                                      optimizer::LeafCounts& c) {
     ++c.solves;
@@ -188,6 +194,7 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
     std::priority_queue<Box> q;
     if (root.ub >= level) q.push(root);
     std::size_t n = 0;
+    double leftover = 0;
     while (!q.empty()) {
       const Box b = q.top();
       if (b.ub < std::max(level, inc) || b.ub <= inc * (1 + kLeafRelTol)) break;
@@ -207,9 +214,13 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
         const double sc = std::max(kids[0].ub, kids[1].ub) - 1e-3 * (b.hi[j] - b.lo[j]) * b.ub;  // ties: the wider
         if (sc < score) score = sc, w = j, best_kids = kids;
       }
-      if (w < 0) continue;  // final: its bound stays as stated
+      if (w < 0) {  // final: its bound stays as stated
+        leftover = std::max(leftover, b.ub);
+        continue;
+      }
       if (++n > kMaxLeafBoxes) {
         ++capped;
+        leftover = std::max({leftover, b.ub, q.empty() ? 0.0 : q.top().ub});
         break;
       }
       for (const Box& ch : best_kids) {
@@ -218,6 +229,10 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
       }
     }
     boxes += n;
+    if (leftover > 0) {
+      std::lock_guard<std::mutex> lock(left_mu);
+      leftovers.push_back({level, leftover});
+    }
     c.primal = std::max(c.primal, inc);
     if (inc < level) {
       ++c.refuted;
@@ -239,6 +254,9 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
   r.singles = S.singles;
   r.leaf_boxes = boxes.load();
   r.float_value = S.best;
+  r.upper_bound = S.best * (1 + kLeafRelTol);
+  for (const auto& [lv, ub] : leftovers)
+    if (lv <= S.best * (1 + 1e-9)) r.upper_bound = std::max(r.upper_bound, ub);
   r.rel_tolerance = kLeafRelTol;
   const optimizer::Finding* best = nullptr;
   for (const auto& f : S.near)
@@ -289,8 +307,9 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
   if (capped.load()) r.notes.push_back(std::to_string(capped.load()) + " leaf searches reached the box limit");
   {
     std::ostringstream os;
-    os << "float search: optimum " << S.best << " within relative " << kLeafRelTol
-       << " (not certified; the value reported is the exact evaluation of these fingers)";
+    os << "float search: optimum in [" << S.best << ", " << r.upper_bound << "] (relative tolerance " << kLeafRelTol
+       << (capped.load() ? ", wider where a leaf hit its box cap" : "")
+       << "; not certified; the value reported is the exact evaluation of these fingers)";
     r.notes.push_back(os.str());
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
