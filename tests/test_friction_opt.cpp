@@ -14,6 +14,7 @@ namespace {
 using namespace gt;
 
 Polygon make(const std::vector<Point>& v) { return Polygon::from_vertices(v); }
+std::vector<Point> slot() { return pts({{0, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}); }
 
 grasp::FrictionOptimizeResult opt(const Polygon& P, const Rational& mu, int K) {
   grasp::FrictionOptimizeOptions o;
@@ -126,4 +127,85 @@ TEST(Issue12Friction, OptimizeCliJsonAndBadInput) {
   expect_error("--fingers 3", "need --friction");
 }
 
+}  // namespace
+
+namespace {
+using grasp::least_friction_two_fingers;
+
+// Triangle (0,0),(4,0),(0,3): n_0 = (0,1), n_1 = (-3,-4)/5, n_2 = (1,0). Pair (0,1): the
+// targets n_0 and -n_1 = (3,4)/5 make cos(gamma) = 4/5, so tan(gamma/2) = (1 - 4/5)/(3/5) =
+// 1/3, along the bisector (1,3), which joins edge 0 to edge 1 (from (x,0), x < 4). Pair
+// (1,2): cos = 3/5, tan = 1/2; pair (0,2): 90 degrees, tan = 1. Least: 1/3.
+TEST(Issue12Friction, LeastFrictionTriangleHand) {
+  Polygon P = make(triangle_345());
+  const auto lf = least_friction_two_fingers(P);
+  ASSERT_TRUE(lf.found);
+  ASSERT_TRUE(lf.value.is_rational);
+  EXPECT_EQ(lf.value.value, q(1, 3));
+  EXPECT_TRUE(lf.squeeze);
+  ASSERT_TRUE(lf.fingers_exact);
+  const auto m = grasp::minimal_friction(P, lf.fingers);
+  ASSERT_TRUE(m.is_rational);
+  EXPECT_EQ(m.value, q(1, 3));  // the grasp reported reaches the infimum
+}
+
+// Opposite parallel edges (square, slot): 0. The least-friction value is never above any
+// grasp's mu* (a grid of grasps), and the reported grasp reaches it (exact fingers) or is
+// just above it (irrational slope).
+TEST(Issue12Friction, LeastFrictionAgainstGrid) {
+  for (const auto& shape : {unit_square(), slot(), hexagon_345(), l_shape(), quad_irrational(), triangle_345()}) {
+    Polygon P = make(shape);
+    const auto lf = least_friction_two_fingers(P);
+    ASSERT_TRUE(lf.found);
+    const auto own = grasp::minimal_friction(P, lf.fingers);
+    ASSERT_FALSE(own.infinite);
+    if (lf.fingers_exact) {
+      ASSERT_TRUE(lf.value.is_rational);
+      ASSERT_TRUE(own.is_rational);
+      EXPECT_EQ(own.value, lf.value.value);
+    } else {
+      EXPECT_GE(own.approx, lf.value.approx * (1 - 1e-12));
+      EXPECT_NEAR(own.approx, lf.value.approx, 1e-6);
+    }
+    const int g = 8;
+    for (std::size_t i = 0; i < shape.size(); ++i)
+      for (std::size_t j = i + 1; j < shape.size(); ++j)
+        for (int a = 0; a <= g; ++a)
+          for (int b = 0; b <= g; ++b) {
+            const auto m = grasp::minimal_friction(P, {Finger{i, q(a, g)}, Finger{j, q(b, g)}});
+            if (m.infinite) continue;
+            if (lf.value.is_rational && m.is_rational) {
+              EXPECT_LE(lf.value.value, m.value);
+            } else {
+              EXPECT_LE(lf.value.approx, m.approx * (1 + 1e-12) + 1e-15);
+            }
+          }
+  }
+  EXPECT_EQ(least_friction_two_fingers(make(unit_square())).value.value, 0);
+  EXPECT_EQ(least_friction_two_fingers(make(slot())).value.value, 0);
+}
+
+TEST(Issue12Friction, LeastFrictionIrrationalAndCli) {
+  Polygon P = make(quad_irrational());
+  const auto lf = least_friction_two_fingers(P);
+  ASSERT_TRUE(lf.found);
+  if (!lf.value.is_rational) {
+    ASSERT_EQ(lf.value.polynomial.size(), 3u);
+    auto ev = [&](const Rational& x) {
+      Rational r = 0;
+      for (const auto& c : lf.value.polynomial) r = r * x + Rational(c);
+      return r;
+    };
+    EXPECT_LT(sgn(ev(lf.value.lo)) * sgn(ev(lf.value.hi)), 0);
+  }
+  const std::string tri = write_temp("tri.txt", "0 0\n4 0\n0 3\n");
+  CliResult r = run_cli("optimize " + shell_quote(tri) + " --objective mustar --fingers 2 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["mu_star_exact"], "1/3");
+  EXPECT_EQ(j["closure_at_infimum"], false);
+  EXPECT_EQ(j["fingers_mu_star_exact"], "1/3");
+  CliResult k3 = run_cli("optimize " + shell_quote(tri) + " --objective mustar --fingers 3");
+  EXPECT_EQ(k3.status, 2);
+}
 }  // namespace

@@ -95,6 +95,25 @@ FrictionQuality evaluate_friction(const Polygon& poly, const std::vector<Finger>
 
 MuStar minimal_friction(const Polygon& poly, const std::vector<Finger>& fingers);
 
+// The two-finger grasp needing the least friction (optimize --objective mustar, K = 2):
+// inf over all 2-finger grasps of mu*(G). For contacts p on edge i and q on edge j,
+// mu*(G) = max(tan of the angles between d = q - p and n_i, -n_j) (squeezing; pushing apart:
+// -n_i, n_j) depends only on the direction of d, which ranges over a closed arc (the
+// directions of edge_j - edge_i); the best direction is the bisector b of the two targets
+// when it lies in the arc, with value tan(gamma/2) = (N_i . N_j + L_i L_j) / |N_i x N_j|
+// (a root of k^2 v^2 - 2 k e v - k^2, e = N_i . N_j, k = |N_i x N_j|: rational iff L_i L_j
+// is), else the nearer arc end (a vertex difference: a rational). Exact: the arc tests and
+// the comparisons between edge pairs are signs of sums of square roots.
+struct LeastFriction {
+  bool found = false;       // some pair of contacts closes for a large enough mu
+  MuStar value;             // the infimum over grasps (is_rational / polynomial as in MuStar)
+  std::vector<Finger> fingers;  // a grasp with mu*(G) = the infimum
+  bool fingers_exact = false;   // false: the optimal contact line has an irrational slope;
+                                // the fingers are then rationals near it (mu*(fingers) >= value)
+  bool squeeze = true;          // squeezing (true) or pushing apart (a non-convex polygon)
+};
+LeastFriction least_friction_two_fingers(const Polygon& poly);
+
 // Float path (doubles only, no certificate): eps_mu by brute-force facet enumeration.
 // Near the force-closure boundary it may be wrong; for optimizer fast paths and benches.
 double friction_eps_double(const Polygon& poly, const std::vector<Finger>& fingers, double mu);

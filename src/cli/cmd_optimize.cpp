@@ -59,8 +59,13 @@ void result_text(const Polygon& P, const OptimizeResult& r, const std::string& p
 namespace {
 
 // ---- frictional grasps (issue 12): --friction MU --fingers K ----
+int run_mustar(const po::variables_map& vm, int K);
+
 int run_friction(const po::variables_map& vm) {
   FrictionOptimizeOptions fo;
+  const std::string objective0 = vm["objective"].as<std::string>();
+  if (objective0 == "mustar" && !vm.count("friction")) return run_mustar(vm, vm["fingers"].as<int>());
+  if (!vm.count("friction")) throw InputError(ErrorCode::BadOption, "--fingers needs --friction (or --objective mustar)");
   fo.mu = parse_rational(vm["friction"].as<std::string>(), "friction coefficient --friction");
   if (sgn(fo.mu) < 0) throw InputError(ErrorCode::BadOption, "--friction must be >= 0, got " + vm["friction"].as<std::string>());
   fo.fingers = vm["fingers"].as<int>();
@@ -71,8 +76,7 @@ int run_friction(const po::variables_map& vm) {
     throw InputError(ErrorCode::BadOption, "--objective must be eps or mustar");
   if (objective == "mustar" && fo.fingers == 4)
     throw InputError(ErrorCode::BadOption, "--objective mustar needs --fingers 2 or 3");
-  if (objective == "mustar")
-    throw InputError(ErrorCode::BadOption, "--objective mustar is not implemented yet (issue 12)");
+  if (objective == "mustar") return run_mustar(vm, fo.fingers);
   if (vm.count("certificate"))
     throw InputError(ErrorCode::BadOption, "--certificate is not available with --friction yet (issue 12)");
   fo.precision = vm["precision"].as<unsigned long>();
@@ -148,6 +152,65 @@ int run_friction(const po::variables_map& vm) {
   return 0;
 }
 
+// --objective mustar: the grasp needing the least friction (K = 2, exact).
+int run_mustar(const po::variables_map& vm, int K) {
+  if (K < 2 || K > 4) throw InputError(ErrorCode::BadOption, "--fingers must lie in 2..4, got " + std::to_string(K));
+  if (K == 4) throw InputError(ErrorCode::BadOption, "--objective mustar needs --fingers 2 or 3");
+  if (K == 3) throw InputError(ErrorCode::BadOption, "--objective mustar is implemented for --fingers 2 only so far (issue 12)");
+  const std::string path = vm["polygon"].as<std::string>();
+  Polygon P = load(path, vm.count("json") > 0);
+  const LeastFriction lf = least_friction_two_fingers(P);
+  const MuStar& m = lf.value;
+  MuStar own;
+  if (lf.found) own = minimal_friction(P, lf.fingers);
+  if (vm.count("json")) {
+    json fingers = json::array();
+    for (const auto& f : lf.fingers)
+      fingers.push_back(json{{"edge", f.edge}, {"s", exact_json(f.s)}, {"point", point_json(P.point(f.edge, f.s))}});
+    json poly = nullptr;
+    if (lf.found && !m.is_rational) {
+      json c = json::array();
+      for (const auto& z : m.polynomial) c.push_back(z.get_str());
+      poly = json{{"coefficients", c}, {"isolating_interval", {{"lo", exact_json(m.lo)}, {"hi", exact_json(m.hi)}}}};
+    }
+    json out{{"polygon", polygon_json(P)},
+             {"objective", "mustar"},
+             {"fingers_count", 2},
+             {"found", lf.found},
+             {"mu_star", lf.found ? json(m.approx) : json("inf")},
+             {"mu_star_exact", lf.found && m.is_rational ? exact_json(m.value) : json(nullptr)},
+             {"mu_star_polynomial", poly},
+             {"infimum_attained_by_a_grasp", lf.found},
+             {"closure_at_infimum", false},
+             {"mode", lf.squeeze ? "squeeze" : "push apart"},
+             {"fingers", fingers},
+             {"fingers_exact", lf.fingers_exact},
+             {"fingers_mu_star_exact", lf.found && own.is_rational ? exact_json(own.value) : json(nullptr)},
+             {"fingers_mu_star", lf.found ? json(own.approx) : json(nullptr)},
+             {"exactness",
+              {{"exact", {"polygon", "found", "mu_star_exact", "mu_star_polynomial", "infimum_attained_by_a_grasp",
+                          "closure_at_infimum", "fingers", "fingers_exact", "fingers_mu_star_exact"}},
+               {"enclosure", json::array()},
+               {"float", {"mu_star", "fingers_mu_star"}}}}};
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "polygon " << path << " (" << P.size() << " vertices): the 2-finger grasp needing the least friction\n";
+  if (!lf.found) {
+    std::cout << "  no pair of contacts closes for any mu (mu* = inf)\n";
+    return 0;
+  }
+  std::cout << "  least mu* = " << (m.is_rational ? to_string(m.value) + " (exact)" : fmt_double(m.approx) + " (exact algebraic, --json)")
+            << ", an infimum over grasps reached by the grasp below, which closes for every mu > it, not at it ("
+            << (lf.squeeze ? "squeezing" : "pushing apart") << ")\n";
+  for (std::size_t j = 0; j < lf.fingers.size(); ++j)
+    std::cout << "  finger " << j << ": edge " << lf.fingers[j].edge << ", s = " << short_rational(lf.fingers[j].s) << "\n";
+  if (!lf.fingers_exact)
+    std::cout << "  (the optimal contact line has an irrational slope: these rational fingers need mu* = "
+              << fmt_double(own.approx) << ")\n";
+  return 0;
+}
+
 int run(const std::vector<std::string>& args) {
   po::options_description opts("grasp optimize options");
   opts.add_options()("polygon", po::value<std::string>()->required(), "polygon file (text or JSON)")(
@@ -171,7 +234,7 @@ int run(const std::vector<std::string>& args) {
   if (!parse_options(args, "grasp optimize POLY [--metric w|f] [--method M] [--resolution K] [--json] [--certificate FILE] [--threads N]",
                      opts, pos, vm))
     return 0;
-  if (vm.count("friction")) return run_friction(vm);
+  if (vm.count("friction") || vm["objective"].as<std::string>() == "mustar") return run_friction(vm);
   if (!vm["fingers"].defaulted() || !vm["objective"].defaulted())
     throw InputError(ErrorCode::BadOption, "--fingers and --objective need --friction");
   OptimizeOptions o;

@@ -742,6 +742,146 @@ FrictionQuality evaluate_friction(const Polygon& poly, const std::vector<Finger>
 }
 
 namespace {
+
+// A candidate value (x + y sqrt(S)) / z, z > 0 (y = 0: a rational).
+struct LfCand {
+  Rational x, y, S, z;
+  std::vector<Finger> fingers;
+  bool fingers_exact = true, squeeze = true;
+};
+int lf_cmp(const LfCand& a, const LfCand& b) {  // sign(a - b), exact
+  return sqrt_sum_sign_exact({{a.x * b.z - b.x * a.z, Rational(1)}, {a.y * b.z, a.S}, {-b.y * a.z, b.S}});
+}
+Rational crs(const Rational& ax, const Rational& ay, const Rational& bx, const Rational& by) { return ax * by - ay * bx; }
+
+}  // namespace
+
+LeastFriction least_friction_two_fingers(const Polygon& poly) {
+  LeastFriction out;
+  const std::size_t n = poly.size();
+  std::vector<LfCand> best;
+  auto consider = [&](LfCand c) {
+    if (best.empty() || lf_cmp(c, best[0]) < 0) best.assign(1, std::move(c));
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Edge &Ei = poly.edge(i), &Ej = poly.edge(j);
+      // Corners of D = edge_j - edge_i: w(s, u) = a_j + u E_j - a_i - s E_i.
+      struct Corner {
+        Rational x, y, s, u;
+      };
+      std::vector<Corner> W;
+      for (int s = 0; s < 2; ++s)
+        for (int u = 0; u < 2; ++u) {
+          Corner c{Ej.a.x + u * Ej.dx - Ei.a.x - s * Ei.dx, Ej.a.y + u * Ej.dy - Ei.a.y - s * Ei.dy, Rational(s), Rational(u)};
+          if (sgn(c.x) != 0 || sgn(c.y) != 0) W.push_back(c);
+        }
+      for (int mode = 0; mode < 2; ++mode) {
+        const int si = mode == 0 ? 1 : -1;  // required sign of N_i . d; N_j . d has the other
+        // Corners: the closed form of mu* at the grasp (i, s), (j, u).
+        for (const Corner& c : W) {
+          const Rational ni = Ei.nx * c.x + Ei.ny * c.y, nj = Ej.nx * c.x + Ej.ny * c.y;
+          if (sgn(ni) != si || sgn(nj) != -si) continue;
+          const Rational ti = abs(Rational(Ei.dx * c.x + Ei.dy * c.y)) / abs(ni);
+          const Rational tj = abs(Rational(Ej.dx * c.x + Ej.dy * c.y)) / abs(nj);
+          LfCand k{std::max(ti, tj), Rational(0), Rational(1), Rational(1), {Finger{i, c.s}, Finger{j, c.u}}, true, mode == 0};
+          consider(k);
+        }
+        // The bisector b = si (N_i / L_i - N_j / L_j) of the targets, when inside the arc of D.
+        if (W.empty()) continue;
+        std::size_t ua = 0, ub = 0;
+        for (std::size_t a = 0; a < W.size(); ++a) {
+          bool is_a = true, is_b = true;
+          for (const Corner& w : W) {
+            const int cr = sgn(crs(W[a].x, W[a].y, w.x, w.y));
+            is_a = is_a && cr >= 0;
+            is_b = is_b && cr <= 0;
+          }
+          if (is_a) ua = a;
+          if (is_b) ub = a;
+        }
+        // sign of cross(v, b) and dot(v, b) for a rational v, b = si (N_i / L_i - N_j / L_j):
+        auto sgn_b = [&](const Rational& ci, const Rational& cj) {  // sign of si (ci / L_i - cj / L_j)
+          return si * sqrt_sum_sign({{ci, Ej.len2}, {-cj, Ei.len2}});
+        };
+        const Corner &A = W[ua], &B = W[ub];
+        const int c1 = sgn_b(crs(A.x, A.y, Ei.nx, Ei.ny), crs(A.x, A.y, Ej.nx, Ej.ny));   // cross(u_a, b)
+        const int c2 = -sgn_b(crs(B.x, B.y, Ei.nx, Ei.ny), crs(B.x, B.y, Ej.nx, Ej.ny));  // cross(b, u_b)
+        const int d1 = sgn_b(A.x * Ei.nx + A.y * Ei.ny, A.x * Ej.nx + A.y * Ej.ny);         // dot(u_a, b)
+        if (c1 < 0 || c2 < 0 || d1 <= 0) continue;
+        const Rational e = Ei.nx * Ej.nx + Ei.ny * Ej.ny;
+        const Rational k = abs(crs(Ei.nx, Ei.ny, Ej.nx, Ej.ny));
+        if (sgn(k) == 0 && sgn(e) > 0) continue;  // parallel normals pointing the same way: never
+        LfCand cand;
+        cand.squeeze = mode == 0;
+        if (sgn(k) == 0) {  // antiparallel normals: the contact line along both: mu* = 0
+          cand.x = 0, cand.y = 0, cand.S = 1, cand.z = 1;
+        } else {
+          cand.x = e, cand.y = 1, cand.S = Ei.len2 * Ej.len2, cand.z = k;
+        }
+        // Fingers on a line of direction b: rational b when both lengths are, else a
+        // rational direction near it (then the grasp's own mu* is a little larger).
+        Rational Li, Lj;
+        cand.fingers_exact = Ei.rational_length && Ej.rational_length;
+        if (cand.fingers_exact) {
+          Li = Ei.len, Lj = Ej.len;
+        } else {
+          Li = Rational(std::sqrt(to_double(Ei.len2)));
+          Lj = Rational(std::sqrt(to_double(Ej.len2)));
+        }
+        const Rational bx = si * (Ei.nx / Li - Ej.nx / Lj), by = si * (Ei.ny / Li - Ej.ny / Lj);
+        const Rational Aq = crs(Ej.a.x - Ei.a.x, Ej.a.y - Ei.a.y, bx, by), Bj = crs(Ej.dx, Ej.dy, bx, by),
+                       Bi = crs(Ei.dx, Ei.dy, bx, by);
+        if (sgn(Bj) == 0) continue;  // b along edge j: N_j . b = 0, not a closing direction
+        // u(s) = (s Bi - Aq) / Bj in [0, 1] and s in [0, 1]: an interval of s; its midpoint.
+        Rational lo = 0, hi = 1;
+        if (sgn(Bi) != 0) {
+          Rational s0 = Aq / Bi, s1 = (Bj + Aq) / Bi;
+          if (s0 > s1) std::swap(s0, s1);
+          lo = std::max(lo, s0), hi = std::min(hi, s1);
+        } else {
+          const Rational u = -Aq / Bj;
+          if (u < 0 || u > 1) continue;
+        }
+        if (lo > hi) continue;
+        const Rational sm = (lo + hi) / 2, um = (sm * Bi - Aq) / Bj;
+        cand.fingers = {Finger{i, sm}, Finger{j, um}};
+        consider(cand);
+      }
+    }
+  if (best.empty()) {
+    out.value.infinite = true;
+    out.value.approx = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  const LfCand& b = best[0];
+  out.found = true;
+  out.fingers = b.fingers;
+  out.fingers_exact = b.fingers_exact;
+  out.squeeze = b.squeeze;
+  MuStar& m = out.value;
+  Rational root;
+  if (sgn(b.y) == 0 || rational_sqrt(b.S, &root)) {
+    m.is_rational = true;
+    m.value = sgn(b.y) == 0 ? Rational(b.x / b.z) : Rational((b.x + b.y * root) / b.z);
+    m.lo = m.hi = m.value;
+    m.approx = to_double(m.value);
+  } else {
+    // v = (e + sqrt(S)) / k is the positive root of k v^2 - 2 e v - k (irreducible: S is
+    // not a square); the other root is -1/v < 0.
+    const P q{-b.z, -2 * b.x, b.z};
+    Rational lo = 0, hi = cauchy_bound(q), hit;
+    if (refine_root(q, lo, hi, Rational(1) / Rational(Integer(1) << 64), &hit))
+      throw std::logic_error("least_friction_two_fingers: irrational root hit exactly");
+    const std::vector<Integer> z = primitive_integer(q);
+    m.polynomial.assign(z.rbegin(), z.rend());
+    m.lo = lo, m.hi = hi;
+    m.approx = to_double((lo + hi) / 2);
+  }
+  return out;
+}
+
+namespace {
 // Float path only: a point counts as on a candidate facet plane when its signed offset
 // is within this relative tolerance (so that coplanar primitive wrenches do not hide a
 // facet). It decides nothing exact.
