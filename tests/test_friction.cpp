@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grasp/friction.hpp"
+#include "grasp/generate.hpp"
 #include "test_util.hpp"
 
 namespace {
@@ -539,5 +540,66 @@ TEST(Issue12Friction, JsonExactnessPathsExist) {
   const auto j = nlohmann::json::parse(o.out);
   expect_paths(j);
   EXPECT_EQ(j["optimum_mu_star_attained"], false);  // two fingers never close without friction
+}
+}  // namespace
+
+namespace {
+// Frictional exactness cases: the contact line exactly on a cone edge (mu* = mu, no closure),
+// and 10^-k to either side: exactly one side closes.
+TEST(Issue12Friction, FrictionExactnessCases) {
+  std::vector<std::pair<std::string, Polygon>> polys;
+  for (const auto& [name, v] : std::vector<std::pair<std::string, std::vector<Point>>>{
+           {"hexagon_345", gt::hexagon_345()}, {"l_shape", gt::l_shape()}, {"triangle_345", gt::triangle_345()}})
+    polys.emplace_back(name, make(v));
+  const auto cases = grasp::make_friction_exactness_cases(polys, q(1, 2));
+  ASSERT_GE(cases.size(), 14u);
+  int exact = 0, float_wrong = 0;
+  for (std::size_t t = 0; t < cases.size(); ++t) {
+    const auto& c = cases[t];
+    const Polygon P = Polygon::from_vertices(c.vertices);
+    EXPECT_EQ(fc(P, c.fingers, c.mu), c.force_closure);
+    float_wrong += c.float_path != c.force_closure;
+    if (c.nudge_exponent == 0) {
+      ++exact;
+      EXPECT_FALSE(c.force_closure) << c.name;
+      const MuStar m = minimal_friction(P, c.fingers);
+      ASSERT_TRUE(m.is_rational);
+      EXPECT_EQ(m.value, c.mu) << c.name;
+      // The six nudged cases that follow: for each k, exactly one of +- closes.
+      ASSERT_LE(t + 6, cases.size() - 1);
+      for (int k = 0; k < 3; ++k) {
+        const auto& plus = cases[t + 1 + 2 * k];
+        const auto& minus = cases[t + 2 + 2 * k];
+        EXPECT_NE(plus.force_closure, minus.force_closure) << plus.name << " / " << minus.name;
+      }
+    }
+  }
+  EXPECT_GE(exact, 2);
+  RecordProperty("float_path_wrong", float_wrong);
+}
+
+// The shipped frictional cases (datasets/exactness/friction) are what the generator makes.
+TEST(Issue12Friction, ShippedFrictionExactnessCasesRegenerate) {
+  const std::string dir = std::string(GRASP_SOURCE_DIR) + "/datasets/exactness/friction/";
+  std::ifstream idx(dir + "index.tsv");
+  ASSERT_TRUE(idx.good());
+  std::string line;
+  std::getline(idx, line);
+  std::vector<std::string> names;
+  std::string mu;
+  while (std::getline(idx, line)) {
+    std::istringstream ls(line);
+    std::string cname, pname;
+    std::getline(ls, cname, '\t');
+    std::getline(ls, pname, '\t');
+    std::getline(ls, mu, '\t');
+    if (names.empty() || names.back() != pname) names.push_back(pname);
+  }
+  ASSERT_FALSE(names.empty());
+  std::vector<std::pair<std::string, Polygon>> polys;
+  for (const auto& n : names) polys.emplace_back(n, grasp::load_polygon(std::string(GRASP_SOURCE_DIR) + "/" + n));
+  const auto cases = grasp::make_friction_exactness_cases(polys, grasp::parse_rational(mu));
+  EXPECT_EQ(grasp::friction_exactness_index_tsv(cases), gt::read_file(dir + "index.tsv"));
+  for (const auto& c : cases) EXPECT_EQ(grasp::friction_exactness_case_json(c), gt::read_file(dir + c.name + ".json")) << c.name;
 }
 }  // namespace

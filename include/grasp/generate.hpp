@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "grasp/grasp.hpp"
 #include "grasp/polygon.hpp"
 
 namespace grasp {
@@ -132,5 +133,27 @@ std::vector<ExactnessCase> make_exactness_cases(const std::vector<std::pair<std:
 std::string exactness_case_json(const ExactnessCase& c);
 // The index: one line per case (name, verdict, signs, naive verdict, agreement).
 std::string exactness_index_tsv(const std::vector<ExactnessCase>& cases);
+
+// ---- frictional exactness cases (issue 12) ---------------------------------------
+// Two contacts whose contact line is exactly an edge of the first contact's friction cone
+// at mu: p = the midpoint of edge i, q where the ray p + t (N_i + sigma mu E_i) meets edge j
+// (rational), kept when the grasp's exact mu* is mu (so no closure at mu, closure just
+// above) and finger 1 is strictly inside its own cone (moving it closes on one side
+// only); then q moved along edge j by +-10^-k (k = 10, 20, 30): one side closes, the other
+// not. Verdicts: exact (friction_force_closure) and the float path (friction_eps_double > 0).
+struct FrictionExactnessCase {
+  std::string name, polygon_name;
+  std::vector<Point> vertices;
+  Rational mu;
+  std::vector<Finger> fingers;
+  Rational boundary_s;          // finger 1's s on the boundary
+  int nudge_exponent = 0, nudge_sign = 0;
+  bool force_closure = false;   // exact
+  bool float_path = false;      // friction_eps_double > 0
+};
+std::vector<FrictionExactnessCase> make_friction_exactness_cases(const std::vector<std::pair<std::string, Polygon>>& polys,
+                                                                 const Rational& mu);
+std::string friction_exactness_case_json(const FrictionExactnessCase& c);
+std::string friction_exactness_index_tsv(const std::vector<FrictionExactnessCase>& cases);
 
 }  // namespace grasp

@@ -14,7 +14,9 @@ int run(const std::vector<std::string>& args) {
   opts.add_options()("polygons", po::value<std::vector<std::string>>()->required()->multitoken(), "polygon files")(
       "outdir", po::value<std::string>()->required(), "folder for the case files and index.tsv (created)")(
       "strip", po::value<std::string>()->default_value(""),
-      "prefix removed from the polygon paths recorded in the cases")("quiet,q", "print nothing but errors");
+      "prefix removed from the polygon paths recorded in the cases")("quiet,q", "print nothing but errors")(
+      "friction", po::value<std::string>(), "frictional cases at this MU > 0 (issue 12; docs/FRICTION.md)")(
+      "fingers", po::value<int>()->default_value(2), "with --friction: fingers per case (2 so far)");
   po::positional_options_description pos;
   pos.add("polygons", -1);
   po::variables_map vm;
@@ -26,8 +28,29 @@ int run(const std::vector<std::string>& args) {
     if (!strip.empty() && name.rfind(strip, 0) == 0) name = name.substr(strip.size());
     polys.emplace_back(name, load(p, true));
   }
-  std::vector<ExactnessCase> cases = make_exactness_cases(polys);
   namespace fs = std::filesystem;
+  if (vm.count("friction")) {
+    const Rational mu = parse_rational(vm["friction"].as<std::string>(), "friction coefficient --friction");
+    if (sgn(mu) <= 0) throw InputError(ErrorCode::BadOption, "--friction must be > 0 for exactness cases");
+    if (vm["fingers"].as<int>() != 2)
+      throw InputError(ErrorCode::BadOption, "--fingers: frictional exactness cases exist for 2 fingers only so far");
+    const std::vector<FrictionExactnessCase> fc = make_friction_exactness_cases(polys, mu);
+    const fs::path dir = vm["outdir"].as<std::string>();
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (!fs::is_directory(dir)) throw InputError(ErrorCode::FileNotFound, "cannot create folder '" + dir.string() + "'");
+    std::size_t disagree = 0;
+    for (const auto& c : fc) {
+      write_file_atomic((dir / (c.name + ".json")).string(), friction_exactness_case_json(c));
+      disagree += c.float_path != c.force_closure;
+    }
+    write_file_atomic((dir / "index.tsv").string(), friction_exactness_index_tsv(fc));
+    if (!vm.count("quiet"))
+      std::cout << "grasp generate-exactness: " << fc.size() << " frictional cases (mu = " << to_string(mu) << ") from "
+                << polys.size() << " polygons in " << dir.string() << "; the float path is wrong on " << disagree << "\n";
+    return 0;
+  }
+  std::vector<ExactnessCase> cases = make_exactness_cases(polys);
   const fs::path dir = vm["outdir"].as<std::string>();
   std::error_code ec;
   fs::create_directories(dir, ec);

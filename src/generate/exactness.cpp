@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "grasp/generate.hpp"
+#include "grasp/friction.hpp"
 #include "grasp/grasp.hpp"
 
 namespace grasp {
@@ -178,6 +179,109 @@ std::string exactness_index_tsv(const std::vector<ExactnessCase>& cases) {
     std::string nudge = c.nudge_exponent == 0 ? "0" : std::string(c.nudge_sign > 0 ? "+" : "-") + "1e-" + std::to_string(c.nudge_exponent);
     s << c.name << "\t" << c.polygon_name << "\t" << nudge << "\t" << (c.force_closure ? "yes" : "no") << "\t" << c.signs
       << "\t" << (c.naive_double ? "yes" : "no") << "\t" << (c.naive_double == c.force_closure ? "yes" : "NO") << "\n";
+  }
+  return s.str();
+}
+
+// ---- frictional cases (issue 12) ----
+
+std::vector<FrictionExactnessCase> make_friction_exactness_cases(const std::vector<std::pair<std::string, Polygon>>& polys,
+                                                                 const Rational& mu) {
+  constexpr int kPerPolygon = 2;  // boundary grasps per polygon
+  std::vector<FrictionExactnessCase> out;
+  for (const auto& [pname, P] : polys) {
+    int made = 0;
+    std::string stem = pname;
+    if (auto sl = stem.find_last_of('/'); sl != std::string::npos) stem = stem.substr(sl + 1);
+    if (auto dot = stem.rfind('.'); dot != std::string::npos) stem = stem.substr(0, dot);
+    for (std::size_t i = 0; i < P.size() && made < kPerPolygon; ++i)
+      for (int sg : {1, -1}) {
+        if (made >= kPerPolygon) break;
+        const Edge& ei = P.edge(i);
+        const Point p = P.point(i, Rational(1, 2));
+        const Rational vx = ei.nx + sg * mu * ei.dx, vy = ei.ny + sg * mu * ei.dy;  // a cone edge of contact 0
+        for (std::size_t j = 0; j < P.size() && made < kPerPolygon; ++j) {
+          if (j == i) continue;
+          const Edge& ej = P.edge(j);
+          const Rational den = ej.dx * vy - ej.dy * vx;  // cross(E_j, v)
+          if (sgn(den) == 0) continue;
+          const Rational u = ((p.x - ej.a.x) * vy - (p.y - ej.a.y) * vx) / den;
+          if (u <= 0 || u >= 1) continue;
+          const Point q = P.point(j, u);
+          if ((q.x - p.x) * vx + (q.y - p.y) * vy <= 0) continue;  // the ray, not its opposite
+          const std::vector<Finger> base{Finger{i, Rational(1, 2)}, Finger{j, u}};
+          const MuStar m = minimal_friction(P, base);
+          if (m.infinite || !m.is_rational || m.value != mu) continue;
+          // Only finger 0 on its cone edge (finger 1 strictly inside its own cone): then moving
+          // finger 1 closes the grasp on one side only.
+          const bool up = friction_force_closure(P, {base[0], Finger{j, u + pow10_inv(10)}}, mu);
+          const bool down = friction_force_closure(P, {base[0], Finger{j, u - pow10_inv(10)}}, mu);
+          if (up == down) continue;
+          ++made;
+          for (int k : {0, 10, 20, 30})
+            for (int dir : {1, -1}) {
+              if (k == 0 && dir < 0) continue;
+              FrictionExactnessCase c;
+              c.polygon_name = pname;
+              c.vertices = P.vertices();
+              c.mu = mu;
+              c.boundary_s = u;
+              c.nudge_exponent = k;
+              c.nudge_sign = k ? dir : 0;
+              const Rational s = k ? Rational(u + dir * pow10_inv(k)) : u;
+              c.fingers = {Finger{i, Rational(1, 2)}, Finger{j, s}};
+              c.force_closure = friction_force_closure(P, c.fingers, mu);
+              c.float_path = friction_eps_double(P, c.fingers, to_double(mu)) > 0;
+              c.name = stem + "_mu" + to_string(mu) + "_e" + std::to_string(i) + "-" + std::to_string(j) +
+                       (sg > 0 ? "p" : "m") + (k == 0 ? std::string("_exact") : std::string(dir > 0 ? "_plus" : "_minus") + std::to_string(k));
+              for (char& ch : c.name)
+                if (ch == '/') ch = '_';
+              out.push_back(std::move(c));
+            }
+        }
+      }
+  }
+  return out;
+}
+
+std::string friction_exactness_case_json(const FrictionExactnessCase& c) {
+  using json = nlohmann::ordered_json;
+  json v = json::array();
+  for (const Point& p : c.vertices) v.push_back(json::array({to_string(p.x), to_string(p.y)}));
+  json f = json::array();
+  std::string args = "--friction " + to_string(c.mu);
+  for (const auto& x : c.fingers) {
+    f.push_back(json{{"edge", x.edge}, {"s", to_string(x.s)}});
+    args += " --finger " + std::to_string(x.edge) + ":" + to_string(x.s);
+  }
+  const std::string nudge =
+      c.nudge_exponent == 0 ? "0" : std::string(c.nudge_sign > 0 ? "+" : "-") + "1e-" + std::to_string(c.nudge_exponent);
+  json out{{"format", "grasp-exactness-friction-case-1"},
+           {"name", c.name},
+           {"polygon_source", c.polygon_name},
+           {"vertices", v},
+           {"mu", to_string(c.mu)},
+           {"fingers", f},
+           {"eval_args", args},
+           {"construction",
+            {{"boundary_s", to_string(c.boundary_s)},
+             {"nudge", nudge},
+             {"how", "finger 0 at the midpoint of its edge; finger 1 where an edge of finger 0's friction cone at mu "
+                     "meets its edge (mu* of that grasp is exactly mu), then moved by the nudge"}}},
+           {"expected", {{"force_closure", c.force_closure}}},
+           {"float_path", {{"force_closure", c.float_path}, {"agrees", c.float_path == c.force_closure}}}};
+  return out.dump(1) + "\n";
+}
+
+std::string friction_exactness_index_tsv(const std::vector<FrictionExactnessCase>& cases) {
+  std::ostringstream s;
+  s << "case\tpolygon\tmu\tnudge\tforce_closure\tfloat_path\tfloat_agrees\n";
+  for (const auto& c : cases) {
+    const std::string nudge =
+        c.nudge_exponent == 0 ? "0" : std::string(c.nudge_sign > 0 ? "+" : "-") + "1e-" + std::to_string(c.nudge_exponent);
+    s << c.name << "\t" << c.polygon_name << "\t" << to_string(c.mu) << "\t" << nudge << "\t"
+      << (c.force_closure ? "yes" : "no") << "\t" << (c.float_path ? "yes" : "no") << "\t"
+      << (c.float_path == c.force_closure ? "yes" : "NO") << "\n";
   }
   return s.str();
 }
