@@ -915,16 +915,17 @@ double friction_eps_double(const Polygon& poly, const std::vector<Finger>& finge
       for (std::size_t c = b + 1; c < m; ++c) {
         const double ux = w[b][0] - w[a][0], uy = w[b][1] - w[a][1], uz = w[b][2] - w[a][2];
         const double vx = w[c][0] - w[a][0], vy = w[c][1] - w[a][1], vz = w[c][2] - w[a][2];
-        double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-        const double nn = std::sqrt(nx * nx + ny * ny + nz * nz);
-        if (!(nn > 0)) continue;
-        nx /= nn, ny /= nn, nz /= nn;
+        const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+        // Unnormalised normal: the square root only for the planes that are facets.
+        const double nn2 = nx * nx + ny * ny + nz * nz;
+        if (!(nn2 > 0)) continue;
+        const double tol2 = kFloatFacetTolerance * kFloatFacetTolerance * nn2;
         const double off = nx * w[a][0] + ny * w[a][1] + nz * w[a][2];
         int side = 0;
         bool ok = true;
         for (std::size_t d = 0; d < m && ok; ++d) {
           const double v = nx * w[d][0] + ny * w[d][1] + nz * w[d][2] - off;
-          if (std::fabs(v) <= kFloatFacetTolerance) continue;
+          if (v * v <= tol2) continue;
           const int s = v > 0 ? 1 : -1;
           if (side == 0) side = s;
           else if (s != side) ok = false;
@@ -932,7 +933,8 @@ double friction_eps_double(const Polygon& poly, const std::vector<Finger>& finge
         if (!ok || side == 0) continue;
         any = true;
         // Signed distance of the origin to the inner side: positive when inside.
-        const double dist = side < 0 ? off : -off;
+        const double dist = (side < 0 ? off : -off) / std::sqrt(nn2);
+        if (!(dist > 0)) return 0.0;  // the origin is not interior
         best = std::min(best, dist);
       }
   if (!any || !(best > 0)) return 0.0;
