@@ -103,6 +103,16 @@ TEST(Issue12Friction, OptimumMonotoneInMuAndFingers) {
   EXPECT_GT(a, 0);
 }
 
+// Frictionless with fewer than four fingers nothing can close: answered at once.
+TEST(Issue12Friction, FrictionlessFewFingersNoGrasp) {
+  Polygon P = make(hexagon_345());
+  for (int K : {2, 3}) {
+    const auto r = opt(P, q(0), K);
+    EXPECT_FALSE(r.found);
+    EXPECT_LT(r.seconds, 1.0);
+  }
+}
+
 TEST(Issue12Friction, OptimizeCliJsonAndBadInput) {
   const std::string sq = write_temp("sq.txt", "0 0\n1 0\n1 1\n0 1\n");
   CliResult r = run_cli("optimize " + shell_quote(sq) + " --friction 1/2 --fingers 2 --json --quiet");

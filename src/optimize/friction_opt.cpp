@@ -146,6 +146,13 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
   if (sgn(o.mu) < 0) throw InputError(ErrorCode::BadOption, "--friction must be >= 0");
   FrictionOptimizeResult r;
   const int K = o.fingers;
+  if (sgn(o.mu) == 0 && K < 4) {  // K < 4 wrenches never positively span R^3: nothing to search
+    r.found = false;
+    r.notes.push_back("without friction " + std::to_string(K) +
+                      " fingers give fewer than 4 wrenches, which never positively span R^3: no force-closure grasp");
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  }
   const double mu = to_double(o.mu);
   const std::vector<FEdge> E = friction_edges(P, mu);
   const Leaf L{E, K};
