@@ -3,6 +3,7 @@
 #include <chrono>
 #include <exception>
 #include <thread>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -482,13 +483,16 @@ Result certify_text(const std::string& text, unsigned threads) {
 }
 
 Result certify_file(const std::string& path, unsigned threads) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(ErrorCode::FileNotFound, "cannot read certificate '" + echo(path) + "': it is a directory");
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(ErrorCode::FileNotFound, "cannot read certificate '" + path + "'");
+  if (!f) throw InputError(ErrorCode::FileNotFound, "cannot read certificate '" + echo(path) + "'");
   return certify_stream(f, threads);
 }
 
 std::string Result::summary() const {
-  if (!certified) return "REJECTED: " + check + ": " + data;
+  if (!certified) return cut_line("REJECTED: " + check + ": " + data);  // one line, input escaped
   return "CERTIFIED [" + str(lo) + ", " + str(Rational(hi + epsilon)) + ") gap " + str(epsilon) + "\n  in decimals, rounded outward: [" +
          Interval(lo, 128).lower_string(17) + ", " + Interval(Rational(hi + epsilon), 128).upper_string(17) + "), gap " +
          Interval(epsilon, 128).upper_string(3);

@@ -18,6 +18,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "grasp/certify.hpp"
 #include "grasp/interval.hpp"
 #include "grasp/number.hpp"
 #include "grasp/polygon.hpp"
@@ -111,14 +112,22 @@ struct Field {
     else return q;
   }
   // For T = Rational, L is meaningful only for edges of rational length.
+  // The numbers of P scaled by 2^-size_exponent (certify.hpp): lengths by 2^-x, areas by 4^-x.
   Field(const Polygon& P, const Rational& level, unsigned long precision = 0) : prec(precision) {
+    const long x = size_exponent(P.rho2());
+    auto sc = [&](const Rational& q, long deg) {
+      Rational r;
+      if (x * deg >= 0) mpq_div_2exp(r.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(x * deg));
+      else mpq_mul_2exp(r.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(-x * deg));
+      return of(r);
+    };
     for (const Edge& d : P.edges()) {
-      T L = of(d.len);
+      T L = sc(d.len, 1);
       if constexpr (!std::is_same_v<T, Rational>)
-        if (!d.rational_length) L = sqrt(of(d.len2));
-      e.push_back({of(d.nx), of(d.ny), of(d.m0), of(d.len2), L});
+        if (!d.rational_length) L = sqrt(sc(d.len2, 2));
+      e.push_back({sc(d.nx, 1), sc(d.ny, 1), sc(d.m0, 2), sc(d.len2, 2), L});
     }
-    rho2 = of(P.rho2());
+    rho2 = sc(P.rho2(), 2);
     if constexpr (!std::is_same_v<T, Rational>) rho = sqrt(rho2);
     k = of(level);
   }

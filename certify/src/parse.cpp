@@ -1,6 +1,7 @@
 // JSON -> Certificate. Shape errors throw InputError(BadSyntax / BadNumber) naming
 // the place, e.g. "assignments[3].proof.low: ...".
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "certificate.hpp"
 #include "grasp/error.hpp"
@@ -76,9 +77,21 @@ void node(const json& j, Node* out, const std::string& where, int depth) {
   }
 }
 
+// Strict JSON: a key twice in one object, or nesting deeper than kMaxJsonDepth (a
+// proof tree of kMaxDepth levels needs 2 per level), is malformed.
+constexpr int kMaxJsonDepth = 2 * kMaxDepth + 16;
 json parse_json(const std::string& text, const char* what) {
+  std::vector<std::set<std::string>> keys;  // per open object
+  const json::parser_callback_t cb = [&](int depth, json::parse_event_t ev, json& j) {
+    if (depth > kMaxJsonDepth) bad(what, "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    if (ev == json::parse_event_t::object_start) keys.emplace_back();
+    if (ev == json::parse_event_t::object_end) keys.pop_back();
+    if (ev == json::parse_event_t::key && !keys.back().insert(j.get<std::string>()).second)
+      bad(what, "duplicate key \"" + echo(j.get<std::string>()) + "\"");
+    return true;
+  };
   try {
-    return json::parse(text);
+    return json::parse(text, cb);
   } catch (const json::exception& e) {
     throw InputError(ErrorCode::BadSyntax, std::string(what) + " is not JSON: " + e.what());
   }

@@ -22,14 +22,27 @@ enum class ErrorCode {
   ZeroArea,             // signed area 0
   BadFinger,            // a finger spec that is malformed, or out of range
   BadOption,            // a command-line option that is unknown or malformed
+
+  TooLarge,             // an input past a documented size limit (README, "Limits")
 };
 
 const char* error_code_name(ErrorCode code);
 
+// Text that reaches a terminal: one line, at most about kMaxLineChars characters.
+constexpr std::size_t kMaxLineChars = 200;   // a whole message or verdict line
+constexpr std::size_t kMaxEchoChars = 60;    // one echoed token (a number, a name) inside it
+// Control characters and DEL escaped (\n, \r, \t, others \xHH; idempotent), so the
+// result is one line that cannot drive a terminal; cut to max characters with "..." at the end.
+std::string escape_text(const std::string& s);
+std::string cut_line(const std::string& s, std::size_t max = kMaxLineChars);
+// Echoed input: escaped and cut to kMaxEchoChars, so that a message stays readable.
+inline std::string echo(const std::string& s) { return cut_line(s, kMaxEchoChars); }
+
 class InputError : public std::runtime_error {
  public:
+  // The message is made one line (cut_line) whatever input it quotes.
   InputError(ErrorCode code, const std::string& message, std::vector<std::size_t> indices = {})
-      : std::runtime_error(message), code_(code), indices_(std::move(indices)) {}
+      : std::runtime_error(cut_line(message)), code_(code), indices_(std::move(indices)) {}
   ErrorCode code() const { return code_; }
   const std::vector<std::size_t>& indices() const { return indices_; }
 

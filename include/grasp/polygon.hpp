@@ -81,6 +81,14 @@ class Polygon {
   bool rational_normal_ = false;
 };
 
+// Reader limits (README, "Limits"): past them a file is refused with
+// InputError(TooLarge), exit 2, before any work proportional to it.
+constexpr std::size_t kMaxPolygonVertices = 1000000;
+constexpr std::size_t kMaxNumberChars = 20000;          // characters of one coordinate
+constexpr std::size_t kMaxTextLineChars = 100000;       // one line of a text polygon
+constexpr int kMaxPolygonJsonDepth = 16;                // nesting of a JSON polygon
+constexpr std::size_t kMaxPolygonFileBytes = 256u << 20;
+
 // Reads a polygon file: plain text (one "x y" or "x, y" per line, '#' comments,
 // blank lines) or JSON ({"vertices": [[x, y], ...]}, numbers or strings); JSON is
 // recognised by a first non-blank character '{'. Numbers are read exactly.

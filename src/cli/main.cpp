@@ -52,13 +52,13 @@ int main(int argc, char** argv) {
                   << cli::memory_limit_mb() << " MB\n";
         return 2;
       }
-      std::cerr << "grasp " << name << ": internal error: " << e.what() << "\n";
+      std::cerr << "grasp " << name << ": internal error: " << cut_line(e.what()) << "\n";
       return 3;
     } catch (const std::exception& e) {
-      std::cerr << "grasp " << name << ": internal error: " << e.what() << "\n";
+      std::cerr << "grasp " << name << ": internal error: " << cut_line(e.what()) << "\n";
       return 3;
     }
   }
-  std::cerr << "grasp: error: unknown command '" << name << "' (see grasp --help)\n";
+  std::cerr << "grasp: error: unknown command '" << echo(name) << "' (see grasp --help)\n";
   return 2;
 }

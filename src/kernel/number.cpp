@@ -21,7 +21,7 @@ bool all_digits(const std::string& s) {
 }
 
 [[noreturn]] void bad(const std::string& s, const std::string& what, const char* why) {
-  throw InputError(ErrorCode::BadNumber, "invalid " + what + " '" + s + "': " + why);
+  throw InputError(ErrorCode::BadNumber, "invalid " + what + " '" + echo(s) + "': " + why);
 }
 
 Rational parse_decimal(const std::string& s, const std::string& what) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 
 #include "grasp/error.hpp"
 
@@ -10,6 +11,8 @@ namespace grasp {
 namespace {
 
 std::string vtx(std::size_t i) { return "vertex " + std::to_string(i); }
+
+constexpr std::size_t kListedMerges = 3;  // merged vertices named in the one warning line
 
 Rational cross3(const Point& o, const Point& a, const Point& b) {
   return cross(a.x - o.x, a.y - o.y, b.x - o.x, b.y - o.y);
@@ -31,8 +34,36 @@ const char* error_code_name(ErrorCode code) {
     case ErrorCode::ZeroArea: return "zero-area";
     case ErrorCode::BadFinger: return "bad-finger";
     case ErrorCode::BadOption: return "bad-option";
+    case ErrorCode::TooLarge: return "too-large";
   }
   return "unknown";
+}
+
+std::string escape_text(const std::string& s) {
+  static const char* hex = "0123456789abcdef";
+  std::string r;
+  r.reserve(s.size());
+  for (const char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c == '\n') r += "\\n";
+    else if (c == '\r') r += "\\r";
+    else if (c == '\t') r += "\\t";
+    else if (c < 0x20 || c == 0x7f) r += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    else r += ch;
+  }
+  return r;
+}
+
+std::string cut_line(const std::string& s, std::size_t max) {
+  // Escaping only the first max + 1 characters keeps a huge token cheap.
+  std::string r = escape_text(s.substr(0, max + 1));
+  if (r.size() <= max && s.size() <= max) return r;
+  std::size_t keep = max > 3 ? max - 3 : 0;
+  // Never cut inside an escape or a UTF-8 sequence.
+  while (keep > 0 && (static_cast<unsigned char>(r[keep]) & 0xC0) == 0x80) --keep;
+  const std::size_t bs = r.rfind('\\', keep);
+  if (bs != std::string::npos && keep - bs < 4) keep = bs;
+  return r.substr(0, keep) + "...";
 }
 
 Polygon Polygon::from_vertices(std::vector<Point> v) {
@@ -68,29 +99,55 @@ Polygon Polygon::from_vertices(std::vector<Point> v) {
       if (cross3(v[0], v[1], v[i]) != 0) all_collinear = false;
     if (all_collinear) throw InputError(ErrorCode::ZeroArea, "polygon has zero area: all vertices are collinear");
   }
+  std::vector<std::size_t> orig;  // input index of each kept vertex
   // Merge consecutive collinear vertices (v_i strictly between its neighbours);
-  // reject fold-backs (v_i collinear but not between: the edges overlap).
-  std::vector<std::size_t> orig(n0);
-  for (std::size_t i = 0; i < n0; ++i) orig[i] = i;
-  for (bool changed = true; changed;) {
-    changed = false;
-    const std::size_t n = v.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Point& a = v[(i + n - 1) % n];
-      const Point& b = v[i];
-      const Point& c = v[(i + 1) % n];
-      if (cross3(a, b, c) != 0) continue;
-      Rational dot = (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y);
+  // reject fold-backs (v_i collinear but not between: the edges overlap). Linear: a
+  // stack of kept vertices, each vertex pushed and popped at most once, then the
+  // wrap-around at the ends of the stack. The merged ones make one warning line.
+  {
+    std::vector<std::size_t> merged;  // input indices, in the order merged
+    auto middle_merges = [&](std::size_t a, std::size_t b, std::size_t c) {
+      if (cross3(v[a], v[b], v[c]) != 0) return false;
+      const Rational dot = (v[b].x - v[a].x) * (v[c].x - v[b].x) + (v[b].y - v[a].y) * (v[c].y - v[b].y);
       if (dot < 0)
-        throw InputError(ErrorCode::OverlappingEdges,
-                         "overlapping edges: the polygon folds back at " + vtx(orig[i]), {orig[i]});
-      P.warnings_.push_back("merged collinear " + vtx(orig[i]) + " (" + to_string(b.x) + ", " +
-                            to_string(b.y) + ") into the edge through its neighbours");
-      v.erase(v.begin() + static_cast<std::ptrdiff_t>(i));
-      orig.erase(orig.begin() + static_cast<std::ptrdiff_t>(i));
-      changed = true;
-      break;
+        throw InputError(ErrorCode::OverlappingEdges, "overlapping edges: the polygon folds back at " + vtx(b), {b});
+      merged.push_back(b);
+      return true;
+    };
+    std::deque<std::size_t> st;
+    for (std::size_t i = 0; i < n0; ++i) {
+      st.push_back(i);
+      while (st.size() >= 3 && middle_merges(st[st.size() - 3], st[st.size() - 2], st[st.size() - 1]))
+        st.erase(st.end() - 2);
     }
+    for (bool changed = true; changed && st.size() >= 3;) {
+      changed = false;
+      if (middle_merges(st[st.size() - 2], st.back(), st.front())) {
+        st.pop_back();
+        changed = true;
+      } else if (st.size() >= 3 && middle_merges(st.back(), st.front(), st[1])) {
+        st.pop_front();
+        changed = true;
+      }
+    }
+    if (!merged.empty()) {
+      auto one = [&](std::size_t i) { return vtx(i) + " (" + to_string(v[i].x) + ", " + to_string(v[i].y) + ")"; };
+      std::string w;
+      if (merged.size() == 1) {
+        w = "merged collinear " + one(merged[0]) + " into the edge through its neighbours";
+      } else {
+        std::sort(merged.begin(), merged.end());
+        w = "merged " + std::to_string(merged.size()) + " collinear vertices into the edges through their neighbours: ";
+        for (std::size_t k = 0; k < merged.size() && k < kListedMerges; ++k) w += (k ? ", " : "") + one(merged[k]);
+        if (merged.size() > kListedMerges) w += ", ... (" + std::to_string(merged.size() - kListedMerges) + " more)";
+      }
+      P.warnings_.push_back(cut_line(w));
+    }
+    std::vector<Point> kept;
+    kept.reserve(st.size());
+    for (std::size_t i : st) kept.push_back(v[i]);
+    orig.assign(st.begin(), st.end());
+    v = std::move(kept);
   }
   if (v.size() < 3)
     throw InputError(ErrorCode::TooFewVertices, "fewer than 3 vertices remain after merging collinear ones");

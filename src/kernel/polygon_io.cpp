@@ -1,6 +1,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "grasp/error.hpp"
@@ -15,6 +16,10 @@ std::string trim(const std::string& s) {
   if (a == std::string::npos) return "";
   std::size_t b = s.find_last_not_of(" \t\r\n");
   return s.substr(a, b - a + 1);
+}
+
+InputError too_many_vertices() {
+  return InputError(ErrorCode::TooLarge, "polygon has more than " + std::to_string(kMaxPolygonVertices) + " vertices");
 }
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -101,6 +106,9 @@ std::vector<Point> parse_vertices_text(const std::string& text) {
   std::size_t lineno = 0;
   while (std::getline(in, line)) {
     ++lineno;
+    if (line.size() > kMaxTextLineChars)
+      throw InputError(ErrorCode::TooLarge, "line " + std::to_string(lineno) + " is longer than " +
+                                                std::to_string(kMaxTextLineChars) + " characters", {lineno});
     auto hash = line.find('#');
     if (hash != std::string::npos) line = line.substr(0, hash);
     for (char& c : line)
@@ -114,6 +122,11 @@ std::vector<Point> parse_vertices_text(const std::string& text) {
       throw InputError(ErrorCode::BadSyntax,
                        where + ": expected 'x y', found " + std::to_string(tok.size()) + " fields",
                        {lineno});
+    for (const std::string& t : tok)
+      if (t.size() > kMaxNumberChars)
+        throw InputError(ErrorCode::TooLarge, where + ": a number of more than " + std::to_string(kMaxNumberChars) +
+                                                  " characters ('" + echo(t) + "')", {lineno});
+    if (v.size() == kMaxPolygonVertices) throw too_many_vertices();
     try {
       v.push_back(Point{parse_rational(tok[0], "x"), parse_rational(tok[1], "y")});
     } catch (const InputError& e) {
@@ -129,8 +142,22 @@ std::vector<Point> parse_vertices_json(const std::string& text) {
   // After quote_numbers() the document holds no bare number, so the plain parser
   // reads it exactly; an error offset is mapped back past the inserted quotes.
   nlohmann::json root;
+  // A key twice in one object is an error (not "the last wins"); so is deep nesting.
+  std::vector<std::set<std::string>> keys;
+  const nlohmann::json::parser_callback_t strict = [&](int depth, nlohmann::json::parse_event_t ev, nlohmann::json& j) {
+    using E = nlohmann::json::parse_event_t;
+    if (depth > kMaxPolygonJsonDepth)
+      throw InputError(ErrorCode::TooLarge, "JSON polygon nested deeper than " + std::to_string(kMaxPolygonJsonDepth) + " levels");
+    if (ev == E::object_start) keys.emplace_back();
+    if (ev == E::object_end) keys.pop_back();
+    if (ev == E::key && !keys.back().insert(j.get<std::string>()).second)
+      throw InputError(ErrorCode::BadSyntax, "JSON polygon has the key \"" + echo(j.get<std::string>()) + "\" twice");
+    if (ev == E::value && j.is_string() && j.get_ref<const std::string&>().size() > kMaxNumberChars)
+      throw InputError(ErrorCode::TooLarge, "JSON polygon: a value of more than " + std::to_string(kMaxNumberChars) + " characters");
+    return true;
+  };
   try {
-    root = nlohmann::json::parse(quoted);
+    root = nlohmann::json::parse(quoted, strict);
   } catch (const nlohmann::json::parse_error& e) {
     std::size_t shift = 0;
     while (shift < inserted.size() && inserted[shift] < e.byte) ++shift;
@@ -140,6 +167,7 @@ std::vector<Point> parse_vertices_json(const std::string& text) {
     throw InputError(ErrorCode::BadSyntax, "JSON polygon must be an object with a \"vertices\" array");
   std::vector<Point> v;
   std::size_t i = 0;
+  if (root["vertices"].size() > kMaxPolygonVertices) throw too_many_vertices();
   for (const auto& p : root["vertices"]) {
     const std::string where = "vertices[" + std::to_string(i) + "]";
     if (!p.is_array() || p.size() != 2 || !p[0].is_string() || !p[1].is_string())
@@ -158,16 +186,19 @@ std::vector<Point> parse_vertices_json(const std::string& text) {
 std::vector<Point> read_vertices(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
-    throw InputError(ErrorCode::FileNotFound, "cannot read polygon file '" + path + "': it is a directory");
+    throw InputError(ErrorCode::FileNotFound, "cannot read polygon file '" + echo(path) + "': it is a directory");
   if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(ErrorCode::FileNotFound, "cannot read polygon file '" + path + "': no such file");
+    throw InputError(ErrorCode::FileNotFound, "cannot read polygon file '" + echo(path) + "': no such file");
+  if (std::filesystem::file_size(path, ec) > kMaxPolygonFileBytes && !ec)
+    throw InputError(ErrorCode::TooLarge, "polygon file '" + echo(path) + "' is larger than " +
+                                              std::to_string(kMaxPolygonFileBytes >> 20) + " MB");
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(ErrorCode::FileNotFound, "cannot open polygon file '" + path + "'");
+  if (!f) throw InputError(ErrorCode::FileNotFound, "cannot open polygon file '" + echo(path) + "'");
   std::ostringstream ss;
   ss << f.rdbuf();
   std::string text = ss.str();
   std::string t = trim(text);
-  if (t.empty()) throw InputError(ErrorCode::EmptyInput, "polygon file '" + path + "' is empty");
+  if (t.empty()) throw InputError(ErrorCode::EmptyInput, "polygon file '" + echo(path) + "' is empty");
   if (t[0] == '{') return parse_vertices_json(text);
   return parse_vertices_text(text);
 }

@@ -1,6 +1,12 @@
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 
+#include "grasp/certify.hpp"
 #include "grasp/error.hpp"
+#include "grasp/output.hpp"
 #include "complex/glfp.hpp"
 #include "complex/mf_data.hpp"
 #include "optimize/internal.hpp"
@@ -15,7 +21,9 @@ std::vector<Assignment> all_assignments(std::size_t n) {
   return out;
 }
 
-OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
+namespace {
+
+OptimizeResult dispatch(const Polygon& poly, const OptimizeOptions& o) {
   if (o.metric == Metric::W) {
     if (o.method == "discrete") return optimizer::optimize_mw_discrete(poly, o);
     if (o.method == "paper") return optimizer::optimize_mw_paper(poly, o);
@@ -26,6 +34,84 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
   if (o.method == "global") return optimizer::optimize_mf_global(poly, o);
   if (o.method == "complex") return optimizer::optimize_mf_complex(poly, o);
   throw InputError(ErrorCode::BadOption, "unknown method '" + o.method + "' for --metric f (discrete, global, complex)");
+}
+
+// The float search needs rho and the centroid within these powers of two of 1
+// (decides only whether to search on a similar copy; any copy gives the same optimum).
+constexpr long kFloatSafeExponent = 16;
+// The translation is the centroid rounded to 2^(e - kTranslationBits): the copy's
+// centroid is then within 2^-kTranslationBits of 0 (relative to rho ~ 1).
+constexpr long kTranslationBits = 64;
+
+Rational times_pow2(const Rational& q, long e) {
+  Rational r;
+  if (e >= 0) mpq_mul_2exp(r.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(e));
+  else mpq_div_2exp(r.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(-e));
+  return r;
+}
+
+long log2_floor_estimate(const Rational& q) {  // floor(log2 |q|) or one less, q != 0
+  return static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) - static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2));
+}
+
+Rational dyadic_round(const Rational& q, long e) {  // q rounded down to a multiple of 2^e
+  const Rational t = times_pow2(q, -e);
+  Integer f;
+  mpz_fdiv_q(f.get_mpz_t(), t.get_num_mpz_t(), t.get_den_mpz_t());
+  return times_pow2(Rational(f), e);
+}
+
+// The certificate was written for the similar copy: every record is in wrench space
+// or in finger parameters (invariant), and the checker's numbers are homogeneous in
+// the polygon's size; only the header's vertices change, to the original's.
+std::size_t restate_certificate(const std::string& path, const Polygon& original) {
+  std::ifstream in(path, std::ios::binary);
+  std::string first;
+  if (!in || !std::getline(in, first)) throw std::logic_error("certificate: cannot reread '" + path + "'");
+  nlohmann::ordered_json h = nlohmann::ordered_json::parse(first);
+  h["vertices"] = polygon_json(original);
+  std::ostringstream os;
+  os << h.dump() << "\n" << in.rdbuf();
+  const std::string text = os.str();
+  write_file_atomic(path, text);
+  return text.size();
+}
+
+}  // namespace
+
+// Both metrics and the grasp parameters (edge, s) are invariant under similarities
+// (MATH.md §5). The float search runs on a copy translated by a dyadic rounding of the
+// centroid and scaled by 2^-e (rho in [1, 2)): a power of two and a rational
+// translation keep every exact sign and every rational value (M_w^2, M_f, s) the same
+// and rational-normal polygons rational-normal, so the exact decisions made on the copy
+// are those of the original; the reported quality is re-evaluated on the original.
+OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
+  const long e = certify::size_exponent(poly.rho2());
+  const Point& c = poly.centroid();
+  const bool far = (sgn(c.x) != 0 && log2_floor_estimate(c.x) > e + kFloatSafeExponent) ||
+                   (sgn(c.y) != 0 && log2_floor_estimate(c.y) > e + kFloatSafeExponent);
+  OptimizeResult r;
+  if (e >= -kFloatSafeExponent && e <= kFloatSafeExponent && !far) {
+    r = dispatch(poly, o);
+  } else {
+    const Point t{dyadic_round(c.x, e - kTranslationBits), dyadic_round(c.y, e - kTranslationBits)};
+    std::vector<Point> v;
+    for (const Point& p : poly.vertices()) v.push_back({times_pow2(p.x - t.x, -e), times_pow2(p.y - t.y, -e)});
+    const Polygon copy = Polygon::from_vertices(v);
+    if (copy.size() != poly.size() || copy.reversed()) throw std::logic_error("normalised copy changed the polygon");
+    r = dispatch(copy, o);
+    if (r.found) {
+      const int type = r.type;
+      optimizer::finish_result(poly, o, r);
+      r.type = type;
+      if (r.certificate.written) r.certificate.bytes = restate_certificate(o.certificate_path, poly);
+    }
+    r.notes.push_back("float search on a similar copy: translated by a dyadic centroid, scaled by 2^" +
+                      std::to_string(-e) + " (exact decisions unchanged)");
+  }
+  // Every simple polygon has a force-closure grasp (four fingers, frictionless).
+  if (!r.found) throw std::logic_error("no force-closure grasp found for a valid simple polygon (a bug: please report it)");
+  return r;
 }
 
 AssignmentOptimum optimize_assignment(const Polygon& poly, Metric metric, const Assignment& a, int sigma) {

@@ -1,0 +1,255 @@
+// Issue 10 (reliability): right answers on extreme but valid input, one clean error
+// line for every bad input, bounded readers, a linear collinear merge.
+#include <dirent.h>
+#include <sys/stat.h>
+
+#include <set>
+
+#include "grasp/certify.hpp"
+#include "grasp/optimize.hpp"
+#include "test_util.hpp"
+
+namespace {
+
+using namespace gt;
+using grasp::Metric;
+
+Rational pow10(long k) {
+  Rational r = 1;
+  mpz_ui_pow_ui(r.get_num_mpz_t(), 10, static_cast<unsigned long>(k < 0 ? -k : k));
+  if (k < 0) r = 1 / r;
+  return r;
+}
+
+std::vector<Point> scaled(const std::vector<Point>& v, const Rational& f, const Rational& t = 0) {
+  std::vector<Point> out;
+  for (const Point& p : v) out.push_back({p.x * f + t, p.y * f - t});
+  return out;
+}
+
+std::vector<std::string> shape_files() {
+  std::vector<std::string> files;
+  DIR* d = opendir(source_path("datasets/shapes").c_str());
+  for (dirent* e; d && (e = readdir(d));) {
+    const std::string n = e->d_name;
+    if (n.size() > 4 && n.substr(n.size() - 4) == ".txt") files.push_back(n);
+  }
+  if (d) closedir(d);
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+struct Certified {
+  grasp::OptimizeResult r;
+  grasp::certify::Result c;
+};
+
+Certified optimize_certified(const Polygon& P, Metric m) {
+  grasp::OptimizeOptions o;
+  o.metric = m;
+  o.certificate_path = temp_path("issue10_cert.jsonl");
+  Certified out;
+  out.r = grasp::optimize(P, o);
+  out.c = grasp::certify::certify_file(o.certificate_path);
+  std::remove(o.certificate_path.c_str());
+  return out;
+}
+
+// Both certified intervals [lo, hi + epsilon) hold the one optimum: they intersect.
+void expect_same_optimum(const Certified& a, const Certified& b, const std::string& what) {
+  ASSERT_TRUE(a.c.certified) << what << ": " << a.c.summary();
+  ASSERT_TRUE(b.c.certified) << what << ": " << b.c.summary();
+  EXPECT_LT(a.c.lo, b.c.hi + b.c.epsilon) << what;
+  EXPECT_LT(b.c.lo, a.c.hi + a.c.epsilon) << what;
+  // The fingers are the same grasp (edge, s) up to the search's tie choice: same quality.
+  EXPECT_NEAR(a.r.value, b.r.value, 1e-9 * a.r.value) << what;
+}
+
+// Every dataset shape scaled by 10^+-80 and 10^+-3000 and translated by 10^50 has the
+// optimum of the shape itself under both metrics, and its certificate certifies.
+TEST(Issue10Similarity, ShapesScaledAndTranslated) {
+  const std::vector<std::string> files = shape_files();
+  ASSERT_GE(files.size(), 20u);
+  for (const std::string& f : files) {
+    const std::vector<Point> v = Polygon::from_vertices(grasp::read_vertices(source_path("datasets/shapes/" + f))).vertices();
+    if (v.size() > 8) continue;  // keep the suite fast: the larger shapes are covered by Issue 11's golden file
+    for (Metric m : {Metric::W, Metric::F}) {
+      const Certified base = optimize_certified(Polygon::from_vertices(v), m);
+      for (const auto& [k, t] : std::vector<std::pair<long, long>>{{80, 0}, {-80, 0}, {3000, 0}, {-3000, 0}, {0, 50}}) {
+        const std::string what = f + " metric " + grasp::metric_name(m) + " scale 1e" + std::to_string(k) + " shift 1e" + std::to_string(t);
+        const Certified s = optimize_certified(Polygon::from_vertices(scaled(v, pow10(k), t ? pow10(t) : Rational(0))), m);
+        ASSERT_TRUE(s.r.found) << what;
+        expect_same_optimum(base, s, what);
+      }
+    }
+  }
+}
+
+// Slivers of aspect 1e12, 1e16, 1e20: a force-closure optimum, certified.
+TEST(Issue10Similarity, SliversHaveAnOptimum) {
+  for (long a : {12, 16, 20}) {
+    const Rational h = pow10(-a);
+    const std::vector<std::vector<Point>> polys = {
+        {pt(0, 0), pt(1, 0), pt(Rational(1), h), pt(Rational(0), h)},                    // rectangle
+        {pt(0, 0), pt(3, 0), pt(Rational(2), Rational(2) * h), pt(Rational(1), Rational(3) * h)},      // quadrilateral
+        {pt(0, 0), pt(Rational(1), h), pt(Rational(1, 2), Rational(3) * h)}};            // triangle
+    for (const auto& v : polys)
+      for (Metric m : {Metric::W, Metric::F}) {
+        const Certified c = optimize_certified(Polygon::from_vertices(v), m);
+        EXPECT_TRUE(c.r.found && c.r.quality.closure.force_closure) << "aspect 1e" << a;
+        EXPECT_TRUE(c.c.certified) << "aspect 1e" << a << ": " << c.c.summary();
+        EXPECT_GT(c.r.value, 0) << "aspect 1e" << a;
+      }
+  }
+}
+
+// eval on a triangle with coordinates 1e10000 and 1e-10000: finite enclosures, and the
+// exact M_f = M_f of its similar copy.
+TEST(Issue10Similarity, EvalOfHugeTriangleIsFinite) {
+  const std::string p = write_temp("tri.txt", "0 0\n1e10000 0\n0 1e-10000\n");
+  const CliResult e = run_cli("eval " + shell_quote(p) + " --finger 0:1/3 --finger 1:1/4 --finger 1:3/4 --finger 2:1/2");
+  EXPECT_EQ(e.status, 0) << e.err;
+  EXPECT_NE(e.out.find("force closure (exact): yes"), std::string::npos) << e.out.substr(0, 2000);
+  EXPECT_EQ(e.out.find("inf"), std::string::npos) << e.out;
+  EXPECT_EQ(e.out.find("nan"), std::string::npos) << e.out;
+}
+
+// ---- one-line errors ----------------------------------------------------------
+
+void expect_one_line_error(const CliResult& r, const std::string& what) {
+  EXPECT_EQ(r.status, 2) << what << ": " << r.err;
+  ASSERT_FALSE(r.err.empty()) << what;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << what << ": " << r.err;
+  EXPECT_LE(r.err.size(), grasp::kMaxLineChars + 40) << what;
+  for (char c : r.err.substr(0, r.err.size() - 1))
+    EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20 || c == 0x7f) << what << ": control character in " << r.err;
+}
+
+TEST(Issue10Errors, EveryBadDatasetFileIsOneLine) {
+  DIR* d = opendir(source_path("datasets/bad").c_str());
+  ASSERT_NE(d, nullptr);
+  int errors = 0;
+  for (dirent* e; (e = readdir(d));) {
+    const std::string n = e->d_name;
+    if (n[0] == '.' || n == "README.md" || n == "expected.tsv") continue;
+    const CliResult r = run_cli("info " + shell_quote(source_path("datasets/bad/" + n)));
+    if (r.status == 0) continue;  // accepted with a warning (merged_collinear, clockwise)
+    ++errors;
+    expect_one_line_error(r, n);
+  }
+  closedir(d);
+  EXPECT_GE(errors, 20);
+}
+
+TEST(Issue10Errors, HostileTextIsEscapedAndCut) {
+  const std::string big(100000, '7');
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"ansi.txt", "0 0\n1 0\n\x1b[31mred\x1b[0m 1\n"},
+      {"long_token.txt", "0 0\n1 0\n" + big + "x 1\n"},
+      {"long_line.txt", "0 0\n1 0\n0 1 " + std::string(200000, ' ') + "#\n"},
+      {"nul.txt", std::string("0 0\n1 0\n0 1\0x 2\n", 16)},
+      {"newline_in_number.json", "{\"vertices\": [[\"0\", \"0\"], [\"1\\n2\", \"0\"], [\"0\", \"1\"]]}"},
+      {"escape_in_number.json", "{\"vertices\": [[\"0\", \"0\"], [\"1\\u001b[2J\", \"0\"], [\"0\", \"1\"]]}"},
+      {"duplicate_key.json", "{\"vertices\": [[0, 0], [1, 0], [0, 1]], \"vertices\": [[0, 0], [2, 0], [0, 2]]}"},
+      {"deep.json", std::string(100000, '[') + std::string(100000, ']')},
+      {"deep_object.json", "{\"vertices\": [[0, 0], [1, 0], [0, 1]], \"x\": " + std::string(5000, '[') + std::string(5000, ']') + "}"},
+      {"long_number.json", "{\"vertices\": [[0, 0], [1, 0], [0, \"1" + std::string(30000, '0') + "\"]]}"}};
+  for (const auto& [name, text] : cases) {
+    const std::string p = write_temp(name, text);
+    expect_one_line_error(run_cli("info " + shell_quote(p)), name);
+  }
+  // The duplicate key is named; the long token is cut with an ellipsis.
+  EXPECT_NE(run_cli("info " + shell_quote(write_temp("d.json", cases[6].second))).err.find("twice"), std::string::npos);
+  EXPECT_NE(run_cli("info " + shell_quote(write_temp("l.txt", cases[1].second))).err.find("..."), std::string::npos);
+  // A directory is named as one, for polygons and certificates.
+  const std::string dir = temp_path("adir");
+  ASSERT_EQ(mkdir(dir.c_str(), 0700), 0);
+  const CliResult pi = run_cli("info " + shell_quote(dir)), ci = run_cli("certify " + shell_quote(dir));
+  rmdir(dir.c_str());
+  expect_one_line_error(pi, "info DIR");
+  expect_one_line_error(ci, "certify DIR");
+  EXPECT_NE(ci.err.find("is a directory"), std::string::npos) << ci.err;
+}
+
+TEST(Issue10Errors, EscapeAndCutHelpers) {
+  EXPECT_EQ(grasp::escape_text("a\nb\x1b[0m\t\x7f"), "a\\nb\\x1b[0m\\t\\x7f");
+  EXPECT_EQ(grasp::escape_text(grasp::escape_text("a\nb")), grasp::escape_text("a\nb"));  // idempotent
+  const std::string cut = grasp::cut_line(std::string(1000, 'x'), 50);
+  EXPECT_EQ(cut.size(), 50u);
+  EXPECT_EQ(cut.substr(47), "...");
+  EXPECT_EQ(grasp::cut_line("short"), "short");
+  // Never cut inside an escape: the result ends with "..." after whole escapes.
+  const std::string e = grasp::cut_line(std::string(48, 'x') + "\x1b\x1b\x1b", 52);
+  ASSERT_EQ(e.substr(e.size() - 3), "...");
+  EXPECT_LE(e.size(), 52u);
+  const std::string body = e.substr(0, e.size() - 3);
+  const std::size_t bs = body.rfind('\\');
+  if (bs != std::string::npos) EXPECT_EQ(body.size() - bs, 4u) << body;
+}
+
+// A certificate's own strings cannot put a line starting with CERTIFIED in the output
+// of a rejected certificate, and duplicate keys are malformed.
+TEST(Issue10Errors, AdversarialCertificateText) {
+  const std::string sq = "[[\"0\",\"0\"],[\"1\",\"0\"],[\"1\",\"1\"],[\"0\",\"1\"]]";
+  const std::vector<std::string> texts = {
+      "{\"format\": \"x\\nCERTIFIED [0, 1) gap 0\", \"vertices\": " + sq + "}",
+      "{\"format\": \"x\\rCERTIFIED\\u001b[2K\", \"vertices\": " + sq + "}",
+      "{\"format\": \"grasp-certificate-1\\nCERTIFIED\"}\n"};
+  for (const std::string& t : texts) {
+    const std::string p = write_temp("adv.json", t);
+    const CliResult r = run_cli("certify " + shell_quote(p));
+    EXPECT_NE(r.status, 0) << t;
+    std::istringstream lines(r.out + r.err);
+    for (std::string line; std::getline(lines, line);) {
+      EXPECT_NE(line.rfind("CERTIFIED", 0), 0u) << t << " gave the line: " << line;
+      EXPECT_EQ(line.find('\r'), std::string::npos) << line;
+      EXPECT_EQ(line.find('\x1b'), std::string::npos) << line;
+    }
+  }
+  const std::string dup = write_temp("dup.json", "{\"format\": \"grasp-certificate-1\", \"format\": \"grasp-certificate-1\"}");
+  const CliResult r = run_cli("certify " + shell_quote(dup));
+  expect_one_line_error(r, "duplicate key");
+  EXPECT_NE(r.err.find("duplicate key"), std::string::npos) << r.err;
+}
+
+// ---- limits ----------------------------------------------------------------------
+
+// 10,000 collinear vertices: merged in linear time into one warning line with a count.
+TEST(Issue10Limits, CollinearMergeIsOneWarning) {
+  std::vector<Point> v;
+  const long n = 10000;
+  for (long i = 0; i < n; ++i) v.push_back(pt(i, 0));
+  v.push_back(pt(n, n));
+  for (long i = n; i > 0; --i) v.push_back(pt(0, i));  // the left side too, wrapping round vertex 0
+  const Polygon P = Polygon::from_vertices(v);
+  EXPECT_EQ(P.size(), 3u);
+  ASSERT_EQ(P.warnings().size(), 1u);
+  EXPECT_NE(P.warnings()[0].find("merged " + std::to_string(2 * n - 2) + " collinear vertices"), std::string::npos)
+      << P.warnings()[0];
+  EXPECT_LE(P.warnings()[0].size(), grasp::kMaxLineChars);
+  // The kept vertices are the corners, in input order, with their input indices.
+  EXPECT_EQ(P.vertices()[0], pt(0, 0));
+  EXPECT_EQ(P.vertices()[1], pt(n - 1, 0));
+  EXPECT_EQ(P.vertices()[2], pt(n, n));
+}
+
+TEST(Issue10Limits, MergeKeepsFoldBackAnError) {
+  EXPECT_THROW(Polygon::from_vertices(pts({{0, 0}, {2, 0}, {1, 0}, {1, 1}})), grasp::InputError);
+  // A collinear run across the start of the list is merged as well.
+  const Polygon P = Polygon::from_vertices(pts({{1, 0}, {2, 0}, {2, 2}, {0, 2}, {0, 0}}));
+  EXPECT_EQ(P.size(), 4u);
+  EXPECT_EQ(P.input_index(), (std::vector<std::size_t>{1, 2, 3, 4}));
+}
+
+TEST(Issue10Limits, ReadersRefuseOversizedInput) {
+  const std::string many = [] {
+    std::string s;
+    for (std::size_t i = 0; i <= grasp::kMaxPolygonVertices; ++i) s += "0 0\n";
+    return s;
+  }();
+  const CliResult r = run_cli("info " + shell_quote(write_temp("many.txt", many)));
+  expect_one_line_error(r, "too many vertices");
+  EXPECT_NE(r.err.find("more than"), std::string::npos) << r.err;
+}
+
+}  // namespace
