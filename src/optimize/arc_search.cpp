@@ -31,6 +31,12 @@ constexpr double kHullMargin = 1e-9;
 constexpr double kFacetTol = 1e-12;
 // The levels of the rounds: each is this fraction of the previous one.
 constexpr double kLevelStep = 0.9;
+// While nothing has been seen at all, the levels fall faster (a sliver's optimum can be
+// 1e-20 of the bound U): a level below the optimum only makes a round slower.
+constexpr double kEmptyLevelStep = 0.5;
+// May decide: that no grasp exists (the optimizer then reports an internal error): the
+// level fell below this fraction of U, near the double range's end.
+constexpr double kGiveUpFraction = 1e-290;
 // The next level is the best value seen (minus the tie) instead of a step down when the
 // best value is at least this fraction of the step: a round there surely finishes.
 constexpr double kJumpRatio = 0.95;
@@ -481,9 +487,9 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     if (q < level) upper = level;
     // Next: just below the best value seen when that is not far below a step down (one
     // more round then finishes), else one step down.
-    const double step = level * kLevelStep;
+    const double step = level * (lower > 0 ? kLevelStep : kEmptyLevelStep);
     level = lower >= step * kJumpRatio ? std::min(lower, level) * (1 - o.tie) : step;
-    if (!(level > U * 1e-12)) return out;  // nothing anywhere: no grasp at all
+    if (!(level > U * kGiveUpFraction)) return out;  // nothing anywhere: no grasp at all
   }
 }
 
