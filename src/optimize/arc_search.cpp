@@ -389,6 +389,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
   const double U = union_bound(G);
   if (!(U > 0)) return out;
   double level = U, upper = U, lower = 0;  // lower: the best grasp value seen (a hint)
+  bool last_jump = false;                   // this round's level is a jump to `lower`
   for (;;) {
     ++out.rounds;
     const ArcMasks masks(G, level);
@@ -470,7 +471,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     lower = std::max({lower, q, out.leaf.primal});
     progress.show(out.rounds, level, upper, T, T, out.nodes, lower);
     if (std::getenv("GRASP_DEBUG_ROUNDS"))
-      std::fprintf(stderr, "round %zu level %.6f: %zu subtrees, %zu nodes, %zu singles, %zu hull-pruned, q %.9f, lower %.9f, %.3f s cpu\n",
+      std::fprintf(stderr, "round %zu level %.9g: %zu subtrees, %zu nodes, %zu singles, %zu hull-pruned, q %.9g, lower %.9g, %.3f s cpu\n",
                    out.rounds, level, T, out.nodes, out.last_singles, out.last_hull_pruned, q, lower,
                    double(std::clock()) / CLOCKS_PER_SEC);
     // Every tuple of quality >= level survived the masks and its hull bound, and reached
@@ -488,7 +489,12 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     // Next: just below the best value seen when that is not far below a step down (one
     // more round then finishes), else one step down.
     const double step = level * (lower > 0 ? kLevelStep : kEmptyLevelStep);
-    level = lower >= step * kJumpRatio ? std::min(lower, level) * (1 - o.tie) : step;
+    const double jump = std::min(lower, level) * (1 - o.tie);
+    // The jump must make progress: a float hint the leaves cannot confirm (a sliver's
+    // corner value, say) would otherwise repeat the same level for ever (with tie 0).
+    // A jump that did not finish the search is not repeated.
+    last_jump = lower >= step * kJumpRatio && jump < level && !last_jump;
+    level = last_jump ? jump : step;
     if (!(level > U * kGiveUpFraction)) return out;  // nothing anywhere: no grasp at all
   }
 }
