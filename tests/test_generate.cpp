@@ -60,10 +60,12 @@ TEST(GenerateRng, BelowIsInRangeAndRoughlyUniform) {
     ASSERT_GE(v, -3);
     ASSERT_LE(v, 3);
   }
-  // Same seed, same stream; the values are pinned so that a change of the
-  // distribution code is noticed (it would change every data set).
-  Rng a(42), b(42);
-  for (int i = 0; i < 100; ++i) ASSERT_EQ(a.below(1000003), b.below(1000003));
+  // The raw stream is std::mt19937_64's, whose 10000th output for the default seed
+  // 5489 the C++ standard fixes ([rand.predef]): a pin independent of this code (issue
+  // 10: two generators of one seed compared with each other pinned nothing).
+  Rng a(5489);
+  for (int i = 1; i < 10000; ++i) a.next();
+  EXPECT_EQ(a.next(), 9981545732273789042ull);
   EXPECT_NE(mix_seed(1, 0), mix_seed(1, 1));
   EXPECT_NE(mix_seed(1, 0), mix_seed(2, 0));
 }

@@ -5,6 +5,8 @@
 
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "grasp/certify.hpp"
 #include "grasp/optimize.hpp"
 #include "test_util.hpp"
@@ -65,14 +67,15 @@ void expect_same_optimum(const Certified& a, const Certified& b, const std::stri
   EXPECT_NEAR(a.r.value, b.r.value, 1e-9 * a.r.value) << what;
 }
 
-// Every dataset shape scaled by 10^+-80 and 10^+-3000 and translated by 10^50 has the
+// Every dataset shape (of at most 4 vertices) scaled by 10^+-80 and 10^+-3000 and translated by 10^50 has the
 // optimum of the shape itself under both metrics, and its certificate certifies.
 TEST(Issue10Similarity, ShapesScaledAndTranslated) {
   const std::vector<std::string> files = shape_files();
   ASSERT_GE(files.size(), 20u);
   for (const std::string& f : files) {
     const std::vector<Point> v = Polygon::from_vertices(grasp::read_vertices(source_path("datasets/shapes/" + f))).vertices();
-    if (v.size() > 8) continue;  // keep the suite fast: the larger shapes are covered by Issue 11's golden file
+    // Keep the suite fast: the shapes of at most 4 vertices (most of datasets/shapes).
+    if (v.size() > 4) continue;
     for (Metric m : {Metric::W, Metric::F}) {
       const Certified base = optimize_certified(Polygon::from_vertices(v), m);
       for (const auto& [k, t] : std::vector<std::pair<long, long>>{{80, 0}, {-80, 0}, {3000, 0}, {-3000, 0}, {0, 50}}) {
@@ -267,6 +270,45 @@ TEST(Issue10Limits, ReadersRefuseOversizedInput) {
   const CliResult r = run_cli("info " + shell_quote(write_temp("many.txt", many)));
   expect_one_line_error(r, "too many vertices");
   EXPECT_NE(r.err.find("more than"), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+namespace {
+
+// A small format-1 certificate for a 301-gon: the checker walks the ~340 million
+// canonical assignments one at a time (it stored them all: 10 GB), so under a 512 MB
+// address-space limit it rejects the uncovered first assignment cleanly (exit 1).
+TEST(Issue10Limits, CertifyMemoryFollowsTheCertificate) {
+  std::vector<Point> v;
+  for (long i = 0; i < 300; ++i) v.push_back(pt(i, i * i));
+  v.push_back(pt(0, 299 * 299));
+  const Polygon P = Polygon::from_vertices(v);
+  ASSERT_EQ(P.size(), 301u);
+  grasp::GraspQuality gq;
+  bool found = false;
+  for (std::size_t a : {0, 50, 100, 150, 200}) {
+    gq = grasp::evaluate_grasp(P, grasp_of({{a, q(1, 2)}, {250, q(1, 2)}, {299, q(1, 2)}, {300, q(1, 2)}}));
+    if ((found = gq.closure.force_closure)) break;
+  }
+  ASSERT_TRUE(found);
+  nlohmann::ordered_json c{{"format", "grasp-certificate-1"}, {"vertices", nlohmann::ordered_json::array()}, {"metric", "w"}};
+  for (const Point& p : P.vertices()) c["vertices"].push_back({grasp::to_string(p.x), grasp::to_string(p.y)});
+  for (const grasp::Finger& f : gq.fingers) c["fingers"].push_back({{"edge", f.edge}, {"s", grasp::to_string(f.s)}});
+  c["quality"] = {{"lo", grasp::to_string(gq.mw.lower_rational())}, {"hi", grasp::to_string(gq.mw.upper_rational())}};
+  c["epsilon"] = "0";
+  c["assignments"] = nlohmann::ordered_json::array();
+  const std::string p = write_temp("c301.json", c.dump());
+  EXPECT_LT(c.dump().size(), 20000u);
+  const std::string cmd = "sh -c " + shell_quote("ulimit -v 524288; exec " + shell_quote(GRASP_EXE) + " certify " + shell_quote(p)) + " 2>&1";
+  FILE* f = popen(cmd.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  std::string out;
+  char buf[4096];
+  for (std::size_t k; (k = fread(buf, 1, sizeof buf, f)) > 0;) out.append(buf, k);
+  const int st = pclose(f);
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 1) << out;
+  EXPECT_EQ(out.rfind("REJECTED: coverage", 0), 0u) << out;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "mw_test_util.hpp"
 #include "optimize/mw_problem.hpp"
 #include "polygons.hpp"
+#include "test_util.hpp"
 
 using namespace grasp;
 using namespace grasp::mwtest;
@@ -39,8 +40,11 @@ void check_ordering(const Polygon& P, bool with_paper) {
     SCOPED_TRACE(r->method);
     const GraspQuality q = evaluate_grasp(P, r->fingers);
     ASSERT_TRUE(q.closure.force_closure);
-    EXPECT_EQ(q.mw.lower_rational(), r->quality.mw.lower_rational());
-    EXPECT_EQ(q.mw.upper_rational(), r->quality.mw.upper_rational());
+    // Issue 10: against the independent long-double evaluation of test_util.hpp (the
+    // result's own quality is evaluate_grasp's: comparing the two compared it with itself).
+    const gt::FloatQuality fq = gt::float_quality(P.vertices(), r->fingers);
+    EXPECT_TRUE(fq.fc);
+    EXPECT_NEAR(static_cast<double>(fq.mw), r->value, 1e-12 * r->value);
     EXPECT_GE(r->value, q.mw.lower());
     EXPECT_LE(r->value, q.mw.upper());
     if (q.exact) {

@@ -34,10 +34,22 @@ TEST(Report, AgreesWithOptimizeAndIsCertified) {
     EXPECT_LE(a, 1 + 1e-12);
     EXPECT_GT(b, 0);
     EXPECT_LE(b, 1 + 1e-12);
-    const double mw_w = j["mw_optimum"]["quality"], mf_w = j["mw_optimum"]["other_metric"];
-    const double mf_f = j["mf_optimum"]["quality"], mw_f = j["mf_optimum"]["other_metric"];
-    EXPECT_DOUBLE_EQ(a, mf_w / mf_f);
-    EXPECT_DOUBLE_EQ(b, mw_f / mw_w);
+    // Issue 10: the cross qualities against an independent evaluation of each optimum's
+    // fingers by `grasp eval` (not the CLI's own division of its own numbers).
+    auto eval_of = [&](const json& opt) {
+      std::string args = "eval --json " + gt::shell_quote(poly);
+      for (const json& f : opt.at("fingers"))
+        args += " --finger " + std::to_string(f.at("edge").get<int>()) + ":" + f.at("s").get<std::string>();
+      const gt::CliResult e = gt::run_cli(args);
+      EXPECT_EQ(e.status, 0) << e.err;
+      return json::parse(e.out);
+    };
+    const json ew = eval_of(j["mw_optimum"]), ef = eval_of(j["mf_optimum"]);
+    const double mw_w = ew.at("mw"), mf_w = ew.at("mf"), mf_f = ef.at("mf"), mw_f = ef.at("mw");
+    EXPECT_NEAR(j["mw_optimum"]["quality"].get<double>(), mw_w, 1e-15 * mw_w);
+    EXPECT_NEAR(j["mf_optimum"]["quality"].get<double>(), mf_f, 1e-15 * mf_f);
+    EXPECT_NEAR(a, mf_w / mf_f, 4e-16 * a);
+    EXPECT_NEAR(b, mw_f / mw_w, 4e-16 * b);
   }
 }
 

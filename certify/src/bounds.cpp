@@ -107,13 +107,17 @@ bool CheapBounds::refutes(const std::array<std::size_t, 4>& edges) const {
   return false;
 }
 
-std::vector<std::array<std::size_t, 4>> canonical_assignments(std::size_t n) {
-  std::vector<std::array<std::size_t, 4>> out;
+void for_each_canonical(std::size_t n, const std::function<void(const std::array<std::size_t, 4>&)>& f) {
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = a; b < n; ++b)
       for (std::size_t c = b; c < n; ++c)
         for (std::size_t d = c; d < n; ++d)
-          if (!(a == c || b == d)) out.push_back({a, b, c, d});  // no edge three times
+          if (!(a == c || b == d)) f({a, b, c, d});  // no edge three times
+}
+
+std::vector<std::array<std::size_t, 4>> canonical_assignments(std::size_t n) {
+  std::vector<std::array<std::size_t, 4>> out;
+  for_each_canonical(n, [&](const std::array<std::size_t, 4>& e) { out.push_back(e); });
   return out;
 }
 

@@ -349,7 +349,7 @@ void check_format1(const Certificate& c, const Polygon& P, Result& r) {
   const Rational k = c.hi + c.epsilon;
   const Fields fs(P, k);
   const CheapBounds cheap(P, mw ? 'w' : 'f', k);
-  for (const Edges& ed : canonical_assignments(n)) {
+  for_each_canonical(n, [&](const Edges& ed) {
     int cheap_known = -1;  // computed on demand
     for (int sigma : {1, -1}) {
       ++r.assignments_checked;
@@ -368,7 +368,7 @@ void check_format1(const Certificate& c, const Polygon& P, Result& r) {
         reject("coverage", w() + ": not listed, and the cheap bounds do not refute k = " + str(k));
       ++r.refuted_by_cheap_bound;
     }
-  }
+  });
   if (c.algebraic) check_algebraic(c, k);
 }
 

@@ -104,5 +104,7 @@ inline long size_exponent(const Rational& rho2) {
 
 // Every canonical assignment: non-decreasing edges, none more than twice.
 std::vector<std::array<std::size_t, 4>> canonical_assignments(std::size_t n);
+// The same, one at a time (memory O(1), not O(n^4): what the checker uses).
+void for_each_canonical(std::size_t n, const std::function<void(const std::array<std::size_t, 4>&)>& f);
 
 }  // namespace grasp::certify
