@@ -13,6 +13,21 @@ namespace grasp::complex {
 
 namespace {
 
+// Float tolerances of the equal-ratio tracer (floats for searching: none of them decides
+// an exact claim; issue 10 names them, their proofs are not done):
+// May decide: the numerical rank of a constant-k arc's 4x5 system (below it a pivot is
+// zero; a wrong rank only skips or keeps a candidate arc, which mf-curve then reports).
+constexpr double kPivotRelative = 1e-9;
+// May decide: that a half-space's normal is orthogonal to a constant-k arc's line, and
+// then (kParallelSlack) whether the whole line lies outside it.
+constexpr double kParallelDirection = 1e-14;
+constexpr double kParallelSlack = 1e-9;
+// May decide: that a constant-k arc's parameter range inside its cell is empty.
+constexpr double kEmptyParameterRange = 1e-12;
+// May decide (topology): that two arcs are one (same samples) and that two arc ends are
+// one point of the curve (with an exactly equal k): the components of the equal-ratio set.
+constexpr double kSameCurvePoint = 1e-7;
+
 Rational det4(std::array<std::array<Rational, 4>, 4> m) {
   Rational d(1);
   for (int c = 0; c < 4; ++c) {
@@ -161,7 +176,7 @@ Curve trace_equal_ratio_set(const MfPolygon& Mp, const CellComplex& X, int sampl
           int piv[4], rank = 0;
           for (int col = 0; col < 4 && rank < 4; ++col) {
             int best = -1;
-            double bv = 1e-9 * scale;
+            double bv = kPivotRelative * scale;
             for (int i = rank; i < 4; ++i)
               if (std::fabs(m[i][col]) > bv) {
                 bv = std::fabs(m[i][col]);
@@ -199,8 +214,8 @@ Curve trace_equal_ratio_set(const MfPolygon& Mp, const CellComplex& X, int sampl
               h0 += to_double(h.f.c[j]) * sp[j];
               hn += to_double(h.f.c[j]) * nd[j];
             }
-            if (std::fabs(hn) < 1e-14) {
-              if (h0 < -1e-9) tlo = 1e300;
+            if (std::fabs(hn) < kParallelDirection) {
+              if (h0 < -kParallelSlack) tlo = 1e300;
               continue;
             }
             const double t = -h0 / hn;
@@ -213,7 +228,7 @@ Curve trace_equal_ratio_set(const MfPolygon& Mp, const CellComplex& X, int sampl
               whi = hkind_name(h.kind);
             }
           }
-          if (!(tlo < thi - 1e-12)) continue;
+          if (!(tlo < thi - kEmptyParameterRange)) continue;
           CurveArc arc;
           arc.cell = ci;
           arc.label = c.label;
@@ -398,7 +413,7 @@ Curve trace_equal_ratio_set(const MfPolygon& Mp, const CellComplex& X, int sampl
         double d = 0;
         for (std::size_t q = 0; q < a.samples.size() && q < u.samples.size(); ++q)
           for (int j = 1; j < 5; ++j) d = std::max(d, std::fabs(a.samples[q][j] - u.samples[q][j]));
-        if (d > 1e-7) continue;
+        if (d > kSameCurvePoint) continue;
         u.also_in.push_back(a.cell);
         dup = true;
         ++out.duplicate_arcs;
@@ -435,7 +450,7 @@ Curve trace_equal_ratio_set(const MfPolygon& Mp, const CellComplex& X, int sampl
       if (cluster[f] >= 0) continue;
       double d = 0;
       for (int j = 0; j < 4; ++j) d = std::max(d, std::fabs(ends[e].s[j] - ends[f].s[j]));
-      if (d > 1e-7) continue;
+      if (d > kSameCurvePoint) continue;
       if (compare(*ends[e].k, *ends[f].k) != 0) continue;
       cluster[f] = nclusters;
       ++cluster_size.back();

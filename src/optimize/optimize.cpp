@@ -36,6 +36,11 @@ OptimizeResult dispatch(const Polygon& poly, const OptimizeOptions& o) {
   throw InputError(ErrorCode::BadOption, "unknown method '" + o.method + "' for --metric f (discrete, global, complex)");
 }
 
+// May decide: when optimize_assignment's float GLFP iteration stops (a float result).
+constexpr double kAssignmentGlfpTol = 1e-13;
+// May decide: which facets are reported active (within this many rel_accuracy of the
+// minimum; a classification of a float optimum, no exact claim).
+constexpr double kActiveFacetFactor = 1e3;
 // The float search needs rho and the centroid within these powers of two of 1
 // (decides only whether to search on a similar copy; any copy gives the same optimum).
 constexpr long kFloatSafeExponent = 16;
@@ -129,7 +134,7 @@ AssignmentOptimum optimize_assignment(const Polygon& poly, Metric metric, const 
   const auto D = complex::build_double(M, a);
   const auto t = complex::level_feasible(D, sigma, 0.0, {0.5, 0.5, 0.5, 0.5});
   if (!t.feasible) return out;
-  const auto g = complex::solve_glfp(D, sigma, t.s, 1e-13);
+  const auto g = complex::solve_glfp(D, sigma, t.s, kAssignmentGlfpTol);
   out.found = g.found;
   out.value = g.value;
   out.s = g.s;
@@ -154,12 +159,12 @@ void finish_result(const Polygon& poly, const OptimizeOptions& o, OptimizeResult
   for (int j = 0; j < 4; ++j)
     if (r.fingers[j].s == 0 || r.fingers[j].s == 1) r.fingers_at_vertices.push_back(j);
   if (!r.found) return;
-  // Active facets: those within a relative 1e3 * rel_accuracy of the minimum. The
+  // Active facets: those within a relative kActiveFacetFactor * rel_accuracy of the minimum. The
   // optimum is known to rel_accuracy only, so an exact tie test would be wrong for
   // a rational approximation of an irrational optimum; this is a classification.
   for (int i = 0; i < 4; ++i) {
     const double fi = o.metric == Metric::W ? r.quality.mw_facet[i].mid() : r.quality.mf_facet[i].mid();
-    if (fi <= r.value * (1 + 1e3 * o.rel_accuracy)) r.active_facets.push_back(i);
+    if (fi <= r.value * (1 + kActiveFacetFactor * o.rel_accuracy)) r.active_facets.push_back(i);
   }
   if (o.metric == Metric::W) r.type = static_cast<int>(r.active_facets.size());
 }
