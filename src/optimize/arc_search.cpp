@@ -33,6 +33,12 @@ constexpr double kHullMargin = 1e-9;
 constexpr double kFacetTol = 1e-12;
 // The levels of the rounds: each is this fraction of the previous one.
 constexpr double kLevelStep = 0.9;
+// While nothing has been seen at all, the levels fall faster (a sliver's optimum can be
+// 1e-20 of the bound U): a level below the optimum only makes a round slower.
+constexpr double kEmptyLevelStep = 0.5;
+// May decide: that no grasp exists (the optimizer then reports an internal error): the
+// level fell below this fraction of U, near the double range's end.
+constexpr double kGiveUpFraction = 1e-290;
 // The next level is the best value seen (minus the tie) instead of a step down when the
 // best value is at least this fraction of the step: a round there surely finishes.
 constexpr double kJumpRatio = 0.95;
@@ -425,6 +431,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
   const double U = union_bound(G);
   if (!(U > 0)) return out;
   double level = U, upper = U, lower = 0;  // lower: the best grasp value seen (a hint)
+  bool last_jump = false;                   // this round's level is a jump to `lower`
   for (;;) {
     ++out.rounds;
     const ArcMasks masks(G, level);
@@ -509,7 +516,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     lower = std::max({lower, q, out.leaf.primal});
     progress.show(out.rounds, level, upper, T, T, out.nodes, lower);
     if (std::getenv("GRASP_DEBUG_ROUNDS"))
-      std::fprintf(stderr, "round %zu level %.6f: %zu subtrees, %zu nodes, %zu singles, %zu hull-pruned, q %.9f, lower %.9f, %.3f s cpu\n",
+      std::fprintf(stderr, "round %zu level %.9g: %zu subtrees, %zu nodes, %zu singles, %zu hull-pruned, q %.9g, lower %.9g, %.3f s cpu\n",
                    out.rounds, level, T, out.nodes, out.last_singles, out.last_hull_pruned, q, lower,
                    double(std::clock()) / CLOCKS_PER_SEC);
     // Every tuple of quality >= level survived the masks and its hull bound, and reached
@@ -526,9 +533,14 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     if (q < level) upper = level;
     // Next: just below the best value seen when that is not far below a step down (one
     // more round then finishes), else one step down.
-    const double step = level * kLevelStep;
-    level = lower >= step * kJumpRatio ? std::min(lower, level) * (1 - o.tie) : step;
-    if (!(level > U * 1e-12)) return out;  // nothing anywhere: no grasp at all
+    const double step = level * (lower > 0 ? kLevelStep : kEmptyLevelStep);
+    const double jump = std::min(lower, level) * (1 - o.tie);
+    // The jump must make progress: a float hint the leaves cannot confirm (a sliver's
+    // corner value, say) would otherwise repeat the same level for ever (with tie 0).
+    // A jump that did not finish the search is not repeated.
+    last_jump = lower >= step * kJumpRatio && jump < level && !last_jump;
+    level = last_jump ? jump : step;
+    if (!(level > U * kGiveUpFraction)) return out;  // nothing anywhere: no grasp at all
   }
 }
 
