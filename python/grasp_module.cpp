@@ -23,6 +23,7 @@
 #include "grasp/certify.hpp"
 #include "grasp/error.hpp"
 #include "grasp/experiment.hpp"
+#include "grasp/friction.hpp"
 #include "grasp/generate.hpp"
 #include "grasp/grasp.hpp"
 #include "grasp/mf.hpp"
@@ -166,6 +167,11 @@ auto interruptible(F f, std::atomic<bool>* cancel) -> decltype(f()) {
 struct Evaluation {
   PolygonPtr P;
   grasp::GraspQuality q;
+};
+
+struct FrictionEvaluation {
+  PolygonPtr P;
+  grasp::FrictionQuality q;
 };
 
 struct Result {
@@ -425,6 +431,121 @@ raises grasp.InputError with the CLI's error code.)doc")
         return Evaluation{P, grasp::evaluate_grasp(*P, g, precision)};
       },
       py::arg("polygon"), py::arg("fingers"), py::arg("precision"));
+
+  // ---- eval with friction (issue 12, MATH.md §9) ----
+  py::class_<FrictionEvaluation>(m, "FrictionEvaluation", R"doc(
+The quality of one frictional grasp of 2..6 Coulomb point contacts (Polygon.eval with
+friction=MU), as `grasp eval --friction MU --json`: exact force closure, eps_mu (float,
+enclosure, exact square on rational-normal polygons) and the minimal friction mu*.)doc")
+      .def_property_readonly("mu", [](const FrictionEvaluation& e) { return fraction(e.q.mu); },
+                             "The friction coefficient used (exact Fraction).")
+      .def_property_readonly("force_closure", [](const FrictionEvaluation& e) { return e.q.force_closure; },
+                             "Exact force-closure verdict at mu.")
+      .def_property_readonly("eps", [](const FrictionEvaluation& e) { return e.q.eps_double(); },
+                             "eps_mu, the distance from the origin to the wrench hull's boundary (float; 0 "
+                             "without force closure).")
+      .def_property_readonly("eps_enclosure", [](const FrictionEvaluation& e) { return enclosure(e.q.eps); },
+                             "eps_mu as an enclosure (lo, hi) of floats rounded outward.")
+      .def_property_readonly("eps_squared_exact",
+                             [](const FrictionEvaluation& e) -> py::object {
+                               if (!e.q.force_closure) return fraction(Rational(0));
+                               return opt_fraction(e.q.exact, e.q.eps_sq);
+                             },
+                             "eps_mu^2 as an exact Fraction (0 without force closure; with force closure on "
+                             "rational-normal polygons only), else None.")
+      .def_property_readonly("mu_star",
+                             [](const FrictionEvaluation& e) {
+                               return e.q.mu_star.infinite ? HUGE_VAL : e.q.mu_star.approx;
+                             },
+                             "mu*, the infimum of the friction coefficients giving force closure (float; math.inf "
+                             "when none does).")
+      .def_property_readonly("mu_star_exact",
+                             [](const FrictionEvaluation& e) {
+                               const auto& m = e.q.mu_star;
+                               return opt_fraction(!m.infinite && m.is_rational, m.value);
+                             },
+                             "mu* as an exact Fraction when it is rational, else None (see mu_star_polynomial).")
+      .def_property_readonly("mu_star_polynomial",
+                             [](const FrictionEvaluation& e) -> py::object {
+                               const auto& m = e.q.mu_star;
+                               if (m.infinite || m.is_rational) return py::none();
+                               py::list c;
+                               for (const auto& z : m.polynomial) c.append(py_int(z));
+                               return py::make_tuple(c, py::make_tuple(fraction(m.lo), fraction(m.hi)));
+                             },
+                             "Irrational mu*: (coefficients, (lo, hi)), the integer coefficients highest degree "
+                             "first of an irreducible polynomial whose unique root in (lo, hi) is mu* (exact); "
+                             "else None.")
+      .def_property_readonly("mu_star_attained", [](const FrictionEvaluation& e) { return e.q.mu_star.attained; },
+                             "True only when the grasp is force closure already at mu = 0 (exact).")
+      .def_property_readonly("mu_star_infinite", [](const FrictionEvaluation& e) { return e.q.mu_star.infinite; },
+                             "True when no friction coefficient gives force closure (exact).")
+      .def_property_readonly("fingers",
+                             [](const FrictionEvaluation& e) {
+                               py::list l;
+                               for (const auto& f : e.q.fingers) l.append(py::make_tuple(f.edge, fraction(f.s)));
+                               return l;
+                             },
+                             "The contacts as (edge, s) with s an exact Fraction.")
+      .def_property_readonly("points",
+                             [](const FrictionEvaluation& e) {
+                               py::list l;
+                               for (const auto& p : e.q.points) l.append(point(p));
+                               return l;
+                             },
+                             "The contact points (exact).")
+      .def_property_readonly("wrenches",
+                             [](const FrictionEvaluation& e) {
+                               py::array_t<double> a({py::ssize_t(e.q.wrenches.size()), py::ssize_t(3)});
+                               auto v = a.mutable_unchecked<2>();
+                               for (std::size_t i = 0; i < e.q.wrenches.size(); ++i)
+                                 for (int c = 0; c < 3; ++c) v(i, c) = e.q.wrenches[i][c];
+                               return a;
+                             },
+                             "The primitive wrenches (f_x, f_y, torque / rho) as a (2k, 3) float64 array (k "
+                             "when mu = 0; floats). Wrench 2j is n + mu t of contact j, 2j + 1 is n - mu t.")
+      .def_property_readonly("facets",
+                             [](const FrictionEvaluation& e) {
+                               py::list l;
+                               for (const auto& f : e.q.facets) {
+                                 py::dict d;
+                                 d["wrenches"] = f.wrenches;
+                                 d["distance"] = f.distance.mid();
+                                 d["distance_enclosure"] = enclosure(f.distance);
+                                 d["distance_squared_exact"] = opt_fraction(f.exact, f.distance_sq);
+                                 l.append(d);
+                               }
+                               return l;
+                             },
+                             "The wrench hull's facets (with force closure): the primitive wrenches on each "
+                             "(exact), its distance (float), enclosure, and exact squared distance or None.")
+      .def_property_readonly("precision", [](const FrictionEvaluation& e) { return e.q.precision; },
+                             "MPFR bits of the enclosures.")
+      .def("to_dict", [](const FrictionEvaluation& e) { return json_to_py(grasp::friction_json(*e.P, e.q)); },
+           "The same dictionary as `grasp eval --friction MU --json` (exact numbers as 'p/q' strings).")
+      .def("__repr__", [](const FrictionEvaluation& e) {
+        return std::string("<grasp.FrictionEvaluation mu=") + grasp::to_string(e.q.mu) +
+               " force_closure=" + (e.q.force_closure ? "True" : "False") + " eps=" + std::to_string(e.q.eps_double()) +
+               " mu_star=" + (e.q.mu_star.infinite ? std::string("inf") : std::to_string(e.q.mu_star.approx)) + ">";
+      });
+
+  m.def(
+      "_eval_friction",
+      [](const PolygonPtr& P, py::sequence fingers, py::object mu_obj, unsigned long precision) {
+        // The same checks, order and error codes as `grasp eval --friction` (src/cli/cmd_eval.cpp).
+        if (precision < 32 || precision > 65536) throw InputError(ErrorCode::BadOption, "precision must lie in 32..65536");
+        const Rational mu = to_rational(mu_obj, "friction coefficient");
+        if (grasp::sign(mu) < 0)
+          throw InputError(ErrorCode::BadOption, "friction must be >= 0, got " + grasp::to_string(mu));
+        const std::size_t k = py::len(fingers);
+        if (k < grasp::kMinFrictionFingers || k > grasp::kMaxFrictionFingers)
+          throw InputError(ErrorCode::BadFinger, "friction needs 2..6 fingers, got " + std::to_string(k));
+        std::vector<grasp::Finger> fs;
+        for (std::size_t j = 0; j < k; ++j) fs.push_back(to_finger(*P, fingers[j], j));
+        return FrictionEvaluation{
+            P, interruptible([&] { return grasp::evaluate_friction(*P, fs, mu, precision); }, nullptr)};
+      },
+      py::arg("polygon"), py::arg("fingers"), py::arg("mu"), py::arg("precision"));
 
   // ---- optimize ----
   py::class_<Result>(m, "OptimizeResult", R"doc(

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "grasp/friction.hpp"
 #include "grasp/grasp.hpp"
 #include "grasp/interval.hpp"
 #include "grasp/number.hpp"
@@ -26,6 +27,11 @@ nlohmann::ordered_json algebraic_json(const std::vector<Integer>& coeffs, const 
 // The result of evaluating one grasp: what `grasp eval --json` prints and the Python
 // module's Evaluation.to_dict() returns (keys listed by kind under "exactness").
 nlohmann::ordered_json eval_json(const Polygon& poly, const GraspQuality& q);
+
+// The result of evaluating one frictional grasp (issue 12, MATH.md §9): what
+// `grasp eval --friction MU --json` prints and the Python module's
+// FrictionEvaluation.to_dict() returns (keys listed by kind under "exactness").
+nlohmann::ordered_json friction_json(const Polygon& poly, const FrictionQuality& q);
 
 // Writes a whole file or nothing: a temporary beside it, then rename. Throws
 // InputError(FileNotFound) naming the path when it cannot be written.

@@ -32,26 +32,39 @@ from fractions import Fraction
 from typing import Any, Dict, Optional, Sequence, Union
 
 from . import _grasp
-from ._grasp import (CertificateError, Evaluation, InputError, MfComplex,
-                     OptimizeResult, Polygon)
+from ._grasp import (CertificateError, Evaluation, FrictionEvaluation, InputError,
+                     MfComplex, OptimizeResult, Polygon)
 
-__all__ = ["Polygon", "Evaluation", "OptimizeResult", "MfComplex", "CertifyResult",
+__all__ = ["Polygon", "Evaluation", "FrictionEvaluation", "OptimizeResult", "MfComplex", "CertifyResult",
            "InputError", "CertificateError", "certify", "generate", "batch"]
 __version__ = "0.1.0"
 
 
-def _eval(self: Polygon, fingers: Sequence[Any], friction: Optional[float] = None,
-          precision: int = 128) -> Evaluation:
-    """Evaluates a four-finger grasp: exact force closure, M_w and M_f.
+def _eval(self: Polygon, fingers: Sequence[Any],
+          friction: Union[float, int, str, Fraction, None] = None,
+          precision: int = 128) -> Union[Evaluation, FrictionEvaluation]:
+    """Evaluates a grasp, as ``grasp eval``.
 
-    fingers: four fingers, each ``(edge, s)`` (edge an int, s in [0, 1] as int, float,
-    str or Fraction, read exactly) or a string ``"edge:s"`` as on the command line.
-    friction: Coulomb friction coefficient (not built yet: NotImplementedError).
+    fingers: each ``(edge, s)`` (edge an int, s in [0, 1] as int, float, str or
+    Fraction, read exactly) or a string ``"edge:s"`` as on the command line.
+
+    Without friction: four fingers; returns an :class:`Evaluation` (exact force
+    closure, M_w and M_f; ``to_dict()`` equals ``grasp eval --json``).
+
+    friction: a Coulomb friction coefficient mu >= 0 (MATH.md §9): a float (taken at
+    its exact binary value, so 0.1 is not 1/10), an int, a str (decimal or "p/q", read
+    exactly) or a Fraction; then 2..6 fingers (point contacts with friction) and the
+    result is a :class:`FrictionEvaluation`: exact force closure, eps_mu (float,
+    enclosure, exact square on rational-normal polygons) and the minimal friction mu*
+    (``to_dict()`` equals ``grasp eval --friction MU --json``). The GIL is released
+    during the computation. A negative or non-numeric mu, or fewer than 2 or more than
+    6 fingers, raises :class:`InputError` with the CLI's code (``bad-option``,
+    ``bad-number``, ``bad-finger``).
+
     precision: MPFR bits of the enclosures (32..65536).
-    Returns an :class:`Evaluation` (``to_dict()`` equals ``grasp eval --json``).
     """
     if friction is not None:
-        raise NotImplementedError("friction: not built yet")
+        return _grasp._eval_friction(self, list(fingers), friction, int(precision))
     return _grasp._eval(self, list(fingers), int(precision))
 
 

@@ -44,66 +44,6 @@ void eval_text(const Polygon& P, const GraspQuality& q) {
 
 // ---- frictional grasps (issue 12, MATH.md §9) ----
 
-json mu_star_float(const MuStar& m) {
-  if (m.infinite) return json("inf");
-  return json(m.approx);
-}
-
-json friction_json(const Polygon& P, const FrictionQuality& q) {
-  json fingers = json::array();
-  for (std::size_t j = 0; j < q.fingers.size(); ++j)
-    fingers.push_back(json{{"edge", q.fingers[j].edge}, {"s", exact_json(q.fingers[j].s)}, {"point", point_json(q.points[j])}});
-  json wrenches = json::array();
-  for (std::size_t i = 0; i < q.prim.rows.size(); ++i) {
-    const Row& r = q.prim.rows[i];
-    wrenches.push_back(json{{"index", i},
-                            {"finger", q.prim.contact[i]},
-                            {"side", q.prim.side[i] > 0 ? "+" : (q.prim.side[i] < 0 ? "-" : "0")},
-                            {"wrench", json::array({q.wrenches[i][0], q.wrenches[i][1], q.wrenches[i][2]})},
-                            {"row", json::array({exact_json(r[0]), exact_json(r[1]), exact_json(r[2])})}});
-  }
-  json facets = json::array();
-  for (const auto& f : q.facets)
-    facets.push_back(json{{"wrenches", f.wrenches},
-                          {"distance", f.distance.mid()},
-                          {"distance_enclosure", enclosure_json(f.distance)},
-                          {"distance_squared_exact", f.exact ? exact_json(f.distance_sq) : json(nullptr)}});
-  const MuStar& m = q.mu_star;
-  json poly = nullptr;
-  if (!m.infinite && !m.is_rational) {
-    json c = json::array();
-    for (const auto& z : m.polynomial) c.push_back(z.get_str());
-    poly = json{{"coefficients", c}, {"isolating_interval", {{"lo", exact_json(m.lo)}, {"hi", exact_json(m.hi)}}}};
-  }
-  json warnings = json::array();
-  for (const auto& w : P.warnings()) warnings.push_back(w);
-  return json{{"polygon", polygon_json(P)},
-              {"reversed", P.reversed()},
-              {"warnings", warnings},
-              {"rational_normal", P.rational_normal()},
-              {"mu", exact_json(q.mu)},
-              {"fingers", fingers},
-              {"primitive_wrenches", wrenches},
-              {"force_closure", q.force_closure},
-              {"eps", q.eps_double()},
-              {"eps_enclosure", enclosure_json(q.eps)},
-              {"eps_squared_exact", q.force_closure && q.exact ? exact_json(q.eps_sq)
-                                    : (q.force_closure ? json(nullptr) : exact_json(Rational(0)))},
-              {"mu_star", mu_star_float(m)},
-              {"mu_star_exact", !m.infinite && m.is_rational ? exact_json(m.value) : json(nullptr)},
-              {"mu_star_polynomial", poly},
-              {"mu_star_attained", m.attained},
-              {"mu_star_infinite", m.infinite},
-              {"facets", facets},
-              {"precision_bits", q.precision},
-              {"exactness",
-               {{"exact", {"polygon", "mu", "fingers[].s", "fingers[].point", "primitive_wrenches[].row", "force_closure",
-                           "eps_squared_exact", "facets[].wrenches", "facets[].distance_squared_exact", "mu_star_exact",
-                           "mu_star_polynomial", "mu_star_attained", "mu_star_infinite"}},
-                {"enclosure", {"eps_enclosure", "facets[].distance_enclosure"}},
-                {"float", {"eps", "mu_star", "primitive_wrenches[].wrench", "facets[].distance"}}}}};
-}
-
 std::string mu_star_text(const MuStar& m) {
   if (m.infinite) return "mu* = inf (no friction coefficient gives force closure)";
   std::string s = "mu* = ";

@@ -92,10 +92,13 @@ def test_issue9_eval_equals_cli():
     assert not m.force_closure and m.mw_squared_exact is None and m.sign_pattern is None
 
 
-def test_issue9_friction_not_built_yet():
+def test_issue9_friction_gives_a_friction_evaluation():
+    # Issue 12 (tests/python/test_friction.py): the four edge midpoints' normals all pass
+    # through the centre, so no force closure at mu = 0 and force closure for every mu > 0.
     P = grasp.Polygon(rect(2, 1))
-    with pytest.raises(NotImplementedError, match="friction: not built yet"):
-        P.eval(["0:1/2", "1:1/2", "2:1/2", "3:1/2"], friction=0.5)
+    e = P.eval(["0:1/2", "1:1/2", "2:1/2", "3:1/2"], friction=0.5)
+    assert isinstance(e, grasp.FrictionEvaluation) and e.force_closure
+    assert e.mu_star_exact == 0 and not e.mu_star_attained
 
 
 def test_issue9_generate_equals_cli(tmp_path):
