@@ -40,6 +40,12 @@ CASES = [
     ("octagon_345.txt", ["0:1/2", "2:1/3", "4:1/2", "6:2/3", "1:1/2", "5:1/2"], "1/4"),
     ("pentagon_general.txt", ["0:1/2", "2:1/2", "3:1/2"], "1/2"),
     ("star5.txt", ["0:1/2", "5:1/2"], Fraction(1, 3)),
+    # mu* irrational (a cubic's root), with and without force closure at mu.
+    ("triangle_345.txt", ["0:1/2", "1:1/2", "2:1/3"], "1/2"),
+    ("l_shape.txt", ["0:1/3", "1:3/4", "2:1/3"], "1/2"),
+    # Coincident contacts: mu* = inf; a pinwheel closing without friction: attained.
+    ("square.txt", ["0:1/2", "0:1/2"], 2),
+    ("square.txt", ["0:1/4", "1:1/4", "2:1/4", "3:1/4"], 0),
 ]
 
 
@@ -77,6 +83,14 @@ def test_issue12_friction_to_dict_equals_cli(name, fingers, mu):
         assert [str(c) for c in coeffs] == d["mu_star_polynomial"]["coefficients"]
         assert (plo, phi) == (Fraction(d["mu_star_polynomial"]["isolating_interval"]["lo"]),
                               Fraction(d["mu_star_polynomial"]["isolating_interval"]["hi"]))
+        assert all(type(c) is int for c in coeffs) and type(plo) is Fraction and plo < phi
+        # The float mu* is a float near the root (the interval is narrower than its ulp).
+        assert abs(Fraction(e.mu_star) - plo) <= 4 * Fraction(math.ulp(e.mu_star)) + (phi - plo)
+        # The polynomial changes sign on the isolating interval (its root is mu*), and mu
+        # lies outside it: closure iff mu is above it.
+        p = lambda x: sum(c * x ** (len(coeffs) - 1 - i) for i, c in enumerate(coeffs))
+        assert p(plo) * p(phi) < 0
+        assert not (plo <= e.mu <= phi) and e.force_closure == (e.mu > phi)
     # Force closure at mu iff mu > mu* (or mu >= mu* when attained): mu* separates.
     if e.mu_star_exact is not None and not e.mu_star_infinite:
         expect_fc = e.mu > e.mu_star_exact or (e.mu_star_attained and e.mu >= e.mu_star_exact)
