@@ -5,7 +5,8 @@ import os
 import grasp
 import grasp.batch
 
-CLASSES = [grasp.Polygon, grasp.Evaluation, grasp.OptimizeResult, grasp.MfComplex, grasp.CertifyResult]
+CLASSES = [grasp.Polygon, grasp.Evaluation, grasp.OptimizeResult, grasp.MfComplex, grasp.CertifyResult,
+           grasp.FrictionEvaluation]
 
 
 def test_issue9_every_public_name_has_a_docstring():
