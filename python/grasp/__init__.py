@@ -17,6 +17,9 @@ numbers there are ``"p/q"`` strings; the ``exactness`` key lists the keys by kin
 (Fraction(2, 1), Fraction(5, 12))
 >>> r = P.optimize(metric="w")
 >>> r.quality_exact          # M_w^2 of the optimal (rational) fingers, exact
+>>> e = grasp.Polygon([(0, 0), (1, 0), (1, 1), (0, 1)]).eval(["0:1/2", "2:1/2"], friction="1/2")
+>>> e.force_closure, e.eps_squared_exact, e.mu_star_exact, e.mu_star_attained
+(True, Fraction(3, 23), Fraction(0, 1), False)
 
 Bad input raises :class:`InputError` (``code`` is the CLI's error name, ``indices`` the
 offending vertices/edges/fingers); certificates that cannot be read raise
