@@ -33,15 +33,21 @@ constexpr double kHullMargin = 1e-9;
 constexpr double kFacetTol = 1e-12;
 // The levels of the rounds: each is this fraction of the previous one.
 constexpr double kLevelStep = 0.9;
-// While nothing has been seen at all, the levels fall faster (a sliver's optimum can be
-// 1e-20 of the bound U): a level below the optimum only makes a round slower.
+// While nothing has been seen at all and the level is below kEmptyFastBelow U, the levels
+// fall faster (a sliver's optimum can be 1e-20 of the bound U). Above it the normal step:
+// a level far below the optimum makes the leaves slower (the frictional box search).
 constexpr double kEmptyLevelStep = 0.5;
+constexpr double kEmptyFastBelow = 1e-2;
 // May decide: that no grasp exists (the optimizer then reports an internal error): the
 // level fell below this fraction of U, near the double range's end.
 constexpr double kGiveUpFraction = 1e-290;
 // The next level is the best value seen (minus the tie) instead of a step down when the
 // best value is at least this fraction of the step: a round there surely finishes.
 constexpr double kJumpRatio = 0.95;
+// At most this many jumps in a row: a float hint the leaves cannot confirm (a sliver's
+// corner value, say) would otherwise be jumped to for ever; the frictional leaves,
+// accurate to a relative 1e-7, need a few.
+constexpr int kMaxJumps = 3;
 // Subtrees of the parallel traversal: the nodes at this split depth (a fixed set, so
 // that the result does not depend on the number of threads).
 constexpr int kSubtreeDepth = 12;
@@ -431,7 +437,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
   const double U = union_bound(G);
   if (!(U > 0)) return out;
   double level = U, upper = U, lower = 0;  // lower: the best grasp value seen (a hint)
-  bool last_jump = false;                   // this round's level is a jump to `lower`
+  int jumps = 0;                            // jumps to `lower` in a row, this round's included
   for (;;) {
     ++out.rounds;
     const ArcMasks masks(G, level);
@@ -533,13 +539,14 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     if (q < level) upper = level;
     // Next: just below the best value seen when that is not far below a step down (one
     // more round then finishes), else one step down.
-    const double step = level * (lower > 0 ? kLevelStep : kEmptyLevelStep);
+    const double step = level * (lower > 0 || level > U * kEmptyFastBelow ? kLevelStep : kEmptyLevelStep);
     const double jump = std::min(lower, level) * (1 - o.tie);
     // The jump must make progress: a float hint the leaves cannot confirm (a sliver's
     // corner value, say) would otherwise repeat the same level for ever (with tie 0).
-    // A jump that did not finish the search is not repeated.
-    last_jump = lower >= step * kJumpRatio && jump < level && !last_jump;
-    level = last_jump ? jump : step;
+    // Jumps that did not finish the search are repeated at most kMaxJumps times in a row.
+    const bool take = lower >= step * kJumpRatio && jump < level && jumps < kMaxJumps;
+    jumps = take ? jumps + 1 : 0;
+    level = take ? jump : step;
     if (!(level > U * kGiveUpFraction)) return out;  // nothing anywhere: no grasp at all
   }
 }
