@@ -19,13 +19,16 @@ using json = nlohmann::ordered_json;
 // Survivors handed to the threads at a time (records are written in order after each).
 constexpr std::size_t kChunk = 1024;
 
-// A rational as "Me-9" when 10^9 q is an integer (the short leaves), else "p/q".
+// A rational as "Me-9" when 10^9 q is an integer (the short leaves) and that is shorter,
+// else "p/q".
 json compact_json(const Rational& q) {
   static const Rational billion(1000000000);
-  if (q.get_den() == 1) return exact_json(q);
+  json pq = exact_json(q);
+  if (q.get_den() == 1) return pq;
   const Rational t = q * billion;
-  if (t.get_den() != 1) return exact_json(q);
-  return t.get_num().get_str() + "e-9";
+  if (t.get_den() != 1) return pq;
+  std::string m = t.get_num().get_str() + "e-9";
+  return m.size() < pq.get<std::string>().size() ? json(m) : pq;
 }
 
 json proof_json(const ProofNode& n, bool mw) {
