@@ -266,30 +266,6 @@ bool ArcMasks::refutes(const ArcNode& a) const {
   return !m.full();
 }
 
-// popcnt where the CPU has it (dispatched at load time), the generic code elsewhere.
-__attribute__((target_clones("popcnt", "default"))) int ArcMasks::split_finger(const ArcNode& a) const {
-  Mask q[4];
-  for (int j = 0; j < k_; ++j) q[j] = range(a.lo[j], a.hi[j]);
-  int best = -1;
-  long best_score = -1;
-  for (int j = 0; j < k_; ++j) {
-    if (a.lo[j] == a.hi[j]) continue;
-    long unique = 0;
-    for (int i = 0; i < kMaskWords; ++i) {
-      std::uint64_t others = 0;
-      for (int t = 0; t < k_; ++t)
-        if (t != j) others |= q[t].w[i];
-      unique += __builtin_popcountll(q[j].w[i] & ~others);
-    }
-    const long score = unique * (1L << 32) + (a.hi[j] - a.lo[j]);
-    if (score > best_score) {
-      best_score = score;
-      best = j;
-    }
-  }
-  return best;
-}
-
 namespace {
 
 std::pair<ArcNode, ArcNode> split(const ArcNode& a, int j) {
@@ -315,6 +291,7 @@ std::array<std::size_t, 4> edges_of(const ArcNode& a) {
 
 }  // namespace
 
+// popcnt where the CPU has it (dispatched at load time), the generic code elsewhere.
 __attribute__((target_clones("popcnt", "default"))) int ArcMasks::classify(const ArcNode& a) const {
   std::array<Mask, 4> q;
   for (int j = 0; j < k_; ++j) q[j] = range(a.lo[j], a.hi[j]);
@@ -378,12 +355,14 @@ std::vector<ArcNode> subtrees(const ArcMasks& masks, const ArcGeometry& G) {
   while (!stack.empty()) {
     auto [a, d] = stack.back();
     stack.pop_back();
-    if (!normalize(a, G.k, G.max_per_edge) || masks.refutes(a)) continue;
-    if (d == kSubtreeDepth || is_single(a, G.k)) {
+    if (!normalize(a, G.k, G.max_per_edge)) continue;
+    const int c = masks.classify(a);
+    if (c == ArcMasks::kRefuted) continue;
+    if (d == kSubtreeDepth || c == ArcMasks::kSingle) {
       out.push_back(a);
       continue;
     }
-    const auto [low, high] = split(a, masks.split_finger(a));
+    const auto [low, high] = split(a, c);
     stack.push_back({high, d + 1});
     stack.push_back({low, d + 1});
   }

@@ -109,11 +109,10 @@ class ArcMasks {
  public:
   ArcMasks(const ArcGeometry& G, double level);
   bool refutes(const ArcNode& a) const;
-  // The finger to split: the one whose arc covers the most bits no other arc covers
-  // (splitting it is the likeliest to lose one), then the widest, then the lowest index.
-  int split_finger(const ArcNode& a) const;
-  // Both in one pass over the arcs' masks: kRefuted, kSingle (a surviving single
-  // assignment), else the finger to split.
+  // refutes() and the split in one pass over the arcs' masks: kRefuted, kSingle (a
+  // surviving single assignment), else the finger to split: the one whose arc covers the
+  // most bits no other arc covers (splitting it is the likeliest to lose one), then the
+  // widest, then the lowest index.
   static constexpr int kRefuted = -1, kSingle = -2;
   int classify(const ArcNode& a) const;
 
