@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "canonical_testutil.hpp"
 #include "grasp/certify.hpp"
 #include "grasp/polygon.hpp"
 
@@ -332,7 +333,7 @@ inline json build_certificate(const Spec& sp, int* missing = nullptr, int force_
   ProofBuilder pb(P, sp.metric, k);
   pb.force_split = force_split;
   int miss = 0;
-  for (const Edges& ed : grasp::certify::canonical_assignments(P.size())) {
+  for (const Edges& ed : gt::canonical_assignments(P.size())) {
     if (cheap.refutes(ed)) continue;
     for (int sigma : {1, -1}) {
       json pr = pb.proof(ed, sigma);

@@ -3,13 +3,14 @@
 // and their number the closed form C(n,4) + n C(n-1,2) + C(n,2).
 #include <gtest/gtest.h>
 
+#include "canonical_testutil.hpp"
 #include "grasp/certify.hpp"
 #include "grasp/optimize.hpp"
 
 TEST(Assignments, OptimizerAndCheckerEnumerateTheSameCanonicalSet) {
   for (std::size_t n = 3; n <= 14; ++n) {
     const auto opt = grasp::all_assignments(n);
-    const auto chk = grasp::certify::canonical_assignments(n);
+    const auto chk = gt::canonical_assignments(n);
     // Hand count for n = 4: C(4,4) = 1 with four edges, 4 * C(3,2) = 12 with one edge
     // twice, C(4,2) = 6 with two edges twice: 19.
     if (n == 4) {

@@ -2,6 +2,7 @@
 // test-side proof builder (tests/certify_testkit.hpp).
 #include <gtest/gtest.h>
 
+#include "canonical_testutil.hpp"
 #include "certify_testkit.hpp"
 #include "grasp/error.hpp"
 #include "grasp/grasp.hpp"
@@ -187,15 +188,15 @@ TEST(CertifyCheapBounds, SquareOnlyTheFourEdgeAssignmentSurvives) {
   for (char m : {'w', 'f'}) {
     const grasp::certify::CheapBounds cb(P, m, Rational(1, 4));
     int left = 0;
-    for (const auto& ed : grasp::certify::canonical_assignments(4))
+    for (const auto& ed : gt::canonical_assignments(4))
       if (!cb.refutes(ed)) {
         ++left;
         EXPECT_EQ(ed, (Edges{0, 1, 2, 3}));
       }
     EXPECT_EQ(left, 1);
   }
-  EXPECT_EQ(grasp::certify::canonical_assignments(4).size(), 19u);
-  EXPECT_EQ(grasp::certify::canonical_assignments(30).size(), 40020u);
+  EXPECT_EQ(gt::canonical_assignments(4).size(), 19u);
+  EXPECT_EQ(gt::canonical_assignments(30).size(), 40020u);
 }
 
 TEST(CertifyCheapBounds, BoundsAreValidOnRandomGrasps) {
@@ -207,7 +208,7 @@ TEST(CertifyCheapBounds, BoundsAreValidOnRandomGrasps) {
   for (char m : {'w', 'f'}) {
     for (Rational k : {Rational(1, 10), Rational(1, 4), Rational(2, 5)}) {
       const grasp::certify::CheapBounds cb(P, m, k);
-      for (const auto& ed : grasp::certify::canonical_assignments(P.size())) {
+      for (const auto& ed : gt::canonical_assignments(P.size())) {
         if (!cb.refutes(ed)) continue;
         for (int t = 0; t < 200; ++t) {
           const S s{U(rng), U(rng), U(rng), U(rng)};

@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "canonical_testutil.hpp"
 #include "certify_testkit.hpp"
 #include "grasp/grasp.hpp"
 
@@ -36,7 +37,7 @@ grasp::certify::Result build_and_check(int n, char metric, unsigned seed) {
   double best = -1;
   Edges be{};
   S bs{};
-  for (const Edges& ed : grasp::certify::canonical_assignments(P.size())) {
+  for (const Edges& ed : gt::canonical_assignments(P.size())) {
     if (spanning.refutes(ed)) continue;
     for (int sigma : {1, -1}) {
       const auto [s, q] = best_in_box(M, metric, ed, sigma, Box(), 2);
@@ -69,7 +70,7 @@ TEST(CertifyBuiltProofs, RandomTenGon) {
     const auto r = build_and_check(10, metric, 1010);
     EXPECT_TRUE(r.certified) << "M_" << metric << ": " << r.summary();
     // every (assignment, pattern) pair is examined, and some need their listed proof
-    EXPECT_EQ(r.assignments_checked, 2 * grasp::certify::canonical_assignments(10).size());
+    EXPECT_EQ(r.assignments_checked, 2 * gt::canonical_assignments(10).size());
     EXPECT_GT(r.refuted_by_proof, 0u);
   }
 }

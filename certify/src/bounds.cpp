@@ -115,10 +115,4 @@ void for_each_canonical(std::size_t n, const std::function<void(const std::array
           if (!(a == c || b == d)) f({a, b, c, d});  // no edge three times
 }
 
-std::vector<std::array<std::size_t, 4>> canonical_assignments(std::size_t n) {
-  std::vector<std::array<std::size_t, 4>> out;
-  for_each_canonical(n, [&](const std::array<std::size_t, 4>& e) { out.push_back(e); });
-  return out;
-}
-
 }  // namespace grasp::certify

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,11 +39,11 @@ struct Listed {
 };
 
 struct Certificate {
-  int format = 0;  // 1 or 2
+  int format = 0;  // 1, 2 or 3 (frictional)
   std::vector<Point> vertices;
   std::string metric;
   std::vector<std::pair<std::size_t, Rational>> fingers;  // (edge, s)
-  Rational lo, hi, epsilon;
+  Rational lo, hi, epsilon, mu;  // mu: format 3's friction coefficient
   std::vector<Listed> assignments;  // format 1
   std::vector<Direction> directions;  // format 2: the table
   bool algebraic = false;      // optional claim: the optimum is the root of `poly` in (iso_lo, iso_hi)
@@ -62,6 +63,7 @@ struct Record {
 
 constexpr const char* kFormat1 = "grasp-certificate-1";
 constexpr const char* kFormat2 = "grasp-certificate-2";
+constexpr const char* kFormat3 = "grasp-friction-certificate-1";
 constexpr int kMaxDepth = 200;  // proof trees deeper than this are rejected
 
 // A whole format-1 document, or a format-2 header line. Returns false (and sets
@@ -71,5 +73,20 @@ bool parse_certificate(const std::string& text, Certificate* c, std::string* for
 void parse_record(const std::string& line, const std::string& where, Record* r);
 // The end line's record count; -1 when the line is not an end line.
 long parse_end(const std::string& line);
+
+// A format-3 line: a split of finger `finger` at `at`, or a direction leaf.
+struct TreeLine {
+  bool split = false;
+  std::size_t finger = 0;
+  Rational at;
+  Direction d;
+};
+void parse_tree_line(const std::string& line, const std::string& where, TreeLine* t);
+
+struct Reject {  // a failed check: thrown inside the checker, caught by certify_stream
+  std::string check, data;
+};
+[[noreturn]] inline void reject(const std::string& check, const std::string& data) { throw Reject{check, data}; }
+void check_friction(std::istream& in, const Certificate& c, const Polygon& P, Result& r);  // friction.cpp
 
 }  // namespace grasp::certify

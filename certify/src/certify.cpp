@@ -17,11 +17,6 @@
 namespace grasp::certify {
 namespace {
 
-struct Reject {  // thrown inside the checker, caught by certify_text
-  std::string check, data;
-};
-[[noreturn]] void reject(const std::string& check, const std::string& data) { throw Reject{check, data}; }
-
 std::string str(const Rational& q) { return q.get_str(); }
 std::string num(double d) {
   std::ostringstream s;
@@ -76,34 +71,6 @@ std::pair<int, int> quality_tests(const Field<T>& F, const Edges& ed, const std:
     }
   }
   return {lo_all ? 1 : (lo_fail ? 0 : -1), hi_some ? 1 : (hi_all_fail ? 0 : -1)};
-}
-
-// An enclosure of the quality itself, for messages only.
-std::string quality_text(const Polygon& P, const Edges& ed, const std::array<Rational, 4>& s, bool mw, int sigma) {
-  const Field<Interval> F(P, 0, 128);
-  const Facets<Interval> fc = facets(F, ed, true);
-  std::array<Interval, 4> st;
-  for (int j = 0; j < 4; ++j) st[j] = F.of(s[j]);
-  Interval q(128);
-  for (int i = 0; i < 4; ++i) {
-    const Interval d = abs(at(fc.det[i], st)), kx = at(fc.K[i][0], st), ky = at(fc.K[i][1], st),
-                   kz = at(fc.K[i][2], st);
-    Interval f(128);
-    if (mw) {
-      f = d / sqrt(kx * kx + ky * ky + F.rho2 * kz * kz);
-    } else {
-      Interval worst(128);
-      for (std::size_t v = 0; v < 2 * F.e.size(); ++v) {
-        const auto& e = F.e[v / 2];
-        const Interval Mv = (v % 2) ? e.m0 + e.len2 : e.m0;
-        const Interval r = F.of(-facet_sign(sigma, i)) * (kx * e.nx + ky * e.ny + kz * Mv) / e.L;
-        worst = v ? max(worst, r) : r;
-      }
-      f = d / worst;
-    }
-    q = i ? min(q, f) : f;
-  }
-  return std::string(mw ? "M_w" : "M_f") + " in " + encl(q);
 }
 
 // ---- proofs ------------------------------------------------------------------
@@ -262,9 +229,8 @@ void check_algebraic(const Certificate& c, const Rational& k) {
 }
 
 // ---- the checks ----------------------------------------------------------------
-// polygon, metric, fingers, force-closure, quality: common to both formats.
-std::unique_ptr<Polygon> check_grasp(const Certificate& c) {
-  // polygon: valid and stored exactly as given
+// polygon: valid and stored exactly as given (every format).
+std::unique_ptr<Polygon> check_polygon(const Certificate& c) {
   std::unique_ptr<Polygon> poly;
   try {
     poly = std::make_unique<Polygon>(Polygon::from_vertices(c.vertices));
@@ -276,6 +242,13 @@ std::unique_ptr<Polygon> check_grasp(const Certificate& c) {
   if (P.vertices() != c.vertices)
     reject("polygon", "validation merges collinear vertices: " + std::to_string(c.vertices.size()) + " given, " +
                           std::to_string(P.size()) + " stored");
+  return poly;
+}
+
+// metric, fingers, force-closure, quality: common to formats 1 and 2.
+std::unique_ptr<Polygon> check_grasp(const Certificate& c) {
+  std::unique_ptr<Polygon> poly = check_polygon(c);
+  const Polygon& P = *poly;
   const std::size_t n = P.size();
 
   if (c.metric != "w" && c.metric != "f") reject("metric", "unknown metric '" + c.metric + "' (w or f)");
@@ -318,7 +291,7 @@ std::unique_ptr<Polygon> check_grasp(const Certificate& c) {
       for (int l = 0; l < kLevels && (t.first < 0 || t.second < 0); ++l)
         t = quality_tests(Field<Interval>(P, 0, 128ul << l), ge, gs, mw, sigma, c.lo, c.hi);
     }
-    const std::string qt = quality_text(P, ge, gs, mw, sigma);
+    const std::string qt = std::string("the grasp's ") + (mw ? "M_w" : "M_f");
     if (t.first == 0) reject("quality", qt + " is below lo = " + str(c.lo));
     if (t.second == 0) reject("quality", qt + " is above hi = " + str(c.hi));
     if (t.first < 0 || t.second < 0)
@@ -459,15 +432,16 @@ Result certify_stream(std::istream& in, unsigned threads) {
       text += "\n" + rest.str();
     }
     if (!parse_certificate(text, &c, &format))
-      reject("format", "unknown format " + format + " (expected " + kFormat1 + " or " + kFormat2 + ")");
-    if (c.format == 2 && !header) reject("format", "a format-2 header must be the first line");
+      reject("format", "unknown format " + format + " (expected " + kFormat1 + ", " + kFormat2 + " or " + kFormat3 + ")");
+    if (c.format > 1 && !header) reject("format", "a format-2 or -3 header must be the first line");
     r.have_interval = true;
     r.lo = c.lo;
     r.hi = c.hi;
     r.epsilon = c.epsilon;
-    const std::unique_ptr<Polygon> P = check_grasp(c);
+    const std::unique_ptr<Polygon> P = c.format == 3 ? check_polygon(c) : check_grasp(c);
     if (c.format == 1) check_format1(c, *P, r);
-    else check_format2(in, c, *P, r, std::max(1u, threads));
+    else if (c.format == 2) check_format2(in, c, *P, r, std::max(1u, threads));
+    else check_friction(in, c, *P, r);
     r.certified = true;
   } catch (const Reject& e) {
     r.check = e.check;

@@ -29,10 +29,6 @@ std::array<T, 3> wrench(const Field<T>& F, std::size_t j, int t) {
   const T M = t ? T(E.m0 + E.len2) : E.m0;
   return {E.nx / E.L, E.ny / E.L, M / (E.L * F.rho)};
 }
-template <class T>
-T dot3(const std::array<T, 3>& d, const std::array<T, 3>& w) {
-  return d[0] * w[0] + d[1] * w[1] + d[2] * w[2];
-}
 // d . w(e, t) - k (M_w, v < 0) or d . w(e, t) + k d . w_v (M_f): a direction record or a
 // table bit refutes edge e's end t when this is < 0.
 template <class T>

@@ -50,7 +50,7 @@ inline bool ge0(const Rational& x) { return sgn(x) >= 0; }
 // ---- the polygon's numbers in one arithmetic --------------------------------
 template <class T>
 struct EdgeNums {
-  T nx, ny, m0, len2, L;  // N = (nx, ny), M(s) = m0 + s len2, L = |N|
+  T nx, ny, m0, len2, L, d0;  // N = (nx, ny), M(s) = m0 + s len2, L = |N|, d0 = (a - c) . N
 };
 
 template <class T>
@@ -78,13 +78,19 @@ struct Field {
       T L = sc(d.len, 1);
       if constexpr (!std::is_same_v<T, Rational>)
         if (!d.rational_length) L = sqrt(sc(d.len2, 2));
-      e.push_back({sc(d.nx, 1), sc(d.ny, 1), sc(d.m0, 2), sc(d.len2, 2), L});
+      const Rational d0 = (d.a.x - P.centroid().x) * d.nx + (d.a.y - P.centroid().y) * d.ny;
+      e.push_back({sc(d.nx, 1), sc(d.ny, 1), sc(d.m0, 2), sc(d.len2, 2), L, sc(d0, 2)});
     }
     rho2 = sc(P.rho2(), 2);
     if constexpr (!std::is_same_v<T, Rational>) rho = sqrt(rho2);
     k = of(level);
   }
 };
+
+template <class T>
+T dot3(const std::array<T, 3>& d, const std::array<T, 3>& w) {
+  return d[0] * w[0] + d[1] * w[1] + d[2] * w[2];
+}
 
 // The DI field and, built on demand, the MPFI fields at 128 << level bits.
 constexpr int kLevels = 6;  // 128 ... 4096 bits

@@ -109,7 +109,7 @@ bool parse_certificate(const std::string& text, Certificate* c, std::string* for
   if (!root.is_object()) bad("top level", "expected an object");
   const json& f = member(root, "format", "top level");
   *format = f.is_string() ? f.get<std::string>() : f.dump();
-  c->format = *format == kFormat1 ? 1 : (*format == kFormat2 ? 2 : 0);
+  c->format = *format == kFormat1 ? 1 : (*format == kFormat2 ? 2 : (*format == kFormat3 ? 3 : 0));
   if (!c->format) return false;
 
   const json& vs = array(member(root, "vertices", "top level"), 0, "vertices");
@@ -139,6 +139,8 @@ bool parse_certificate(const std::string& text, Certificate* c, std::string* for
     c->iso_lo = rat(iv[0], "algebraic.isolating_interval");
     c->iso_hi = rat(iv[1], "algebraic.isolating_interval");
   }
+  if (c->format == 3) c->mu = rat(member(root, "friction", "top level"), "friction");
+  if (c->format == 3) return true;
   if (c->format == 2) {
     const json& ds = array(member(root, "directions", "top level"), 0, "directions");
     for (std::size_t i = 0; i < ds.size(); ++i) c->directions.push_back(direction(ds[i], "directions[" + std::to_string(i) + "]"));
@@ -172,6 +174,16 @@ void parse_record(const std::string& line, const std::string& where, Record* r) 
   const json& p = member(j, "proofs", where);
   node(member(p, "+", where + ".proofs"), &r->proof[0], where + ".proofs.+", 0);
   node(member(p, "-", where + ".proofs"), &r->proof[1], where + ".proofs.-", 0);
+}
+
+void parse_tree_line(const std::string& line, const std::string& where, TreeLine* t) {
+  const json j = parse_json(line, where.c_str());
+  if ((t->split = j.contains("split"))) {
+    t->finger = index(j["split"], where + ".split");
+    t->at = rat(member(j, "at", where), where + ".at");
+  } else {
+    t->d = direction(member(j, "direction", where), where + ".direction");
+  }
 }
 
 long parse_end(const std::string& line) {

@@ -102,9 +102,7 @@ inline long size_exponent(const Rational& rho2) {
   return E >= 0 ? E / 2 : -((1 - E) / 2);  // floor(E / 2)
 }
 
-// Every canonical assignment: non-decreasing edges, none more than twice.
-std::vector<std::array<std::size_t, 4>> canonical_assignments(std::size_t n);
-// The same, one at a time (memory O(1), not O(n^4): what the checker uses).
+// Every canonical assignment (non-decreasing edges, none more than twice), one at a time.
 void for_each_canonical(std::size_t n, const std::function<void(const std::array<std::size_t, 4>&)>& f);
 
 }  // namespace grasp::certify

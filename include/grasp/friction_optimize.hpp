@@ -21,6 +21,17 @@ struct FrictionOptimizeOptions {
   unsigned threads = 1;
   bool progress = false;
   unsigned long precision = kDefaultPrecision;
+  // Write the optimality certificate there (format grasp-friction-certificate-1,
+  // docs/CERTIFICATE.md "Frictional certificates"); "" = none.
+  std::string certificate_path;
+};
+// The certificate written (FrictionOptimizeOptions::certificate_path): it claims that the
+// optimum of eps_mu over every K-finger grasp lies in [lo, k) (exact rationals; `grasp
+// certify` checks it independently).
+struct FrictionCertificate {
+  bool written = false;
+  Rational lo, k;
+  std::size_t nodes = 0, leaves = 0, bytes = 0, attempts = 0;
 };
 struct FrictionOptimizeResult {
   bool found = false;
@@ -33,6 +44,7 @@ struct FrictionOptimizeResult {
   double upper_bound = 0;
   std::size_t nodes = 0, rounds = 0, singles = 0, leaf_boxes = 0;
   double seconds = 0;
+  FrictionCertificate certificate;
   std::vector<std::string> notes;
 };
 // Throws InputError(BadOption) for fingers outside 2..4 or mu < 0.

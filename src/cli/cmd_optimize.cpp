@@ -64,6 +64,8 @@ int run_mustar(const po::variables_map& vm, int K);
 int run_friction(const po::variables_map& vm) {
   FrictionOptimizeOptions fo;
   const std::string objective0 = vm["objective"].as<std::string>();
+  if (objective0 == "mustar" && vm.count("certificate"))
+    throw InputError(ErrorCode::BadOption, "--certificate is not available with --objective mustar (only for --objective eps)");
   if (objective0 == "mustar" && !vm.count("friction")) return run_mustar(vm, vm["fingers"].as<int>());
   if (!vm.count("friction")) throw InputError(ErrorCode::BadOption, "--fingers needs --friction (or --objective mustar)");
   fo.mu = parse_rational(vm["friction"].as<std::string>(), "friction coefficient --friction");
@@ -77,8 +79,7 @@ int run_friction(const po::variables_map& vm) {
   if (objective == "mustar" && fo.fingers == 4)
     throw InputError(ErrorCode::BadOption, "--objective mustar needs --fingers 2 or 3");
   if (objective == "mustar") return run_mustar(vm, fo.fingers);
-  if (vm.count("certificate"))
-    throw InputError(ErrorCode::BadOption, "--certificate is not available with --friction yet (issue 12)");
+  if (vm.count("certificate")) fo.certificate_path = vm["certificate"].as<std::string>();
   fo.precision = vm["precision"].as<unsigned long>();
   if (fo.precision < 32 || fo.precision > 65536) throw InputError(ErrorCode::BadOption, "--precision must lie in 32..65536");
   fo.threads = threads_option(vm);
@@ -114,7 +115,14 @@ int run_friction(const po::variables_map& vm) {
              {"optimum_mu_star_exact", r.found && !m.infinite && m.is_rational ? exact_json(m.value) : json(nullptr)},
              {"optimum_mu_star_polynomial", poly},
              {"optimum_mu_star_attained", r.found && m.attained},
-             {"certified", false},
+             {"certified", r.certificate.written},
+             {"certificate", !r.certificate.written ? json(nullptr)
+                                                    : json{{"path", fo.certificate_path},
+                                                           {"lo", exact_json(r.certificate.lo)},
+                                                           {"k", exact_json(r.certificate.k)},
+                                                           {"nodes", r.certificate.nodes},
+                                                           {"direction_leaves", r.certificate.leaves},
+                                                           {"bytes", r.certificate.bytes}}},
              {"nodes", r.nodes},
              {"rounds", r.rounds},
              {"assignments_reaching_hull_bound", r.singles},
@@ -126,6 +134,8 @@ int run_friction(const po::variables_map& vm) {
                           "optimum_mu_star_exact", "optimum_mu_star_polynomial", "optimum_mu_star_attained"}},
                {"enclosure", {"quality_enclosure"}},
                {"float", {"quality", "search_value", "search_upper_bound", "optimum_mu_star", "seconds"}}}}};
+    if (r.certificate.written)
+      for (const char* key : {"certificate.lo", "certificate.k"}) out["exactness"]["exact"].push_back(key);
     std::cout << out.dump(2) << "\n";
     return 0;
   }
@@ -145,7 +155,12 @@ int run_friction(const po::variables_map& vm) {
   std::cout << "  this grasp needs mu* = "
             << (m.infinite ? std::string("inf") : (m.is_rational ? to_string(m.value) : fmt_double(m.approx)))
             << (m.attained ? " (closure without friction)" : "") << "\n";
-  std::cout << "  search: float upper bound " << fmt_double(r.upper_bound) << " (not certified)\n";
+  if (r.certificate.written)
+    std::cout << "  certificate " << fo.certificate_path << ": the optimum lies in [" << fmt_double(to_double(r.certificate.lo))
+              << ", " << fmt_double(to_double(r.certificate.k)) << ") (exact rationals in the file; " << r.certificate.nodes
+              << " tree nodes, " << r.certificate.bytes << " bytes; check it with grasp certify)\n";
+  else
+    std::cout << "  search: float upper bound " << fmt_double(r.upper_bound) << " (not certified)\n";
   std::cout << "  nodes " << r.nodes << ", rounds " << r.rounds << ", leaf boxes " << r.leaf_boxes << ", "
             << fmt_double(r.seconds, 4) << " s\n";
   for (const auto& n : r.notes) std::cout << "  note: " << n << "\n";

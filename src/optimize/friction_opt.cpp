@@ -11,20 +11,27 @@
 // bound on sub-boxes and the float eps_mu at box centres as incumbents.
 //
 // Floats throughout the search; the reported grasp (rational fingers) is evaluated exactly
-// by the kernel (grasp/friction.hpp). Not certified: no certificate is written yet.
+// by the kernel (grasp/friction.hpp). With a certificate path, the search's frontier is
+// written as a split tree whose leaves carry refuting directions (format
+// grasp-friction-certificate-1, docs/CERTIFICATE.md), checked independently by certify/.
 #include <algorithm>
 #include <atomic>
-#include <mutex>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <limits>
+#include <mutex>
 #include <queue>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "grasp/algebraic.hpp"
 #include "grasp/error.hpp"
 #include "grasp/friction.hpp"
 #include "grasp/friction_optimize.hpp"
+#include "grasp/output.hpp"
 #include "optimize/arc_search.hpp"
 
 namespace grasp {
@@ -136,6 +143,227 @@ struct Box {
   double ub = 0;
   bool operator<(const Box& o) const { return ub < o.ub; }
 };
+
+// ---- the certificate (docs/CERTIFICATE.md, "Frictional certificates") --------------
+// May decide (floats, certificate writing only): a leaf's direction is written only when
+// every wrench of the node lies below the claimed hi by this relative margin in floats
+// (the checker then tests exactly against k = hi + epsilon > hi); too strict a margin
+// only makes the tree deeper, too loose one a certificate the checker rejects.
+constexpr double kCertMargin = 1e-8;
+// Claimed upper bounds tried, relative to the search's float upper bound: the first
+// level at which the tree closes within the box budget is written.
+constexpr double kCertLevels[] = {1e-7, 1e-5, 1e-3};
+constexpr std::size_t kCertBoxes = 200000;  // box budget of one single assignment per level
+constexpr int kCertDigits = 12;             // decimals of a written direction
+
+// The best single direction for a point set: over the planes through three points with
+// every point on one side (both sides for a flat set), the least max_p u . p (floats).
+std::pair<double, W3> best_direction(const W3* p, int m) {
+  double scale = 0;
+  for (int q = 0; q < m; ++q) scale = std::max({scale, std::fabs(p[q][0]), std::fabs(p[q][1]), std::fabs(p[q][2])});
+  std::pair<double, W3> best{kInf, W3{}};
+  for (int a = 0; a < m; ++a)
+    for (int b = a + 1; b < m; ++b)
+      for (int c = b + 1; c < m; ++c) {
+        W3 N = optimizer::crossw({p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2]},
+                                 {p[c][0] - p[a][0], p[c][1] - p[a][1], p[c][2] - p[a][2]});
+        const double nn = std::sqrt(optimizer::dot(N, N));
+        if (!(nn > kFacetTol * scale * scale)) continue;
+        for (double& x : N) x /= nn;
+        const double h = optimizer::dot(N, p[a]);
+        int pos = 0, neg = 0;
+        for (int q = 0; q < m; ++q) {
+          const double t = optimizer::dot(N, p[q]) - h;
+          pos += t > kFacetTol * scale, neg += t < -kFacetTol * scale;
+        }
+        for (double sg : {1.0, -1.0}) {
+          if ((sg > 0 && pos) || (sg < 0 && neg)) continue;
+          const W3 u{sg * N[0], sg * N[1], sg * N[2]};
+          double mx = -kInf;
+          for (int q = 0; q < m; ++q) mx = std::max(mx, optimizer::dot(u, p[q]));
+          if (mx < best.first) best = {mx, u};
+        }
+      }
+  return best;
+}
+
+// The split tree in the checker's order (a node, then its low and high halves), written
+// to `out`; false when a single assignment exceeds the box budget at this level.
+struct CertWriter {
+  const std::vector<FEdge>& E;
+  const optimizer::ArcGeometry& G;
+  int K;
+  double thr;  // float level every wrench of a leaf must stay below
+  std::ostream& out;
+  optimizer::ArcMasks masks{G, thr};
+  std::vector<W3> dirs;                      // the table rounded as written
+  std::vector<std::string> dir_text;
+  std::vector<std::vector<double>> reach;    // per edge and direction: max d . w over the edge's points
+  std::size_t nodes = 0, leaves = 0;
+
+  CertWriter(const std::vector<FEdge>& e, const optimizer::ArcGeometry& g, int k, double t, std::ostream& o)
+      : E(e), G(g), K(k), thr(t), out(o) {
+    for (const W3& u : G.dirs) {
+      std::string text;
+      if (rounded(u, &dirs.emplace_back(), &text)) dir_text.push_back(text);
+      else dirs.pop_back();
+    }
+    reach.assign(G.points.size(), std::vector<double>(dirs.size(), -kInf));
+    for (std::size_t e = 0; e < G.points.size(); ++e)
+      for (std::size_t i = 0; i < dirs.size(); ++i)
+        for (const W3& w : G.points[e]) reach[e][i] = std::max(reach[e][i], optimizer::dot(dirs[i], w));
+  }
+  // u rounded to kCertDigits decimals, lengthened so that d . d >= 1 holds exactly.
+  static bool rounded(const W3& u, W3* d, std::string* text) {
+    std::array<Rational, 3> q;
+    *text = "{\"direction\":[";
+    for (int c = 0; c < 3; ++c) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.*f", kCertDigits, u[c] * (1 + 1e-10));
+      q[c] = parse_rational(buf);
+      (*d)[c] = to_double(q[c]);
+      *text += std::string(c ? ",\"" : "\"") + buf + "\"";
+    }
+    *text += "]}";
+    return q[0] * q[0] + q[1] * q[1] + q[2] * q[2] >= 1;
+  }
+  void split_line(int j, const Rational& at) {
+    out << "{\"split\":" << j << ",\"at\":\"" << at.get_str() << "\"}\n";
+    ++nodes;
+  }
+  // The canonical tuples of an arc node (as the checker narrows them); false: no line.
+  bool narrow(optimizer::ArcNode& a) const {
+    bool single = true;
+    for (int j = 1; j < K; ++j) a.lo[j] = std::max(a.lo[j], a.lo[j - 1]);
+    for (int j = K - 2; j >= 0; --j) a.hi[j] = std::min(a.hi[j], a.hi[j + 1]);
+    for (int j = 0; j < K; ++j) {
+      if (a.lo[j] > a.hi[j]) return false;
+      single = single && a.lo[j] == a.hi[j];
+    }
+    return !(single && a.lo[0] == a.lo[K - 1]);
+  }
+  bool arc(optimizer::ArcNode a) {
+    if (!narrow(a)) return true;
+    const int c = masks.classify(a);
+    if (c == optimizer::ArcMasks::kRefuted)
+      for (std::size_t i = 0; i < dirs.size(); ++i) {
+        double mx = -kInf;
+        for (int j = 0; j < K && mx < thr; ++j)
+          for (std::uint32_t e = a.lo[j]; e <= a.hi[j] && mx < thr; ++e) mx = std::max(mx, reach[e][i]);
+        if (mx < thr) {
+          out << dir_text[i] << "\n";
+          ++nodes, ++leaves;
+          return true;
+        }
+      }
+    if (c == optimizer::ArcMasks::kSingle || optimizer::is_single(a, K)) {
+      Box b;
+      for (int j = 0; j < K; ++j) b.lo[j] = 0, b.hi[j] = 1;
+      std::size_t budget = kCertBoxes;
+      std::array<std::size_t, 4> e{};
+      for (int j = 0; j < K; ++j) e[j] = a.lo[j];
+      return box(e, b, budget);
+    }
+    int j = c >= 0 ? c : 0;
+    while (a.lo[j] == a.hi[j]) ++j;
+    const std::uint32_t mid = a.lo[j] + (a.hi[j] - a.lo[j]) / 2;
+    split_line(j, Rational(mid));
+    optimizer::ArcNode low = a, high = a;
+    low.hi[j] = mid;
+    high.lo[j] = mid + 1;
+    return arc(low) && arc(high);
+  }
+  std::pair<double, W3> box_bound(const std::array<std::size_t, 4>& e, const Box& b) const {
+    W3 p[16];
+    int m = 0;
+    for (int j = 0; j < K; ++j) {
+      const FEdge& f = E[e[j]];
+      for (int k = 0; k < f.sides; ++k)
+        for (double s : {b.lo[j], b.hi[j]}) p[m++] = {f.fx[k], f.fy[k], f.t0[k] + s * f.t1[k]};
+    }
+    return best_direction(p, m);
+  }
+  bool box(const std::array<std::size_t, 4>& e, const Box& b, std::size_t& budget) {
+    const auto [v, u] = box_bound(e, b);
+    if (v < thr) {
+      W3 d;
+      std::string text;
+      if (rounded(u, &d, &text)) {
+        double mx = -kInf;
+        for (int j = 0; j < K; ++j)
+          for (int k = 0; k < E[e[j]].sides; ++k)
+            for (double s : {b.lo[j], b.hi[j]})
+              mx = std::max(mx, d[0] * E[e[j]].fx[k] + d[1] * E[e[j]].fy[k] + d[2] * (E[e[j]].t0[k] + s * E[e[j]].t1[k]));
+        if (mx < thr) {
+          out << text << "\n";
+          ++nodes, ++leaves;
+          return true;
+        }
+      }
+    }
+    if (budget-- == 0) return false;
+    // split the parameter whose halves have the lowest larger bound (as the search's leaf)
+    int w = -1;
+    double score = kInf;
+    for (int j = 0; j < K; ++j) {
+      if (b.hi[j] - b.lo[j] < kMinBoxWidth) continue;
+      Box lo = b, hi = b;
+      lo.hi[j] = hi.lo[j] = 0.5 * (b.lo[j] + b.hi[j]);
+      const double sc = std::max(box_bound(e, lo).first, box_bound(e, hi).first) - 1e-3 * (b.hi[j] - b.lo[j]) * v;
+      if (sc < score) score = sc, w = j;
+    }
+    if (w < 0) return false;
+    Box lo = b, hi = b;
+    lo.hi[w] = hi.lo[w] = 0.5 * (b.lo[w] + b.hi[w]);
+    split_line(w, Rational(lo.hi[w]));
+    return box(e, lo, budget) && box(e, hi, budget);
+  }
+};
+
+// Writes the certificate of the grasp `fingers` (exact quality q) at the first level of
+// kCertLevels that closes; the file appears whole or not at all.
+FrictionCertificate write_friction_certificate(const std::string& path, const Polygon& P, const Rational& mu,
+                                               const std::vector<Finger>& fingers, const FrictionQuality& q,
+                                               double upper, const std::vector<FEdge>& E,
+                                               const optimizer::ArcGeometry& G) {
+  FrictionCertificate c;
+  c.lo = Rational(q.eps.lower() * (1 - 1e-12));  // strictly below the exact value
+  const std::string tmp = path + ".tmp~";
+  for (double rel : kCertLevels) {
+    ++c.attempts;
+    const double hi_d = upper * (1 + rel);
+    const Rational hi(hi_d), eps(hi_d * 1e-12);
+    nlohmann::ordered_json fj = nlohmann::ordered_json::array();
+    for (const Finger& f : fingers) fj.push_back({{"edge", f.edge}, {"s", exact_json(f.s)}});
+    const nlohmann::ordered_json header{{"format", "grasp-friction-certificate-1"}, {"vertices", polygon_json(P)},
+                                        {"metric", "friction"}, {"friction", exact_json(mu)}, {"fingers", fj},
+                                        {"quality", {{"lo", exact_json(c.lo)}, {"hi", exact_json(hi)}}},
+                                        {"epsilon", exact_json(eps)}};
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw InputError(ErrorCode::FileNotFound, "cannot write '" + echo(path) + "'");
+    f << header.dump() << "\n";
+    CertWriter w(E, G, int(fingers.size()), hi_d * (1 - kCertMargin), f);
+    optimizer::ArcNode root;
+    for (std::size_t j = 0; j < fingers.size(); ++j) root.lo[j] = 0, root.hi[j] = std::uint32_t(P.size() - 1);
+    const bool ok = w.arc(root);
+    if (ok) f << "{\"end\":" << w.nodes << "}\n";
+    f.flush();
+    c.bytes = std::size_t(f.tellp());
+    f.close();
+    if (!ok) continue;
+    if (!f || std::rename(tmp.c_str(), path.c_str()) != 0) {
+      std::remove(tmp.c_str());
+      throw InputError(ErrorCode::FileNotFound, "cannot write '" + echo(path) + "'");
+    }
+    c.written = true;
+    c.k = hi + eps;
+    c.nodes = w.nodes;
+    c.leaves = w.leaves;
+    return c;
+  }
+  std::remove(tmp.c_str());
+  return c;
+}
 
 }  // namespace
 
@@ -312,6 +540,12 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
   r.quality = evaluate_friction(P, fingers, o.mu, o.precision, true);
   r.found = r.quality.force_closure;
   if (capped.load()) r.notes.push_back(std::to_string(capped.load()) + " leaf searches reached the box limit");
+  if (r.found && !o.certificate_path.empty()) {
+    r.certificate = write_friction_certificate(o.certificate_path, P, o.mu, fingers, r.quality, r.upper_bound, E, G);
+    if (!r.certificate.written)
+      throw std::runtime_error("no certificate could be written: the split tree did not close at " +
+                               std::to_string(r.upper_bound) + " * (1 + 1e-3) within the box budget");
+  }
   {
     std::ostringstream os;
     os << "float search: optimum in [" << S.best << ", " << r.upper_bound << "] (relative tolerance " << kLeafRelTol
