@@ -24,6 +24,7 @@
 #include "grasp/error.hpp"
 #include "grasp/experiment.hpp"
 #include "grasp/friction.hpp"
+#include "grasp/friction_optimize.hpp"
 #include "grasp/generate.hpp"
 #include "grasp/grasp.hpp"
 #include "grasp/mf.hpp"
@@ -180,6 +181,12 @@ struct Result {
   py::dict to_dict() const { return json_to_py(grasp::to_json(*P, r)); }
 };
 
+struct FrictionOptimum {
+  PolygonPtr P;
+  grasp::FrictionOptimizeOptions o;
+  grasp::FrictionOptimizeResult r;
+};
+
 struct Complex {
   PolygonPtr P;
   grasp::complex::CellComplex X;
@@ -239,6 +246,26 @@ Result optimize(const PolygonPtr& P, const std::string& metric, const std::strin
   std::atomic<bool> cancel{false};
   o.cancel = &cancel;
   Result res{P, interruptible([&] { return grasp::optimize(*P, o); }, &cancel)};
+  return res;
+}
+
+FrictionOptimum optimize_friction(const PolygonPtr& P, py::object mu_obj, int fingers, py::object certificate,
+                                  int threads, unsigned long precision) {
+  // The same checks and messages as `grasp optimize --friction` (src/cli/cmd_optimize.cpp).
+  grasp::FrictionOptimizeOptions o;
+  o.mu = to_rational(mu_obj, "friction coefficient");
+  if (grasp::sign(o.mu) < 0) throw InputError(ErrorCode::BadOption, "friction must be >= 0, got " + grasp::to_string(o.mu));
+  if (fingers < 2 || fingers > 4)
+    throw InputError(ErrorCode::BadOption, "fingers must lie in 2..4, got " + std::to_string(fingers));
+  o.fingers = fingers;
+  if (precision < 32 || precision > 65536) throw InputError(ErrorCode::BadOption, "precision must lie in 32..65536");
+  o.precision = precision;
+  o.threads = threads_arg(threads);
+  if (!certificate.is_none()) o.certificate_path = py::str(certificate);
+  std::atomic<bool> cancel{false};
+  o.cancel = &cancel;
+  FrictionOptimum res{P, o, interruptible([&] { return grasp::optimize_friction(*P, o); }, &cancel)};
+  res.o.cancel = nullptr;
   return res;
 }
 
@@ -614,6 +641,54 @@ An optimal grasp (Polygon.optimize). Attribute names are the keys of `grasp opti
   m.def("_optimize", &optimize, "Polygon.optimize's core (use that).", py::arg("polygon"), py::arg("metric"), py::arg("method"), py::arg("certificate"),
         py::arg("threads"), py::arg("gap"), py::arg("resolution"), py::arg("precision"), py::arg("exact"),
         py::arg("rel_accuracy"));
+
+  // ---- frictional optima (issue 12) ----
+  py::class_<FrictionOptimum>(m, "FrictionOptimum", R"doc(
+The eps_mu-optimal K-finger frictional grasp (Polygon.optimize with friction=MU).
+Attribute names are the keys of `grasp optimize --friction MU --json`; exact numbers are
+Fractions, enclosures (lo, hi) floats, floats float. The search is in floats; the grasp
+is evaluated exactly; with certificate=PATH the optimum's interval [certificate_lo,
+certificate_k) is proved in a file that grasp.certify checks.)doc")
+      .def_property_readonly("mu", [](const FrictionOptimum& x) { return fraction(x.o.mu); }, "The friction coefficient (exact).")
+      .def_property_readonly("fingers_count", [](const FrictionOptimum& x) { return x.o.fingers; }, "K.")
+      .def_property_readonly("found", [](const FrictionOptimum& x) { return x.r.found; },
+                             "False only when no force-closure grasp exists (mu = 0 with fewer than 4 fingers).")
+      .def_property_readonly("quality", [](const FrictionOptimum& x) { return x.r.found ? x.r.quality.eps_double() : 0.0; },
+                             "eps_mu of the reported grasp (float).")
+      .def_property_readonly("quality_enclosure", [](const FrictionOptimum& x) { return enclosure(x.r.quality.eps); },
+                             "Its enclosure (lo, hi).")
+      .def_property_readonly("eps_squared_exact",
+                             [](const FrictionOptimum& x) { return opt_fraction(x.r.found && x.r.quality.exact, x.r.quality.eps_sq); },
+                             "eps_mu^2 exactly on rational-normal polygons, else None.")
+      .def_property_readonly("fingers",
+                             [](const FrictionOptimum& x) {
+                               py::list l;
+                               for (const auto& f : x.r.fingers) l.append(py::make_tuple(f.edge, fraction(f.s)));
+                               return l;
+                             },
+                             "[(edge, s)] with s exact.")
+      .def_property_readonly("search_upper_bound", [](const FrictionOptimum& x) { return x.r.upper_bound; },
+                             "The search's float upper bound on the optimum (not certified).")
+      .def_property_readonly("certified", [](const FrictionOptimum& x) { return x.r.certificate.written; },
+                             "True when a certificate was written (certificate=PATH).")
+      .def_property_readonly("certificate_lo", [](const FrictionOptimum& x) { return opt_fraction(x.r.certificate.written, x.r.certificate.lo); },
+                             "The certified lower end of the optimum (exact), None without a certificate.")
+      .def_property_readonly("certificate_k", [](const FrictionOptimum& x) { return opt_fraction(x.r.certificate.written, x.r.certificate.k); },
+                             "The certified strict upper bound k of the optimum (exact), None without a certificate.")
+      .def_property_readonly("evaluation", [](const FrictionOptimum& x) { return FrictionEvaluation{x.P, x.r.quality}; },
+                             "The grasp evaluated by the kernel (a FrictionEvaluation, with mu*).")
+      .def_property_readonly("seconds", [](const FrictionOptimum& x) { return x.r.seconds; }, "Run time (float).")
+      .def_property_readonly("notes", [](const FrictionOptimum& x) { return x.r.notes; }, "Remarks of the optimizer (str).")
+      .def("to_dict", [](const FrictionOptimum& x) { return json_to_py(grasp::friction_optimum_json(*x.P, x.o, x.r)); },
+           "The same dictionary as `grasp optimize --friction MU --json`.")
+      .def("__repr__", [](const FrictionOptimum& x) {
+        return "<grasp.FrictionOptimum mu=" + grasp::to_string(x.o.mu) + " K=" + std::to_string(x.o.fingers) +
+               " eps=" + std::to_string(x.r.found ? x.r.quality.eps_double() : 0.0) +
+               (x.r.certificate.written ? " certified>" : ">");
+      });
+  m.def("_optimize_friction", &optimize_friction, "Polygon.optimize(friction=...)'s core (use that).",
+        py::arg("polygon"), py::arg("mu"), py::arg("fingers"), py::arg("certificate"), py::arg("threads"),
+        py::arg("precision"));
 
   // ---- certify ----
   m.def(

@@ -2,9 +2,12 @@
 // grasp_optimize (src/optimize/friction_opt.cpp).
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "grasp/friction.hpp"
 #include "grasp/polygon.hpp"
@@ -24,6 +27,7 @@ struct FrictionOptimizeOptions {
   // Write the optimality certificate there (format grasp-friction-certificate-1,
   // docs/CERTIFICATE.md "Frictional certificates"); "" = none.
   std::string certificate_path;
+  const std::atomic<bool>* cancel = nullptr;  // true: stop (throws grasp::Cancelled)
 };
 // The certificate written (FrictionOptimizeOptions::certificate_path): it claims that the
 // optimum of eps_mu over every K-finger grasp lies in [lo, k) (exact rationals; `grasp
@@ -49,5 +53,10 @@ struct FrictionOptimizeResult {
 };
 // Throws InputError(BadOption) for fingers outside 2..4 or mu < 0.
 FrictionOptimizeResult optimize_friction(const Polygon& poly, const FrictionOptimizeOptions& options);
+
+// The result as `grasp optimize --friction --json` prints it (src/optimize/friction_json.cpp):
+// exact numbers as "p/q", enclosures as {lo, hi}, floats; an `exactness` key says which is which.
+nlohmann::ordered_json friction_optimum_json(const Polygon& poly, const FrictionOptimizeOptions& options,
+                                             const FrictionOptimizeResult& result);
 
 }  // namespace grasp

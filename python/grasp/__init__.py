@@ -35,10 +35,10 @@ from fractions import Fraction
 from typing import Any, Dict, Optional, Sequence, Union
 
 from . import _grasp
-from ._grasp import (CertificateError, Evaluation, FrictionEvaluation, InputError,
+from ._grasp import (CertificateError, Evaluation, FrictionEvaluation, FrictionOptimum, InputError,
                      MfComplex, OptimizeResult, Polygon)
 
-__all__ = ["Polygon", "Evaluation", "FrictionEvaluation", "OptimizeResult", "MfComplex", "CertifyResult",
+__all__ = ["Polygon", "Evaluation", "FrictionEvaluation", "FrictionOptimum", "OptimizeResult", "MfComplex", "CertifyResult",
            "InputError", "CertificateError", "certify", "generate", "batch"]
 __version__ = "0.1.0"
 
@@ -74,7 +74,8 @@ def _eval(self: Polygon, fingers: Sequence[Any],
 def _optimize(self: Polygon, metric: str = "w", method: str = "global",
               certificate: Union[str, "_os.PathLike[str]", None] = None, threads: int = 0,
               gap: Optional[float] = None, resolution: int = 50, precision: int = 128,
-              exact: bool = False, rel_accuracy: float = 1e-12) -> OptimizeResult:
+              exact: bool = False, rel_accuracy: float = 1e-12, friction: Union[float, int, str, Fraction, None] = None,
+              fingers: int = 3) -> Union[OptimizeResult, FrictionOptimum]:
     """The optimal grasp under M_w (``metric="w"``) or M_f (``metric="f"``).
 
     method: ``"discrete" | "paper" | "global"`` for w, ``"discrete" | "global" |
@@ -86,9 +87,21 @@ def _optimize(self: Polygon, metric: str = "w", method: str = "global",
     on a rational-normal polygon, the optimum as an algebraic number (slow).
     Returns an :class:`OptimizeResult` (``to_dict()`` equals ``grasp optimize --json``).
     The GIL is released; Ctrl-C raises KeyboardInterrupt.
+
+    friction: a Coulomb coefficient mu >= 0 (as in :meth:`eval`): then the eps_mu-optimal
+    grasp of ``fingers`` = 2..4 point contacts with friction (``grasp optimize --friction
+    MU --fingers K``), a :class:`FrictionOptimum` (``to_dict()`` equals the CLI's
+    ``--json``); certificate, threads and precision apply, metric, method, gap,
+    resolution, exact and rel_accuracy must stay at their defaults.
     """
     if certificate is not None:
         certificate = _os.fspath(certificate)
+    if friction is not None:
+        if (metric, method, gap, resolution, exact, rel_accuracy) != ("w", "global", None, 50, False, 1e-12):
+            err = InputError("with friction only certificate, threads, precision and fingers apply")
+            err.code, err.indices = "bad-option", []
+            raise err
+        return _grasp._optimize_friction(self, friction, int(fingers), certificate, int(threads), int(precision))
     return _grasp._optimize(self, metric, method, certificate, int(threads), gap, int(resolution),
                             int(precision), bool(exact), float(rel_accuracy))
 

@@ -483,6 +483,7 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
   ao.threads = o.threads;
   ao.progress = o.progress;
   ao.label = "grasp optimize --friction";
+  ao.cancel = o.cancel;
   const optimizer::ArcSearchResult S = optimizer::arc_search(G, leaf, ao);
   r.nodes = S.nodes;
   r.rounds = S.rounds;

@@ -6,7 +6,7 @@ import grasp
 import grasp.batch
 
 CLASSES = [grasp.Polygon, grasp.Evaluation, grasp.OptimizeResult, grasp.MfComplex, grasp.CertifyResult,
-           grasp.FrictionEvaluation]
+           grasp.FrictionEvaluation, grasp.FrictionOptimum]
 
 
 def test_issue9_every_public_name_has_a_docstring():

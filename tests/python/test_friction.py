@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import grasp
-from conftest import SOURCE_DIR, cli, cli_json
+from conftest import SOURCE_DIR, cli, cli_json, drop_timings
 
 SQUARE = [(0, 0), (1, 0), (1, 1), (0, 1)]
 
@@ -197,3 +197,41 @@ def test_issue12_friction_bad_input_raises_the_cli_code():
     # Bad fingers and precision as in the frictionless eval.
     expect("bad-finger", ["0:1/2", "9:1/2"], friction="1/2")
     expect("bad-option", two, friction="1/2", precision=8)
+
+
+# ---- Polygon.optimize(friction=MU, fingers=K): the frictional optimum (issue 12) ----
+
+@pytest.mark.parametrize("name,mu,K", [("square.txt", "1/2", 2), ("l_shape.txt", "1/2", 3),
+                                        ("triangle_345.txt", "1", 2)])
+def test_issue12_friction_optimum_equals_the_cli(name, mu, K, tmp_path):
+    P = grasp.Polygon.read(shape(name))
+    cert = tmp_path / "f.cert"
+    r = P.optimize(friction=mu, fingers=K, certificate=cert, threads=1)
+    assert isinstance(r, grasp.FrictionOptimum)
+    assert r.found and r.certified and r.fingers_count == K and r.mu == Fraction(mu)
+    cli_cert = tmp_path / "cli.cert"
+    j = cli_json("optimize", shape(name), "--friction", mu, "--fingers", K, "--json", "--certificate", cli_cert,
+                 "--threads", 1)
+    d = r.to_dict()
+    d["certificate"].pop("path")
+    j["certificate"].pop("path")
+    assert drop_timings(d) == drop_timings(j)
+    # the certificate is the same file, and certifies; its interval holds the grasp
+    assert cert.read_bytes() == cli_cert.read_bytes()
+    v = grasp.certify(cert)
+    assert v.certified and v.lo == r.certificate_lo
+    assert r.certificate_lo <= Fraction(r.quality_enclosure[0]) and Fraction(r.quality_enclosure[1]) < r.certificate_k
+    assert r.evaluation.force_closure and r.evaluation.mu == Fraction(mu)
+    assert [(e, s) for e, s in r.fingers] == [(f["edge"], Fraction(f["s"])) for f in j["fingers"]]
+
+
+def test_issue12_friction_optimum_bad_input_raises_the_cli_code():
+    P = grasp.Polygon(SQUARE)
+    for kwargs, code in [({"friction": -1}, "bad-option"), ({"friction": "x"}, "bad-number"),
+                         ({"friction": 1, "fingers": 5}, "bad-option"), ({"friction": 1, "fingers": 1}, "bad-option"),
+                         ({"friction": 1, "metric": "f"}, "bad-option"), ({"friction": 1, "gap": 1e-9}, "bad-option")]:
+        with pytest.raises(grasp.InputError) as e:
+            P.optimize(**kwargs)
+        assert e.value.code == code, kwargs
+    # without friction nothing changes: an OptimizeResult
+    assert isinstance(P.optimize(), grasp.OptimizeResult)
