@@ -28,6 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grasp/algebraic.hpp"
+#include "grasp/certify.hpp"
 #include "grasp/error.hpp"
 #include "grasp/friction.hpp"
 #include "grasp/friction_optimize.hpp"
@@ -546,6 +547,14 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
     if (!r.certificate.written)
       throw std::runtime_error("no certificate could be written: the split tree did not close at " +
                                std::to_string(r.upper_bound) + " * (1 + 1e-3) within the box budget");
+    // "certified" means the independent checker accepted the file (about a tenth of the
+    // writing time); a rejection is a bug of the writer, and the file is not left behind.
+    const certify::Result v = certify::certify_file(o.certificate_path, std::max(1u, o.threads));
+    if (!v.certified) {
+      std::remove(o.certificate_path.c_str());
+      throw std::runtime_error("the frictional certificate was rejected by the checker (a bug: please report it): " +
+                               v.summary());
+    }
   }
   {
     std::ostringstream os;
