@@ -5,6 +5,26 @@
 
 namespace grasp::complex {
 
+namespace {
+// Float tolerances of the GLFP search (issue 10). Nothing here is a final verdict: every
+// result is re-evaluated exactly (finish_result, parametric.hpp) or certified.
+// May decide (floats, search only): that a facet's denominator G_i(s), or a row's -q(s),
+// is too small against the row's coefficients to scale the row by (the coefficient
+// size scales it instead); a wrong decision only changes the LP's conditioning.
+constexpr double kScaleFloorRelative = 1e-9;
+// May decide (floats, search only): the float LP at a level is feasible (z above it: a
+// grasp strictly above the level) or refuted (z at most it); the stop level of the LP;
+// a row that holds at s by at most this much joins the row-generation subset. A wrong
+// decision skips or keeps an assignment in the float search; the exact optimum (§3.1)
+// and the certificate re-decide every claim.
+constexpr double kLevelMargin = 1e-12;
+// May decide (floats, search only): in param_value, that a ratio row's denominator is
+// negative (relative to the row's size) and that a plain row fails at s; a wrong
+// decision changes a float objective value, which is re-evaluated exactly.
+constexpr double kParamDenominatorNegative = 1e-14;
+constexpr double kParamRowFails = 1e-12;
+}  // namespace
+
 void level_rows(const AssignData<double>& D, int sigma, double k, const std::array<double, 4>& scale,
                 std::vector<Aff<double>>& rows) {
   const std::size_t nv = D.Kw[0].size();
@@ -27,7 +47,7 @@ std::array<double, 4> facet_scales(const AssignData<double>& D, int sigma, const
   for (int i = 0; i < 4; ++i) {
     double mx = 0;
     for (int c = 0; c < 5; ++c) mx = std::max(mx, std::fabs(D.det[i].c[c]));
-    sc[i] = G[i] > 1e-9 * mx ? G[i] : (mx > 0 ? mx : 1.0);
+    sc[i] = G[i] > kScaleFloorRelative * mx ? G[i] : (mx > 0 ? mx : 1.0);
   }
   return sc;
 }
@@ -93,7 +113,7 @@ LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const
             arg = i * nv + v;
           }
         }
-        if (!in[arg] && mn <= 1e-12) {
+        if (!in[arg] && mn <= kLevelMargin) {
           in[arg] = 1;
           sub.push_back(rows[arg]);
           added = true;
@@ -112,8 +132,8 @@ LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const
     }
     S4 corner_hint = hint;
     for (int round = 0; round < 40; ++round) {
-      LpResult<double> lp = SmallLp<double>::solve(sub, kLo, kHi, corner_near(corner_hint), nullptr, true, 1e-12);
-      if (lp.status == LpStatus::Optimal && lp.z <= 1e-12) {
+      LpResult<double> lp = SmallLp<double>::solve(sub, kLo, kHi, corner_near(corner_hint), nullptr, true, kLevelMargin);
+      if (lp.status == LpStatus::Optimal && lp.z <= kLevelMargin) {
         t.lp = lp;
         t.z = lp.z;
         t.s = lp.s;
@@ -126,7 +146,7 @@ LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const
         // every row holds at s with a margin: feasible
         double mn = std::numeric_limits<double>::infinity();
         for (const auto& r : rows) mn = std::min(mn, r(s));
-        if (mn > 1e-12) {
+        if (mn > kLevelMargin) {
           t.lp = lp;
           t.z = mn;
           t.s = s;
@@ -138,10 +158,10 @@ LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const
       corner_hint = s;
     }
   }
-  t.lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(hint), nullptr, true, 1e-12);
+  t.lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(hint), nullptr, true, kLevelMargin);
   t.z = t.lp.z;
   t.s = clamp01(t.lp.s);
-  t.feasible = (t.lp.status == LpStatus::StoppedAbove || t.lp.status == LpStatus::Optimal) && t.lp.z > 1e-12;
+  t.feasible = (t.lp.status == LpStatus::StoppedAbove || t.lp.status == LpStatus::Optimal) && t.lp.z > kLevelMargin;
   return t;
 }
 
@@ -171,9 +191,9 @@ double param_value(const std::vector<FRow>& rows, const S4& s) {
     const double p = r.p(s), q = r.q(s);
     double scale = 0;
     for (int c = 0; c < 5; ++c) scale = std::max(scale, std::fabs(r.p.c[c]));
-    if (q < -1e-14 * scale) {
+    if (q < -kParamDenominatorNegative * scale) {
       m = std::min(m, p / -q);
-    } else if (p < -1e-12 * scale) {
+    } else if (p < -kParamRowFails * scale) {
       return 0;
     }
   }
@@ -187,7 +207,7 @@ void param_rows(const std::vector<FRow>& rows, double k, const S4& s, std::vecto
     const double q = -rows[r].q(s);
     double sc = 0;
     for (int c = 0; c < 5; ++c) sc = std::max(sc, std::fabs(rows[r].p.c[c] + k * rows[r].q.c[c]));
-    if (q > 1e-9 * sc) sc = q;
+    if (q > kScaleFloorRelative * sc) sc = q;
     if (!(sc > 0)) sc = 1;
     for (int c = 0; c < 5; ++c) out[r].c[c] = (rows[r].p.c[c] + k * rows[r].q.c[c]) / sc;
   }
@@ -201,9 +221,9 @@ GlfpResult solve_param_glfp(const std::vector<FRow>& rows, const S4& s0, double 
   std::vector<Aff<double>> lr;
   if (r.value < above) {
     param_rows(rows, above, s0, lr);
-    LpResult<double> lp = SmallLp<double>::solve(lr, kLo, kHi, corner_near(s0), nullptr, true, 1e-12);
+    LpResult<double> lp = SmallLp<double>::solve(lr, kLo, kHi, corner_near(s0), nullptr, true, kLevelMargin);
     ++r.lps;
-    if (lp.status != LpStatus::StoppedAbove && !(lp.status == LpStatus::Optimal && lp.z > 1e-12)) return r;
+    if (lp.status != LpStatus::StoppedAbove && !(lp.status == LpStatus::Optimal && lp.z > kLevelMargin)) return r;
     const S4 s = clamp01(lp.s);
     const double val = param_value(rows, s);
     if (val > r.value) {

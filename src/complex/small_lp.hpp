@@ -26,12 +26,23 @@
 
 namespace grasp::complex {
 
+// Float tolerances of the simplex (issue 10); T = Rational uses none. All floats, search
+// only: a float LP is never a verdict (exact re-solves, the exact optimum and the
+// certificates re-decide).
+// May decide (tol()): that a multiplier is negative (not optimal yet), that a constraint
+// blocks the edge direction (ratio test), and that a warm-start basis is feasible.
+constexpr double kLpPivotTol = 1e-11;
+// May decide: that the basis matrix is singular (largest pivot below it).
+constexpr double kLpSingularPivot = 1e-300;
+// May decide: that two ratio-test steps tie (relative), then the larger pivot wins.
+constexpr double kLpRatioTie = 1e-15;
+
 template <class T>
 struct LpNum;
 template <>
 struct LpNum<double> {
   static constexpr bool exact = false;
-  static double tol() { return 1e-11; }
+  static double tol() { return kLpPivotTol; }
   static double abs(double v) { return std::fabs(v); }
 };
 template <>
@@ -148,7 +159,7 @@ class SmallLp {
             best = LpNum<T>::abs(M[r][col]);
             piv = r;
           }
-        if (best < 1e-300) piv = -1;
+        if (best < kLpSingularPivot) piv = -1;
       }
       if (piv < 0) return false;
       std::swap(M[piv], M[col]);
@@ -271,7 +282,7 @@ class SmallLp {
         else if constexpr (LpNum<T>::exact)
           better = t < tbest || (t == tbest && bland && q < enter);
         else
-          better = t < tbest - 1e-15 * (T(1) + tbest) || (t <= tbest + 1e-15 * (T(1) + tbest) && ad > adbest);
+          better = t < tbest - kLpRatioTie * (T(1) + tbest) || (t <= tbest + kLpRatioTie * (T(1) + tbest) && ad > adbest);
         if (better) {
           enter = q;
           tbest = t;
