@@ -58,6 +58,32 @@ Aff<double> to_d(const Aff<Rational>& f) {
 
 }  // namespace
 
+namespace {
+// May decide (floats, search only): when the float LP's value is low enough to try the
+// exact Farkas shortcut below instead of the exact LP. A wrong decision costs one exact
+// LP, never a wrong cell: emptiness is only ever concluded from exact arithmetic.
+constexpr double kTryFarkasBelow = 1e-7;
+
+// Exact refutation from a float LP: its multipliers y_r >= 0 read as exact rationals;
+// if sum_r y_r f_r(s) <= 0 on the whole box (exact maximum over the box), every s has
+// some f_r(s) <= 0, so the polyhedron has no interior point. Decides (exactly): "no
+// interior"; false only means "not shown this way".
+bool farkas_no_interior(const std::vector<Aff<Rational>>& rows, const LpResult<double>& lp) {
+  Aff<Rational> g;
+  Rational wsum(0);
+  for (int c = 0; c < 5; ++c) {
+    const int q = lp.basis[c];
+    if (q < 0 || q >= static_cast<int>(rows.size()) || !(lp.y[c] > 0) || !std::isfinite(lp.y[c])) continue;
+    const Rational y(lp.y[c]);
+    g += rows[q] * y;
+    wsum += y;
+  }
+  if (!(wsum > 0)) return false;
+  const Q4 lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
+  return g.max_over_box(lo, hi) <= 0;
+}
+}  // namespace
+
 bool interior_point(const std::vector<Aff<Rational>>& H, Q4& point, Rational& depth, std::size_t* lps) {
   std::vector<Aff<Rational>> rows;
   rows.reserve(H.size() + 8);
@@ -69,7 +95,8 @@ bool interior_point(const std::vector<Aff<Rational>>& H, Q4& point, Rational& de
   const std::array<double, 4> lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
   auto lp = SmallLp<double>::solve(rd, lo, hi, {0, 0, 0, 0});
   if (lps) ++*lps;
-  if (lp.status == LpStatus::Optimal && lp.z < -1e-7) return false;  // clearly empty
+  // clearly empty in floats, and shown empty exactly by the LP's own multipliers
+  if (lp.status == LpStatus::Optimal && lp.z < -kTryFarkasBelow && farkas_no_interior(rows, lp)) return false;
   const Q4 qlo{0, 0, 0, 0}, qhi{1, 1, 1, 1};
   auto ex = SmallLp<Rational>::solve(rows, qlo, qhi, {0, 0, 0, 0}, &lp.basis, false, Rational(0), 5000);
   if (lps) ++*lps;
