@@ -147,9 +147,14 @@ inline bool want_hint(const LeafCounts& c, double level) { return c.primal < 0.9
 // (optimised), refuting the others. Must be deterministic and thread-safe.
 using LeafFn = std::function<void(const Assignment&, double, std::vector<Finding>&, LeafCounts&)>;
 
+// May decide (floats, search only): which findings count as near the best (relative)
+// and are all kept for the caller's exact comparison; the default of
+// ArcSearchOptions::tie (each method sets its own: kMfNearTie, kMwTargetRelative).
+constexpr double kDefaultArcTie = 1e-9;
+
 struct ArcSearchOptions {
   unsigned threads = 1;     // 0: every core
-  double tie = 1e-9;        // relative: findings this close to the best are all kept
+  double tie = kDefaultArcTie;  // relative: findings this close to the best are all kept
   bool progress = false;    // a refreshing stderr line after ~2 s (never in stdout)
   std::string label;        // for the progress line
   const std::atomic<bool>* cancel = nullptr;  // true: stop, arc_search throws grasp::Cancelled

@@ -61,6 +61,12 @@ std::pair<Rational, std::string> decimal(double x, int digits) {
 
 // A direction rounded to decimals; for M_w first lengthened by `grow` so that it stays
 // at least 1 long (the checker tests d . d >= 1 exactly).
+// How much an M_w direction is lengthened before rounding (table directions to 6
+// digits, hull directions to 9 or 16): enough that rounding keeps |d| >= 1. Decides
+// nothing: the checker tests every rounded direction exactly.
+constexpr double kGrowTableDirection = 1e-5;
+constexpr double kGrowHullDirection = 1e-8;
+
 std::pair<certify::Direction, json> rounded(const W3& d, int digits, double grow) {
   certify::Direction q;
   json j = json::array();
@@ -85,7 +91,7 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
   std::vector<certify::Direction> table;
   json dirs = json::array();
   for (const W3& d : direction_table(certificate_direction_count(P.size()))) {
-    auto [q, j] = rounded(d, 6, mw ? 1 + 1e-5 : 1);
+    auto [q, j] = rounded(d, 6, mw ? 1 + kGrowTableDirection : 1);
     table.push_back(q);
     dirs.push_back(j);
   }
@@ -109,7 +115,7 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
     const HullDirection h = hull_direction(G, e, kd);
     if (h.found)
       for (int digits : {9, 16}) {
-        auto [d, dj] = rounded(h.d, digits, mw ? 1 + 1e-8 : 1);
+        auto [d, dj] = rounded(h.d, digits, mw ? 1 + kGrowHullDirection : 1);
         if (!fr.refutes(e, d, h.vertex)) continue;
         json r{{"edges", e}, {"direction", dj}};
         if (!mw) r["vertex"] = h.vertex;

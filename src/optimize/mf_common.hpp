@@ -9,11 +9,21 @@
 
 namespace grasp::optimizer {
 
-// A float finger parameter as an exact rational: snapped to 0 or 1 within 1e-13,
+// May decide (floats, which grasp is reported): that a float finger parameter this close
+// to 0 or 1 is the vertex exactly. The grasp is then evaluated exactly, so a wrong snap
+// moves the reported fingers by at most this much, never gives a wrong exact value.
+constexpr double kSnapToVertex = 1e-13;
+// May decide (floats, search only): which float candidates count as near-tied with the
+// best (relative) and are solved and compared exactly in exact mode. A candidate left
+// out is one the float search puts 1e-9 below the best; the certificate is the rigorous
+// statement that none exceeds the optimum.
+constexpr double kMfNearTie = 1e-9;
+
+// A float finger parameter as an exact rational: snapped to 0 or 1 within kSnapToVertex,
 // else the double itself (exact binary fraction).
 inline Rational snap_s(double s) {
-  if (!(s > 1e-13)) return Rational(0);
-  if (!(s < 1 - 1e-13)) return Rational(1);
+  if (!(s > kSnapToVertex)) return Rational(0);
+  if (!(s < 1 - kSnapToVertex)) return Rational(1);
   return Rational(s);
 }
 

@@ -65,7 +65,7 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
   OptimizeResult r;
   const complex::MfPolygon M = complex::make_mf_polygon(P);
   const bool exact_mode = P.rational_normal();
-  const double rel = o.rel_accuracy, tie = exact_mode ? 1e-9 : 0.0;
+  const double rel = o.rel_accuracy, tie = exact_mode ? kMfNearTie : 0.0;
   std::atomic<std::size_t> complexes{0}, cells{0};
   const complex::S4 center{0.5, 0.5, 0.5, 0.5};
   complex::ComplexOptions co;
@@ -138,7 +138,7 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
     Assignment bestA;
     std::size_t failed = 0;
     for (const auto& c : cands) {
-      if (c.value < inc * (1 - 1e-9)) break;
+      if (c.value < inc * (1 - kMfNearTie)) break;
       // the cell's walls again (the search keeps only its labels)
       const complex::CellComplex X = complex::build_complex(M, c.A, c.sigma, co);
       const complex::Cell* cell = nullptr;

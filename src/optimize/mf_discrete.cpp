@@ -15,6 +15,10 @@ namespace grasp::optimizer {
 
 namespace {
 
+// May decide (floats, a note only): that the exact quality of the best discrete grasp
+// differs from its float score enough to say so in the result's notes.
+constexpr double kScoreNoteRelative = 1e-9;
+
 // The paper's quick check: do the (distinct) edge normals positively span the plane?
 bool normals_span(const complex::MfPolygon& M, const Assignment& A) {
   return complex::cheap_bound(M, A).force > 0;
@@ -88,7 +92,7 @@ OptimizeResult optimize_mf_discrete(const Polygon& P, const OptimizeOptions& o) 
     r.fingers = fingers_from(all.front(), std::array<double, 4>{0, 0, 0, 0});
   }
   finish_result(P, o, r);
-  if (best > 0 && r.value < best * (1 - 1e-9))
+  if (best > 0 && r.value < best * (1 - kScoreNoteRelative))
     r.notes.push_back("the exact quality of the best discrete grasp differs from its float score");
   r.notes.push_back("discrete: K = " + std::to_string(o.resolution) +
                     " boundary points plus the vertices; a lower bound on the optimum");

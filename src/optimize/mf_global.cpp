@@ -130,7 +130,7 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
   ao.cancel = o.cancel;
   ao.label = "grasp optimize --metric f";
   // In exact mode near-ties are kept (their exact values are compared below).
-  ao.tie = exact_mode ? 1e-9 : 0.0;
+  ao.tie = exact_mode ? kMfNearTie : 0.0;
   const ArcSearchResult S = arc_search(mf_geometry(FastPolygon(P)), leaf, ao);
   double inc = 0;
   MfCandidate best;
@@ -155,7 +155,7 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
     return out;
   }
   for (const auto& c : cands)
-    if (c.value >= inc * (1 - 1e-9)) out.candidates.push_back(c);
+    if (c.value >= inc * (1 - kMfNearTie)) out.candidates.push_back(c);
   std::sort(out.candidates.begin(), out.candidates.end(),
             [](const MfCandidate& x, const MfCandidate& y) { return x.value > y.value; });
   r.fingers = fingers_from(best.A, best.s);

@@ -32,7 +32,7 @@ struct MfExact {
 
 struct MfGlobalDetail {
   OptimizeResult result;
-  std::vector<MfCandidate> candidates;  // within 1e-9 (relative) of the best float value
+  std::vector<MfCandidate> candidates;  // within kMfNearTie (mf_common.hpp, relative) of the best float value
   bool exact = false;                   // the optimum is known exactly (result.has_algebraic)
   MfExact optimum;                      // when exact
 };

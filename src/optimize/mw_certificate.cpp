@@ -99,18 +99,25 @@ bool mw_better(const MwValue& b, const MwValue& a) {
 
 }  // namespace
 
+namespace {
+// May decide (floats, which candidates are tried): that a float finger parameter this
+// close to 0 or 1 also gets a candidate snapped to the vertex. Every candidate is
+// evaluated exactly and the best exact one wins, so this never gives a wrong value.
+constexpr double kSnapCandidate = 1e-9;
+}  // namespace
+
 Grasp rational_grasp(const Polygon& P, const Assignment& a, const Vec4& s, unsigned long prec) {
   // Candidates from coarse to fine; a later one replaces the current choice only
   // when its exact quality is strictly larger. So an exactly optimal simple rational
   // (say s = 1/4) wins over a long one within 2^-56 of the float optimum.
   bool near_bound = false;
-  for (double x : s) near_bound = near_bound || (x > 0 && x < 1e-9) || (x < 1 && x > 1 - 1e-9);
+  for (double x : s) near_bound = near_bound || (x > 0 && x < kSnapCandidate) || (x < 1 && x > 1 - kSnapCandidate);
   std::vector<Grasp> cand;
   for (int snap = near_bound ? 1 : 0; snap >= 0; --snap)
     for (int bits : {30, 56}) {
       Grasp g;
       for (int j = 0; j < 4; ++j) {
-        const double t = snap ? (s[j] < 1e-9 ? 0.0 : (s[j] > 1 - 1e-9 ? 1.0 : s[j])) : s[j];
+        const double t = snap ? (s[j] < kSnapCandidate ? 0.0 : (s[j] > 1 - kSnapCandidate ? 1.0 : s[j])) : s[j];
         g[j] = Finger{a.edges[j], rational_s(t, bits)};
       }
       bool dup = false;
@@ -352,6 +359,10 @@ namespace {
 // Relative rounding of a float quality near the optimum: a float value above the
 // level by less is not evidence of a better grasp.
 constexpr double kFloatNoise = 1e-12;  // may decide: whether a proof attempt reports a grasp above the level
+// The float solve's accuracy when a level is too close for float multipliers and the
+// box's KKT point is polished in high precision (floats, search only: the polished
+// multipliers are verified by the leaf check).
+constexpr double kPolishRelTol = 1e-14;
 
 struct Prover {
   const Problem& p;
@@ -402,7 +413,7 @@ struct Prover {
       // The level is too close to the box's optimum for float multipliers: polish
       // the box's KKT point in high precision and take its multipliers.
       SolveOptions so;
-      so.rel_tol = 1e-14;
+      so.rel_tol = kPolishRelTol;
       so.max_steps = 600;
       const SolveResult r = solve(p, fb, so);
       ++st.solves;
@@ -463,11 +474,22 @@ std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const
 
 namespace {
 
+// Keeps epsilon positive for a zero value; nudges the rounding up past float error in
+// the division (epsilon only has to be >= the target; decides nothing else).
+constexpr double kTinyValue = 1e-300;
+constexpr double kRoundUp = 1e-12;
+// The relative gap is raised x100 per failed level up to this (a documented limit;
+// the error message names it).
+constexpr double kMaxGap = 1e-6;
+// Below this relative gap, leaf checks run in more precision and polished multipliers
+// are used (a cost switch, never a claim: every leaf is verified).
+constexpr double kTightGap = 1e-11;
+
 // epsilon ~ relative * value, rounded up to three significant decimal digits.
 Rational choose_epsilon(double value, double relative) {
-  const double e = std::max(value, 1e-300) * relative;
+  const double e = std::max(value, kTinyValue) * relative;
   const int p = static_cast<int>(std::floor(std::log10(e))) - 2;
-  const double m = std::ceil(e / std::pow(10.0, p) * (1 + 1e-12));
+  const double m = std::ceil(e / std::pow(10.0, p) * (1 + kRoundUp));
   Integer ten_p;
   mpz_ui_pow_ui(ten_p.get_mpz_t(), 10, static_cast<unsigned long>(std::abs(p)));
   Rational q = p >= 0 ? Rational(Integer(static_cast<long>(m)) * ten_p) : Rational(Integer(static_cast<long>(m)), ten_p);
@@ -492,14 +514,14 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
   std::string failure;
   std::vector<double> levels{requested};
   if (requested < kDefaultGap) levels.push_back(kDefaultGap);
-  while (levels.back() * 100 <= 1.01e-6) levels.push_back(levels.back() * 100);
+  while (levels.back() * 100 <= 1.01 * kMaxGap) levels.push_back(levels.back() * 100);
   for (const double relative : levels) {
     // epsilon rounds up to three digits and hi - lo adds to the gap: aim a little lower
     r.cert_epsilon = choose_epsilon(r.value, relative * 0.98);
     const Rational K = hi + r.cert_epsilon;
     const double Kd = to_double(K);
     // tight levels need leaf checks beyond 128 bits and polished multipliers
-    const bool tight = relative < 1e-11;
+    const bool tight = relative < kTightGap;
     const unsigned long prec = tight ? std::max<unsigned long>(o.precision, 448) : o.precision;
     const double margin = std::min(0x1p-44, relative * 0x1p-24);
     std::atomic<std::size_t> leaves{0}, precise{0}, splits{0};

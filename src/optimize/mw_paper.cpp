@@ -44,6 +44,25 @@ namespace {
 
 using namespace mw;
 
+// Float tolerances of the paper's method (issue 10); kMwTieRelative and
+// kMwTargetRelative are shared (mw_problem.hpp). All floats, search only: the reported
+// grasp is evaluated exactly and certified; these decide which candidates the
+// hypothesis search keeps.
+// May decide: the sign of a facet's torque preference (|sigma N_z| below it: none).
+constexpr double kPreferenceZero = 1e-12;
+// May decide: Newton on the tie equations converged (residual below kNewtonResidual),
+// stalled (step below kNewtonStep) and then converged only if the residual is below
+// kNewtonStalledResidual.
+constexpr double kNewtonResidual = 1e-15;
+constexpr double kNewtonStep = 1e-16;
+constexpr double kNewtonStalledResidual = 1e-10;
+// May decide: a safeguarded 1-D root iteration has converged (step or bracket width).
+constexpr double kRootStep = 1e-17;
+constexpr double kRootBracket = 1e-16;
+// May decide: Brent's maximisation has converged (relative and absolute parts).
+constexpr double kBrentRelative = 1e-12;
+constexpr double kBrentAbsolute = 1e-14;
+
 // d f_i / d s_j
 inline void facet_grad(const Problem& p, int i, const Vec4& s, double& f, Vec4& g) {
   const double nx = p.Nx[i](s), ny = p.Ny[i](s), nz = p.Nz[i];
@@ -62,7 +81,7 @@ class PaperSearch {
   explicit PaperSearch(const Problem& p) : p_(p) {
     for (int i = 0; i < 4; ++i) {
       const double up = p.sigma * ((i % 2) ? -1.0 : 1.0) * p.Nz[i];
-      pref_[i] = up > 1e-12 ? 1 : (up < -1e-12 ? -1 : 0);
+      pref_[i] = up > kPreferenceZero ? 1 : (up < -kPreferenceZero ? -1 : 0);
     }
   }
 
@@ -70,7 +89,7 @@ class PaperSearch {
   Vec4 best_s{};
   int best_type = 0, best_mask = 0;
   std::size_t candidates = 0;
-  double tie_target = -1;  // > 0: keep the most tied candidate of quality >= tie_target (1 - 1e-12)
+  double tie_target = -1;  // > 0: keep the most tied candidate of quality >= tie_target (1 - kMwTargetRelative)
   int best_ties = 0;
 
   void run() {
@@ -112,12 +131,12 @@ class PaperSearch {
       if (in(mask, i)) fa = std::min(fa, f[i]);
     }
     for (int i = 0; i < 4; ++i)
-      if (!in(mask, i) && f[i] < fa * (1 - 1e-9)) return;
+      if (!in(mask, i) && f[i] < fa * (1 - kMwTieRelative)) return;
     const double q = std::min(std::min(f[0], f[1]), std::min(f[2], f[3]));
     if (tie_target > 0) {
-      if (q < tie_target * (1 - 1e-12)) return;
+      if (q < tie_target * (1 - kMwTargetRelative)) return;
       int ties = 0;
-      for (int i = 0; i < 4; ++i) ties += f[i] <= q * (1 + 1e-9);
+      for (int i = 0; i < 4; ++i) ties += f[i] <= q * (1 + kMwTieRelative);
       if (ties > best_ties || (ties == best_ties && q > best)) {
         best_ties = ties;
         best = q;
@@ -151,7 +170,7 @@ class PaperSearch {
         res = std::max(res, std::fabs(f[r] - f[r + 1]));
         for (int c = 0; c < m; ++c) M[r][c] = g[r][U[c]] - g[r + 1][U[c]];
       }
-      if (res < 1e-15) return true;
+      if (res < kNewtonResidual) return true;
       // Newton converges quadratically near a root; stagnation means no root
       // here (typically the clamped iterate sits on the box boundary).
       if (res > 0.5 * prev && ++slow >= 4) return false;
@@ -162,7 +181,7 @@ class PaperSearch {
         s[U[c]] = std::min(1.0, std::max(0.0, s[U[c]] + M[c][m]));
         step = std::max(step, std::fabs(M[c][m]));
       }
-      if (step < 1e-16) return res < 1e-10;
+      if (step < kNewtonStep) return res < kNewtonStalledResidual;
     }
     return false;
   }
@@ -201,7 +220,7 @@ class PaperSearch {
           }
           double xn = d != 0 ? x - fx / d : 0.5 * (lo + hi);
           if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
-          if (std::fabs(xn - x) < 1e-17 || hi - lo < 1e-16) {
+          if (std::fabs(xn - x) < kRootStep || hi - lo < kRootBracket) {
             x = xn;
             break;
           }
@@ -222,7 +241,7 @@ class PaperSearch {
     const double cg = 0.3819660112501051;
     double w = x, v = x, fw = fx, fv = fx, d = 0, e = 0;
     for (int it = 0; it < 60; ++it) {
-      const double m = 0.5 * (a + b), tol = 1e-12 * std::fabs(x) + 1e-14;
+      const double m = 0.5 * (a + b), tol = kBrentRelative * std::fabs(x) + kBrentAbsolute;
       if (std::fabs(x - m) <= 2 * tol - 0.5 * (b - a)) break;
       bool golden = true;
       if (std::fabs(e) > tol) {
@@ -508,7 +527,7 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
   ao.progress = o.progress;
   ao.cancel = o.cancel;
   ao.label = "grasp optimize --method paper";
-  ao.tie = 1e-12;
+  ao.tie = kMwTargetRelative;
   const ArcSearchResult S = arc_search(mw_geometry(F), leaf, ao);
   r.evaluations = S.leaf.solves;
   r.pruned = r.assignments - std::min(r.assignments, S.last_singles - S.last_hull_pruned);
@@ -534,7 +553,7 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
   int ties = 0;
   Vec4 tied_s = best_s;
   Assignment tied_a = best_a;
-  if (best_type != 0) ties = most_tied_candidate(F, near, best, 1e-12, ties, &tied_s, &tied_a);
+  if (best_type != 0) ties = most_tied_candidate(F, near, best, kMwTargetRelative, ties, &tied_s, &tied_a);
   if (best_type == 0) {
     r.found = false;
     r.notes.push_back("no hypothesis verified");

@@ -7,6 +7,26 @@ namespace grasp::optimizer::mw {
 
 namespace {
 
+// Float tolerances of mw_problem.cpp (issue 10); the shared ones are in mw_problem.hpp.
+// May decide (floats, search only): the relative steps above a level at which the dual
+// bound is tried (first, last); a level not refuted gives the bound kInf, never a
+// wrong one. kTinyLevel keeps the tried level positive when k = 0.
+constexpr double kRefuteStepFirst = 1e-15;
+constexpr double kRefuteStepLast = 1e-9;
+constexpr double kTinyLevel = 1e-300;
+// May decide (floats, search only): that a 4x4 vertex system of the dual LP is singular
+// (skipped) and that a multiplier is negative (the vertex infeasible); a wrong decision
+// weakens the float dual bound, which is only a search bound.
+constexpr double kVertexPivot = 1e-14;
+constexpr double kNegativeMultiplier = 1e-12;
+// May decide (floats, classification only): that a facet is vertical (|N_z| below it),
+// that a finger is at its box bound, and that no active facet changes along a
+// coordinate (gradient below it): maybe_degenerate's reasons to look for other optima
+// that tie more facets. A wrong decision only costs time or a type, never a value.
+constexpr double kVerticalFacet = 1e-12;
+constexpr double kAtBoxBound = 1e-9;
+constexpr double kFlatGradient = 1e-9;
+
 // The normals are unit vectors: conv is bounded by the chords between angularly
 // consecutive distinct normals, at distance cos(gap / 2) from the origin; the origin
 // is interior iff every gap is < pi.
@@ -142,8 +162,8 @@ double dual_upper_bound(const Aff& A, const Aff& B, const Box& box) {
     if (!(kn > k)) break;
     k = kn;
   }
-  for (double rel = 1e-15; rel < 1e-9; rel *= 4) {
-    const double u = k * (1 + rel) + 1e-300;
+  for (double rel = kRefuteStepFirst; rel < kRefuteStepLast; rel *= 4) {
+    const double u = k * (1 + rel) + kTinyLevel;
     if (dual_phi(A, B, box, u) < 0) return u;
   }
   return kInf;
@@ -202,7 +222,7 @@ double lp_dual(const Problem& p, const Box& box, const Vec4& s, double k, Dual* 
           int piv = col;
           for (int r = col + 1; r < 4; ++r)
             if (std::fabs(M[r][col]) > std::fabs(M[piv][col])) piv = r;
-          if (std::fabs(M[piv][col]) < 1e-14) {
+          if (std::fabs(M[piv][col]) < kVertexPivot) {
             ok = false;
             break;
           }
@@ -218,7 +238,7 @@ double lp_dual(const Problem& p, const Box& box, const Vec4& s, double k, Dual* 
         bool feasible = true;
         for (int q = 0; q < 4; ++q) {
           l[q] = M[q][4] / M[q][q];
-          if (l[q] < -1e-12) feasible = false;
+          if (l[q] < -kNegativeMultiplier) feasible = false;
           l[q] = std::max(l[q], 0.0);
         }
         if (!feasible) continue;
@@ -236,12 +256,12 @@ double lp_dual(const Problem& p, const Box& box, const Vec4& s, double k, Dual* 
 bool maybe_degenerate(const Problem& p, const Vec4& s, double best) {
   int active[4], na = 0;
   for (int i = 0; i < 4; ++i)
-    if (facet_value(p, i, s) <= best * (1 + 1e-9)) active[na++] = i;
+    if (facet_value(p, i, s) <= best * (1 + kMwTieRelative)) active[na++] = i;
   if (na <= 1) return true;
   for (int r = 0; r < na; ++r)
-    if (std::fabs(p.Nz[active[r]]) < 1e-12) return true;
+    if (std::fabs(p.Nz[active[r]]) < kVerticalFacet) return true;
   for (int j = 0; j < 4; ++j) {
-    if (s[j] < 1e-9 || s[j] > 1 - 1e-9) continue;
+    if (s[j] < kAtBoxBound || s[j] > 1 - kAtBoxBound) continue;
     bool flat = true;
     for (int r = 0; r < na && flat; ++r) {
       const int i = active[r];
@@ -249,7 +269,7 @@ bool maybe_degenerate(const Problem& p, const Vec4& s, double best) {
       const double nn = std::sqrt(nx * nx + ny * ny + nz * nz);
       const double dn = (nx * p.Nx[i].g[j] + ny * p.Ny[i].g[j]) / nn;
       const double g = (p.num[i].g[j] * nn - p.num[i](s) * dn) / (nn * nn);
-      flat = std::fabs(g) < 1e-9;
+      flat = std::fabs(g) < kFlatGradient;
     }
     if (flat) return true;
   }
@@ -266,7 +286,7 @@ int most_tied_candidate(const FastPolygon& F, const std::vector<NearOptimum>& ne
     if (maybe_degenerate(pc, c.s, best))
       t = most_tied_optimum(pc, best, &cs);
     else  // locally unique: its own ties are final
-      for (int i = 0; i < 4; ++i) t += facet_value(pc, i, c.s) <= best * (1 + 1e-9);
+      for (int i = 0; i < 4; ++i) t += facet_value(pc, i, c.s) <= best * (1 + kMwTieRelative);
     if (t > ties) {
       ties = t;
       *s = cs;

@@ -18,6 +18,20 @@
 namespace grasp::optimizer::mw {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Float tolerances of the M_w search shared by mw_problem.cpp and mw_paper.cpp (issue 10).
+// May decide (floats, classification only): that a facet's value is tied with the
+// quality (relative), for the paper's type and hypotheses; a wrong decision changes the
+// reported type, never a quality value or a certificate.
+constexpr double kMwTieRelative = 1e-9;
+// May decide (floats, classification only): which grasps count as optimal when the
+// most tied one is sought (quality >= target (1 - kMwTargetRelative)).
+constexpr double kMwTargetRelative = 1e-12;
+// May decide (floats, search only): that a pivot is zero (the system singular); a wrong
+// decision drops one Newton or vertex step of a float search.
+constexpr double kSingularPivot = 1e-300;
+// The default stopping accuracy of solve() (relative gap between the float primal and
+// dual bounds); floats, search only: the exact finish and the certificate re-decide.
+constexpr double kDefaultRelTol = 1e-13;
 // Facet i is opposite finger i; its fingers in increasing order.
 inline constexpr int kOthers[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
 
@@ -137,7 +151,7 @@ struct SolveOptions {
   double prune_level = -1;  // > 0: stop as soon as phi(prune_level) < -refute_margin
   double refute_margin = 0;  // absolute
   bool refute_only = false;  // never switch from refuting to optimising
-  double rel_tol = 1e-13;   // stop when upper - lower <= rel_tol * lower
+  double rel_tol = kDefaultRelTol;   // stop when upper - lower <= rel_tol * lower
   int max_steps = 400;
 };
 struct SolveResult {
@@ -153,8 +167,8 @@ SolveResult solve(const Problem& p, const Box& box, const SolveOptions& o);
 
 // The paper's type is the largest number of facets tied at the optimum over all
 // optimal grasps (a triangle's optimum, for one, is not unique). mw_paper.cpp: the
-// paper's hypotheses on one problem; among candidates of quality >= target (1 - 1e-12)
-// the one with the most facets within 1e-9 of its quality wins (then the larger
+// paper's hypotheses on one problem; among candidates of quality >= target (1 - kMwTargetRelative)
+// the one with the most facets within kMwTieRelative of its quality wins (then the larger
 // quality). Returns that number of facets and the grasp in *s, or 0.
 int most_tied_optimum(const Problem& p, double target, Vec4* s);
 
@@ -174,7 +188,7 @@ struct NearOptimum {
 };
 
 // The paper's type over the candidates within a relative `accuracy` of `best`: the
-// most facets tied (within 1e-9) at any of their optimal grasps, starting from `ties`
+// most facets tied (within kMwTieRelative) at any of their optimal grasps, starting from `ties`
 // (the incumbent's count). Sets *s and *a to the grasp that ties the most.
 int most_tied_candidate(const FastPolygon& F, const std::vector<NearOptimum>& near, double best, double accuracy,
                         int ties, Vec4* s, Assignment* a);
@@ -187,7 +201,7 @@ bool gauss_solve(int n, double (&A)[R][R + 1]) {
     int piv = c;
     for (int r = c + 1; r < n; ++r)
       if (std::fabs(A[r][c]) > std::fabs(A[piv][c])) piv = r;
-    if (!(std::fabs(A[piv][c]) > 1e-300)) return false;
+    if (!(std::fabs(A[piv][c]) > kSingularPivot)) return false;
     if (piv != c)
       for (int k = 0; k <= n; ++k) std::swap(A[c][k], A[piv][k]);
     for (int r = c + 1; r < n; ++r) {

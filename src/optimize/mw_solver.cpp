@@ -22,6 +22,35 @@
 namespace grasp::optimizer::mw {
 namespace {
 
+// Parameters and tolerances of the float interior-point solver (issue 10). All floats,
+// search only: solve() returns float primal and dual bounds; a dual bound used for a
+// claim is re-checked (dual_phi at the level, then the certificate), so a wrong decision
+// here costs time or a weaker bound, never a wrong claim.
+// May decide: the Armijo line search gives up (step length below it).
+constexpr double kMinLineStep = 1e-12;
+// May decide: the floor of a multiplier when the KKT polish starts from the dual.
+constexpr double kMultiplierFloor = 1e-3;
+// May decide: the KKT Newton iteration converged (residual) or stalled (step).
+constexpr double kKktResidual = 1e-15;
+constexpr double kKktStep = 1e-16;
+// May decide: a centring Newton step is small enough to stop the extra steps.
+constexpr double kCentredDecrement = 1e-14;
+// May decide: the barrier parameter at which the end game (kEndGameMu), the KKT polish
+// (kPolishMu), the switch from refuting to optimising (kUndecidedMu) and the stop
+// (kStopMu) happen.
+constexpr double kEndGameMu = 1e-6;
+constexpr double kPolishMu = 1e-4;
+constexpr double kUndecidedMu = 1e-5;
+constexpr double kStopMu = 1e-20;
+// May decide: the active-set guess of the polish: a facet with multiplier above
+// kActiveMultiplier or value within kActiveRelative of the quality; a coordinate within
+// max(kAtBoundFloor, 30 mu) (times the box width) of a bound is at it.
+constexpr double kActiveMultiplier = 1e-2;
+constexpr double kActiveRelative = 1e-6;
+constexpr double kAtBoundFloor = 1e-9;
+// Keeps the relative stopping test defined when the lower bound is 0 or negative.
+constexpr double kTinyLower = 1e-300;
+
 struct Point5 {
   Vec4 s;
   double z;
@@ -158,7 +187,7 @@ class Barrier {
       if (d[j] < 0) amax = std::min(amax, 0.99 * (box_.lo[j] - s[j]) / d[j]);
     }
     const double p0 = psi(x);
-    for (double al = amax; al > 1e-12; al *= 0.5) {
+    for (double al = amax; al > kMinLineStep; al *= 0.5) {
       Point5 y = x;
       for (int j = 0; j < 4; ++j) y.s[j] += al * d[j];
       y.z += al * d[4];
@@ -237,8 +266,8 @@ bool polish(const Problem& p, const Box& box, Vec4& s, Dual& dual, double& k, st
     Vec4 lam{};
     {
       double sum = 0;
-      for (int r = 0; r < nA; ++r) sum += std::max(dual.lambda[A[r]], 1e-3);
-      for (int r = 0; r < nA; ++r) lam[A[r]] = std::max(dual.lambda[A[r]], 1e-3) / sum;
+      for (int r = 0; r < nA; ++r) sum += std::max(dual.lambda[A[r]], kMultiplierFloor);
+      for (int r = 0; r < nA; ++r) lam[A[r]] = std::max(dual.lambda[A[r]], kMultiplierFloor) / sum;
     }
     const int n = nV + nA + 1;
     bool ok = false;
@@ -282,7 +311,7 @@ bool polish(const Problem& p, const Box& box, Vec4& s, Dual& dual, double& k, st
         M[n - 1][n] = -F;
         res = std::max(res, std::fabs(F));
       }
-      if (res < 1e-15) {
+      if (res < kKktResidual) {
         ok = true;
         break;
       }
@@ -295,7 +324,7 @@ bool polish(const Problem& p, const Box& box, Vec4& s, Dual& dual, double& k, st
       for (int r = 0; r < nA; ++r) lam[A[r]] += M[nV + r][n];
       k += M[nV + nA][n];
       if (!std::isfinite(k) || step > 10) return false;
-      if (step < 1e-16 && it > 0) {
+      if (step < kKktStep && it > 0) {
         ok = true;
         break;
       }
@@ -411,7 +440,7 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
     }
     return false;
   };
-  auto done = [&]() { return res.upper - res.lower <= o.rel_tol * std::max(res.lower, 1e-300); };
+  auto done = [&]() { return res.upper - res.lower <= o.rel_tol * std::max(res.lower, kTinyLower); };
 
   for (int step = 0; step < o.max_steps; ++step) {
     const double dec = bar.newton(false);
@@ -425,7 +454,7 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
       // them O(mu), which is what makes the dual bound tight.
       for (int extra = 0; extra < 4; ++extra) {
         const double d2 = bar.newton(true);
-        if (d2 < 1e-14) break;
+        if (d2 < kCentredDecrement) break;
       }
     }
     const double q = quality(p, bar.x.s);
@@ -451,7 +480,7 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
       return res;
     }
     if (!centred) continue;
-    if (bar.mu <= 1e-6 && res.lower > 0) {
+    if (bar.mu <= kEndGameMu && res.lower > 0) {
       // End game: the best multipliers for the normals at the best point (or, when
       // refuting, at the barrier point), at the level to be certified. This closes
       // problems whose KKT multipliers are not unique, where the polish fails.
@@ -478,16 +507,16 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
         }
       }
     }
-    if (!fixed && bar.mu <= 1e-4) {
+    if (!fixed && bar.mu <= kPolishMu) {
       // Active-set guess from the barrier point, then Newton on the KKT system.
       Dual d = bar.dual();
       std::array<bool, 4> act;
       std::array<int, 4> bnd;
       const double qs = quality(p, bar.x.s);
       for (int i = 0; i < 4; ++i)
-        act[i] = d.lambda[i] > 1e-2 || facet_value(p, i, bar.x.s) <= qs * (1 + 1e-6);
+        act[i] = d.lambda[i] > kActiveMultiplier || facet_value(p, i, bar.x.s) <= qs * (1 + kActiveRelative);
       for (int j = 0; j < 4; ++j) {
-        const double wdt = box.hi[j] - box.lo[j], tol = std::max(1e-9, 30 * bar.mu) * wdt;
+        const double wdt = box.hi[j] - box.lo[j], tol = std::max(kAtBoundFloor, 30 * bar.mu) * wdt;
         bnd[j] = bar.x.s[j] - box.lo[j] < tol ? -1 : (box.hi[j] - bar.x.s[j] < tol ? 1 : 0);
       }
       Vec4 s = bar.x.s;
@@ -513,11 +542,11 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
       restart_at_best();
     } else {
       bar.mu *= 0.1;
-      if (fixed && !o.refute_only && bar.mu < 1e-5) {  // undecided near the level: optimise instead
+      if (fixed && !o.refute_only && bar.mu < kUndecidedMu) {  // undecided near the level: optimise instead
         fixed = false;
         restart_at_best();
       }
-      if (bar.mu < 1e-20) break;
+      if (bar.mu < kStopMu) break;
     }
   }
   return res;
