@@ -44,6 +44,9 @@ int parse_pattern(const std::string& p) {
 
 namespace {
 
+// The smallest span of a drawn power diagram (picture only: decides nothing).
+constexpr double kMinDrawSpan = 1e-12;
+
 void complex_text(const complex::CellComplex& X, bool faces) {
   std::cout << "assignment " << X.A.edges[0] << "," << X.A.edges[1] << "," << X.A.edges[2] << "," << X.A.edges[3]
             << ", pattern " << (X.sigma > 0 ? "+" : "-") << (X.exact ? " (exact)" : " (surrogate-exact walls)") << "\n";
@@ -93,7 +96,7 @@ std::string complex_svg(const complex::CellComplex& X) {
       by1 = std::max(by1, p[1]);
     }
     if (img.empty()) bx0 = by0 = -1, bx1 = by1 = 1;
-    double span = std::max({bx1 - bx0, by1 - by0, 1e-12});
+    double span = std::max({bx1 - bx0, by1 - by0, kMinDrawSpan});
     const double cx = 0.5 * (bx0 + bx1), cy = 0.5 * (by0 + by1);
     span *= 1.3;
     View view{cx - span / 2, cy - span / 2, cx + span / 2, cy + span / 2, x0, y0, W, Hh};

@@ -17,6 +17,13 @@ int parse_pattern(const std::string& p);
 
 namespace {
 
+// Keeps the k axis of the picture non-empty (picture only: decides nothing).
+constexpr double kMinAxisK = 1e-9;
+// May decide (floats, a printed label only): that the assignment's float optimum is
+// interior (every finger farther than this from its edge's ends); the label is the
+// float search's, not an exact claim.
+constexpr double kInteriorMargin = 1e-12;
+
 json algebraic_json(const complex::Algebraic& a) {
   json c = json::array();
   for (const auto& k : a.integer_coeffs()) c.push_back(k.get_str());
@@ -57,7 +64,7 @@ std::string curve_svg(const complex::CellComplex& X, const complex::Curve& C, co
   }
   // k profile
   const double x0 = pad + 2 * (W + pad), y0 = pad + 20;
-  double kmax = std::max(C.k_max, opt.value) * 1.05 + 1e-9;
+  double kmax = std::max(C.k_max, opt.value) * 1.05 + kMinAxisK;
   View v{0, 0, kmax, 1, x0, y0, W, H};
   os << "<rect x='" << x0 << "' y='" << y0 << "' width='" << W << "' height='" << H
      << "' fill='none' stroke='#888'/>\n<text x='" << x0 << "' y='" << y0 + H + 16
@@ -101,7 +108,7 @@ int run(const std::vector<std::string>& args) {
   const AssignmentOptimum opt = optimize_assignment(P, Metric::F, A, sigma);
   const complex::Curve C = complex::trace_equal_ratio_set(M, X, samples, opt.found ? opt.value : 1.0);
   bool opt_interior = opt.found;
-  for (double v : opt.s) opt_interior = opt_interior && v > 1e-12 && v < 1 - 1e-12;
+  for (double v : opt.s) opt_interior = opt_interior && v > kInteriorMargin && v < 1 - kInteriorMargin;
   if (vm.count("svg")) write_file_atomic(vm["svg"].as<std::string>(), curve_svg(X, C, opt));
   if (vm.count("json")) {
     json arcs = json::array();

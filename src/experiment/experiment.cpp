@@ -29,7 +29,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kTie = 1e-9;  // relative tolerance for "equal quality"
+// May decide (floats, report text only): that two optima have equal quality (relative).
+constexpr double kTie = 1e-9;
+// May decide (floats, report text only): that two grasps are the same grasp (same edges,
+// finger parameters within it); it only labels rows of the study, decides no value.
+constexpr double kSameFingerParameter = 1e-6;
 
 void write_atomic(const fs::path& path, const std::string& content) { write_file_atomic(path.string(), content); }
 
@@ -53,7 +57,7 @@ bool same_grasp(const json& a, const json& b) {
     if (a["fingers"][j]["edge"] != b["fingers"][j]["edge"]) return false;
     const double sa = to_double(parse_rational(a["fingers"][j]["s"].get<std::string>()));
     const double sb = to_double(parse_rational(b["fingers"][j]["s"].get<std::string>()));
-    if (std::fabs(sa - sb) > 1e-6) return false;
+    if (std::fabs(sa - sb) > kSameFingerParameter) return false;
   }
   return true;
 }
