@@ -1,6 +1,7 @@
 #include "complex/mf_data.hpp"
 #include "grasp/mf.hpp"
 
+#include "complex/curve_steps.hpp"
 #include "complex/small_lp.hpp"
 
 #include <algorithm>
@@ -8,25 +9,22 @@
 #include <functional>
 #include <map>
 #include <numeric>
+#include <optional>
 
 namespace grasp::complex {
 
 namespace {
 
-// Float tolerances of the equal-ratio tracer (floats for searching: none of them decides
-// an exact claim; issue 10 names them, their proofs are not done):
-// May decide: the numerical rank of a constant-k arc's 4x5 system (below it a pivot is
-// zero; a wrong rank only skips or keeps a candidate arc, which mf-curve then reports).
-constexpr double kPivotRelative = 1e-9;
-// May decide: that a half-space's normal is orthogonal to a constant-k arc's line, and
-// then (kParallelSlack) whether the whole line lies outside it.
-constexpr double kParallelDirection = 1e-14;
-constexpr double kParallelSlack = 1e-9;
-// May decide: that a constant-k arc's parameter range inside its cell is empty.
-constexpr double kEmptyParameterRange = 1e-12;
-// May decide (topology): that two arcs are one (same samples) and that two arc ends are
-// one point of the curve (with an exactly equal k): the components of the equal-ratio set.
-constexpr double kSameCurvePoint = 1e-7;
+// No float decides anything here (issue 10): every topology decision (which arcs exist,
+// which arcs are one, which arc ends are one point) is an exact sign or comparison of
+// algebraic numbers; floats are only the picture (end points and samples of the arcs).
+// A k just above 0 at which the float picture of an arc that starts at k = 0 is
+// evaluated (s(k) = N(k)/D(k) in doubles; D(0) may vanish). Floats, picture only:
+// decides nothing.
+constexpr double kPictureNearZeroK = 1e-300;
+// Relative width of the rational approximation of an algebraic k at which the float
+// picture of a constant-k segment is evaluated. Picture only: decides nothing.
+constexpr unsigned kPictureBits = 60;
 
 Rational det4(std::array<std::array<Rational, 4>, 4> m) {
   Rational d(1);
@@ -84,13 +82,180 @@ int rank_of(std::vector<std::vector<Rational>> m, int cols) {
 }
 
 
+Rational det3(const std::array<std::array<Rational, 3>, 3>& m) {
+  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+}
+
+// The 3x3 minor of the augmented system (columns 0..3 of M(k), column 4 the right-hand
+// side -(a_i4 + k b_i4)) on rows R and columns cols, as a polynomial in k (degree <= 3,
+// exact by interpolation at k = 0..3).
+Poly minor3(const curve_detail::CellSystem& S, const std::array<int, 3>& R, const std::array<int, 3>& cols) {
+  std::vector<Rational> ks, v;
+  for (int t = 0; t <= 3; ++t) {
+    const Rational k(t);
+    std::array<std::array<Rational, 3>, 3> m;
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q) {
+        const int i = R[p], j = cols[q];
+        m[p][q] = j < 4 ? Rational(S.a[i].c[j] + k * S.b[i].c[j]) : Rational(-(S.a[i].c[4] + k * S.b[i].c[4]));
+      }
+    ks.push_back(k);
+    v.push_back(det3(m));
+  }
+  return interpolate(ks, v);
+}
+
+// A rational within a relative 2^-kPictureBits of r > 0 (for the float picture only).
+Rational near_rational(const Algebraic& r) {
+  if (r.is_rational) return r.value;
+  Algebraic a = r;
+  Rational eps(1);
+  mpq_div_2exp(eps.get_mpq_t(), eps.get_mpq_t(), kPictureBits);
+  while (!a.is_rational && !(a.lo > 0 && a.hi - a.lo <= eps * a.lo)) a.refine((a.hi - a.lo) / 2);
+  return a.is_rational ? a.value : (a.lo + a.hi) / 2;
+}
+
+double ratio_double(const Rational& n, const Rational& d) { return d == 0 ? 0.0 : to_double(n / d); }
+
+}  // namespace
+
+namespace curve_detail {
+
+bool same_point(const ExactPoint& p, const ExactPoint& q) {
+  if (compare(p.k, q.k) != 0) return false;
+  if (sign_at(p.den, p.k) == 0 || sign_at(q.den, q.k) == 0) return false;
+  for (int j = 0; j < 4; ++j)
+    if (sign_at(p.num[j] * q.den - q.num[j] * p.den, p.k) != 0) return false;
+  return true;
+}
+
+std::optional<ConstantKSegment> constant_k_segment(const CellSystem& S, const std::vector<HalfSpace>& H,
+                                                   const Algebraic& r) {
+  if (sign_at(Poly::x(), r) <= 0) return std::nullopt;  // k > 0 only
+  const Rational kq = near_rational(r);
+  // a 3x3 minor of M non-zero at r (exact); among them the largest in floats, for the
+  // conditioning of the picture only
+  struct Choice {
+    int row_out, free_col;
+    Poly m;
+    double size;
+  };
+  std::vector<Choice> choices;
+  for (int o = 0; o < 4; ++o)
+    for (int f = 0; f < 4; ++f) {
+      std::array<int, 3> R{}, C{};
+      for (int i = 0, p = 0; i < 4; ++i)
+        if (i != o) R[p++] = i;
+      for (int j = 0, q = 0; j < 4; ++j)
+        if (j != f) C[q++] = j;
+      Poly m = minor3(S, R, C);
+      if (m.zero()) continue;
+      const double size = std::fabs(to_double(m.eval(kq)));
+      choices.push_back({o, f, std::move(m), size});
+    }
+  std::stable_sort(choices.begin(), choices.end(), [](const Choice& x, const Choice& y) { return x.size > y.size; });
+  const Choice* pick = nullptr;
+  for (const auto& ch : choices)
+    if (sign_at(ch.m, r) != 0) {
+      pick = &ch;
+      break;
+    }
+  if (!pick) return std::nullopt;  // rank <= 2 at r: not a line (such pieces are not traced)
+  const int f = pick->free_col;
+  const Poly& m = pick->m;
+  std::array<int, 3> R{}, C{};
+  for (int i = 0, p = 0; i < 4; ++i)
+    if (i != pick->row_out) R[p++] = i;
+  for (int j = 0, q = 0; j < 4; ++j)
+    if (j != f) C[q++] = j;
+  // Cramer on rows R, columns C with s_f = t: s_c = (Nc_c - t Pc_c) / m
+  std::array<Poly, 4> Nc, Pc;
+  for (int q = 0; q < 3; ++q) {
+    std::array<int, 3> cr = C, cf = C;
+    cr[q] = 4;
+    cf[q] = f;
+    Nc[C[q]] = minor3(S, R, cr);
+    Pc[C[q]] = minor3(S, R, cf);
+  }
+  // h(s(t)) m = H0 + t Hn; with sm = sgn m(r): h >= 0 iff sm (H0(r) + t Hn(r)) >= 0
+  const int sm = sign_at(m, r);
+  struct Bound {
+    Poly H0, Hn;
+    HKind kind = HKind::Wall;
+    bool set = false;
+  };
+  // t_x < t_y for t = -H0 / Hn: t_x - t_y = (H0_y Hn_x - H0_x Hn_y) / (Hn_x Hn_y)
+  auto less = [&](const Bound& x, const Bound& y) {
+    return sign_at(y.H0 * x.Hn - x.H0 * y.Hn, r) * sign_at(x.Hn, r) * sign_at(y.Hn, r) < 0;
+  };
+  Bound lo, hi;
+  for (const auto& h : H) {
+    Poly H0 = m * h.f.c[4], Hn = m * h.f.c[f];
+    for (int c : C) {
+      H0 = H0 + Nc[c] * h.f.c[c];
+      Hn = Hn - Pc[c] * h.f.c[c];
+    }
+    const int sn = sm * sign_at(Hn, r);
+    if (sn == 0) {  // the line is parallel to the constraint's hyperplane
+      if (sm * sign_at(H0, r) < 0) return std::nullopt;  // and outside it
+      continue;
+    }
+    Bound b{std::move(H0), std::move(Hn), h.kind, true};
+    if (sn > 0) {  // t >= -H0/Hn: keep the largest lower bound (the first on a tie)
+      if (!lo.set || less(lo, b)) lo = std::move(b);
+    } else if (!hi.set || less(b, hi)) {
+      hi = std::move(b);
+    }
+  }
+  if (!lo.set || !hi.set || !less(lo, hi)) return std::nullopt;  // empty or a single point
+  ConstantKSegment seg;
+  auto end_point = [&](const Bound& b) {
+    ExactPoint p;
+    p.k = r;
+    p.den = m * b.Hn;
+    p.num[f] = b.H0 * m * Rational(-1);
+    for (int c : C) p.num[c] = Nc[c] * b.Hn + b.H0 * Pc[c];
+    return p;
+  };
+  seg.lo = end_point(lo);
+  seg.hi = end_point(hi);
+  seg.end_lo = hkind_name(lo.kind);
+  seg.end_hi = hkind_name(hi.kind);
+  // the float picture at the rational kq next to r
+  seg.k = r.to_double();
+  const Rational mq = m.eval(kq);
+  seg.nd[f] = 1;
+  for (int c : C) {
+    seg.sp[c] = ratio_double(Nc[c].eval(kq), mq);
+    seg.nd[c] = -ratio_double(Pc[c].eval(kq), mq);
+  }
+  seg.t_lo = -ratio_double(lo.H0.eval(kq), lo.Hn.eval(kq));
+  seg.t_hi = -ratio_double(hi.H0.eval(kq), hi.Hn.eval(kq));
+  for (int j = 0; j < 4; ++j) {
+    seg.s_lo[j] = ratio_double(seg.lo.num[j].eval(kq), seg.lo.den.eval(kq));
+    seg.s_hi[j] = ratio_double(seg.hi.num[j].eval(kq), seg.hi.den.eval(kq));
+  }
+  return seg;
+}
+
+}  // namespace curve_detail
+
+namespace {
+
 // ---- the steps of trace_equal_ratio_set -------------------------------------------
 // One cell at a time (labels q): the four equal-ratio equations
 //   sgn_i (det_i(s) + k Kw_{i,q_i}(s)) = (a_i + k b_i) . s + (a_i4 + k b_i4) = 0,  i = 0..3,
 // a 4x4 linear system M(k) s = rhs(k) with entries affine in k.
 
-struct CellSystem {
-  std::array<Aff<Rational>, 4> a, b;  // row i: a_i + k b_i (coefficients 0..3 of s, 4 the constant)
+using curve_detail::CellSystem;
+using curve_detail::ConstantKSegment;
+using curve_detail::ExactPoint;
+
+// An arc while tracing: the public CurveArc and its two ends exactly.
+struct Traced {
+  CurveArc arc;
+  ExactPoint lo, hi;
 };
 
 // Computes the cell's system from the exact assignment data. Decides nothing.
@@ -177,106 +342,41 @@ DegenerateCell describe_degenerate_cell(std::size_t ci, const Cell& c, const Cel
   return dg;
 }
 
-// The constant-k segment at a root r of gcd(D, N_0..N_3): M(r) is singular but the system
-// is consistent; where its solution set is a line, the part of it inside the cell.
-// Computed in floats (kPivotRelative, kParallelDirection, kParallelSlack,
-// kEmptyParameterRange decide the rank and whether the part is empty). Appends the arc.
+// Appends the constant-k segment at a root r of gcd(D, N_0..N_3) inside the cell, if
+// there is one (decided exactly by curve_detail::constant_k_segment), with float
+// samples for the picture.
 void add_constant_k_segment(std::size_t ci, const Cell& c, const CellSystem& S, const Algebraic& r, int samples,
-                            Curve& out) {
-  const auto& a = S.a;
-  const auto& b = S.b;
-  const double kd = r.to_double();
-  if (!(kd > 0)) return;
-  double m[4][5];
-  for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) m[i][j] = to_double(a[i].c[j]) + kd * to_double(b[i].c[j]);
-    m[i][4] = -(to_double(a[i].c[4]) + kd * to_double(b[i].c[4]));
-  }
-  // reduced row echelon form with partial pivoting
-  double scale = 0;
-  for (auto& row : m)
-    for (double v : row) scale = std::max(scale, std::fabs(v));
-  int piv[4], rank = 0;
-  for (int col = 0; col < 4 && rank < 4; ++col) {
-    int best = -1;
-    double bv = kPivotRelative * scale;
-    for (int i = rank; i < 4; ++i)
-      if (std::fabs(m[i][col]) > bv) {
-        bv = std::fabs(m[i][col]);
-        best = i;
-      }
-    if (best < 0) continue;
-    for (int k = 0; k < 5; ++k) std::swap(m[best][k], m[rank][k]);
-    const double d = m[rank][col];
-    for (int k = 0; k < 5; ++k) m[rank][k] /= d;
-    for (int i = 0; i < 4; ++i)
-      if (i != rank) {
-        const double f = m[i][col];
-        for (int k = 0; k < 5; ++k) m[i][k] -= f * m[rank][k];
-      }
-    piv[rank++] = col;
-  }
-  if (rank != 3) return;
-  int free_col = 0;
-  for (int col = 0; col < 4; ++col) {
-    bool is_piv = false;
-    for (int q = 0; q < 3; ++q) is_piv = is_piv || piv[q] == col;
-    if (!is_piv) free_col = col;
-  }
-  std::array<double, 4> sp{}, nd{};
-  nd[free_col] = 1;
-  for (int q = 0; q < 3; ++q) {
-    sp[piv[q]] = m[q][4];
-    nd[piv[q]] = -m[q][free_col];
-  }
-  double tlo = -1e300, thi = 1e300;
-  std::string wlo, whi;
-  for (const auto& h : c.H) {
-    double h0 = to_double(h.f.c[4]), hn = 0;
-    for (int j = 0; j < 4; ++j) {
-      h0 += to_double(h.f.c[j]) * sp[j];
-      hn += to_double(h.f.c[j]) * nd[j];
-    }
-    if (std::fabs(hn) < kParallelDirection) {
-      if (h0 < -kParallelSlack) tlo = 1e300;
-      continue;
-    }
-    const double t = -h0 / hn;
-    if (hn > 0 && t > tlo) {
-      tlo = t;
-      wlo = hkind_name(h.kind);
-    }
-    if (hn < 0 && t < thi) {
-      thi = t;
-      whi = hkind_name(h.kind);
-    }
-  }
-  if (!(tlo < thi - kEmptyParameterRange)) return;
-  CurveArc arc;
+                            std::vector<Traced>& out) {
+  const std::optional<ConstantKSegment> seg = curve_detail::constant_k_segment(S, c.H, r);
+  if (!seg) return;
+  Traced t;
+  CurveArc& arc = t.arc;
   arc.cell = ci;
   arc.label = c.label;
   arc.constant_k = true;
   arc.k_lo = arc.k_hi = r;
-  arc.lo = arc.hi = kd;
-  arc.end_lo = wlo;
-  arc.end_hi = whi;
-  for (int j = 0; j < 4; ++j) {
-    arc.s_lo[j] = sp[j] + tlo * nd[j];
-    arc.s_hi[j] = sp[j] + thi * nd[j];
-  }
+  arc.lo = arc.hi = seg->k;
+  arc.end_lo = seg->end_lo;
+  arc.end_hi = seg->end_hi;
+  arc.s_lo = seg->s_lo;
+  arc.s_hi = seg->s_hi;
   const int K = std::max(2, samples);
   for (int q = 0; q < K; ++q) {
-    const double t = tlo + (thi - tlo) * q / (K - 1);
-    arc.samples.push_back({kd, sp[0] + t * nd[0], sp[1] + t * nd[1], sp[2] + t * nd[2], sp[3] + t * nd[3]});
+    const double tq = seg->t_lo + (seg->t_hi - seg->t_lo) * q / (K - 1);
+    std::array<double, 5> smp{seg->k, 0, 0, 0, 0};
+    for (int j = 0; j < 4; ++j) smp[j + 1] = seg->sp[j] + tq * seg->nd[j];
+    arc.samples.push_back(smp);
   }
-  out.arcs.push_back(arc);
+  t.lo = seg->lo;
+  t.hi = seg->hi;
+  out.push_back(std::move(t));
 }
 
 // Cancels G = gcd(D, N_0..N_3) (removable singularities, e.g. at k = 0) from the Cramer
 // polynomials, after tracing the constant-k segments at its roots. Exact (polynomial
 // division); the segments are decided as add_constant_k_segment says.
 void cancel_common_factor(std::size_t ci, const Cell& c, const CellSystem& S, int samples, CramerPolys& C,
-                          Curve& out) {
+                          std::vector<Traced>& out) {
   Poly G = C.D;
   for (int j = 0; j < 4; ++j) G = Poly::gcd(G, C.N[j]);
   if (G.degree() < 1) return;
@@ -389,10 +489,12 @@ std::vector<char> open_interval_holds(const std::vector<Algebraic>& crit, const 
   return open_ok;
 }
 
-// Appends the arc s(k), k in [lo, hi] (a single point if `point`), with float end points
-// and samples for the picture (floats; decide nothing).
+// Appends the arc s(k), k in [lo, hi] (a single point if `point`), its ends exactly
+// (s_j = N_j / D at k_lo, k_hi) and float end points and samples for the picture (floats;
+// they decide nothing).
 void emit_rational_arc(std::size_t ci, const Cell& c, const CramerPolys& C, const Algebraic& lo, const Algebraic& hi,
-                       const std::string& why_lo, const std::string& why_hi, bool point, int samples, Curve& out) {
+                       const std::string& why_lo, const std::string& why_hi, bool point, int samples,
+                       std::vector<Traced>& out) {
   const Poly& D = C.D;
   const auto& N = C.N;
   CurveArc arc;
@@ -408,23 +510,24 @@ void emit_rational_arc(std::size_t ci, const Cell& c, const CramerPolys& C, cons
   arc.end_lo = why_lo;
   arc.end_hi = why_hi;
   for (int j = 0; j < 4; ++j) {
-    arc.s_lo[j] = arc.lo > 0 ? eval_ratio(N[j], D, arc.lo) : eval_ratio(N[j], D, 1e-300);
+    arc.s_lo[j] = arc.lo > 0 ? eval_ratio(N[j], D, arc.lo) : eval_ratio(N[j], D, kPictureNearZeroK);
     arc.s_hi[j] = eval_ratio(N[j], D, arc.hi);
   }
   const int K = point ? 1 : std::max(2, samples);
   for (int q = 0; q < K; ++q) {
     const double k = point ? arc.lo : arc.lo + (arc.hi - arc.lo) * q / (K - 1);
     std::array<double, 5> smp{k, 0, 0, 0, 0};
-    for (int j = 0; j < 4; ++j) smp[j + 1] = eval_ratio(N[j], D, k > 0 ? k : 1e-300);
+    for (int j = 0; j < 4; ++j) smp[j + 1] = eval_ratio(N[j], D, k > 0 ? k : kPictureNearZeroK);
     arc.samples.push_back(smp);
   }
-  out.arcs.push_back(arc);
+  Traced t{std::move(arc), ExactPoint{lo, N, D}, ExactPoint{hi, N, D}};
+  out.push_back(std::move(t));
 }
 
 // The maximal closed k-intervals (and isolated points) on which s(k) lies in the cell,
 // assembled from the open intervals and the critical values. Exact decisions (signs at
 // rational samples and at algebraic critical values); appends the arcs.
-void add_rational_arcs(std::size_t ci, const Cell& c, const CramerPolys& C, int samples, Curve& out) {
+void add_rational_arcs(std::size_t ci, const Cell& c, const CramerPolys& C, int samples, std::vector<Traced>& out) {
   const std::vector<Cond> conds = cell_conditions(c, C);
   const std::vector<Algebraic> crit = critical_values(C.D, conds);
   const std::vector<char> open_ok = open_interval_holds(crit, C.D, conds);
@@ -477,48 +580,57 @@ void add_rational_arcs(std::size_t ci, const Cell& c, const CramerPolys& C, int 
   }
 }
 
-// Arcs lying in a wall are found from the cells on both sides: merges them (same kind,
-// exactly equal k interval, samples within kSameCurvePoint). Decides (floats): which
-// arcs are one; counts duplicate_arcs, fills also_in.
-void merge_wall_duplicates(Curve& out) {
-  std::vector<CurveArc> uniq;
-  for (auto& a : out.arcs) {
+// Whether two traced arcs are one arc of the set (found from the two cells of a wall):
+// the same kind, exactly the same k interval, and the same point set: for rational arcs
+// the same rational curve (N_j D' - N'_j D = 0 as polynomials: two rational curves that
+// agree on an interval agree everywhere), for isolated points and constant-k segments
+// the same end points (unordered). Exact.
+bool same_arc(const Traced& u, const Traced& a) {
+  if (u.arc.isolated_point != a.arc.isolated_point || u.arc.constant_k != a.arc.constant_k ||
+      compare(u.arc.k_lo, a.arc.k_lo) != 0 || compare(u.arc.k_hi, a.arc.k_hi) != 0)
+    return false;
+  using curve_detail::same_point;
+  if (a.arc.isolated_point) return same_point(u.lo, a.lo);
+  if (a.arc.constant_k)
+    return (same_point(u.lo, a.lo) && same_point(u.hi, a.hi)) || (same_point(u.lo, a.hi) && same_point(u.hi, a.lo));
+  for (int j = 0; j < 4; ++j)
+    if (!(u.arc.N[j] * a.arc.D - a.arc.N[j] * u.arc.D).zero()) return false;
+  return true;
+}
+
+// Merges the arcs found twice (same_arc, exact); counts duplicate_arcs, fills also_in.
+void merge_wall_duplicates(std::vector<Traced>& arcs, Curve& out) {
+  std::vector<Traced> uniq;
+  for (auto& a : arcs) {
     bool dup = false;
     for (auto& u : uniq) {
-      if (u.isolated_point != a.isolated_point || u.constant_k != a.constant_k || compare(u.k_lo, a.k_lo) != 0 ||
-          compare(u.k_hi, a.k_hi) != 0)
-        continue;
-      double d = 0;
-      for (std::size_t q = 0; q < a.samples.size() && q < u.samples.size(); ++q)
-        for (int j = 1; j < 5; ++j) d = std::max(d, std::fabs(a.samples[q][j] - u.samples[q][j]));
-      if (d > kSameCurvePoint) continue;
-      u.also_in.push_back(a.cell);
+      if (!same_arc(u, a)) continue;
+      u.arc.also_in.push_back(a.arc.cell);
       dup = true;
       ++out.duplicate_arcs;
       break;
     }
     if (!dup) uniq.push_back(std::move(a));
   }
-  out.arcs.swap(uniq);
+  arcs.swap(uniq);
 }
 
-// Connectivity: arc ends with exactly equal k and s within kSameCurvePoint are one point
-// of the set. Decides (floats for s): components, branch points, junctions, loose ends.
-void connect_arcs(Curve& out) {
-  const std::size_t A = out.arcs.size();
+// Connectivity: arc ends that are one point of the set (curve_detail::same_point, exact)
+// are joined. Decides (exactly): components, branch points (>= 3 ends), junctions (2),
+// loose ends (1).
+void connect_arcs(const std::vector<Traced>& arcs, Curve& out) {
+  const std::size_t A = arcs.size();
   std::vector<int> parent(A);
   std::iota(parent.begin(), parent.end(), 0);
   std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
   struct End {
     std::size_t arc;
-    const Algebraic* k;
-    std::array<double, 4> s;
+    const ExactPoint* p;
   };
   std::vector<End> ends;
   for (std::size_t q = 0; q < A; ++q) {
-    const auto& a = out.arcs[q];
-    ends.push_back({q, &a.k_lo, a.s_lo});
-    if (!a.isolated_point) ends.push_back({q, &a.k_hi, a.s_hi});
+    ends.push_back({q, &arcs[q].lo});
+    if (!arcs[q].arc.isolated_point) ends.push_back({q, &arcs[q].hi});
   }
   std::vector<int> cluster(ends.size(), -1);
   int nclusters = 0;
@@ -529,10 +641,7 @@ void connect_arcs(Curve& out) {
     cluster_size.push_back(1);
     for (std::size_t f = e + 1; f < ends.size(); ++f) {
       if (cluster[f] >= 0) continue;
-      double d = 0;
-      for (int j = 0; j < 4; ++j) d = std::max(d, std::fabs(ends[e].s[j] - ends[f].s[j]));
-      if (d > kSameCurvePoint) continue;
-      if (compare(*ends[e].k, *ends[f].k) != 0) continue;
+      if (!curve_detail::same_point(*ends[e].p, *ends[f].p)) continue;
       cluster[f] = nclusters;
       ++cluster_size.back();
       const int a = find(static_cast<int>(ends[e].arc)), b = find(static_cast<int>(ends[f].arc));
@@ -562,6 +671,7 @@ Curve trace_equal_ratio_set(const MfPolygon& Mp, const CellComplex& X, int sampl
   Curve out;
   if (X.P_empty) return out;
   const AssignData<Rational> E = build_exact(Mp, X.A);
+  std::vector<Traced> traced;
   for (std::size_t ci = 0; ci < X.cells.size(); ++ci) {
     const Cell& c = X.cells[ci];
     const CellSystem S = cell_system(E, X.sigma, c);
@@ -570,11 +680,12 @@ Curve trace_equal_ratio_set(const MfPolygon& Mp, const CellComplex& X, int sampl
       out.degenerate_cells.push_back(describe_degenerate_cell(ci, c, S, k_hint));
       continue;
     }
-    cancel_common_factor(ci, c, S, samples, C, out);
-    add_rational_arcs(ci, c, C, samples, out);
+    cancel_common_factor(ci, c, S, samples, C, traced);
+    add_rational_arcs(ci, c, C, samples, traced);
   }
-  merge_wall_duplicates(out);
-  connect_arcs(out);
+  merge_wall_duplicates(traced, out);
+  connect_arcs(traced, out);
+  for (auto& t : traced) out.arcs.push_back(std::move(t.arc));
   for (const auto& a : out.arcs)
     if (a.hi > out.k_max) {
       out.k_max = a.hi;
