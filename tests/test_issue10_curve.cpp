@@ -13,10 +13,10 @@
 
 using namespace grasp;
 using namespace grasp::complex;
-using curve_detail::CellSystem;
-using curve_detail::constant_k_segment;
-using curve_detail::ExactPoint;
-using curve_detail::same_point;
+using detail::CellSystem;
+using detail::constant_k_segment;
+using detail::ExactPoint;
+using detail::same_point;
 
 namespace {
 

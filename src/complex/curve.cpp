@@ -90,7 +90,7 @@ Rational det3(const std::array<std::array<Rational, 3>, 3>& m) {
 // The 3x3 minor of the augmented system (columns 0..3 of M(k), column 4 the right-hand
 // side -(a_i4 + k b_i4)) on rows R and columns cols, as a polynomial in k (degree <= 3,
 // exact by interpolation at k = 0..3).
-Poly minor3(const curve_detail::CellSystem& S, const std::array<int, 3>& R, const std::array<int, 3>& cols) {
+Poly minor3(const detail::CellSystem& S, const std::array<int, 3>& R, const std::array<int, 3>& cols) {
   std::vector<Rational> ks, v;
   for (int t = 0; t <= 3; ++t) {
     const Rational k(t);
@@ -120,7 +120,7 @@ double ratio_double(const Rational& n, const Rational& d) { return d == 0 ? 0.0 
 
 }  // namespace
 
-namespace curve_detail {
+namespace detail {
 
 bool same_point(const ExactPoint& p, const ExactPoint& q) {
   if (compare(p.k, q.k) != 0) return false;
@@ -239,7 +239,7 @@ std::optional<ConstantKSegment> constant_k_segment(const CellSystem& S, const st
   return seg;
 }
 
-}  // namespace curve_detail
+}  // namespace detail
 
 namespace {
 
@@ -248,9 +248,9 @@ namespace {
 //   sgn_i (det_i(s) + k Kw_{i,q_i}(s)) = (a_i + k b_i) . s + (a_i4 + k b_i4) = 0,  i = 0..3,
 // a 4x4 linear system M(k) s = rhs(k) with entries affine in k.
 
-using curve_detail::CellSystem;
-using curve_detail::ConstantKSegment;
-using curve_detail::ExactPoint;
+using detail::CellSystem;
+using detail::ConstantKSegment;
+using detail::ExactPoint;
 
 // An arc while tracing: the public CurveArc and its two ends exactly.
 struct Traced {
@@ -343,11 +343,11 @@ DegenerateCell describe_degenerate_cell(std::size_t ci, const Cell& c, const Cel
 }
 
 // Appends the constant-k segment at a root r of gcd(D, N_0..N_3) inside the cell, if
-// there is one (decided exactly by curve_detail::constant_k_segment), with float
+// there is one (decided exactly by detail::constant_k_segment), with float
 // samples for the picture.
 void add_constant_k_segment(std::size_t ci, const Cell& c, const CellSystem& S, const Algebraic& r, int samples,
                             std::vector<Traced>& out) {
-  const std::optional<ConstantKSegment> seg = curve_detail::constant_k_segment(S, c.H, r);
+  const std::optional<ConstantKSegment> seg = detail::constant_k_segment(S, c.H, r);
   if (!seg) return;
   Traced t;
   CurveArc& arc = t.arc;
@@ -589,7 +589,7 @@ bool same_arc(const Traced& u, const Traced& a) {
   if (u.arc.isolated_point != a.arc.isolated_point || u.arc.constant_k != a.arc.constant_k ||
       compare(u.arc.k_lo, a.arc.k_lo) != 0 || compare(u.arc.k_hi, a.arc.k_hi) != 0)
     return false;
-  using curve_detail::same_point;
+  using detail::same_point;
   if (a.arc.isolated_point) return same_point(u.lo, a.lo);
   if (a.arc.constant_k)
     return (same_point(u.lo, a.lo) && same_point(u.hi, a.hi)) || (same_point(u.lo, a.hi) && same_point(u.hi, a.lo));
@@ -615,7 +615,7 @@ void merge_wall_duplicates(std::vector<Traced>& arcs, Curve& out) {
   arcs.swap(uniq);
 }
 
-// Connectivity: arc ends that are one point of the set (curve_detail::same_point, exact)
+// Connectivity: arc ends that are one point of the set (detail::same_point, exact)
 // are joined. Decides (exactly): components, branch points (>= 3 ends), junctions (2),
 // loose ends (1).
 void connect_arcs(const std::vector<Traced>& arcs, Curve& out) {
@@ -641,7 +641,7 @@ void connect_arcs(const std::vector<Traced>& arcs, Curve& out) {
     cluster_size.push_back(1);
     for (std::size_t f = e + 1; f < ends.size(); ++f) {
       if (cluster[f] >= 0) continue;
-      if (!curve_detail::same_point(*ends[e].p, *ends[f].p)) continue;
+      if (!detail::same_point(*ends[e].p, *ends[f].p)) continue;
       cluster[f] = nclusters;
       ++cluster_size.back();
       const int a = find(static_cast<int>(ends[e].arc)), b = find(static_cast<int>(ends[f].arc));

@@ -10,7 +10,7 @@
 
 #include "grasp/mf.hpp"
 
-namespace grasp::complex::curve_detail {
+namespace grasp::complex::detail {
 
 // A point (k, s) of the set, exactly: k algebraic, s_j = num_j(k) / den(k).
 // den(k) == 0 means "not a finite point" (never equal to anything).
@@ -49,4 +49,4 @@ struct ConstantKSegment {
 std::optional<ConstantKSegment> constant_k_segment(const CellSystem& S, const std::vector<HalfSpace>& H,
                                                    const Algebraic& r);
 
-}  // namespace grasp::complex::curve_detail
+}  // namespace grasp::complex::detail
