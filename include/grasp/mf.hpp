@@ -284,7 +284,8 @@ struct CurveArc {
   bool isolated_point = false;     // k_lo == k_hi, a single point
   // A segment at one value k = k_lo = k_hi where M(k) drops rank but stays
   // consistent (the roots of gcd(D, N_0..N_3)): s runs along a line of solutions
-  // (computed in floats; the end points are where the line leaves the cell).
+  // (decided exactly, issue 10; s_lo, s_hi and the samples are floats of the exact
+  // end points, where the line leaves the cell).
   bool constant_k = false;
   double lo = 0, hi = 0;           // floats of the end points
   std::array<double, 4> s_lo{}, s_hi{};

@@ -18,6 +18,8 @@ namespace {
 // No float decides anything here (issue 10): every topology decision (which arcs exist,
 // which arcs are one, which arc ends are one point) is an exact sign or comparison of
 // algebraic numbers; floats are only the picture (end points and samples of the arcs).
+// One float input remains, as a choice of samples, not a decision: the 16 rational k at
+// which degenerate cells are probed for 2-D pieces come from the caller's k_hint.
 // A k just above 0 at which the float picture of an arc that starts at k = 0 is
 // evaluated (s(k) = N(k)/D(k) in doubles; D(0) may vanish). Floats, picture only:
 // decides nothing.
