@@ -215,7 +215,7 @@ TEST(Issue12Friction, LeastFrictionIrrationalAndCli) {
   EXPECT_EQ(j["mu_star_exact"], "1/3");
   EXPECT_EQ(j["closure_at_infimum"], false);
   EXPECT_EQ(j["fingers_mu_star_exact"], "1/3");
-  CliResult k3 = run_cli("optimize " + shell_quote(tri) + " --objective mustar --fingers 3");
-  EXPECT_EQ(k3.status, 2);
+  CliResult k4 = run_cli("optimize " + shell_quote(tri) + " --objective mustar --fingers 4");
+  EXPECT_EQ(k4.status, 2);  // --fingers 3 is Issue12Mustar3.*
 }
 }  // namespace

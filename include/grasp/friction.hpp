@@ -26,6 +26,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "grasp/grasp.hpp"
@@ -113,6 +114,50 @@ struct LeastFriction {
   bool squeeze = true;          // squeezing (true) or pushing apart (a non-convex polygon)
 };
 LeastFriction least_friction_two_fingers(const Polygon& poly);
+
+// The three-finger grasp needing the least friction (optimize --objective mustar --fingers 3,
+// src/kernel/friction_least.cpp): inf over all 3-finger grasps of mu*(G).
+//  1. The two-finger optimum (least_friction_two_fingers) plus a third finger: its exact
+//     mu* is at most the two-finger value (more wrenches, a larger hull).
+//  2. Exact zero test: mu*(G) = 0 when the three normal lines meet in one point X and the
+//     normals positively span R^2 (torques about X vanish; the friction directions add the
+//     third dimension for every mu > 0). Per edge triple whose normals positively span
+//     (exact signs), X exists iff the three closed slabs {X : foot of X on edge j lies on
+//     the edge} meet; a rational X is found among the pairwise intersections of their
+//     boundary lines (exact), and the grasp is verified by minimal_friction.
+//  3. Otherwise a best-first branch and bound over edge triples (i <= j <= k, no edge three
+//     times) and boxes of finger parameters: at a given mu, no grasp of a box is force
+//     closure if the rows of its box-corner primitive wrenches (the segment end points) do not
+//     positively span R^3, and closure is monotone in mu, so the box's lower bound is the
+//     largest mu (bisection, floats, conservative: a separating plane is accepted only with a
+//     margin) at which a separating plane is found. Incumbents: the float mu* at box centres.
+// The result: the best grasp found and its exact mu* (kernel), and the search's float lower
+// bound on the infimum (not certified). With three fingers no grasp closes at mu = 0 (three
+// wrenches never positively span R^3), and no grasp closes at the infimum (closure is open
+// in mu: a grasp closing at mu closes a little below it too), so the infimum is never
+// "attained" as closure; it is reached as a value mu*(G) when the best grasp's mu* is 0.
+struct LeastFrictionOptions {
+  double rel_tol = 1e-7;          // stop when the bound is within this relative gap ...
+  double abs_tol = 1e-9;          // ... or this absolute gap of the incumbent (floats)
+  std::size_t max_boxes = 2000000;  // work limit (boxes taken from the queue)
+  bool exact_zero_test = true;    // step 2 (off: the branch and bound alone; for tests)
+  bool two_finger_start = true;   // step 1 (off: for tests)
+  // Only these edge triples (each sorted; empty: all). Step 1 is then skipped (its grasp
+  // may use other edges) and step 2 runs on the given triples of distinct edges.
+  std::vector<std::array<std::size_t, 3>> triples;
+};
+struct LeastFrictionThree {
+  bool found = false;             // some 3-finger grasp closes for a large enough mu
+  std::vector<Finger> fingers;    // the best grasp found (exact rationals)
+  MuStar value;                   // its exact mu* (kernel minimal_friction)
+  double lower_bound = 0;         // float lower bound on the infimum over all grasps (search)
+  bool infimum_reached = false;   // proven: value is the infimum (value = 0 exactly)
+  std::string how;                // "two-finger optimum", "concurrent normals", "branch and bound"
+  std::size_t triples = 0, triples_pruned = 0, boxes = 0;
+  bool capped = false;            // stopped at max_boxes (lower_bound is then the queue's least)
+  double seconds = 0;
+};
+LeastFrictionThree least_friction_three_fingers(const Polygon& poly, const LeastFrictionOptions& options = {});
 
 // Float path (doubles only, no certificate): eps_mu by brute-force facet enumeration.
 // Near the force-closure boundary it may be wrong; for optimizer fast paths and benches.

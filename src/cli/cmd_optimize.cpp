@@ -1,6 +1,7 @@
 // grasp optimize POLY [--metric w|f] [--method M] [--resolution K] [--json]
 //                     [--certificate FILE] [--precision BITS]
 #include <chrono>
+#include <cmath>
 #include <iostream>
 
 #include "cli.hpp"
@@ -152,11 +153,77 @@ int run_friction(const po::variables_map& vm) {
   return 0;
 }
 
-// --objective mustar: the grasp needing the least friction (K = 2, exact).
+json mu_star_polynomial_json(const MuStar& m) {
+  if (m.infinite || m.is_rational) return nullptr;
+  json c = json::array();
+  for (const auto& z : m.polynomial) c.push_back(z.get_str());
+  return json{{"coefficients", c}, {"isolating_interval", {{"lo", exact_json(m.lo)}, {"hi", exact_json(m.hi)}}}};
+}
+
+// --objective mustar --fingers 3: the best grasp found (its mu* exact) and the search's
+// float lower bound on the infimum.
+int run_mustar3(const po::variables_map& vm) {
+  const std::string path = vm["polygon"].as<std::string>();
+  Polygon P = load(path, vm.count("json") > 0);
+  const LeastFrictionThree r = least_friction_three_fingers(P);
+  const MuStar& m = r.value;
+  if (vm.count("json")) {
+    json fingers = json::array();
+    for (const auto& f : r.fingers)
+      fingers.push_back(json{{"edge", f.edge}, {"s", exact_json(f.s)}, {"point", point_json(P.point(f.edge, f.s))}});
+    json out{{"polygon", polygon_json(P)},
+             {"objective", "mustar"},
+             {"fingers_count", 3},
+             {"found", r.found},
+             {"mu_star", r.found ? json(m.approx) : json("inf")},
+             {"mu_star_exact", r.found && m.is_rational ? exact_json(m.value) : json(nullptr)},
+             {"mu_star_polynomial", r.found ? mu_star_polynomial_json(m) : json(nullptr)},
+             {"search_lower_bound", std::isfinite(r.lower_bound) ? json(r.lower_bound) : json("inf")},
+             {"infimum_attained_by_a_grasp", r.infimum_reached ? json(true) : json(nullptr)},
+             {"closure_at_infimum", false},
+             {"fingers", fingers},
+             {"method", r.how},
+             {"certified", false},
+             {"edge_triples", r.triples},
+             {"edge_triples_pruned", r.triples_pruned},
+             {"boxes", r.boxes},
+             {"box_cap_reached", r.capped},
+             {"seconds", r.seconds},
+             {"exactness",
+              {{"exact", {"polygon", "found", "mu_star_exact", "mu_star_polynomial", "infimum_attained_by_a_grasp",
+                          "closure_at_infimum", "fingers"}},
+               {"enclosure", json::array()},
+               {"float", {"mu_star", "search_lower_bound", "seconds"}}}}};
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "polygon " << path << " (" << P.size() << " vertices): the 3-finger grasp needing the least friction\n";
+  if (!r.found) {
+    std::cout << "  no 3-finger grasp closes for any mu <= 1e6 (search lower bound "
+              << (std::isfinite(r.lower_bound) ? fmt_double(r.lower_bound) : std::string("inf")) << ")\n";
+    return 0;
+  }
+  std::cout << "  best grasp found: mu* = "
+            << (m.is_rational ? to_string(m.value) + " (exact)" : fmt_double(m.approx) + " (exact algebraic, --json)")
+            << " (" << r.how << ")\n";
+  for (std::size_t j = 0; j < r.fingers.size(); ++j)
+    std::cout << "  finger " << j << ": edge " << r.fingers[j].edge << ", s = " << short_rational(r.fingers[j].s) << "\n";
+  if (r.infimum_reached)
+    std::cout << "  the infimum over 3-finger grasps is 0, reached as this grasp's mu*; not attained as closure: three "
+                 "frictionless wrenches never positively span R^3\n";
+  else
+    std::cout << "  the infimum lies in [" << fmt_double(r.lower_bound) << ", " << fmt_double(m.approx)
+              << "] (float search bound, not certified); no grasp closes at the infimum itself\n";
+  std::cout << "  edge triples " << r.triples << " (pruned at the root " << r.triples_pruned << "), boxes " << r.boxes
+            << (r.capped ? " (cap reached)" : "") << ", " << fmt_double(r.seconds, 4) << " s\n";
+  return 0;
+}
+
+// --objective mustar: the grasp needing the least friction (K = 2 exact, K = 3 search).
 int run_mustar(const po::variables_map& vm, int K) {
   if (K < 2 || K > 4) throw InputError(ErrorCode::BadOption, "--fingers must lie in 2..4, got " + std::to_string(K));
   if (K == 4) throw InputError(ErrorCode::BadOption, "--objective mustar needs --fingers 2 or 3");
-  if (K == 3) throw InputError(ErrorCode::BadOption, "--objective mustar is implemented for --fingers 2 only so far (issue 12)");
+  if (K == 3) return run_mustar3(vm);
   const std::string path = vm["polygon"].as<std::string>();
   Polygon P = load(path, vm.count("json") > 0);
   const LeastFriction lf = least_friction_two_fingers(P);

@@ -10,6 +10,7 @@ add_library(grasp_kernel STATIC
   predicates.cpp
   grasp.cpp
   friction.cpp
+  friction_least.cpp
   output.cpp
 )
 target_include_directories(grasp_kernel PUBLIC ${GRASP_PUBLIC_INCLUDE}

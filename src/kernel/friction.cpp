@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "grasp/error.hpp"
+#include "kernel/friction_internal.hpp"
 
 namespace grasp {
 
@@ -212,7 +213,9 @@ Rational floor_q(const Rational& a) {
   return Rational(f);
 }
 
-// The rational with the smallest denominator in [a, b], a <= b.
+}  // namespace
+
+// The rational with the smallest denominator in [a, b], a <= b (friction_internal.hpp).
 Rational simplest_in(const Rational& a, const Rational& b) {
   if (sgn(a) <= 0 && sgn(b) >= 0) return Rational(0);
   if (sgn(b) < 0) return -simplest_in(-b, -a);
@@ -223,6 +226,8 @@ Rational simplest_in(const Rational& a, const Rational& b) {
   r.canonicalize();
   return r;
 }
+
+namespace {
 
 // Refines an isolating interval (lo, hi) of a simple root of p (p(lo) p(hi) < 0) until
 // hi - lo <= width; returns true and sets *root when the midpoint hits the root.

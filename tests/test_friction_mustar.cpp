@@ -1,0 +1,175 @@
+// Issue 12: the three-finger grasp needing the least friction (grasp optimize
+// --objective mustar --fingers 3; least_friction_three_fingers, src/kernel/friction_least.cpp).
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "grasp/friction.hpp"
+#include "test_util.hpp"
+
+namespace {
+
+using namespace gt;
+using grasp::least_friction_three_fingers;
+using grasp::LeastFrictionOptions;
+using grasp::minimal_friction;
+using grasp::to_double;
+
+Polygon make(const std::vector<Point>& v) { return Polygon::from_vertices(v); }
+
+LeastFrictionOptions search_only() {
+  LeastFrictionOptions o;
+  o.exact_zero_test = false;
+  o.two_finger_start = false;
+  return o;
+}
+double gap_of(const LeastFrictionOptions& o, double v) { return std::max(o.abs_tol, o.rel_tol * v); }
+
+// Triangle (0,0),(4,0),(0,3): incircle centre (1,1), radius (3 + 4 - 5)/2 = 1, touching edge 0
+// at (1,0) (s = 1/4), edge 1 at (8/5, 9/5) (3 from (4,0) along the edge of length 5: s = 3/5)
+// and edge 2 at (0,1) (s = 2/3). The three normal lines meet at the centre, so the three
+// frictionless wrenches, their torques about the centre being 0, satisfy
+//   3 n_0 + 5 n_1 + 4 n_2 = 3 (0,1) + 5 (-3,-4)/5 + 4 (1,0) = 0
+// and span only a plane: no closure at mu = 0 (and three vectors never positively span R^3
+// anyway), but each contact's two friction directions add torque (its contact is off the
+// centre), so the six primitive wrenches positively span R^3 for every mu > 0: mu* = 0, an
+// infimum that no grasp attains as closure.
+TEST(Issue12Mustar3, TriangleInfimumZeroNotAttained) {
+  const Polygon P = make(triangle_345());
+  const std::vector<Finger> incircle{Finger{0, q(1, 4)}, Finger{1, q(3, 5)}, Finger{2, q(2, 3)}};
+  const auto m = minimal_friction(P, incircle);
+  ASSERT_TRUE(m.is_rational);
+  EXPECT_EQ(m.value, 0);
+  EXPECT_FALSE(m.attained);
+  EXPECT_FALSE(grasp::friction_force_closure(P, incircle, q(0)));
+  EXPECT_TRUE(grasp::friction_force_closure(P, incircle, q(1, 1000000)));
+
+  const auto r = least_friction_three_fingers(P);
+  ASSERT_TRUE(r.found);
+  ASSERT_TRUE(r.value.is_rational);
+  EXPECT_EQ(r.value.value, 0);
+  EXPECT_FALSE(r.value.attained);  // its grasp does not close at mu = 0
+  EXPECT_TRUE(r.infimum_reached);
+  EXPECT_EQ(r.lower_bound, 0);
+  ASSERT_EQ(r.fingers.size(), 3u);
+  EXPECT_FALSE(grasp::friction_force_closure(P, r.fingers, q(0)));
+  EXPECT_TRUE(grasp::friction_force_closure(P, r.fingers, q(1, 1000000)));
+  const auto own = minimal_friction(P, r.fingers);  // the reported value is the grasp's own
+  ASSERT_TRUE(own.is_rational);
+  EXPECT_EQ(own.value, 0);
+
+  // The branch and bound alone (no exact shortcut) converges to the same infimum: its bound
+  // is 0 (boxes around the family of concurrent grasps keep a 0 bound) and its best grasp's
+  // exact mu* is within the stopping gap of 0.
+  const auto o = search_only();
+  const auto b = least_friction_three_fingers(P, o);
+  ASSERT_TRUE(b.found);
+  EXPECT_FALSE(b.capped);
+  EXPECT_EQ(b.lower_bound, 0);
+  EXPECT_LE(b.value.approx, gap_of(o, 0) * 4);
+  EXPECT_FALSE(grasp::friction_force_closure(P, b.fingers, q(0)));
+}
+
+// Fingers restricted to edges (0, 0, 1) of the same triangle: a positive optimum by hand.
+// Force balance with forces f_1, f_2 in the friction cone of n_0 and f_3 in that of n_1
+// needs -f_3 in cone(n_0) (a sum of two vectors of a convex cone stays in it): the cones of
+// n_0 = (0,1) and -n_1 = (3,4)/5 (angle gamma, cos gamma = 4/5) must meet, so
+// 2 atan(mu) >= gamma, mu >= tan(gamma/2) = (1 - 4/5)/(3/5) = 1/3. The two-finger grasp along
+// the bisector (least_friction_two_fingers: 1/3, Issue12Friction.LeastFrictionTriangleHand)
+// with a third finger on edge 0 reaches it: the infimum over (0,0,1) is 1/3.
+// Edges (1, 1, 2): n_1 and -n_2 = (-1,0): cos = 3/5, tan(gamma/2) = (1 - 3/5)/(4/5) = 1/2.
+TEST(Issue12Mustar3, RestrictedTriplePositiveByHand) {
+  const Polygon P = make(triangle_345());
+  for (const auto& [tri, hand] : std::vector<std::pair<std::array<std::size_t, 3>, Rational>>{
+           {{0, 0, 1}, q(1, 3)}, {{1, 2, 1}, q(1, 2)}}) {
+    auto o = search_only();
+    o.triples = {tri};
+    const auto r = least_friction_three_fingers(P, o);
+    ASSERT_TRUE(r.found);
+    EXPECT_FALSE(r.capped);
+    EXPECT_FALSE(r.infimum_reached);
+    const double h = to_double(hand);
+    // Every grasp on these edges needs at least the hand value (exact when rational) ...
+    if (r.value.is_rational) EXPECT_GE(r.value.value, hand);
+    else EXPECT_GE(r.value.lo, hand);
+    // ... the search gets within its gap of it, and its lower bound is below it.
+    EXPECT_LE(r.value.approx, h + 2 * gap_of(o, h));
+    EXPECT_LE(r.lower_bound, h);
+    EXPECT_GE(r.lower_bound, h - 2 * gap_of(o, h));
+    for (const auto& f : r.fingers) EXPECT_TRUE(f.edge == tri[0] || f.edge == tri[1] || f.edge == tri[2]);
+  }
+}
+
+// Cross-check against a dense discrete search (exact mu* of every grasp on a grid): the
+// search's best is at most the grid's best (up to its gap), and its lower bound is at most
+// every grid grasp's mu*.
+TEST(Issue12Mustar3, AgainstDenseDiscrete) {
+  const int g = 6;
+  for (const auto& [shape, tri] : std::vector<std::pair<std::vector<Point>, std::array<std::size_t, 3>>>{
+           {hexagon_345(), {0, 2, 4}}, {hexagon_345(), {1, 1, 4}}, {l_shape(), {0, 3, 4}}, {quad_irrational(), {0, 1, 3}}}) {
+    const Polygon P = make(shape);
+    auto o = search_only();
+    o.triples = {tri};
+    const auto r = least_friction_three_fingers(P, o);
+    double grid_best = std::numeric_limits<double>::infinity();
+    for (int a = 0; a <= g; ++a)
+      for (int b = 0; b <= g; ++b)
+        for (int c = 0; c <= g; ++c) {
+          const auto m = minimal_friction(P, {Finger{tri[0], q(a, g)}, Finger{tri[1], q(b, g)}, Finger{tri[2], q(c, g)}});
+          if (m.infinite) continue;
+          grid_best = std::min(grid_best, m.approx);
+          EXPECT_LE(r.lower_bound, m.is_rational ? to_double(m.value) : to_double(m.hi)) << a << " " << b << " " << c;
+        }
+    ASSERT_TRUE(std::isfinite(grid_best));
+    ASSERT_TRUE(r.found);
+    EXPECT_FALSE(r.capped);
+    EXPECT_LE(r.value.approx, grid_best + 2 * gap_of(o, grid_best)) << tri[0] << tri[1] << tri[2];
+    EXPECT_LE(r.lower_bound, r.value.approx * (1 + 1e-12));
+    const auto own = minimal_friction(P, r.fingers);
+    EXPECT_NEAR(own.approx, r.value.approx, 1e-15 + 1e-12 * own.approx);
+    RecordProperty("grid_best_" + std::to_string(tri[0]) + std::to_string(tri[1]) + std::to_string(tri[2]), std::to_string(grid_best));
+  }
+}
+
+// On every shipped shape the infimum is 0, found exactly (three concurrent normals, or two
+// opposed ones): the reported grasp closes for a tiny mu and not without friction.
+TEST(Issue12Mustar3, ShippedShapesReachZero) {
+  for (const char* name : {"triangle_345", "pentagon_general", "star5", "nonconvex_7", "l_shape", "sliver_triangle"}) {
+    const Polygon P = grasp::load_polygon(std::string(GRASP_SOURCE_DIR) + "/datasets/shapes/" + name + ".txt");
+    const auto r = least_friction_three_fingers(P);
+    ASSERT_TRUE(r.found) << name;
+    ASSERT_TRUE(r.value.is_rational) << name;
+    EXPECT_EQ(r.value.value, 0) << name;
+    EXPECT_TRUE(r.infimum_reached) << name;
+    EXPECT_FALSE(grasp::friction_force_closure(P, r.fingers, q(0))) << name;
+    EXPECT_TRUE(grasp::friction_force_closure(P, r.fingers, q(1, 1000000000))) << name;
+  }
+}
+
+TEST(Issue12Mustar3, CliJsonTextAndFourRejected) {
+  const std::string tri = write_temp("tri3.txt", "0 0\n4 0\n0 3\n");
+  CliResult r = run_cli("optimize " + shell_quote(tri) + " --objective mustar --fingers 3 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["fingers_count"], 3);
+  EXPECT_EQ(j["mu_star_exact"], "0");
+  EXPECT_EQ(j["infimum_attained_by_a_grasp"], true);
+  EXPECT_EQ(j["closure_at_infimum"], false);
+  EXPECT_EQ(j["search_lower_bound"], 0.0);
+  EXPECT_EQ(j["certified"], false);
+  ASSERT_EQ(j["fingers"].size(), 3u);
+  for (const auto& f : j["fingers"]) EXPECT_TRUE(f.contains("point"));
+  for (const auto& kind : {"exact", "float"})
+    for (const auto& key : j["exactness"][kind]) EXPECT_TRUE(j.contains(key.get<std::string>())) << key;
+  CliResult t = run_cli("optimize " + shell_quote(tri) + " --objective mustar --fingers 3");
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_NE(t.out.find("infimum over 3-finger grasps is 0"), std::string::npos) << t.out;
+  for (const std::string args : {"--objective mustar --fingers 4", "--friction 1/2 --objective mustar --fingers 4"}) {
+    CliResult e = run_cli("optimize " + shell_quote(tri) + " " + args);
+    EXPECT_EQ(e.status, 2) << args;
+    EXPECT_NE(e.err.find("--fingers 2 or 3"), std::string::npos) << e.err;
+    EXPECT_EQ(e.err.find('\n'), e.err.size() - 1) << e.err;
+  }
+}
+
+}  // namespace
