@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grasp/error.hpp"
 #include "grasp/friction.hpp"
 #include "grasp/generate.hpp"
 #include "test_util.hpp"
@@ -578,28 +579,102 @@ TEST(Issue12Friction, FrictionExactnessCases) {
   RecordProperty("float_path_wrong", float_wrong);
 }
 
-// The shipped frictional cases (datasets/exactness/friction) are what the generator makes.
-TEST(Issue12Friction, ShippedFrictionExactnessCasesRegenerate) {
-  const std::string dir = std::string(GRASP_SOURCE_DIR) + "/datasets/exactness/friction/";
-  std::ifstream idx(dir + "index.tsv");
-  ASSERT_TRUE(idx.good());
-  std::string line;
-  std::getline(idx, line);
-  std::vector<std::string> names;
-  std::string mu;
-  while (std::getline(idx, line)) {
-    std::istringstream ls(line);
-    std::string cname, pname;
-    std::getline(ls, cname, '\t');
-    std::getline(ls, pname, '\t');
-    std::getline(ls, mu, '\t');
-    if (names.empty() || names.back() != pname) names.push_back(pname);
-  }
-  ASSERT_FALSE(names.empty());
+// Three and four fingers: the last finger on a root of an affine determinant where closure
+// at mu switches. The claims: no closure exactly on the boundary and mu* = mu there; each
+// nudge moves the last finger only, by exactly 10^-k, and exactly one side closes.
+TEST(Issue12Friction, FrictionExactnessCasesThreeFourFingers) {
   std::vector<std::pair<std::string, Polygon>> polys;
-  for (const auto& n : names) polys.emplace_back(n, grasp::load_polygon(std::string(GRASP_SOURCE_DIR) + "/" + n));
-  const auto cases = grasp::make_friction_exactness_cases(polys, grasp::parse_rational(mu));
-  EXPECT_EQ(grasp::friction_exactness_index_tsv(cases), gt::read_file(dir + "index.tsv"));
-  for (const auto& c : cases) EXPECT_EQ(grasp::friction_exactness_case_json(c), gt::read_file(dir + c.name + ".json")) << c.name;
+  for (const auto& [name, v] : std::vector<std::pair<std::string, std::vector<Point>>>{
+           {"hexagon_345", gt::hexagon_345()}, {"l_shape", gt::l_shape()}, {"slot", slot()}})
+    polys.emplace_back(name, make(v));
+  for (int K : {3, 4}) {
+    const auto cases = grasp::make_friction_exactness_cases(polys, q(1, 2), K);
+    ASSERT_GE(cases.size(), 14u) << K;
+    int exact = 0;
+    for (std::size_t t = 0; t < cases.size(); ++t) {
+      const auto& c = cases[t];
+      ASSERT_EQ(c.fingers.size(), static_cast<std::size_t>(K));
+      const Polygon P = Polygon::from_vertices(c.vertices);
+      EXPECT_EQ(fc(P, c.fingers, c.mu), c.force_closure) << c.name;
+      if (c.nudge_exponent != 0) continue;
+      ++exact;
+      EXPECT_FALSE(c.force_closure) << c.name;
+      EXPECT_EQ(c.fingers.back().s, c.boundary_s);
+      const MuStar m = minimal_friction(P, c.fingers);
+      ASSERT_TRUE(m.is_rational) << c.name;
+      EXPECT_EQ(m.value, c.mu) << c.name;
+      EXPECT_TRUE(fc(P, c.fingers, c.mu + q(1, 1000000))) << c.name;  // closes just above mu
+      ASSERT_LE(t + 6, cases.size() - 1);
+      for (int k = 0; k < 3; ++k) {
+        const auto& plus = cases[t + 1 + 2 * k];
+        const auto& minus = cases[t + 2 + 2 * k];
+        EXPECT_NE(plus.force_closure, minus.force_closure) << plus.name << " / " << minus.name;
+        Rational d = 1;
+        for (int i = 0; i < 10 * (k + 1); ++i) d /= 10;
+        EXPECT_EQ(plus.fingers.back().s, c.boundary_s + d) << plus.name;
+        EXPECT_EQ(minus.fingers.back().s, c.boundary_s - d) << minus.name;
+        for (int j = 0; j + 1 < K; ++j) EXPECT_EQ(plus.fingers[j].s, c.fingers[j].s);
+      }
+    }
+    EXPECT_GE(exact, 2) << K;
+  }
+  EXPECT_THROW(grasp::make_friction_exactness_cases(polys, q(1, 2), 5), grasp::InputError);
+}
+
+// Every shipped frictional case (K = 2, 3, 4) re-verified through the command line:
+// `grasp eval CASE.json <eval_args> --json` gives the recorded exact verdict, and mu* = mu
+// exactly for the cases on the boundary.
+TEST(Issue12Friction, ShippedFrictionCasesVerifiedThroughEval) {
+  const std::string base = std::string(GRASP_SOURCE_DIR) + "/datasets/exactness/friction/";
+  std::size_t checked = 0;
+  for (const std::string sub : {"", "k3/", "k4/"}) {
+    std::ifstream idx(base + sub + "index.tsv");
+    ASSERT_TRUE(idx.good()) << sub;
+    std::string line;
+    std::getline(idx, line);
+    while (std::getline(idx, line)) {
+      const std::string name = line.substr(0, line.find('\t'));
+      const std::string file = base + sub + name + ".json";
+      const auto j = nlohmann::json::parse(gt::read_file(file));
+      CliResult r = run_cli("eval " + shell_quote(file) + " " + j["eval_args"].get<std::string>() + " --json");
+      ASSERT_EQ(r.status, 0) << name << "\n" << r.err;
+      const auto e = nlohmann::json::parse(r.out);
+      EXPECT_EQ(e["force_closure"], j["expected"]["force_closure"]) << name;
+      EXPECT_EQ(e["fingers"].size(), j["fingers"].size()) << name;
+      if (j["construction"]["nudge"] == "0") {
+        EXPECT_EQ(e["mu_star_exact"], j["mu"]) << name;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 3 * 84u);
+}
+
+// The shipped frictional cases (datasets/exactness/friction, k3/, k4/) are what the generator makes.
+TEST(Issue12Friction, ShippedFrictionExactnessCasesRegenerate) {
+  for (const auto& [sub, K] : std::vector<std::pair<std::string, int>>{{"", 2}, {"k3/", 3}, {"k4/", 4}}) {
+    SCOPED_TRACE(sub);
+    const std::string dir = std::string(GRASP_SOURCE_DIR) + "/datasets/exactness/friction/" + sub;
+    std::ifstream idx(dir + "index.tsv");
+    ASSERT_TRUE(idx.good());
+    std::string line;
+    std::getline(idx, line);
+    std::vector<std::string> names;
+    std::string mu;
+    while (std::getline(idx, line)) {
+      std::istringstream ls(line);
+      std::string cname, pname;
+      std::getline(ls, cname, '\t');
+      std::getline(ls, pname, '\t');
+      std::getline(ls, mu, '\t');
+      if (names.empty() || names.back() != pname) names.push_back(pname);
+    }
+    ASSERT_FALSE(names.empty());
+    std::vector<std::pair<std::string, Polygon>> polys;
+    for (const auto& n : names) polys.emplace_back(n, grasp::load_polygon(std::string(GRASP_SOURCE_DIR) + "/" + n));
+    const auto cases = grasp::make_friction_exactness_cases(polys, grasp::parse_rational(mu), K);
+    EXPECT_EQ(grasp::friction_exactness_index_tsv(cases), gt::read_file(dir + "index.tsv"));
+    for (const auto& c : cases) EXPECT_EQ(grasp::friction_exactness_case_json(c), gt::read_file(dir + c.name + ".json")) << c.name;
+  }
 }
 }  // namespace

@@ -68,6 +68,8 @@ TEST(Issue12Mustar3, TriangleInfimumZeroNotAttained) {
   EXPECT_EQ(b.lower_bound, 0);
   EXPECT_LE(b.value.approx, gap_of(o, 0) * 4);
   EXPECT_FALSE(grasp::friction_force_closure(P, b.fingers, q(0)));
+  RecordProperty("search_only_value", std::to_string(b.value.approx));
+  RecordProperty("search_only_boxes", std::to_string(b.boxes));
 }
 
 // Fingers restricted to edges (0, 0, 1) of the same triangle: a positive optimum by hand.
@@ -97,6 +99,9 @@ TEST(Issue12Mustar3, RestrictedTriplePositiveByHand) {
     EXPECT_LE(r.lower_bound, h);
     EXPECT_GE(r.lower_bound, h - 2 * gap_of(o, h));
     for (const auto& f : r.fingers) EXPECT_TRUE(f.edge == tri[0] || f.edge == tri[1] || f.edge == tri[2]);
+    RecordProperty("value_" + std::to_string(tri[0]) + std::to_string(tri[1]) + std::to_string(tri[2]),
+                   (r.value.is_rational ? grasp::to_string(r.value.value) : std::to_string(r.value.approx)) + " lb " +
+                       std::to_string(r.lower_bound) + " boxes " + std::to_string(r.boxes));
   }
 }
 
@@ -127,7 +132,7 @@ TEST(Issue12Mustar3, AgainstDenseDiscrete) {
     EXPECT_LE(r.lower_bound, r.value.approx * (1 + 1e-12));
     const auto own = minimal_friction(P, r.fingers);
     EXPECT_NEAR(own.approx, r.value.approx, 1e-15 + 1e-12 * own.approx);
-    RecordProperty("grid_best_" + std::to_string(tri[0]) + std::to_string(tri[1]) + std::to_string(tri[2]), std::to_string(grid_best));
+    RecordProperty("grid_best_" + std::to_string(tri[0]) + std::to_string(tri[1]) + std::to_string(tri[2]), std::to_string(grid_best) + " value " + std::to_string(r.value.approx) + " lb " + std::to_string(r.lower_bound) + " boxes " + std::to_string(r.boxes));
   }
 }
 

@@ -141,18 +141,27 @@ std::string exactness_index_tsv(const std::vector<ExactnessCase>& cases);
 // above) and finger 1 is strictly inside its own cone (moving it closes on one side
 // only); then q moved along edge j by +-10^-k (k = 10, 20, 30): one side closes, the other
 // not. Verdicts: exact (friction_force_closure) and the float path (friction_eps_double > 0).
+//
+// K = 3, 4 fingers (make_friction_exactness_cases(..., K)): fingers 0..K-2 fixed on distinct
+// edges (s = 1/2, 1/3, 2/5), the last finger on another edge at a root s* of a determinant
+// of three primitive rows at mu (each is affine in that finger's s: only the torques move,
+// all at the rate cross(E, N)) where force closure at mu switches (exact verdicts on both
+// sides); kept when the grasp's exact mu* is mu and each nudge +-10^-k closes on one side
+// only.
 struct FrictionExactnessCase {
   std::string name, polygon_name;
   std::vector<Point> vertices;
   Rational mu;
   std::vector<Finger> fingers;
-  Rational boundary_s;          // finger 1's s on the boundary
+  std::size_t moved_finger = 1; // the finger on the boundary (the last one)
+  Rational boundary_s;          // the moved finger's s on the boundary
   int nudge_exponent = 0, nudge_sign = 0;
   bool force_closure = false;   // exact
   bool float_path = false;      // friction_eps_double > 0
 };
+// fingers: K = 2, 3 or 4 (else InputError BadOption).
 std::vector<FrictionExactnessCase> make_friction_exactness_cases(const std::vector<std::pair<std::string, Polygon>>& polys,
-                                                                 const Rational& mu);
+                                                                 const Rational& mu, int fingers = 2);
 std::string friction_exactness_case_json(const FrictionExactnessCase& c);
 std::string friction_exactness_index_tsv(const std::vector<FrictionExactnessCase>& cases);
 

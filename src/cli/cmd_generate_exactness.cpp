@@ -16,7 +16,7 @@ int run(const std::vector<std::string>& args) {
       "strip", po::value<std::string>()->default_value(""),
       "prefix removed from the polygon paths recorded in the cases")("quiet,q", "print nothing but errors")(
       "friction", po::value<std::string>(), "frictional cases at this MU > 0 (issue 12; docs/FRICTION.md)")(
-      "fingers", po::value<int>()->default_value(2), "with --friction: fingers per case (2 so far)");
+      "fingers", po::value<int>()->default_value(2), "with --friction: fingers per case (2..4)");
   po::positional_options_description pos;
   pos.add("polygons", -1);
   po::variables_map vm;
@@ -32,9 +32,9 @@ int run(const std::vector<std::string>& args) {
   if (vm.count("friction")) {
     const Rational mu = parse_rational(vm["friction"].as<std::string>(), "friction coefficient --friction");
     if (sgn(mu) <= 0) throw InputError(ErrorCode::BadOption, "--friction must be > 0 for exactness cases");
-    if (vm["fingers"].as<int>() != 2)
-      throw InputError(ErrorCode::BadOption, "--fingers: frictional exactness cases exist for 2 fingers only so far");
-    const std::vector<FrictionExactnessCase> fc = make_friction_exactness_cases(polys, mu);
+    const int K = vm["fingers"].as<int>();
+    if (K < 2 || K > 4) throw InputError(ErrorCode::BadOption, "--fingers must lie in 2..4, got " + std::to_string(K));
+    const std::vector<FrictionExactnessCase> fc = make_friction_exactness_cases(polys, mu, K);
     const fs::path dir = vm["outdir"].as<std::string>();
     std::error_code ec;
     fs::create_directories(dir, ec);
@@ -46,7 +46,7 @@ int run(const std::vector<std::string>& args) {
     }
     write_file_atomic((dir / "index.tsv").string(), friction_exactness_index_tsv(fc));
     if (!vm.count("quiet"))
-      std::cout << "grasp generate-exactness: " << fc.size() << " frictional cases (mu = " << to_string(mu) << ") from "
+      std::cout << "grasp generate-exactness: " << fc.size() << " frictional " << K << "-finger cases (mu = " << to_string(mu) << ") from "
                 << polys.size() << " polygons in " << dir.string() << "; the float path is wrong on " << disagree << "\n";
     return 0;
   }

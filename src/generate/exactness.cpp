@@ -1,8 +1,10 @@
 // The exactness cases: grasps on the force-closure boundary and 10^-k next to it,
 // with the exact verdict and the naive double verdict (datasets/exactness).
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <sstream>
 
+#include "grasp/error.hpp"
 #include "grasp/generate.hpp"
 #include "grasp/friction.hpp"
 #include "grasp/grasp.hpp"
@@ -185,8 +187,113 @@ std::string exactness_index_tsv(const std::vector<ExactnessCase>& cases) {
 
 // ---- frictional cases (issue 12) ----
 
+namespace {
+
+std::string file_stem(std::string stem) {
+  if (auto sl = stem.find_last_of('/'); sl != std::string::npos) stem = stem.substr(sl + 1);
+  if (auto dot = stem.rfind('.'); dot != std::string::npos) stem = stem.substr(0, dot);
+  return stem;
+}
+
+// K = 3, 4: the last finger on a root of an affine determinant where closure at mu switches.
+std::vector<FrictionExactnessCase> friction_cases_many(const std::vector<std::pair<std::string, Polygon>>& polys,
+                                                       const Rational& mu, int K) {
+  constexpr int kPerPolygon = 2;  // boundary grasps per polygon
+  const Rational fixed_s[3] = {Rational(1, 2), Rational(1, 3), Rational(2, 5)};
+  std::vector<FrictionExactnessCase> out;
+  for (const auto& [pname, P] : polys) {
+    const std::size_t n = P.size();
+    if (n < static_cast<std::size_t>(K)) continue;
+    int made = 0;
+    const std::string stem = file_stem(pname);
+    // Fixed edges e[0] < ... < e[K-2] (lexicographic), the moved finger on any other edge.
+    std::vector<std::size_t> e(K - 1);
+    for (int j = 0; j < K - 1; ++j) e[j] = j;
+    for (bool more = true; more && made < kPerPolygon;) {
+      for (std::size_t mv = 0; mv < n && made < kPerPolygon; ++mv) {
+        if (std::find(e.begin(), e.end(), mv) != e.end()) continue;
+        std::vector<Finger> g;
+        for (int j = 0; j < K - 1; ++j) g.push_back(Finger{e[j], fixed_s[j]});
+        g.push_back(Finger{mv, Rational(0)});
+        const std::vector<Row> r0 = primitive_wrenches(P, g, mu).rows;
+        g.back().s = 1;
+        const std::vector<Row> r1 = primitive_wrenches(P, g, mu).rows;
+        // Roots in (0, 1) of every det(r_a, r_b, r_c)(s) = d0 + s (d1 - d0).
+        std::vector<Rational> roots;
+        const std::size_t m = r0.size();
+        for (std::size_t a = 0; a < m; ++a)
+          for (std::size_t b = a + 1; b < m; ++b)
+            for (std::size_t c = b + 1; c < m; ++c) {
+              const Rational d0 = det3(r0[a], r0[b], r0[c]), d1 = det3(r1[a], r1[b], r1[c]);
+              if (d0 == d1) continue;
+              Rational t = d0 / (d0 - d1);
+              t.canonicalize();
+              if (t > 0 && t < 1) roots.push_back(t);
+            }
+        std::sort(roots.begin(), roots.end());
+        roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+        auto closes = [&](const Rational& s) {
+          std::vector<Finger> h = g;
+          h.back().s = s;
+          return friction_force_closure(P, h, mu);
+        };
+        for (std::size_t q = 0; q < roots.size() && made < kPerPolygon; ++q) {
+          const Rational& sb = roots[q];
+          const Rational left = q == 0 ? Rational(0) : roots[q - 1], right = q + 1 == roots.size() ? Rational(1) : roots[q + 1];
+          const Rational eps = pow10_inv(10);
+          if (sb - left <= eps || right - sb <= eps) continue;  // the nudges must stay between roots
+          if (closes((left + sb) / 2) == closes((sb + right) / 2)) continue;
+          std::vector<Finger> h = g;
+          h.back().s = sb;
+          const MuStar ms = minimal_friction(P, h);
+          if (ms.infinite || !ms.is_rational || ms.value != mu) continue;
+          ++made;
+          std::string edges;
+          for (std::size_t j = 0; j < h.size(); ++j) edges += (j ? "-" : "") + std::to_string(h[j].edge);
+          for (int k : {0, 10, 20, 30})
+            for (int dir : {1, -1}) {
+              if (k == 0 && dir < 0) continue;
+              FrictionExactnessCase c;
+              c.polygon_name = pname;
+              c.vertices = P.vertices();
+              c.mu = mu;
+              c.moved_finger = h.size() - 1;
+              c.boundary_s = sb;
+              c.nudge_exponent = k;
+              c.nudge_sign = k ? dir : 0;
+              c.fingers = h;
+              if (k) c.fingers.back().s = sb + dir * pow10_inv(k);
+              c.force_closure = friction_force_closure(P, c.fingers, mu);
+              c.float_path = friction_eps_double(P, c.fingers, to_double(mu)) > 0;
+              c.name = stem + "_mu" + to_string(mu) + "_k" + std::to_string(K) + "_e" + edges + "_r" + std::to_string(q) +
+                       (k == 0 ? std::string("_exact") : std::string(dir > 0 ? "_plus" : "_minus") + std::to_string(k));
+              for (char& ch : c.name)
+                if (ch == '/') ch = '_';
+              out.push_back(std::move(c));
+            }
+        }
+      }
+      // Next fixed edge combination.
+      int j = K - 2;
+      while (j >= 0 && e[j] == n - (K - 1) + j) --j;
+      if (j < 0) {
+        more = false;
+      } else {
+        ++e[j];
+        for (int l = j + 1; l < K - 1; ++l) e[l] = e[l - 1] + 1;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<FrictionExactnessCase> make_friction_exactness_cases(const std::vector<std::pair<std::string, Polygon>>& polys,
-                                                                 const Rational& mu) {
+                                                                 const Rational& mu, int fingers) {
+  if (fingers < 2 || fingers > 4)
+    throw InputError(ErrorCode::BadOption, "--fingers must lie in 2..4 for frictional exactness cases, got " + std::to_string(fingers));
+  if (fingers > 2) return friction_cases_many(polys, mu, fingers);
   constexpr int kPerPolygon = 2;  // boundary grasps per polygon
   std::vector<FrictionExactnessCase> out;
   for (const auto& [pname, P] : polys) {
@@ -256,6 +363,18 @@ std::string friction_exactness_case_json(const FrictionExactnessCase& c) {
   }
   const std::string nudge =
       c.nudge_exponent == 0 ? "0" : std::string(c.nudge_sign > 0 ? "+" : "-") + "1e-" + std::to_string(c.nudge_exponent);
+  json construction{{"boundary_s", to_string(c.boundary_s)},
+                    {"nudge", nudge},
+                    {"how", "finger 0 at the midpoint of its edge; finger 1 where an edge of finger 0's friction cone at mu "
+                            "meets its edge (mu* of that grasp is exactly mu), then moved by the nudge"}};
+  if (c.fingers.size() > 2)
+    construction = json{{"moved_finger", c.moved_finger},
+                        {"boundary_s", to_string(c.boundary_s)},
+                        {"nudge", nudge},
+                        {"how", "fingers 0.." + std::to_string(c.fingers.size() - 2) +
+                                    " fixed (s = 1/2, 1/3, 2/5); the last finger at a root of a determinant of three "
+                                    "primitive rows at mu (affine in its s) where force closure at mu switches, kept "
+                                    "when the grasp's exact mu* is mu; then moved by the nudge"}};
   json out{{"format", "grasp-exactness-friction-case-1"},
            {"name", c.name},
            {"polygon_source", c.polygon_name},
@@ -263,11 +382,7 @@ std::string friction_exactness_case_json(const FrictionExactnessCase& c) {
            {"mu", to_string(c.mu)},
            {"fingers", f},
            {"eval_args", args},
-           {"construction",
-            {{"boundary_s", to_string(c.boundary_s)},
-             {"nudge", nudge},
-             {"how", "finger 0 at the midpoint of its edge; finger 1 where an edge of finger 0's friction cone at mu "
-                     "meets its edge (mu* of that grasp is exactly mu), then moved by the nudge"}}},
+           {"construction", construction},
            {"expected", {{"force_closure", c.force_closure}}},
            {"float_path", {{"force_closure", c.float_path}, {"agrees", c.float_path == c.force_closure}}}};
   return out.dump(1) + "\n";
