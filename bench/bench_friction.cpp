@@ -128,6 +128,19 @@ void BM_eps_float(benchmark::State& st) {
   st.counters["mean_eps"] = sum / static_cast<double>(st.iterations() * G.size());
 }
 
+// The same float path with the polygon's doubles converted once (grasp::FrictionFloatPolygon),
+// as the qhull column gets its wrenches built before the timing loop.
+void BM_eps_float_prepared(benchmark::State& st) {
+  const Polygon& P = polygon(30);
+  const grasp::FrictionFloatPolygon F(P);
+  const auto& G = generic(static_cast<int>(st.range(0)));
+  double sum = 0;
+  for (auto _ : st)
+    for (const auto& f : G) sum += F.eps(f, 0.5);
+  st.SetItemsProcessed(static_cast<long>(st.iterations() * G.size()));
+  st.counters["mean_eps"] = sum / static_cast<double>(st.iterations() * G.size());
+}
+
 void BM_closure_exact(benchmark::State& st) {
   const Polygon& P = polygon(30);
   const auto& G = generic(static_cast<int>(st.range(0)));
@@ -173,6 +186,7 @@ void BM_optimize(benchmark::State& st) {
 
 BENCHMARK(BM_eps_qhull_graspit)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_eps_float)->Arg(2)->Arg(3)->Arg(4);
+BENCHMARK(BM_eps_float_prepared)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_closure_exact)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_eps_exact_enclosure)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_mu_star_exact)->Arg(2)->Arg(3);

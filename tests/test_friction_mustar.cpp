@@ -1,9 +1,13 @@
 // Issue 12: the three-finger grasp needing the least friction (grasp optimize
-// --objective mustar --fingers 3; least_friction_three_fingers, src/kernel/friction_least.cpp).
+// --objective mustar --fingers 3; least_friction_three_fingers, src/kernel/friction_least.cpp),
+// and the faster float eps_mu path giving the same doubles as before.
 #include <cmath>
+#include <fstream>
+#include <random>
 
 #include <nlohmann/json.hpp>
 
+#include "grasp/error.hpp"
 #include "grasp/friction.hpp"
 #include "test_util.hpp"
 
@@ -175,6 +179,110 @@ TEST(Issue12Mustar3, CliJsonTextAndFourRejected) {
     EXPECT_NE(e.err.find("--fingers 2 or 3"), std::string::npos) << e.err;
     EXPECT_EQ(e.err.find('\n'), e.err.size() - 1) << e.err;
   }
+}
+
+}  // namespace
+
+namespace {
+
+using gt::q;
+
+// The float path as it was before it was made faster (brute force over triples, points in
+// index order), kept here as the reference: the faster path must give the same double.
+double reference_float_eps(const Polygon& poly, const std::vector<Finger>& fingers, double mu) {
+  std::vector<std::array<double, 3>> w;
+  const double rho = poly.rho_double();
+  auto d = [](const Rational& x) { return mpq_get_d(x.get_mpq_t()); };
+  const double cx = d(poly.centroid().x), cy = d(poly.centroid().y);
+  for (const auto& f : fingers) {
+    const grasp::Edge& e = poly.edge(f.edge);
+    const double s = d(f.s);
+    const double px = d(e.a.x) + s * d(e.dx) - cx, py = d(e.a.y) + s * d(e.dy) - cy;
+    const double tx = e.uny, ty = -e.unx;
+    for (int k = 0; k < (mu > 0 ? 2 : 1); ++k) {
+      const double sg = k == 0 ? 1.0 : -1.0;
+      const double fx = e.unx + sg * mu * tx, fy = e.uny + sg * mu * ty;
+      w.push_back({fx, fy, (px * fy - py * fx) / rho});
+    }
+  }
+  const std::size_t m = w.size();
+  double best = std::numeric_limits<double>::infinity();
+  bool any = false;
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b)
+      for (std::size_t c = b + 1; c < m; ++c) {
+        const double ux = w[b][0] - w[a][0], uy = w[b][1] - w[a][1], uz = w[b][2] - w[a][2];
+        const double vx = w[c][0] - w[a][0], vy = w[c][1] - w[a][1], vz = w[c][2] - w[a][2];
+        const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+        const double nn2 = nx * nx + ny * ny + nz * nz;
+        if (!(nn2 > 0)) continue;
+        const double tol2 = 1e-12 * 1e-12 * nn2;
+        const double off = nx * w[a][0] + ny * w[a][1] + nz * w[a][2];
+        int side = 0;
+        bool ok = true;
+        for (std::size_t x = 0; x < m && ok; ++x) {
+          const double v = nx * w[x][0] + ny * w[x][1] + nz * w[x][2] - off;
+          if (v * v <= tol2) continue;
+          const int s = v > 0 ? 1 : -1;
+          if (side == 0) side = s;
+          else if (s != side) ok = false;
+        }
+        if (!ok || side == 0) continue;
+        any = true;
+        const double dist = (side < 0 ? off : -off) / std::sqrt(nn2);
+        if (!(dist > 0)) return 0.0;
+        best = std::min(best, dist);
+      }
+  if (!any || !(best > 0)) return 0.0;
+  return best;
+}
+
+// The float path (one-shot and prepared) gives the reference's double exactly, on random
+// grasps of 2..6 fingers at several mu (closure and not) and on every shipped
+// near-boundary frictional case.
+TEST(Issue12FloatPath, FasterPathSameDoubles) {
+  std::mt19937 rng(77);
+  int closed = 0, total = 0;
+  for (const auto& shape : {hexagon_345(), l_shape(), quad_irrational(), triangle_345(), unit_square()}) {
+    const Polygon P = make(shape);
+    const grasp::FrictionFloatPolygon F(P);
+    for (int t = 0; t < 300; ++t) {
+      const int K = 2 + t % 5;
+      std::vector<Finger> f;
+      for (int j = 0; j < K; ++j) f.push_back(Finger{rng() % P.size(), q(static_cast<long>(rng() % 1001), 1000)});
+      for (double mu : {0.0, 0.1, 0.5, 1.3}) {
+        const double ref = reference_float_eps(P, f, mu);
+        EXPECT_EQ(grasp::friction_eps_double(P, f, mu), ref);
+        EXPECT_EQ(F.eps(f, mu), ref);
+        closed += ref > 0;
+        ++total;
+      }
+    }
+  }
+  EXPECT_GT(closed, total / 10);
+  EXPECT_LT(closed, total);
+  const std::string base = std::string(GRASP_SOURCE_DIR) + "/datasets/exactness/friction/";
+  int cases = 0;
+  for (const std::string sub : {"", "k3/", "k4/"}) {
+    std::ifstream idx(base + sub + "index.tsv");
+    std::string line;
+    std::getline(idx, line);
+    while (std::getline(idx, line)) {
+      const auto j = nlohmann::json::parse(gt::read_file(base + sub + line.substr(0, line.find('\t')) + ".json"));
+      const Polygon P = grasp::load_polygon(base + sub + line.substr(0, line.find('\t')) + ".json");
+      std::vector<Finger> f;
+      for (const auto& x : j["fingers"]) f.push_back(Finger{x["edge"].get<std::size_t>(), grasp::parse_rational(x["s"].get<std::string>())});
+      const double mu = grasp::to_double(grasp::parse_rational(j["mu"].get<std::string>()));
+      const double ref = reference_float_eps(P, f, mu);
+      EXPECT_EQ(grasp::friction_eps_double(P, f, mu), ref);
+      EXPECT_EQ(grasp::FrictionFloatPolygon(P).eps(f, mu), ref);
+      EXPECT_EQ(ref > 0, j["float_path"]["force_closure"].get<bool>());
+      ++cases;
+    }
+  }
+  EXPECT_GE(cases, 3 * 84);
+  std::vector<Finger> seven(7, Finger{0, q(1, 2)});
+  EXPECT_THROW(grasp::friction_eps_double(make(unit_square()), seven, 0.5), grasp::InputError);
 }
 
 }  // namespace

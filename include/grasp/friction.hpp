@@ -163,4 +163,21 @@ LeastFrictionThree least_friction_three_fingers(const Polygon& poly, const Least
 // Near the force-closure boundary it may be wrong; for optimizer fast paths and benches.
 double friction_eps_double(const Polygon& poly, const std::vector<Finger>& fingers, double mu);
 
+// The same float path with the polygon's doubles converted once (for many evaluations on one
+// polygon: benches, searches). eps(fingers, mu) == friction_eps_double(poly, fingers, mu),
+// bit for bit (the same operations on the same doubles). Both throw InputError(BadFinger) for
+// more than 6 fingers.
+class FrictionFloatPolygon {
+ public:
+  explicit FrictionFloatPolygon(const Polygon& poly);
+  double eps(const std::vector<Finger>& fingers, double mu) const;
+
+ private:
+  struct E {
+    double ax, ay, dx, dy, unx, uny;
+  };
+  std::vector<E> e_;
+  double cx_, cy_, rho_;
+};
+
 }  // namespace grasp

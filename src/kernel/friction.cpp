@@ -893,47 +893,68 @@ namespace {
 constexpr double kFloatFacetTolerance = 1e-12;
 }  // namespace
 
-double friction_eps_double(const Polygon& poly, const std::vector<Finger>& fingers, double mu) {
-  std::array<std::array<double, 3>, 2 * kMaxFrictionFingers> w{};
-  std::size_t m = 0;
-  const double rho = poly.rho_double();
-  // Floats only: mpq_get_d (truncation) is plenty for a float path and far cheaper than
-  // correct rounding.
-  auto d = [](const Rational& x) { return mpq_get_d(x.get_mpq_t()); };
-  const double cx = d(poly.centroid().x), cy = d(poly.centroid().y);
-  for (const auto& f : fingers) {
-    const Edge& e = poly.edge(f.edge);
-    const double s = d(f.s);
-    const double px = d(e.a.x) + s * d(e.dx) - cx, py = d(e.a.y) + s * d(e.dy) - cy;
-    const double tx = e.uny, ty = -e.unx;  // unit tangent E / L (n = (-E.y, E.x) / L)
-    const int sides = mu > 0 ? 2 : 1;
-    for (int k = 0; k < sides; ++k) {
-      const double sg = k == 0 ? 1.0 : -1.0;
-      const double fx = e.unx + sg * mu * tx, fy = e.uny + sg * mu * ty;
-      w[m++] = {fx, fy, (px * fy - py * fx) / rho};
-    }
+namespace {
+
+using W3 = std::array<double, 3>;
+
+// The primitive wrench(es) of one contact (floats). The operations and their order are those
+// of every earlier version of the float path, so its values (and its verdicts next to the
+// boundary, recorded in datasets/exactness/friction) do not change.
+inline std::size_t float_contact_wrenches(double ax, double ay, double dx, double dy, double unx, double uny, double cx,
+                                          double cy, double rho, double s, double mu, W3* w) {
+  const double px = ax + s * dx - cx, py = ay + s * dy - cy;
+  const double tx = uny, ty = -unx;  // unit tangent E / L (n = (-E.y, E.x) / L)
+  const int sides = mu > 0 ? 2 : 1;
+  for (int k = 0; k < sides; ++k) {
+    const double sg = k == 0 ? 1.0 : -1.0;
+    const double fx = unx + sg * mu * tx, fy = uny + sg * mu * ty;
+    w[k] = {fx, fy, (px * fy - py * fx) / rho};
   }
+  return static_cast<std::size_t>(sides);
+}
+
+// eps_mu of the hull of w[0..m): brute-force facet enumeration over triples. A triple is a
+// facet plane when every point off the plane (outside the tolerance) lies on one side. The
+// two points that refuted the last plane are tried first (neighbouring planes are refuted by
+// the same points most of the time); the verdict does not depend on the order in which
+// points are tried, so neither does the result.
+double float_hull_eps(const W3* w, std::size_t m) {
   double best = std::numeric_limits<double>::infinity();
   bool any = false;
-  for (std::size_t a = 0; a < m; ++a)
-    for (std::size_t b = a + 1; b < m; ++b)
+  std::size_t wit0 = 0, wit1 = 1;  // the last refuting pair (any two indices to start)
+  for (std::size_t a = 0; a < m; ++a) {
+    const W3 A = w[a];
+    for (std::size_t b = a + 1; b < m; ++b) {
+      const double ux = w[b][0] - A[0], uy = w[b][1] - A[1], uz = w[b][2] - A[2];
       for (std::size_t c = b + 1; c < m; ++c) {
-        const double ux = w[b][0] - w[a][0], uy = w[b][1] - w[a][1], uz = w[b][2] - w[a][2];
-        const double vx = w[c][0] - w[a][0], vy = w[c][1] - w[a][1], vz = w[c][2] - w[a][2];
+        const double vx = w[c][0] - A[0], vy = w[c][1] - A[1], vz = w[c][2] - A[2];
         const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
         // Unnormalised normal: the square root only for the planes that are facets.
         const double nn2 = nx * nx + ny * ny + nz * nz;
         if (!(nn2 > 0)) continue;
         const double tol2 = kFloatFacetTolerance * kFloatFacetTolerance * nn2;
-        const double off = nx * w[a][0] + ny * w[a][1] + nz * w[a][2];
-        int side = 0;
-        bool ok = true;
-        for (std::size_t d = 0; d < m && ok; ++d) {
+        const double off = nx * A[0] + ny * A[1] + nz * A[2];
+        auto side_of = [&](std::size_t d) {
           const double v = nx * w[d][0] + ny * w[d][1] + nz * w[d][2] - off;
-          if (v * v <= tol2) continue;
-          const int s = v > 0 ? 1 : -1;
-          if (side == 0) side = s;
-          else if (s != side) ok = false;
+          return v * v <= tol2 ? 0 : (v > 0 ? 1 : -1);
+        };
+        const int s0 = side_of(wit0), s1 = side_of(wit1);
+        if (s0 * s1 < 0) continue;  // refuted by the last pair again
+        int side = 0;
+        std::size_t first = 0;
+        bool ok = true;
+        for (std::size_t d = 0; d < m; ++d) {
+          const int sg = side_of(d);
+          if (sg == 0) continue;
+          if (side == 0) {
+            side = sg;
+            first = d;
+          } else if (sg != side) {
+            ok = false;
+            wit0 = first;
+            wit1 = d;
+            break;
+          }
         }
         if (!ok || side == 0) continue;
         any = true;
@@ -942,8 +963,46 @@ double friction_eps_double(const Polygon& poly, const std::vector<Finger>& finge
         if (!(dist > 0)) return 0.0;  // the origin is not interior
         best = std::min(best, dist);
       }
+    }
+  }
   if (!any || !(best > 0)) return 0.0;
   return best;
+}
+
+// Floats only: mpq_get_d (truncation) is plenty for a float path and far cheaper than
+// correct rounding.
+inline double trunc_d(const Rational& x) { return mpq_get_d(x.get_mpq_t()); }
+
+}  // namespace
+
+double friction_eps_double(const Polygon& poly, const std::vector<Finger>& fingers, double mu) {
+  std::array<W3, 2 * kMaxFrictionFingers> w{};
+  std::size_t m = 0;
+  const double rho = poly.rho_double();
+  const double cx = trunc_d(poly.centroid().x), cy = trunc_d(poly.centroid().y);
+  for (const auto& f : fingers) {
+    if (m + 2 > w.size()) throw InputError(ErrorCode::BadFinger, "the float path takes at most 6 fingers");
+    const Edge& e = poly.edge(f.edge);
+    m += float_contact_wrenches(trunc_d(e.a.x), trunc_d(e.a.y), trunc_d(e.dx), trunc_d(e.dy), e.unx, e.uny, cx, cy, rho,
+                                trunc_d(f.s), mu, &w[m]);
+  }
+  return float_hull_eps(w.data(), m);
+}
+
+FrictionFloatPolygon::FrictionFloatPolygon(const Polygon& poly)
+    : cx_(trunc_d(poly.centroid().x)), cy_(trunc_d(poly.centroid().y)), rho_(poly.rho_double()) {
+  for (const Edge& e : poly.edges()) e_.push_back({trunc_d(e.a.x), trunc_d(e.a.y), trunc_d(e.dx), trunc_d(e.dy), e.unx, e.uny});
+}
+
+double FrictionFloatPolygon::eps(const std::vector<Finger>& fingers, double mu) const {
+  std::array<W3, 2 * kMaxFrictionFingers> w{};
+  std::size_t m = 0;
+  for (const auto& f : fingers) {
+    if (m + 2 > w.size()) throw InputError(ErrorCode::BadFinger, "the float path takes at most 6 fingers");
+    const E& e = e_.at(f.edge);
+    m += float_contact_wrenches(e.ax, e.ay, e.dx, e.dy, e.unx, e.uny, cx_, cy_, rho_, trunc_d(f.s), mu, &w[m]);
+  }
+  return float_hull_eps(w.data(), m);
 }
 
 }  // namespace grasp
