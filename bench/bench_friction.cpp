@@ -184,12 +184,30 @@ void BM_optimize(benchmark::State& st) {
   st.counters["leaf_boxes"] = static_cast<double>(r.leaf_boxes);
 }
 
+// optimize --objective mustar --fingers 3: the full method (args: 1) and the branch and bound
+// alone (0: no two-finger start, no exact zero test) on the star n-gon.
+void BM_least_friction3(benchmark::State& st) {
+  const Polygon& P = polygon(static_cast<std::size_t>(st.range(1)));
+  grasp::LeastFrictionOptions o;
+  o.exact_zero_test = o.two_finger_start = st.range(0) != 0;
+  grasp::LeastFrictionThree r;
+  for (auto _ : st) {
+    r = grasp::least_friction_three_fingers(P, o);
+    benchmark::ClobberMemory();
+  }
+  st.counters["mu_star"] = r.value.approx;
+  st.counters["lower_bound"] = r.lower_bound;
+  st.counters["boxes"] = static_cast<double>(r.boxes);
+  st.counters["capped"] = r.capped;
+}
+
 BENCHMARK(BM_eps_qhull_graspit)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_eps_float)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_eps_float_prepared)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_closure_exact)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_eps_exact_enclosure)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_mu_star_exact)->Arg(2)->Arg(3);
+BENCHMARK(BM_least_friction3)->Args({1, 30})->Args({0, 10})->Args({0, 30})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_optimize)->Args({2, 30})->Args({3, 30})->Args({3, 10})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Near the boundary: grasps with a positive finite mu*, evaluated at mu = mu* (exactly:
