@@ -173,6 +173,14 @@ TEST(Issue12Mustar3, CliJsonTextAndFourRejected) {
   CliResult t = run_cli("optimize " + shell_quote(tri) + " --objective mustar --fingers 3");
   ASSERT_EQ(t.status, 0) << t.err;
   EXPECT_NE(t.out.find("infimum over 3-finger grasps is 0"), std::string::npos) << t.out;
+  const std::string outdir = gt::temp_path("fx_out");  // never created: the error comes first
+  for (const std::string k : {"1", "5"}) {  // generate-exactness --friction takes 2..4 fingers
+    CliResult e = run_cli("generate-exactness " + shell_quote(tri) + " --friction 1/2 --fingers " + k + " --outdir " +
+                          shell_quote(outdir));
+    EXPECT_EQ(e.status, 2) << k;
+    EXPECT_NE(e.err.find("2..4"), std::string::npos) << e.err;
+    EXPECT_EQ(e.err.find('\n'), e.err.size() - 1) << e.err;
+  }
   for (const std::string args : {"--objective mustar --fingers 4", "--friction 1/2 --objective mustar --fingers 4"}) {
     CliResult e = run_cli("optimize " + shell_quote(tri) + " " + args);
     EXPECT_EQ(e.status, 2) << args;

@@ -309,7 +309,8 @@ LeastFrictionThree least_friction_three_fingers(const Polygon& P, const LeastFri
   std::size_t best_t = T.size();
   std::array<double, 3> best_s{};
   std::priority_queue<Box, std::vector<Box>, BoxOrder> Q;
-  double final_lb = kInf;  // the least bound of boxes too narrow to split
+  double final_lb = kInf;   // the least bound of boxes too narrow to split
+  double pruned_lb = kInf;  // the least bound of boxes dropped as unable to beat the incumbent
   auto centre_est = [&](Box& b) {
     const double c[3] = {0.5 * (b.lo[0] + b.hi[0]), 0.5 * (b.lo[1] + b.hi[1]), 0.5 * (b.lo[2] + b.hi[2])};
     b.est = S.upper(T[b.t], c, b.lb, U);
@@ -324,6 +325,7 @@ LeastFrictionThree least_friction_three_fingers(const Polygon& P, const LeastFri
     b.lb = S.lower(T[t], b.lo.data(), b.hi.data(), 0, U);
     if (b.lb >= U - S.gap(U)) {
       ++out.triples_pruned;
+      pruned_lb = std::min(pruned_lb, b.lb);
       continue;
     }
     centre_est(b);
@@ -350,14 +352,17 @@ LeastFrictionThree least_friction_three_fingers(const Polygon& P, const LeastFri
       Box c = b;
       (h == 0 ? c.hi : c.lo)[w] = mid;
       c.lb = S.lower(T[c.t], c.lo.data(), c.hi.data(), b.lb, U);
-      if (c.lb >= U - S.gap(U)) continue;
+      if (c.lb >= U - S.gap(U)) {
+        pruned_lb = std::min(pruned_lb, c.lb);
+        continue;
+      }
       centre_est(c);
       Q.push(c);
     }
   }
-  // The infimum over every grasp: boxes pruned had bounds >= the incumbent at the time
-  // (>= U now); the rest are in the queue or final.
-  out.lower_bound = std::min({U, final_lb, Q.empty() ? kInf : Q.top().lb});
+  // The infimum over every grasp: every box was pruned (with its bound), split into boxes
+  // still in the queue, or left final; and the incumbent's grasp is one of the grasps.
+  out.lower_bound = std::min({U, pruned_lb, final_lb, Q.empty() ? kInf : Q.top().lb});
   if (best_t < T.size()) {
     std::vector<Finger> f, snapped;
     for (int j = 0; j < 3; ++j) {
