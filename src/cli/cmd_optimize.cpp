@@ -65,6 +65,8 @@ int run_mustar(const po::variables_map& vm, int K);
 int run_friction(const po::variables_map& vm) {
   FrictionOptimizeOptions fo;
   const std::string objective0 = vm["objective"].as<std::string>();
+  if (objective0 == "mustar" && vm.count("certificate"))
+    throw InputError(ErrorCode::BadOption, "--certificate is not available with --objective mustar (only for --objective eps)");
   if (objective0 == "mustar" && !vm.count("friction")) return run_mustar(vm, vm["fingers"].as<int>());
   if (!vm.count("friction")) throw InputError(ErrorCode::BadOption, "--fingers needs --friction (or --objective mustar)");
   fo.mu = parse_rational(vm["friction"].as<std::string>(), "friction coefficient --friction");
@@ -78,8 +80,7 @@ int run_friction(const po::variables_map& vm) {
   if (objective == "mustar" && fo.fingers == 4)
     throw InputError(ErrorCode::BadOption, "--objective mustar needs --fingers 2 or 3");
   if (objective == "mustar") return run_mustar(vm, fo.fingers);
-  if (vm.count("certificate"))
-    throw InputError(ErrorCode::BadOption, "--certificate is not available with --friction yet (issue 12)");
+  if (vm.count("certificate")) fo.certificate_path = vm["certificate"].as<std::string>();
   fo.precision = vm["precision"].as<unsigned long>();
   if (fo.precision < 32 || fo.precision > 65536) throw InputError(ErrorCode::BadOption, "--precision must lie in 32..65536");
   fo.threads = threads_option(vm);
@@ -89,45 +90,7 @@ int run_friction(const po::variables_map& vm) {
   const FrictionOptimizeResult r = optimize_friction(P, fo);
   const FrictionQuality& q = r.quality;
   if (vm.count("json")) {
-    json fingers = json::array();
-    for (std::size_t j = 0; j < r.fingers.size(); ++j)
-      fingers.push_back(json{{"edge", r.fingers[j].edge}, {"s", exact_json(r.fingers[j].s)}, {"point", point_json(q.points[j])}});
-    const MuStar& m = q.mu_star;
-    json poly = nullptr;
-    if (r.found && !m.infinite && !m.is_rational) {
-      json c = json::array();
-      for (const auto& z : m.polynomial) c.push_back(z.get_str());
-      poly = json{{"coefficients", c}, {"isolating_interval", {{"lo", exact_json(m.lo)}, {"hi", exact_json(m.hi)}}}};
-    }
-    json out{{"polygon", polygon_json(P)},
-             {"objective", "eps"},
-             {"mu", exact_json(fo.mu)},
-             {"fingers_count", fo.fingers},
-             {"found", r.found},
-             {"quality", r.found ? q.eps_double() : 0.0},
-             {"quality_enclosure", enclosure_json(q.eps)},
-             {"eps_squared_exact", r.found && q.exact ? exact_json(q.eps_sq) : json(nullptr)},
-             {"search_value", r.float_value},
-             {"search_upper_bound", r.upper_bound},
-             {"fingers", fingers},
-             {"force_closure", q.force_closure},
-             {"optimum_mu_star", !r.found ? json(nullptr) : (m.infinite ? json("inf") : json(m.approx))},
-             {"optimum_mu_star_exact", r.found && !m.infinite && m.is_rational ? exact_json(m.value) : json(nullptr)},
-             {"optimum_mu_star_polynomial", poly},
-             {"optimum_mu_star_attained", r.found && m.attained},
-             {"certified", false},
-             {"nodes", r.nodes},
-             {"rounds", r.rounds},
-             {"assignments_reaching_hull_bound", r.singles},
-             {"leaf_boxes", r.leaf_boxes},
-             {"seconds", r.seconds},
-             {"notes", r.notes},
-             {"exactness",
-              {{"exact", {"polygon", "mu", "fingers[].s", "fingers[].point", "force_closure", "eps_squared_exact",
-                          "optimum_mu_star_exact", "optimum_mu_star_polynomial", "optimum_mu_star_attained"}},
-               {"enclosure", {"quality_enclosure"}},
-               {"float", {"quality", "search_value", "search_upper_bound", "optimum_mu_star", "seconds"}}}}};
-    std::cout << out.dump(2) << "\n";
+    std::cout << friction_optimum_json(P, fo, r).dump(2) << "\n";
     return 0;
   }
   std::cout << "polygon " << path << " (" << P.size() << " vertices" << (P.reversed() ? ", reversed to counter-clockwise" : "")
@@ -146,7 +109,12 @@ int run_friction(const po::variables_map& vm) {
   std::cout << "  this grasp needs mu* = "
             << (m.infinite ? std::string("inf") : (m.is_rational ? to_string(m.value) : fmt_double(m.approx)))
             << (m.attained ? " (closure without friction)" : "") << "\n";
-  std::cout << "  search: float upper bound " << fmt_double(r.upper_bound) << " (not certified)\n";
+  if (r.certificate.written)
+    std::cout << "  certificate " << fo.certificate_path << ": the optimum lies in [" << fmt_double(to_double(r.certificate.lo))
+              << ", " << fmt_double(to_double(r.certificate.k)) << ") (exact rationals in the file; " << r.certificate.nodes
+              << " tree nodes, " << r.certificate.bytes << " bytes; check it with grasp certify)\n";
+  else
+    std::cout << "  search: float upper bound " << fmt_double(r.upper_bound) << " (not certified)\n";
   std::cout << "  nodes " << r.nodes << ", rounds " << r.rounds << ", leaf boxes " << r.leaf_boxes << ", "
             << fmt_double(r.seconds, 4) << " s\n";
   for (const auto& n : r.notes) std::cout << "  note: " << n << "\n";
