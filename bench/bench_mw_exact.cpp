@@ -3,6 +3,7 @@
 // on 100 Pythagorean lines, seed 1, the first polygon of exactly n vertices).
 //   BM_FloatWithCertificate/n   optimize --metric w --certificate (exact_mw off, gap 1e-15)
 //   BM_ExactWithCertificate/n   the same with the exact optimum (gap 2^-100)
+//   BM_FloatNoCert/n, BM_ExactNoCert/n   both without a certificate (where the time goes)
 // Counters: quality; degree (of M_w^2's polynomial, 0 if not derived); ratio target 2.
 //   ./build/bench/bench_mw_exact [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
@@ -45,13 +46,13 @@ std::string cert_path() {
   return (dir / "mw.cert").string();
 }
 
-void run(benchmark::State& state, bool exact) {
+void run(benchmark::State& state, bool exact, bool cert = true) {
   const grasp::Polygon& P = polygon(static_cast<int>(state.range(0)));
   grasp::OptimizeOptions o;
   o.metric = grasp::Metric::W;
   o.exact_mw = exact;
   o.threads = 1;
-  o.certificate_path = cert_path();
+  if (cert) o.certificate_path = cert_path();
   grasp::OptimizeResult r;
   for (auto _ : state) {
     r = grasp::optimize(P, o);
@@ -66,6 +67,10 @@ void BM_ExactWithCertificate(benchmark::State& s) { run(s, true); }
 
 #define SIZES ->Arg(10)->Arg(12)->Arg(14)->Arg(16)->Arg(20)->Arg(25)->Arg(30)->Unit(benchmark::kMillisecond)->UseRealTime()
 BENCHMARK(BM_FloatWithCertificate) SIZES;
+void BM_FloatNoCert(benchmark::State& s) { run(s, false, false); }
+void BM_ExactNoCert(benchmark::State& s) { run(s, true, false); }
+BENCHMARK(BM_FloatNoCert) SIZES;
+BENCHMARK(BM_ExactNoCert) SIZES;
 BENCHMARK(BM_ExactWithCertificate) SIZES;
 
 }  // namespace

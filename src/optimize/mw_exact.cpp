@@ -2,6 +2,8 @@
 
 #include "optimize/mw_certificate.hpp"
 
+#include "grasp/interval.hpp"
+
 #include <fplll.h>
 
 #include <algorithm>
@@ -613,6 +615,33 @@ std::size_t gcd_degree(PolyP a, PolyP b, std::uint64_t p) {
   return a.empty() ? 0 : a.size() - 1;
 }
 
+// P (integer coefficients, lowest degree first) is squarefree over Q if P mod p is
+// squarefree for a prime p not dividing its leading coefficient (a square factor over
+// Z would stay one mod p, and the degree is kept). false: not shown.
+bool squarefree_mod_p(std::vector<Integer> c) {
+  while (!c.empty() && c.back() == 0) c.pop_back();
+  const std::size_t n = c.size();
+  if (n < 2) return false;
+  if (n == 2) return true;
+  int tried = 0;
+  for (std::uint64_t p = 1009; tried < 4 && p < 100000; p += 2) {
+    bool prime = true;
+    for (std::uint64_t q = 3; q * q <= p && prime; q += 2) prime = p % q != 0;
+    if (!prime) continue;
+    if (c.back() % p == 0) continue;
+    ++tried;
+    PolyP m(n), dm(n - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      Integer r = c[i] % p;
+      if (r < 0) r += p;
+      m[i] = r.get_ui();
+    }
+    for (std::size_t i = 1; i < n; ++i) dm[i - 1] = m[i] * (i % p) % p;
+    if (gcd_degree(m, dm, p) == 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool proven_irreducible(std::vector<Integer> c) {
@@ -713,20 +742,6 @@ Poly reduce(const Poly& a, const Poly& P) {
   return r;
 }
 
-// Rigorous rational enclosure of q over [lo, hi] (Horner with interval products).
-void enclose(const Poly& q, const Rational& lo, const Rational& hi, Rational& a, Rational& b) {
-  if (q.zero()) {
-    a = b = 0;
-    return;
-  }
-  a = b = q.lead();
-  for (int k = q.degree() - 1; k >= 0; --k) {
-    const Rational p1 = a * lo, p2 = a * hi, p3 = b * lo, p4 = b * hi;
-    a = std::min({p1, p2, p3, p4}) + q.coeff(k);
-    b = std::max({p1, p2, p3, p4}) + q.coeff(k);
-  }
-}
-
 // The field element y = R(alpha), deg R < d, from an integer relation on
 // (1, alpha, ..., alpha^{d-1}, y); false if none is found.
 bool field_element(const std::vector<Big>& powers, const Big& y, long scale, Poly* R, bool* insignificant) {
@@ -746,18 +761,122 @@ bool field_element(const std::vector<Big>& powers, const Big& y, long scale, Pol
   return true;
 }
 
-struct Attempt {
-  bool ok = false;
-  bool no_relation = false;   // no significant degree-d relation at this precision
-  bool more_bits = false;     // a relation, but a coordinate needs more precision
-  std::string why;
-  Algebraic alpha;
-  std::array<Poly, 4> S;
-};
+// Rigorous MPFI enclosure of q over [lo, hi] (Horner at `prec` bits, outward rounding).
+Interval enclose_mp(const Poly& q, const Rational& lo, const Rational& hi, unsigned long prec) {
+  if (q.zero()) return Interval(0L, prec);
+  const Interval x = lo == hi ? Interval(lo, prec) : hull(Interval(lo, prec), Interval(hi, prec));
+  Interval r(q.lead(), prec);
+  for (int k = q.degree() - 1; k >= 0; --k) {
+    r *= x;
+    r += Interval(q.coeff(k), prec);
+  }
+  return r;
+}
 
-// Tries degree d at the precision of k: finds P and the coordinates, then verifies.
-Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
-  Attempt at;
+// The working precision of enclosures at alpha: the bits of its isolating interval
+// plus the coefficients' (cancellation), at least 256.
+unsigned long enclosure_bits(const Algebraic& al, const Poly& q) {
+  long bits = 256;
+  if (!al.is_rational) {
+    const Rational w = al.hi - al.lo;
+    bits = std::max<long>(bits, static_cast<long>(mpz_sizeinbase(w.get_den_mpz_t(), 2)) + 64);
+  }
+  long cb = 0;
+  for (const Rational& c : q.coeffs())
+    cb = std::max<long>(cb, static_cast<long>(mpz_sizeinbase(c.get_num_mpz_t(), 2)) -
+                                static_cast<long>(mpz_sizeinbase(c.get_den_mpz_t(), 2)));
+  return static_cast<unsigned long>(bits + std::max<long>(cb, 0));
+}
+
+// Sign of q at alpha: a rigorous MPFI enclosure of q over alpha's isolating interval
+// first (decides almost always: the interval is ~2^-(prec/2) wide), the exact
+// Sturm-based sign (grasp/algebraic.hpp) where the enclosure contains 0.
+int sign_at_root(const Algebraic& al, const Poly& q) {
+  if (al.is_rational) return sgn(q.eval(al.value));
+  if (q.zero()) return 0;
+  const Interval e = enclose_mp(q, al.lo, al.hi, enclosure_bits(al, q));
+  if (e.positive()) return 1;
+  if (e.negative()) return -1;
+  return al.sign_at(q);
+}
+
+// P has exactly one root in (lo, hi): a sign change at the ends, and either P' has
+// no root in [lo, hi] (an MPFI enclosure without 0: P is monotone there) or Sturm's count.
+bool isolates(const Poly& P, const Rational& lo, const Rational& hi) {
+  const int a = sgn(P.eval(lo)), b = sgn(P.eval(hi));
+  if (a == 0 || b == 0 || a == b) return false;
+  if (P.degree() == 1) return true;
+  const Poly dP = P.derivative();
+  Algebraic box;
+  box.lo = lo;
+  box.hi = hi;
+  const Interval e = enclose_mp(dP, lo, hi, enclosure_bits(box, dP));
+  if (e.positive() || e.negative()) return true;
+  return complex::Sturm(P).count(lo, hi) == 1;
+}
+
+// The inverse of a in Q[x]/(P) by the extended Euclidean algorithm; false when
+// gcd(a, P) is not constant (a is 0 at a root of P, or P is reducible).
+bool inverse_mod(const Poly& a, const Poly& P, Poly* inv) {
+  Poly r0 = P, r1 = reduce(a, P), t0, t1 = Poly::constant(Rational(1));
+  while (!r1.zero()) {
+    Poly q, r;
+    Poly::divmod(r0, r1, q, r);
+    Poly t = t0 - q * t1;
+    r0 = std::move(r1);
+    r1 = std::move(r);
+    t0 = std::move(t1);
+    t1 = std::move(t);
+  }
+  if (r0.degree() != 0) return false;
+  *inv = reduce(t0 * (Rational(1) / r0.coeff(0)), P);
+  return true;
+}
+
+// Solves the linear system M x = rhs over Q[x]/(P) (rows >= columns; the rows left
+// over must be consistent). false: no unique solution found (a pivot not invertible,
+// a rank deficit or an inconsistency): the caller falls back to integer relations.
+bool solve_mod(std::vector<std::vector<Poly>> M, const Poly& P, std::vector<Poly>* x) {
+  const std::size_t rows = M.size(), cols = M.empty() ? 0 : M[0].size() - 1;
+  if (rows < cols) return false;
+  for (std::size_t c = 0; c < cols; ++c) {
+    std::size_t piv = rows;
+    Poly inv;
+    for (std::size_t r = c; r < rows && piv == rows; ++r)
+      if (!M[r][c].zero() && inverse_mod(M[r][c], P, &inv)) piv = r;
+    if (piv == rows) return false;
+    std::swap(M[c], M[piv]);
+    for (std::size_t k = c; k <= cols; ++k) M[c][k] = reduce(M[c][k] * inv, P);
+    for (std::size_t r = 0; r < rows; ++r) {
+      if (r == c || M[r][c].zero()) continue;
+      const Poly fct = M[r][c];
+      for (std::size_t k = c; k <= cols; ++k) M[r][k] = reduce(M[r][k] - fct * M[c][k], P);
+    }
+  }
+  for (std::size_t r = cols; r < rows; ++r)
+    if (!M[r][cols].zero()) return false;
+  x->resize(cols);
+  for (std::size_t c = 0; c < cols; ++c) (*x)[c] = M[c][cols];
+  return true;
+}
+
+long height_bits(const std::vector<Integer>& c) {
+  long bits = 0;
+  for (const Integer& v : c) bits = std::max<long>(bits, static_cast<long>(mpz_sizeinbase(v.get_mpz_t(), 2)));
+  return bits;
+}
+
+// A candidate minimal polynomial of m*: a significant degree-d integer relation on
+// (1, m, .., m^d) at k's precision, squarefree, with its root next to m isolated.
+struct MinPoly {
+  bool ok = false;
+  bool no_relation = false;  // no significant degree-d relation at this precision
+  std::string why;
+  Poly P;
+  long height = 0;  // log2 of the relation's largest coefficient
+};
+MinPoly find_minpoly(const KktPoint& k, int d) {
+  MinPoly mp;
   const unsigned prec = k.prec;
   const long scale = static_cast<long>(prec) - 96;
   std::vector<Big> powers;
@@ -768,20 +887,27 @@ Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
   }
   const std::vector<Integer> c = integer_relation(powers, scale);
   if (!relation_significant(c, scale) || c[d] == 0) {
-    at.no_relation = true;
-    at.why = "no integer relation of degree " + std::to_string(d) + " at " + std::to_string(prec) + " bits";
-    return at;
+    mp.no_relation = true;
+    mp.why = "no integer relation of degree " + std::to_string(d) + " at " + std::to_string(prec) + " bits";
+    return mp;
   }
   Poly P = Poly::from_integers(c);
-  if (P.degree() != d) return at;
-  P = P.squarefree();
+  if (P.degree() != d) return mp;
+  if (!squarefree_mod_p(c)) P = P.squarefree();
   if (P.degree() != d) {
-    at.why = "not squarefree";
-    return at;
+    mp.why = "not squarefree";
+    return mp;
   }
-  // isolate the root next to m
-  // (narrow from the start: 2^-(prec/2) around the Newton value, accurate to about
-  // 2^-(prec-48), so that enclosures at alpha need no bisection; 2^-(prec/3) if not)
+  mp.ok = true;
+  mp.P = P;
+  mp.height = height_bits(c);
+  return mp;
+}
+
+// The root of P next to k.m, isolated in an interval of width 2^-(prec/2) (accurate
+// to about 2^-(prec-48), so that enclosures at alpha need no bisection; 2^-(prec/3)
+// if not); false if P has no root there.
+bool isolate_near(const Poly& P, const KktPoint& k, Algebraic* out) {
   const Rational mq = exact_of(k.m);
   Algebraic al;
   al.p = P;
@@ -791,27 +917,62 @@ Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
   } else {
     bool isolated = false;
     for (const long div : {2L, 3L}) {
-      const Rational w = two_pow(-static_cast<long>(prec) / div);
+      const Rational w = two_pow(-static_cast<long>(k.prec) / div);
       al.lo = mq - w;
       al.hi = mq + w;
-      const int a = sgn(P.eval(al.lo)), b = sgn(P.eval(al.hi));
-      if (a != 0 && b != 0 && a != b && complex::Sturm(P).count(al.lo, al.hi) == 1) {
+      if (isolates(P, al.lo, al.hi)) {
         isolated = true;
         break;
       }
     }
-    if (!isolated) {
-      at.why = "no isolated root next to the float value";
-      return at;
-    }
+    if (!isolated) return false;
   }
-  if (d == 1 && !al.is_rational) {
+  if (P.degree() == 1 && !al.is_rational) {
     al.is_rational = true;
     al.value = Rational(-P.coeff(0) / P.coeff(1));
     al.lo = al.hi = al.value;
   }
-  // coordinates in Q(alpha)
-  std::vector<Big> base(powers.begin(), powers.begin() + d);
+  *out = al;
+  return true;
+}
+
+// The precision for the fingers' relations once P (degree d, height 2^h) is known:
+// (d + 1) reals of height up to ~1.6 h must pass relation_significant.
+unsigned finger_precision(int d, long h) {
+  const long scale = (d + 1) * (h * 8 / 5 + d + 1 + kRelationMargin + 8);
+  return static_cast<unsigned>((scale + 96 + 63) / 64 * 64);
+}
+
+struct Attempt {
+  bool ok = false;
+  bool more_bits = false;  // a coordinate needs more precision
+  std::string why;
+  Algebraic alpha;
+  std::array<Poly, 4> S;
+};
+
+// Given the candidate P (root alpha next to m*): the free fingers in Q(alpha) by
+// integer relations, the multipliers by exact linear algebra over Q[x]/(P) (the
+// stationarity rows are linear in nu; integer relations only where that system does
+// not determine them), then the exact verification of the whole KKT point.
+Attempt derive(const FacetAlgebra<Rational>& f, const KktPoint& k, const Poly& P) {
+  Attempt at;
+  const int d = P.degree();
+  const unsigned prec = k.prec;
+  const long scale = static_cast<long>(prec) - 96;
+  Algebraic al;
+  if (!isolate_near(P, k, &al)) {
+    at.why = "no isolated root next to the float value";
+    return at;
+  }
+  std::vector<Big> base;
+  {
+    Big x(1, prec);
+    for (int i = 0; i < d; ++i) {
+      base.push_back(x);
+      x = Big(x * k.m, prec);
+    }
+  }
   std::array<Poly, 4> S, Nu;
   for (int j = 0; j < 4; ++j) {
     if (k.fixed[j]) {
@@ -821,14 +982,6 @@ Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
       return at;
     }
   }
-  for (int i = 0; i < 4; ++i) {
-    if (!k.active[i]) continue;
-    if (!field_element(base, k.nu[i], scale, &Nu[i], &at.more_bits)) {
-      at.why = at.more_bits ? "a multiplier needs more than " + std::to_string(prec) + " bits" : "multiplier not in Q(M_w^2)";
-      return at;
-    }
-  }
-  // exact verification modulo P
   const Poly X = Poly::x();
   auto aff = [&](const std::array<Rational, 5>& g) {
     Poly r = Poly::constant(g[0]);
@@ -836,7 +989,7 @@ Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
       if (g[1 + j] != 0) r = r + S[j] * g[1 + j];
     return reduce(r, P);
   };
-  auto sign_at = [&](const Poly& q) { return al.is_rational ? sgn(q.eval(al.value)) : al.sign_at(q); };
+  auto sign_at = [&](const Poly& q) { return sign_at_root(al, q); };
   std::array<Poly, 4> det, F;
   std::array<std::array<Poly, 4>, 4> dF;
   for (int i = 0; i < 4; ++i) {
@@ -845,18 +998,44 @@ Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
     const Rational kz = f.K[i][2][0];
     const Poly Q = reduce(kx * kx + ky * ky + Poly::constant(f.rho2 * kz * kz), P);
     F[i] = reduce(det[i] * det[i] - X * Q, P);
+    if (!k.active[i]) continue;
     for (int j = 0; j < 4; ++j)
       dF[i][j] = reduce(det[i] * (2 * f.det[i][1 + j]) - X * (kx * (2 * f.K[i][0][1 + j]) + ky * (2 * f.K[i][1][1 + j])), P);
   }
+  for (int i = 0; i < 4; ++i)
+    if (k.active[i] && !F[i].zero()) {
+      at.why = "active facet equation fails";
+      return at;
+    }
+  // multipliers: sum_i nu_i dF_i/ds_j = 0 (j free, or fixed inside the box), sum nu_i = 1
+  {
+    std::vector<int> A;
+    for (int i = 0; i < 4; ++i)
+      if (k.active[i]) A.push_back(i);
+    std::vector<std::vector<Poly>> M;
+    for (int j = 0; j < 4; ++j) {
+      if (k.fixed[j] && (k.fixed_at[j] == 0 || k.fixed_at[j] == 1)) continue;
+      std::vector<Poly> row;
+      for (int i : A) row.push_back(dF[i][j]);
+      row.emplace_back();
+      M.push_back(std::move(row));
+    }
+    M.emplace_back(A.size() + 1, Poly::constant(Rational(1)));
+    std::vector<Poly> nu;
+    if (solve_mod(M, P, &nu)) {
+      for (std::size_t c = 0; c < A.size(); ++c) Nu[A[c]] = nu[c];
+    } else {
+      for (int i : A)
+        if (!field_element(base, k.nu[i], scale, &Nu[i], &at.more_bits)) {
+          at.why = at.more_bits ? "a multiplier needs more than " + std::to_string(prec) + " bits" : "multiplier not in Q(M_w^2)";
+          return at;
+        }
+    }
+  }
+  // exact verification modulo P
   Poly sum;
   for (int i = 0; i < 4; ++i)
-    if (k.active[i]) {
-      if (!F[i].zero()) {
-        at.why = "active facet equation fails";
-        return at;
-      }
-      sum = sum + Nu[i];
-    }
+    if (k.active[i]) sum = sum + Nu[i];
   if (!(reduce(sum, P) == Poly::constant(1))) {
     at.why = "multipliers do not sum to 1";
     return at;
@@ -927,6 +1106,18 @@ void output_interval(const Algebraic& x, Rational* lo, Rational* hi) {
   }
 }
 
+namespace {
+// dst = src at src's precision (an mpf assignment keeps the target's precision).
+void assign_kkt(KktPoint& dst, const KktPoint& src) {
+  for (int j = 0; j < 4; ++j) {
+    dst.s[j].set_prec(src.prec);
+    dst.nu[j].set_prec(src.prec);
+  }
+  dst.m.set_prec(src.prec);
+  dst = src;
+}
+}  // namespace
+
 ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* kkt) {
   ExactMw out;
   if (!P.rational_normal()) {
@@ -946,13 +1137,37 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
       out.note = k.note;
       return out;
     }
-    prev = k;
+    assign_kkt(prev, k);
     if (kkt) *kkt = k;  // (at the caller's precision)
     bool more_bits = false;
     for (int d = 1; d <= t.dmax && !more_bits; ++d) {
-      Attempt at = try_degree(f, k, d);
+      const MinPoly mp = find_minpoly(k, d);
+      if (!mp.ok) {
+        if (!mp.no_relation) out.note = "degree " + std::to_string(d) + ": " + mp.why;
+        continue;
+      }
+      // P is known: the fingers' relations (heights up to ~1.5x P's on the bench and
+      // paper30 polygons) at the precision that this predicts, raised x1.5 if short
+      Attempt at;
+      unsigned want = finger_precision(d, mp.height);
+      for (;;) {
+        if (want > k.prec) {
+          KktPoint k2 = polish_kkt(P, p, s0, lo, hi, want, &k);
+          if (!k2.ok) k2 = polish_kkt(P, p, s0, lo, hi, want);
+          if (!k2.ok) {
+            at.why = k2.note;
+            break;
+          }
+          assign_kkt(k, k2);
+          if (kkt) *kkt = k;
+        }
+        const PrecScope inner(k.prec);
+        at = derive(f, k, mp.P);
+        if (at.ok || !at.more_bits || k.prec >= kExactTiers.back().prec) break;
+        want = std::min(kExactTiers.back().prec, (k.prec * 3 / 2 + 63) / 64 * 64);
+      }
       if (!at.ok) {
-        if (!at.no_relation) out.note = "degree " + std::to_string(d) + ": " + at.why;
+        out.note = "degree " + std::to_string(d) + ": " + at.why;
         more_bits = at.more_bits;
         continue;
       }
@@ -982,8 +1197,14 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
             out.s[j] = at.S[j].eval(b.value);
             break;
           }
-          Rational lo, hi;
-          enclose(at.S[j], b.lo, b.hi, lo, hi);
+          // an MPFI enclosure, rounded outward to multiples of 2^-128
+          const Interval e = enclose_mp(at.S[j], b.lo, b.hi, enclosure_bits(b, at.S[j]));
+          const Rational g = two_pow(128);
+          Integer l, h;
+          const Rational el = e.lower_rational() * g, eh = e.upper_rational() * g;
+          mpz_fdiv_q(l.get_mpz_t(), el.get_num_mpz_t(), el.get_den_mpz_t());
+          mpz_cdiv_q(h.get_mpz_t(), eh.get_num_mpz_t(), eh.get_den_mpz_t());
+          const Rational lo = Rational(l) / g, hi = Rational(h) / g;
           if (hi - lo < two_pow(-112)) {
             out.s[j] = complex::simplest_rational(lo, hi);
             break;
@@ -1022,13 +1243,11 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
       for (long bits = 200;; bits += 100) {
         const Rational e = two_pow(-bits);
         const Rational klo = exact_of(kf) - e, khi = exact_of(kf) + e;
-        const int a = sgn(mw.p.eval(klo)), b = sgn(mw.p.eval(khi));
         // (klo^2, khi^2) contains alpha's isolating interval and no other root of P,
         // so sqrt(alpha) is the one root of P(x^2) in (klo, khi)
         const Rational l2 = klo * klo, h2 = khi * khi;
-        if (klo > 0 && a != 0 && b != 0 && a != b && complex::Sturm(mw.p).count(klo, khi) == 1 &&
-            (sq.is_rational ? (l2 < sq.value && h2 > sq.value)
-                            : (l2 <= sq.lo && h2 >= sq.hi && complex::Sturm(sq.p).count(l2, h2) == 1))) {
+        if (klo > 0 && isolates(mw.p, klo, khi) &&
+            (sq.is_rational ? (l2 < sq.value && h2 > sq.value) : (l2 <= sq.lo && h2 >= sq.hi && isolates(sq.p, l2, h2)))) {
           mw.lo = klo;
           mw.hi = khi;
           break;
@@ -1042,6 +1261,7 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
       out.mw = mw;
       return out;
     }
+    if (more_bits) break;  // (the fingers need more than the last tier's precision)
   }
   out.budget = true;
   out.note = "beyond the exact derivation's budget (degree <= " + std::to_string(kExactTiers.back().dmax) + ", " +
