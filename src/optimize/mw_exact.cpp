@@ -137,7 +137,7 @@ struct Sys {
     std::array<Big, 4> dF, dQ;
     std::array<std::array<Big, 4>, 4> H;
   };
-  Local local(int i) const {
+  Local local(int i, bool hessian = true) const {
     Local L;
     const Big d = aff(f.det[i]), kx = aff(f.K[i][0]), ky = aff(f.K[i][1]), kz(f.K[i][2][0], prec);
     L.det = d;
@@ -147,7 +147,7 @@ struct Sys {
       L.dQ[j] = Big(2 * (kx * f.K[i][0][1 + j] + ky * f.K[i][1][1 + j]), prec);
       L.dF[j] = Big(2 * d * f.det[i][1 + j] - m * L.dQ[j], prec);
     }
-    for (int j = 0; j < 4; ++j)
+    for (int j = 0; j < 4 && hessian; ++j)
       for (int l = 0; l < 4; ++l)
         L.H[j][l] = Big(2 * f.det[i][1 + j] * f.det[i][1 + l] -
                             2 * m * (f.K[i][0][1 + j] * f.K[i][0][1 + l] + f.K[i][1][1 + j] * f.K[i][1][1 + l]),
@@ -166,7 +166,7 @@ struct Sys {
     if (!with_nu && na != nv + 1) return kSingular;
     std::vector<std::vector<Big>> M(n, std::vector<Big>(n + 1, Big(0, prec)));
     Local loc[4];
-    for (int r = 0; r < na; ++r) loc[r] = local(A[r]);
+    for (int r = 0; r < na; ++r) loc[r] = local(A[r], with_nu);
     for (int r = 0; r < na; ++r) {
       for (int c = 0; c < nv; ++c) M[r][c] = loc[r].dF[V[c]];
       M[r][nv] = -loc[r].Q;
@@ -253,7 +253,7 @@ bool plausible(const Sys& y, const std::array<Rational, 4>& lo, const std::array
   if (!(y.m.get_d() > 0)) return false;
   std::array<Sys::Local, 4> L;
   for (int i = 0; i < 4; ++i) {
-    L[i] = y.local(i);
+    L[i] = y.local(i, false);
     if (sgn(L[i].det) <= 0) return false;
     const double rel = L[i].F.get_d() / (L[i].det.get_d() * L[i].det.get_d());
     if (!y.act[i] && rel < -tol) return false;
@@ -489,13 +489,25 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
       bool pt = sgn(y.m) > 0;
       for (int j = 0; j < 4 && pt; ++j)
         if (!fixed[j]) pt = y.s[j] > mk(lo[j], prec) && y.s[j] < mk(hi[j], prec);
-      for (int i = 0; i < 4; ++i) L[i] = y.local(i);
+      for (int i = 0; i < 4; ++i) L[i] = y.local(i, false);
       for (int i = 0; i < 4 && pt; ++i)
         pt = sgn(L[i].det) > 0 && L[i].F.get_d() >= -1e-20 * L[i].det.get_d() * L[i].det.get_d();
       if (!pt) continue;
       // multipliers: support T of tied facets, E fixed fingers whose gradient is 0
+      // (the previous tier's support first: it is almost always this tier's)
+      std::vector<std::array<bool, 4>> supports;
+      if (warm && warm->ok) supports.push_back(warm->active);
       for (int size = 1; size <= nt; ++size)
         for (const auto& T : subsets_of(tied, size))
+          if (!(warm && warm->ok && T == warm->active)) supports.push_back(T);
+      for (const auto& T : supports) {
+          int size = 0;
+          bool in_tied = true;
+          for (int i = 0; i < 4; ++i) {
+            size += T[i];
+            in_tied = in_tied && (!T[i] || tied[i]);
+          }
+          if (size == 0 || !in_tied) continue;
           for (int emask = 0; emask < 16; ++emask) {
             bool okE = true;
             int ne = 0;
@@ -552,6 +564,7 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
             reduce_support(z);
             return out;
           }
+      }
     }
     out.note = "no vertex solution with non-negative multipliers";
     return out;

@@ -98,7 +98,7 @@ struct ExactTier {
   unsigned prec;
   int dmax;
 };
-inline constexpr std::array<ExactTier, 5> kExactTiers{{{1024, 3}, {2048, 5}, {4096, 7}, {8192, 10}, {16384, 14}}};
+inline constexpr std::array<ExactTier, 5> kExactTiers{{{1024, 3}, {3072, 4}, {6144, 7}, {12288, 10}, {16384, 14}}};
 // Polishes the float optimum s0 of p (box [0,1]^4) at the tiers' precisions until an
 // integer-relation guess verifies; *kkt receives the last KKT point.
 ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* kkt = nullptr);
