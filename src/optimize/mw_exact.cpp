@@ -748,13 +748,6 @@ bool relation_significant(const std::vector<Integer>& c, long scale) {
 // ---- exact verification in Q(alpha) -------------------------------------------------
 namespace {
 
-Poly reduce(const Poly& a, const Poly& P) {
-  if (a.degree() < P.degree()) return a;
-  Poly q, r;
-  Poly::divmod(a, P, q, r);
-  return r;
-}
-
 // The field element y = R(alpha), deg R < d, from an integer relation on
 // (1, alpha, ..., alpha^{d-1}, y); false if none is found.
 bool field_element(const std::vector<Big>& powers, const Big& y, long scale, Poly* R, bool* insignificant) {
@@ -801,18 +794,6 @@ unsigned long enclosure_bits(const Algebraic& al, const Poly& q) {
   return static_cast<unsigned long>(bits + std::max<long>(cb, 0));
 }
 
-// Sign of q at alpha: a rigorous MPFI enclosure of q over alpha's isolating interval
-// first (decides almost always: the interval is ~2^-(prec/2) wide), the exact
-// Sturm-based sign (grasp/algebraic.hpp) where the enclosure contains 0.
-int sign_at_root(const Algebraic& al, const Poly& q) {
-  if (al.is_rational) return sgn(q.eval(al.value));
-  if (q.zero()) return 0;
-  const Interval e = enclose_mp(q, al.lo, al.hi, enclosure_bits(al, q));
-  if (e.positive()) return 1;
-  if (e.negative()) return -1;
-  return al.sign_at(q);
-}
-
 // P has exactly one root in (lo, hi): a sign change at the ends, and either P' has
 // no root in [lo, hi] (an MPFI enclosure without 0: P is monotone there) or Sturm's count.
 bool isolates(const Poly& P, const Rational& lo, const Rational& hi) {
@@ -828,49 +809,127 @@ bool isolates(const Poly& P, const Rational& lo, const Rational& hi) {
   return complex::Sturm(P).count(lo, hi) == 1;
 }
 
-// The inverse of a in Q[x]/(P) by the extended Euclidean algorithm; false when
-// gcd(a, P) is not constant (a is 0 at a root of P, or P is reducible).
-bool inverse_mod(const Poly& a, const Poly& P, Poly* inv) {
-  Poly r0 = P, r1 = reduce(a, P), t0, t1 = Poly::constant(Rational(1));
-  while (!r1.zero()) {
-    Poly q, r;
-    Poly::divmod(r0, r1, q, r);
-    Poly t = t0 - q * t1;
-    r0 = std::move(r1);
-    r1 = std::move(r);
-    t0 = std::move(t1);
-    t1 = std::move(t);
+// Elements of Q[x] as an integer polynomial over a positive integer denominator,
+// without gcds (the rational Poly canonicalises after every operation, which cost
+// most of the verification); reduced modulo P by pseudo-division with P's primitive
+// integer form. Equalities at alpha are tested as "the reduced numerator is 0".
+struct ZP {
+  std::vector<Integer> c;  // lowest degree first, no trailing zeros
+  Integer den = 1;
+  void trim() {
+    while (!c.empty() && c.back() == 0) c.pop_back();
   }
-  if (r0.degree() != 0) return false;
-  *inv = reduce(t0 * (Rational(1) / r0.coeff(0)), P);
-  return true;
+  bool zero() const { return c.empty(); }
+  int degree() const { return static_cast<int>(c.size()) - 1; }
+};
+ZP zp_const(const Rational& q) {
+  ZP r;
+  if (q != 0) r.c.push_back(q.get_num());
+  r.den = q.get_den();
+  return r;
 }
-
-// Solves the linear system M x = rhs over Q[x]/(P) (rows >= columns; the rows left
-// over must be consistent). false: no unique solution found (a pivot not invertible,
-// a rank deficit or an inconsistency): the caller falls back to integer relations.
-bool solve_mod(std::vector<std::vector<Poly>> M, const Poly& P, std::vector<Poly>* x) {
-  const std::size_t rows = M.size(), cols = M.empty() ? 0 : M[0].size() - 1;
-  if (rows < cols) return false;
-  for (std::size_t c = 0; c < cols; ++c) {
-    std::size_t piv = rows;
-    Poly inv;
-    for (std::size_t r = c; r < rows && piv == rows; ++r)
-      if (!M[r][c].zero() && inverse_mod(M[r][c], P, &inv)) piv = r;
-    if (piv == rows) return false;
-    std::swap(M[c], M[piv]);
-    for (std::size_t k = c; k <= cols; ++k) M[c][k] = reduce(M[c][k] * inv, P);
-    for (std::size_t r = 0; r < rows; ++r) {
-      if (r == c || M[r][c].zero()) continue;
-      const Poly fct = M[r][c];
-      for (std::size_t k = c; k <= cols; ++k) M[r][k] = reduce(M[r][k] - fct * M[c][k], P);
-    }
+ZP zp_of(const Poly& p) {
+  ZP r;
+  for (const Rational& q : p.coeffs()) mpz_lcm(r.den.get_mpz_t(), r.den.get_mpz_t(), q.get_den_mpz_t());
+  for (const Rational& q : p.coeffs()) r.c.push_back(Integer(q.get_num() * (r.den / q.get_den())));
+  r.trim();
+  return r;
+}
+Poly poly_of(const ZP& a) {
+  std::vector<Rational> c;
+  for (const Integer& v : a.c) {
+    Rational q(v, a.den);
+    q.canonicalize();
+    c.push_back(q);
   }
-  for (std::size_t r = cols; r < rows; ++r)
-    if (!M[r][cols].zero()) return false;
-  x->resize(cols);
-  for (std::size_t c = 0; c < cols; ++c) (*x)[c] = M[c][cols];
-  return true;
+  return Poly(c);
+}
+ZP operator+(const ZP& a, const ZP& b) {
+  ZP r;
+  const bool same = a.den == b.den;
+  r.den = same ? a.den : Integer(a.den * b.den);
+  r.c.assign(std::max(a.c.size(), b.c.size()), Integer(0));
+  for (std::size_t i = 0; i < a.c.size(); ++i) r.c[i] = same ? a.c[i] : Integer(a.c[i] * b.den);
+  for (std::size_t i = 0; i < b.c.size(); ++i) r.c[i] += same ? b.c[i] : Integer(b.c[i] * a.den);
+  r.trim();
+  return r;
+}
+ZP operator-(const ZP& a) {
+  ZP r = a;
+  for (auto& v : r.c) v = -v;
+  return r;
+}
+ZP operator-(const ZP& a, const ZP& b) { return a + (-b); }
+ZP operator*(const ZP& a, const ZP& b) {
+  ZP r;
+  r.den = a.den * b.den;
+  if (a.zero() || b.zero()) return r;
+  r.c.assign(a.c.size() + b.c.size() - 1, Integer(0));
+  for (std::size_t i = 0; i < a.c.size(); ++i)
+    for (std::size_t j = 0; j < b.c.size(); ++j) mpz_addmul(r.c[i + j].get_mpz_t(), a.c[i].get_mpz_t(), b.c[j].get_mpz_t());
+  r.trim();
+  return r;
+}
+ZP operator*(const ZP& a, const Rational& q) {
+  ZP r;
+  if (q == 0) return r;
+  r.den = a.den * q.get_den();
+  for (const Integer& v : a.c) r.c.push_back(Integer(v * q.get_num()));
+  return r;
+}
+// a mod P (Pz: P's primitive integer coefficients, leading one positive)
+ZP zreduce(ZP a, const std::vector<Integer>& Pz) {
+  const int d = static_cast<int>(Pz.size()) - 1;
+  while (a.degree() >= d) {
+    const Integer t = a.c.back();
+    const int sh = a.degree() - d;
+    for (auto& v : a.c) v *= Pz.back();
+    for (int i = 0; i <= d; ++i) mpz_submul(a.c[sh + i].get_mpz_t(), t.get_mpz_t(), Pz[i].get_mpz_t());
+    a.den *= Pz.back();
+    a.trim();
+  }
+  return a;
+}
+// sign at alpha (exact): the numerator's MPFI enclosure, else the exact sign
+int sign_at_root(const Algebraic& al, const ZP& q) {
+  if (q.zero()) return 0;
+  if (al.is_rational) {
+    Rational v(0);
+    for (int k = q.degree(); k >= 0; --k) v = v * al.value + Rational(q.c[k]);
+    return sgn(v);
+  }
+  long cb = 0;
+  for (const Integer& v : q.c) cb = std::max<long>(cb, static_cast<long>(mpz_sizeinbase(v.get_mpz_t(), 2)));
+  const Rational w = al.hi - al.lo;
+  const unsigned long prec = static_cast<unsigned long>(cb + static_cast<long>(mpz_sizeinbase(w.get_den_mpz_t(), 2)) + 64);
+  const Interval x = hull(Interval(al.lo, prec), Interval(al.hi, prec));
+  Interval r(Rational(q.c.back()), prec);
+  for (int k = q.degree() - 1; k >= 0; --k) {
+    r *= x;
+    r += Interval(Rational(q.c[k]), prec);
+  }
+  if (r.positive()) return 1;
+  if (r.negative()) return -1;
+  return al.sign_at(poly_of(q));
+}
+// Determinant of a small square matrix over Q[x]/(P) (Laplace expansion, n <= 4).
+ZP zdet(const std::vector<std::vector<ZP>>& M, const std::vector<Integer>& Pz) {
+  const std::size_t n = M.size();
+  if (n == 1) return M[0][0];
+  ZP r;
+  for (std::size_t c = 0; c < n; ++c) {
+    if (M[0][c].zero()) continue;
+    std::vector<std::vector<ZP>> sub;
+    for (std::size_t i = 1; i < n; ++i) {
+      std::vector<ZP> row;
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != c) row.push_back(M[i][j]);
+      sub.push_back(std::move(row));
+    }
+    const ZP t = zreduce(M[0][c] * zdet(sub, Pz), Pz);
+    r = c % 2 ? r - t : r + t;
+  }
+  return r;
 }
 
 long height_bits(const std::vector<Integer>& c) {
@@ -995,83 +1054,133 @@ Attempt derive(const FacetAlgebra<Rational>& f, const KktPoint& k, const Poly& P
       return at;
     }
   }
-  const Poly X = Poly::x();
+  // Exact arithmetic in Q[x]/(P) on integer numerators (ZP); the fingers over one
+  // common denominator, the affine rows over theirs
+  const std::vector<Integer> Pz = P.primitive_integer();
+  std::array<ZP, 4> T;
+  Integer DS(1);
+  for (int j = 0; j < 4; ++j) {
+    T[j] = zp_of(S[j]);
+    mpz_lcm(DS.get_mpz_t(), DS.get_mpz_t(), T[j].den.get_mpz_t());
+  }
+  for (int j = 0; j < 4; ++j) {
+    const Integer m = DS / T[j].den;
+    for (auto& v : T[j].c) v *= m;
+    T[j].den = DS;
+  }
   auto aff = [&](const std::array<Rational, 5>& g) {
-    Poly r = Poly::constant(g[0]);
-    for (int j = 0; j < 4; ++j)
-      if (g[1 + j] != 0) r = r + S[j] * g[1 + j];
-    return reduce(r, P);
+    Integer Dg(1);
+    for (const Rational& q : g) mpz_lcm(Dg.get_mpz_t(), Dg.get_mpz_t(), q.get_den_mpz_t());
+    ZP r;
+    r.c.assign(static_cast<std::size_t>(std::max(d, 1)), Integer(0));
+    r.c[0] = Integer(g[0] * Dg) * DS;
+    for (int j = 0; j < 4; ++j) {
+      if (g[1 + j] == 0) continue;
+      const Integer G(g[1 + j] * Dg);
+      for (std::size_t t = 0; t < T[j].c.size(); ++t) mpz_addmul(r.c[t].get_mpz_t(), G.get_mpz_t(), T[j].c[t].get_mpz_t());
+    }
+    r.den = Dg * DS;
+    r.trim();
+    return r;
   };
-  auto sign_at = [&](const Poly& q) { return sign_at_root(al, q); };
-  std::array<Poly, 4> det, F;
-  std::array<std::array<Poly, 4>, 4> dF;
+  ZP X;
+  X.c = {Integer(0), Integer(1)};
+  auto sign_at = [&](const ZP& q) { return sign_at_root(al, q); };
+  std::array<ZP, 4> det, F;
+  std::array<std::array<ZP, 4>, 4> dF;
   for (int i = 0; i < 4; ++i) {
     det[i] = aff(f.det[i]);
-    const Poly kx = aff(f.K[i][0]), ky = aff(f.K[i][1]);
+    const ZP kx = aff(f.K[i][0]), ky = aff(f.K[i][1]);
     const Rational kz = f.K[i][2][0];
-    const Poly Q = reduce(kx * kx + ky * ky + Poly::constant(f.rho2 * kz * kz), P);
-    F[i] = reduce(det[i] * det[i] - X * Q, P);
+    const ZP Q = zreduce(kx * kx + ky * ky + zp_const(f.rho2 * kz * kz), Pz);
+    F[i] = zreduce(det[i] * det[i] - X * Q, Pz);
     if (!k.active[i]) continue;
     for (int j = 0; j < 4; ++j)
-      dF[i][j] = reduce(det[i] * (2 * f.det[i][1 + j]) - X * (kx * (2 * f.K[i][0][1 + j]) + ky * (2 * f.K[i][1][1 + j])), P);
+      dF[i][j] = zreduce(det[i] * Rational(2 * f.det[i][1 + j]) -
+                             X * (kx * Rational(2 * f.K[i][0][1 + j]) + ky * Rational(2 * f.K[i][1][1 + j])),
+                         Pz);
   }
   for (int i = 0; i < 4; ++i)
     if (k.active[i] && !F[i].zero()) {
       at.why = "active facet equation fails";
       return at;
     }
-  // multipliers: sum_i nu_i dF_i/ds_j = 0 (j free, or fixed inside the box), sum nu_i = 1
+  // Multipliers nu_i = N_i / D: Cramer's rule on the sum row and |A| - 1 of the rows
+  // sum_i nu_i dF_i/ds_j = 0 (j free, or fixed inside the box), D(alpha) != 0; the
+  // other rows are verified below. (Integer relations only where no such choice works.)
+  std::vector<int> A;
+  for (int i = 0; i < 4; ++i)
+    if (k.active[i]) A.push_back(i);
+  const std::size_t na = A.size();
+  std::array<ZP, 4> N;
+  ZP D;
   {
-    std::vector<int> A;
-    for (int i = 0; i < 4; ++i)
-      if (k.active[i]) A.push_back(i);
-    std::vector<std::vector<Poly>> M;
-    for (int j = 0; j < 4; ++j) {
-      if (k.fixed[j] && (k.fixed_at[j] == 0 || k.fixed_at[j] == 1)) continue;
-      std::vector<Poly> row;
-      for (int i : A) row.push_back(dF[i][j]);
-      row.emplace_back();
-      M.push_back(std::move(row));
+    std::vector<int> eq;  // the equality rows' fingers
+    for (int j = 0; j < 4; ++j)
+      if (!k.fixed[j] || (k.fixed_at[j] != 0 && k.fixed_at[j] != 1)) eq.push_back(j);
+    bool found = false;
+    const int ne = static_cast<int>(eq.size());
+    for (int mask = 0; mask < (1 << ne) && !found; ++mask) {
+      if (__builtin_popcount(mask) != static_cast<int>(na) - 1) continue;
+      std::vector<std::vector<ZP>> M;  // rows: the chosen stationarity rows, then the sum row
+      for (int q = 0; q < ne; ++q)
+        if ((mask >> q) & 1) {
+          std::vector<ZP> row;
+          for (int i : A) row.push_back(dF[i][eq[q]]);
+          M.push_back(std::move(row));
+        }
+      M.emplace_back(na, zp_const(Rational(1)));
+      const ZP det_m = zdet(M, Pz);
+      if (det_m.zero() || sign_at(det_m) == 0) continue;
+      // N_c: column c replaced by the right-hand side (0, .., 0, 1)
+      for (std::size_t c = 0; c < na; ++c) {
+        std::vector<std::vector<ZP>> Mc = M;
+        for (std::size_t r = 0; r < na; ++r) Mc[r][c] = r + 1 == na ? zp_const(Rational(1)) : ZP();
+        N[A[c]] = zdet(Mc, Pz);
+      }
+      D = det_m;
+      found = true;
     }
-    M.emplace_back(A.size() + 1, Poly::constant(Rational(1)));
-    std::vector<Poly> nu;
-    if (solve_mod(M, P, &nu)) {
-      for (std::size_t c = 0; c < A.size(); ++c) Nu[A[c]] = nu[c];
-    } else {
-      for (int i : A)
-        if (!field_element(base, k.nu[i], scale, &Nu[i], &at.more_bits)) {
+    if (!found) {
+      for (int i : A) {
+        Poly nu;
+        if (!field_element(base, k.nu[i], scale, &nu, &at.more_bits)) {
           at.why = at.more_bits ? "a multiplier needs more than " + std::to_string(prec) + " bits" : "multiplier not in Q(M_w^2)";
           return at;
         }
+        N[i] = zp_of(nu);
+      }
+      D = zp_const(Rational(1));
     }
   }
-  // exact verification modulo P
-  Poly sum;
-  for (int i = 0; i < 4; ++i)
-    if (k.active[i]) sum = sum + Nu[i];
-  if (!(reduce(sum, P) == Poly::constant(1))) {
-    at.why = "multipliers do not sum to 1";
-    return at;
+  const int sD = sign_at(D);
+  // exact verification modulo P (nu = N / D: equalities on N, signs times sign(D))
+  {
+    ZP sum = -D;
+    for (int i : A) sum = sum + N[i];
+    if (!zreduce(sum, Pz).zero()) {
+      at.why = "multipliers do not sum to 1";
+      return at;
+    }
   }
   for (int j = 0; j < 4; ++j) {
-    Poly g;
-    for (int i = 0; i < 4; ++i)
-      if (k.active[i]) g = g + reduce(Nu[i] * dF[i][j], P);
-    g = reduce(g, P);
+    ZP g;
+    for (int i : A) g = g + N[i] * dF[i][j];
+    g = zreduce(g, Pz);
     if (!k.fixed[j]) {
       if (!g.zero()) {
         at.why = "stationarity fails";
         return at;
       }
-      // the free finger strictly inside the box ... checked as 0 <= s_j <= 1 below
-      const int lo = sign_at(S[j]), hi = sign_at(Poly::constant(1) - S[j]);
+      // the free finger inside the box: 0 <= s_j <= 1
+      const int lo = sign_at(T[j]), hi = sign_at(zp_const(Rational(1)) - T[j]);
       if (lo < 0 || hi < 0) {
         at.why = "free finger outside [0, 1]";
         return at;
       }
       continue;
     }
-    const int sg = sign_at(g);
+    const int sg = sign_at(g) * sD;
     if (k.fixed_at[j] == 0 && sg > 0) {
       at.why = "a finger at s = 0 wants to move in";
       return at;
@@ -1094,7 +1203,7 @@ Attempt derive(const FacetAlgebra<Rational>& f, const KktPoint& k, const Poly& P
       at.why = "an inactive facet is nearer";
       return at;
     }
-    if (k.active[i] && sign_at(Nu[i]) < 0) {
+    if (k.active[i] && sign_at(N[i]) * sD < 0) {
       at.why = "negative multiplier";
       return at;
     }
