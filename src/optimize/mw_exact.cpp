@@ -845,12 +845,21 @@ Poly poly_of(const ZP& a) {
   return Poly(c);
 }
 ZP operator+(const ZP& a, const ZP& b) {
+  if (a.zero()) return b;
+  if (b.zero()) return a;
   ZP r;
-  const bool same = a.den == b.den;
-  r.den = same ? a.den : Integer(a.den * b.den);
   r.c.assign(std::max(a.c.size(), b.c.size()), Integer(0));
-  for (std::size_t i = 0; i < a.c.size(); ++i) r.c[i] = same ? a.c[i] : Integer(a.c[i] * b.den);
-  for (std::size_t i = 0; i < b.c.size(); ++i) r.c[i] += same ? b.c[i] : Integer(b.c[i] * a.den);
+  if (a.den == b.den) {
+    r.den = a.den;
+    for (std::size_t i = 0; i < a.c.size(); ++i) r.c[i] = a.c[i];
+    for (std::size_t i = 0; i < b.c.size(); ++i) r.c[i] += b.c[i];
+  } else {
+    // over the lcm (one gcd per operation, not one per coefficient)
+    mpz_lcm(r.den.get_mpz_t(), a.den.get_mpz_t(), b.den.get_mpz_t());
+    const Integer fa = r.den / a.den, fb = r.den / b.den;
+    for (std::size_t i = 0; i < a.c.size(); ++i) r.c[i] = a.c[i] * fa;
+    for (std::size_t i = 0; i < b.c.size(); ++i) mpz_addmul(r.c[i].get_mpz_t(), b.c[i].get_mpz_t(), fb.get_mpz_t());
+  }
   r.trim();
   return r;
 }
