@@ -232,6 +232,9 @@ struct Sys {
       const long c = step();
       if (c == kSingular || c > 3) return false;
       if (c <= target) return true;
+      // quadratic convergence seen (the change doubled its bits): this step's point
+      // is accurate to about 2c, so stop without the confirming step
+      if (it > 0 && c <= 2 * last + 16 && 2 * c + 16 <= target) return true;
       if (it > 8 && c > last / 2 + 8 && c < -20 && last < -20) {
         // no longer converging quadratically: accept only at full precision
       }
@@ -1258,6 +1261,13 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
   const FacetAlgebra<Rational> f = facet_algebra_exact(P, p.as, p.sigma);
   const std::array<Rational, 4> lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
   KktPoint prev;
+  {
+    // Newton's first steps from the float point at 256 bits (cheap), then each tier
+    // from the previous one (about two steps)
+    const PrecScope scope(256);
+    const KktPoint k0 = polish_kkt(P, p, s0, lo, hi, 256);
+    if (k0.ok) assign_kkt(prev, k0);
+  }
   // Precision and degree grow together (a degree-d relation of height H needs about
   // (d + 1) log2 H bits); a degree is tried only when a significant relation shows.
   for (const ExactTier& t : kExactTiers) {
@@ -1279,8 +1289,11 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
       }
       // P is known: the fingers' relations (heights up to ~1.5x P's on the bench and
       // paper30 polygons) at the precision that this predicts, raised x1.5 if short
+      // (first at this tier's precision when fingers as high as P would pass: on half
+      // of the bench polygons they are)
       Attempt at;
       unsigned want = finger_precision(d, mp.height);
+      if (static_cast<long>(k.prec) - 96 >= (d + 1) * (mp.height + d + 1 + kRelationMargin + 8)) want = k.prec;
       for (;;) {
         if (want > k.prec) {
           KktPoint k2 = polish_kkt(P, p, s0, lo, hi, want, &k);
@@ -1295,7 +1308,8 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
         const PrecScope inner(k.prec);
         at = derive(f, k, mp.P);
         if (at.ok || !at.more_bits || k.prec >= kExactTiers.back().prec) break;
-        want = std::min(kExactTiers.back().prec, (k.prec * 3 / 2 + 63) / 64 * 64);
+        want = std::min(kExactTiers.back().prec,
+                        std::max(finger_precision(d, mp.height), (k.prec * 3 / 2 + 63) / 64 * 64));
       }
       if (!at.ok) {
         out.note = "degree " + std::to_string(d) + ": " + at.why;
