@@ -1270,7 +1270,26 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
   }
   // Precision and degree grow together (a degree-d relation of height H needs about
   // (d + 1) log2 H bits); a degree is tried only when a significant relation shows.
-  for (const ExactTier& t : kExactTiers) {
+  // The first tier is predicted from the facet algebra's coefficients: on the bench
+  // and paper30 polygons P's height is 1.1-1.13x their largest numerator's bits (a
+  // wrong guess costs time, never a result).
+  std::vector<ExactTier> tiers;
+  {
+    long nb = 0;
+    auto acc = [&](const Rational& q) { nb = std::max<long>(nb, static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2))); };
+    for (const auto& r : f.det)
+      for (const Rational& q : r) acc(q);
+    for (const auto& c : f.K)
+      for (const auto& r : c)
+        for (const Rational& q : r) acc(q);
+    acc(f.rho2);
+    const long h = nb * 9 / 8 + 32;  // a degree-3 P's height, predicted
+    const long p0 = std::min<long>(kExactTiers.back().prec, std::max<long>(kExactTiers.front().prec, (4 * (h + 28) + 96 + 63) / 64 * 64));
+    tiers.push_back({static_cast<unsigned>(p0), p0 <= kExactTiers.front().prec ? kExactTiers.front().dmax : 4});
+    for (const ExactTier& t : kExactTiers)
+      if (t.prec > p0 * 5 / 4) tiers.push_back(t);
+  }
+  for (const ExactTier& t : tiers) {
     const PrecScope scope(t.prec);
     KktPoint k = polish_kkt(P, p, s0, lo, hi, t.prec, prev.ok ? &prev : nullptr);
     if (!k.ok && prev.ok) k = polish_kkt(P, p, s0, lo, hi, t.prec);  // (cold, as at the first tier)
