@@ -40,6 +40,7 @@ std::string write_polygon(const Polygon& P, const std::string& name) {
 cert2::File make_certificate(const std::string& poly_path) {
   const Polygon P = load_polygon(poly_path);
   OptimizeOptions o;
+  o.exact_mw = false;  // the float optimum's certificate (default gap 1e-15); the exact one: Issue13Exact.*
   o.certificate_path = gt::temp_path("mw.cert");
   const OptimizeResult r = optimize(P, o);
   EXPECT_TRUE(r.certificate.written);

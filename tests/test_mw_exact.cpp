@@ -380,28 +380,40 @@ TEST(Issue13Relations, SignificanceSeparatesRealRelations) {
   EXPECT_FALSE(optimizer::mw::relation_significant(d, 1000));
 }
 
-// The option: exact only with --exact (still opt-in, docs/MW.md); without it, and on a
-// polygon that is not rational-normal, quality_algebraic_missing says why.
-TEST(Issue13Default, ExactOnRequestAndMissingSaysWhy) {
-  EXPECT_FALSE(OptimizeOptions{}.exact_mw);
+// The option: exact by default (docs/MW.md), --exact still accepted, --no-exact turns it
+// off; without it, and on a polygon that is not rational-normal, quality_algebraic_missing
+// says why.
+TEST(Issue13Default, ExactByDefaultAndMissingSaysWhy) {
+  EXPECT_TRUE(OptimizeOptions{}.exact_mw);
   const std::string sq = gt::shell_quote(gt::source_path("datasets/shapes/square.txt"));
-  gt::CliResult r = gt::run_cli("optimize " + sq + " --json --quiet --exact");
+  for (const std::string flag : {"", " --exact"}) {
+    gt::CliResult r = gt::run_cli("optimize " + sq + " --json --quiet" + flag);
+    ASSERT_EQ(r.status, 0) << r.err;
+    json j = json::parse(r.out);
+    ASSERT_TRUE(j.contains("quality_algebraic")) << flag;
+    EXPECT_EQ(j["quality_algebraic"]["squared"]["polynomial"], json({"-3", "14"}));
+    EXPECT_FALSE(j.contains("quality_algebraic_missing"));
+  }
+  gt::CliResult r = gt::run_cli("optimize " + sq + " --json --quiet --no-exact");
   ASSERT_EQ(r.status, 0) << r.err;
   json j = json::parse(r.out);
-  ASSERT_TRUE(j.contains("quality_algebraic"));
-  EXPECT_EQ(j["quality_algebraic"]["squared"]["polynomial"], json({"-3", "14"}));
-  EXPECT_FALSE(j.contains("quality_algebraic_missing"));
-  r = gt::run_cli("optimize " + sq + " --json --quiet");
-  ASSERT_EQ(r.status, 0) << r.err;
-  j = json::parse(r.out);
   EXPECT_FALSE(j.contains("quality_algebraic"));
-  EXPECT_EQ(j["quality_algebraic_missing"], "not requested (--exact)");
+  EXPECT_EQ(j["quality_algebraic_missing"], "turned off (--no-exact)");
   r = gt::run_cli("optimize " + gt::shell_quote(gt::source_path("datasets/shapes/pentagon_general.txt")) +
-                  " --json --quiet --exact");
+                  " --json --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   j = json::parse(r.out);
   EXPECT_EQ(j["quality_algebraic_missing"], "the polygon is not rational-normal");
-  // a bad combination: one line, exit 2
+  // M_f is not affected by the default
+  r = gt::run_cli("optimize " + sq + " --metric f --json --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // bad combinations: one line, exit 2
+  r = gt::run_cli("optimize " + sq + " --exact --no-exact");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("exclude"), std::string::npos) << r.err;
+  r = gt::run_cli("optimize " + sq + " --metric f --no-exact");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--metric w"), std::string::npos) << r.err;
   r = gt::run_cli("optimize " + sq + " --metric f --exact");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--metric w"), std::string::npos) << r.err;

@@ -74,7 +74,7 @@ def _eval(self: Polygon, fingers: Sequence[Any],
 def _optimize(self: Polygon, metric: str = "w", method: str = "global",
               certificate: Union[str, "_os.PathLike[str]", None] = None, threads: int = 0,
               gap: Optional[float] = None, resolution: int = 50, precision: int = 128,
-              exact: bool = False, rel_accuracy: float = 1e-12) -> OptimizeResult:
+              exact: Optional[bool] = None, rel_accuracy: float = 1e-12) -> OptimizeResult:
     """The optimal grasp under M_w (``metric="w"``) or M_f (``metric="f"``).
 
     method: ``"discrete" | "paper" | "global"`` for w, ``"discrete" | "global" |
@@ -83,14 +83,15 @@ def _optimize(self: Polygon, metric: str = "w", method: str = "global",
     threads: worker threads, 0 = every core (results do not depend on it). gap: M_w
     certificates' relative gap (1e-30..1e-3; default 1e-15). resolution: discrete
     methods' boundary points (2..2000). precision: MPFR bits of enclosures. exact: M_w
-    on a rational-normal polygon, the optimum as an algebraic number (slow).
+    on a rational-normal polygon, the optimum as an algebraic number (default: on for
+    M_w, as on the command line; False for the float optimum only).
     Returns an :class:`OptimizeResult` (``to_dict()`` equals ``grasp optimize --json``).
     The GIL is released; Ctrl-C raises KeyboardInterrupt.
     """
     if certificate is not None:
         certificate = _os.fspath(certificate)
     return _grasp._optimize(self, metric, method, certificate, int(threads), gap, int(resolution),
-                            int(precision), bool(exact), float(rel_accuracy))
+                            int(precision), metric == "w" if exact is None else bool(exact), float(rel_accuracy))
 
 
 def _mf_complex(self: Polygon, edges: Sequence[int], pattern: str = "+",

@@ -222,7 +222,8 @@ int run(const std::vector<std::string>& args) {
       "certificate", po::value<std::string>(), "write an optimality certificate (docs/CERTIFICATE.md) to FILE")(
       "gap", po::value<double>(),
       "M_w certificate: relative gap epsilon/value (1e-30..1e-3; default 1e-15, 2^-100 with an exact optimum)")(
-      "exact", "M_w on a rational-normal polygon: the optimum as an exact algebraic number (2-4x the time, docs/MW.md)")(
+      "exact", "M_w on a rational-normal polygon: the optimum as an exact algebraic number (the default, docs/MW.md)")(
+      "no-exact", "M_w: the float optimum only, without the exact algebraic number")(
       "json", "print JSON instead of text")(
       "friction", po::value<std::string>(), "frictional grasps: Coulomb coefficient MU >= 0 (decimal or p/q)")(
       "fingers", po::value<int>()->default_value(3), "with --friction: number of fingers K (2..4)")(
@@ -246,8 +247,10 @@ int run(const std::vector<std::string>& args) {
   if (o.resolution < 2 || o.resolution > 2000) throw InputError(ErrorCode::BadOption, "--resolution must lie in 2..2000");
   o.precision = vm["precision"].as<unsigned long>();
   if (o.precision < 32 || o.precision > 65536) throw InputError(ErrorCode::BadOption, "--precision must lie in 32..65536");
-  o.exact_mw = vm.count("exact") > 0;
-  if (o.exact_mw && o.metric != Metric::W) throw InputError(ErrorCode::BadOption, "--exact applies to --metric w");
+  if (vm.count("exact") && vm.count("no-exact")) throw InputError(ErrorCode::BadOption, "--exact and --no-exact exclude each other");
+  if ((vm.count("exact") || vm.count("no-exact")) && o.metric != Metric::W)
+    throw InputError(ErrorCode::BadOption, std::string(vm.count("exact") ? "--exact" : "--no-exact") + " applies to --metric w");
+  o.exact_mw = o.metric == Metric::W && !vm.count("no-exact");
   o.threads = threads_option(vm);
   o.progress = progress_option(vm);
   if (vm.count("certificate")) o.certificate_path = vm["certificate"].as<std::string>();

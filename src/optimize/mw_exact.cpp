@@ -1285,7 +1285,10 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
     acc(f.rho2);
     const long h = nb * 9 / 8 + 32;  // a degree-3 P's height, predicted
     const long p0 = std::min<long>(kExactTiers.back().prec, std::max<long>(kExactTiers.front().prec, (4 * (h + 28) + 96 + 63) / 64 * 64));
-    tiers.push_back({static_cast<unsigned>(p0), p0 <= kExactTiers.front().prec ? kExactTiers.front().dmax : 4});
+    int dmax = p0 <= kExactTiers.front().prec ? kExactTiers.front().dmax : 4;
+    for (const ExactTier& t : kExactTiers)
+      if (t.prec <= p0) dmax = std::max(dmax, t.dmax);
+    tiers.push_back({static_cast<unsigned>(p0), dmax});
     for (const ExactTier& t : kExactTiers)
       if (t.prec > p0 * 5 / 4) tiers.push_back(t);
   }
@@ -1550,7 +1553,7 @@ void set_mw_algebraic(const Polygon& P, const MwFinish& fin, OptimizeResult& r) 
     if (!P.rational_normal()) {
       r.algebraic_missing = "the polygon is not rational-normal";
     } else if (!fin.requested) {
-      r.algebraic_missing = "not requested (--exact)";
+      r.algebraic_missing = "turned off (--no-exact)";
     } else {
       r.algebraic_missing = "could not be derived: " + fin.why;
       r.notes.push_back("the exact M_w optimum could not be derived (" + fin.why + "); the optimum is a float");
