@@ -11,6 +11,7 @@
 #include "cli_util.hpp"
 #include "grasp/algebraic.hpp"
 #include "grasp/certify.hpp"
+#include "grasp/generate.hpp"
 #include "grasp/optimize.hpp"
 #include "grasp/result_json.hpp"
 #include "optimize/mw_exact.hpp"
@@ -417,4 +418,48 @@ TEST(Issue13Default, ExactByDefaultAndMissingSaysWhy) {
   r = gt::run_cli("optimize " + sq + " --metric f --exact");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--metric w"), std::string::npos) << r.err;
+}
+
+// The bench's polygons (bench/bench_mw_exact: closed walks on 100 Pythagorean lines, seed
+// 1, the first polygon of n vertices): P of degree 3 with heights 2^417..2^690 and
+// fingers up to 2^1008, which need the predicted first tier and the fingers' precision
+// from P's height (docs/MW.md). Each gets its exact, irreducible optimum, inside the
+// float enclosure and within 1e-12 of the float search (--no-exact), and the same with
+// a certificate at the root's level.
+TEST(Issue13Speed, BenchPolygonsGetTheirExactOptimum) {
+  for (const int n : {12, 25}) {
+    SCOPED_TRACE(n);
+    GenerateOptions g;
+    g.count = 1;
+    g.seed = 1;
+    g.min_vertices = n;
+    g.max_vertices = n;
+    const auto gen = generate_polygons(g);
+    ASSERT_EQ(gen.polygons.size(), 1u);
+    const Polygon P = Polygon::from_vertices(gen.polygons[0].vertices);
+    ASSERT_TRUE(P.rational_normal());
+    OptimizeOptions o;
+    o.metric = Metric::W;
+    o.threads = 1;
+    o.certificate_path = gt::temp_path("issue13_bench.cert");
+    const OptimizeResult r = optimize(P, o);  // exact by default
+    ASSERT_TRUE(r.has_squared) << r.algebraic_missing;
+    EXPECT_EQ(r.squared_coeffs.size(), 4u) << "degree 3";
+    EXPECT_TRUE(r.algebraic_irreducible);
+    expect_isolating(r.squared_coeffs, r.squared_lo, r.squared_hi);
+    expect_isolating(r.algebraic_coeffs, r.iso_lo, r.iso_hi);
+    // the optimum is at least the reported fingers' quality (their enclosure's lower end)
+    // and within 1e-25 relative of it (the fingers are within 2^-110 of the optimal point)
+    const Rational lo = r.quality.mw.lower_rational(), hi = r.quality.mw.upper_rational();
+    EXPECT_GE(r.iso_hi, lo);
+    EXPECT_LE(r.iso_lo, hi * (1 + Rational(1, Integer(10) * Integer("1000000000000000000000000"))));
+    EXPECT_TRUE(r.certificate.written);
+    EXPECT_LT(r.cert_gap, 1e-29);
+    OptimizeOptions f = o;
+    f.exact_mw = false;
+    f.certificate_path.clear();
+    const OptimizeResult rf = optimize(P, f);
+    EXPECT_FALSE(rf.has_squared);
+    EXPECT_NEAR(to_double(r.iso_lo), rf.value, 1e-12 * rf.value);
+  }
 }

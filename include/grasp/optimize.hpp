@@ -35,7 +35,7 @@ struct OptimizeOptions {
   double gap = 0;
   // M_w (method global), rational-normal polygons: derive the optimum as an exact
   // algebraic number (issue 13, docs/MW.md; bounded work, beyond it the float optimum).
-  // On by default (1.2-1.9x the float optimum with certificate, docs/PERFORMANCE.md);
+  // On by default (1.5-1.9x the float optimum with certificate, docs/PERFORMANCE.md);
   // no effect for M_f or on other polygons.
   bool exact_mw = true;
   unsigned threads = 1;            // global methods: worker threads (0: every core); results do not depend on it
