@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <mutex>
 
 namespace grasp::optimizer::mw {
 
@@ -1502,6 +1503,13 @@ MwFinish finish_mw_exact(const Polygon& P, const OptimizeOptions& o, const FastP
   };
   std::vector<Cand> got;
   std::size_t failed = 0;
+  // GMP's default float precision is process-wide and the derivation's precision
+  // scopes raise and restore it: concurrent optimize() calls (grasp experiment's
+  // threads) must not interleave them, or a scope's exit would lower another's working
+  // precision (a slower or failed derivation, never a wrong one: the proof is exact).
+  static std::mutex exact_mutex;
+  std::unique_lock<std::mutex> lock(exact_mutex, std::defer_lock);
+  if (rn) lock.lock();
   for (const NearOptimum& c : near) {
     if (c.value < best * (1 - kNearTie)) continue;
     const Problem p = make_problem(F, c.a, c.sigma);
