@@ -74,7 +74,8 @@ def _eval(self: Polygon, fingers: Sequence[Any],
 def _optimize(self: Polygon, metric: str = "w", method: str = "global",
               certificate: Union[str, "_os.PathLike[str]", None] = None, threads: int = 0,
               gap: Optional[float] = None, resolution: int = 50, precision: int = 128,
-              exact: bool = False, rel_accuracy: float = 1e-12, friction: Union[float, int, str, Fraction, None] = None,
+              exact: Optional[bool] = None, rel_accuracy: float = 1e-12,
+              friction: Union[float, int, str, Fraction, None] = None,
               fingers: int = 3) -> Union[OptimizeResult, FrictionOptimum]:
     """The optimal grasp under M_w (``metric="w"``) or M_f (``metric="f"``).
 
@@ -84,7 +85,8 @@ def _optimize(self: Polygon, metric: str = "w", method: str = "global",
     threads: worker threads, 0 = every core (results do not depend on it). gap: M_w
     certificates' relative gap (1e-30..1e-3; default 1e-15). resolution: discrete
     methods' boundary points (2..2000). precision: MPFR bits of enclosures. exact: M_w
-    on a rational-normal polygon, the optimum as an algebraic number (slow).
+    on a rational-normal polygon, the optimum as an algebraic number (default: on for
+    M_w, as on the command line; False for the float optimum only).
     Returns an :class:`OptimizeResult` (``to_dict()`` equals ``grasp optimize --json``).
     The GIL is released; Ctrl-C raises KeyboardInterrupt.
 
@@ -97,13 +99,13 @@ def _optimize(self: Polygon, metric: str = "w", method: str = "global",
     if certificate is not None:
         certificate = _os.fspath(certificate)
     if friction is not None:
-        if (metric, method, gap, resolution, exact, rel_accuracy) != ("w", "global", None, 50, False, 1e-12):
+        if (metric, method, gap, resolution, exact, rel_accuracy) != ("w", "global", None, 50, None, 1e-12):
             err = InputError("with friction only certificate, threads, precision and fingers apply")
             err.code, err.indices = "bad-option", []
             raise err
         return _grasp._optimize_friction(self, friction, int(fingers), certificate, int(threads), int(precision))
     return _grasp._optimize(self, metric, method, certificate, int(threads), gap, int(resolution),
-                            int(precision), bool(exact), float(rel_accuracy))
+                            int(precision), metric == "w" if exact is None else bool(exact), float(rel_accuracy))
 
 
 def _mf_complex(self: Polygon, edges: Sequence[int], pattern: str = "+",

@@ -59,12 +59,12 @@ class Polygon:
     @overload
     def optimize(self, metric: str = "w", method: str = "global", certificate: Optional[PathLike] = None,
                  threads: int = 0, gap: Optional[float] = None, resolution: int = 50, precision: int = 128,
-                 exact: bool = False, rel_accuracy: float = 1e-12, friction: None = None,
+                 exact: Optional[bool] = None, rel_accuracy: float = 1e-12, friction: None = None,
                  fingers: int = 3) -> "OptimizeResult": ...
     @overload
     def optimize(self, metric: str = "w", method: str = "global", certificate: Optional[PathLike] = None,
                  threads: int = 0, gap: Optional[float] = None, resolution: int = 50, precision: int = 128,
-                 exact: bool = False, rel_accuracy: float = 1e-12, *, friction: Union[float, int, str, Fraction],
+                 exact: Optional[bool] = None, rel_accuracy: float = 1e-12, *, friction: Union[float, int, str, Fraction],
                  fingers: int = 3) -> "FrictionOptimum": ...
     def mf_complex(self, edges: Sequence[int], pattern: str = "+", faces: bool = True) -> "MfComplex": ...
     def to_dict(self) -> Dict[str, Any]: ...

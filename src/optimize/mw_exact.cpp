@@ -2,11 +2,14 @@
 
 #include "optimize/mw_certificate.hpp"
 
+#include "grasp/interval.hpp"
+
 #include <fplll.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <mutex>
 
 namespace grasp::optimizer::mw {
 
@@ -135,7 +138,7 @@ struct Sys {
     std::array<Big, 4> dF, dQ;
     std::array<std::array<Big, 4>, 4> H;
   };
-  Local local(int i) const {
+  Local local(int i, bool hessian = true) const {
     Local L;
     const Big d = aff(f.det[i]), kx = aff(f.K[i][0]), ky = aff(f.K[i][1]), kz(f.K[i][2][0], prec);
     L.det = d;
@@ -145,7 +148,7 @@ struct Sys {
       L.dQ[j] = Big(2 * (kx * f.K[i][0][1 + j] + ky * f.K[i][1][1 + j]), prec);
       L.dF[j] = Big(2 * d * f.det[i][1 + j] - m * L.dQ[j], prec);
     }
-    for (int j = 0; j < 4; ++j)
+    for (int j = 0; j < 4 && hessian; ++j)
       for (int l = 0; l < 4; ++l)
         L.H[j][l] = Big(2 * f.det[i][1 + j] * f.det[i][1 + l] -
                             2 * m * (f.K[i][0][1 + j] * f.K[i][0][1 + l] + f.K[i][1][1 + j] * f.K[i][1][1 + l]),
@@ -164,7 +167,7 @@ struct Sys {
     if (!with_nu && na != nv + 1) return kSingular;
     std::vector<std::vector<Big>> M(n, std::vector<Big>(n + 1, Big(0, prec)));
     Local loc[4];
-    for (int r = 0; r < na; ++r) loc[r] = local(A[r]);
+    for (int r = 0; r < na; ++r) loc[r] = local(A[r], with_nu);
     for (int r = 0; r < na; ++r) {
       for (int c = 0; c < nv; ++c) M[r][c] = loc[r].dF[V[c]];
       M[r][nv] = -loc[r].Q;
@@ -230,6 +233,9 @@ struct Sys {
       const long c = step();
       if (c == kSingular || c > 3) return false;
       if (c <= target) return true;
+      // quadratic convergence seen (the change doubled its bits): this step's point
+      // is accurate to about 2c, so stop without the confirming step
+      if (it > 0 && c <= 2 * last + 16 && 2 * c + 16 <= target) return true;
       if (it > 8 && c > last / 2 + 8 && c < -20 && last < -20) {
         // no longer converging quadratically: accept only at full precision
       }
@@ -251,7 +257,7 @@ bool plausible(const Sys& y, const std::array<Rational, 4>& lo, const std::array
   if (!(y.m.get_d() > 0)) return false;
   std::array<Sys::Local, 4> L;
   for (int i = 0; i < 4; ++i) {
-    L[i] = y.local(i);
+    L[i] = y.local(i, false);
     if (sgn(L[i].det) <= 0) return false;
     const double rel = L[i].F.get_d() / (L[i].det.get_d() * L[i].det.get_d());
     if (!y.act[i] && rel < -tol) return false;
@@ -487,13 +493,25 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
       bool pt = sgn(y.m) > 0;
       for (int j = 0; j < 4 && pt; ++j)
         if (!fixed[j]) pt = y.s[j] > mk(lo[j], prec) && y.s[j] < mk(hi[j], prec);
-      for (int i = 0; i < 4; ++i) L[i] = y.local(i);
+      for (int i = 0; i < 4; ++i) L[i] = y.local(i, false);
       for (int i = 0; i < 4 && pt; ++i)
         pt = sgn(L[i].det) > 0 && L[i].F.get_d() >= -1e-20 * L[i].det.get_d() * L[i].det.get_d();
       if (!pt) continue;
       // multipliers: support T of tied facets, E fixed fingers whose gradient is 0
+      // (the previous tier's support first: it is almost always this tier's)
+      std::vector<std::array<bool, 4>> supports;
+      if (warm && warm->ok) supports.push_back(warm->active);
       for (int size = 1; size <= nt; ++size)
         for (const auto& T : subsets_of(tied, size))
+          if (!(warm && warm->ok && T == warm->active)) supports.push_back(T);
+      for (const auto& T : supports) {
+          int size = 0;
+          bool in_tied = true;
+          for (int i = 0; i < 4; ++i) {
+            size += T[i];
+            in_tied = in_tied && (!T[i] || tied[i]);
+          }
+          if (size == 0 || !in_tied) continue;
           for (int emask = 0; emask < 16; ++emask) {
             bool okE = true;
             int ne = 0;
@@ -550,6 +568,7 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
             reduce_support(z);
             return out;
           }
+      }
     }
     out.note = "no vertex solution with non-negative multipliers";
     return out;
@@ -611,6 +630,33 @@ std::size_t gcd_degree(PolyP a, PolyP b, std::uint64_t p) {
     std::swap(a, b);
   }
   return a.empty() ? 0 : a.size() - 1;
+}
+
+// P (integer coefficients, lowest degree first) is squarefree over Q if P mod p is
+// squarefree for a prime p not dividing its leading coefficient (a square factor over
+// Z would stay one mod p, and the degree is kept). false: not shown.
+bool squarefree_mod_p(std::vector<Integer> c) {
+  while (!c.empty() && c.back() == 0) c.pop_back();
+  const std::size_t n = c.size();
+  if (n < 2) return false;
+  if (n == 2) return true;
+  int tried = 0;
+  for (std::uint64_t p = 1009; tried < 4 && p < 100000; p += 2) {
+    bool prime = true;
+    for (std::uint64_t q = 3; q * q <= p && prime; q += 2) prime = p % q != 0;
+    if (!prime) continue;
+    if (c.back() % p == 0) continue;
+    ++tried;
+    PolyP m(n), dm(n - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      Integer r = c[i] % p;
+      if (r < 0) r += p;
+      m[i] = r.get_ui();
+    }
+    for (std::size_t i = 1; i < n; ++i) dm[i - 1] = m[i] * (i % p) % p;
+    if (gcd_degree(m, dm, p) == 0) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -706,27 +752,6 @@ bool relation_significant(const std::vector<Integer>& c, long scale) {
 // ---- exact verification in Q(alpha) -------------------------------------------------
 namespace {
 
-Poly reduce(const Poly& a, const Poly& P) {
-  if (a.degree() < P.degree()) return a;
-  Poly q, r;
-  Poly::divmod(a, P, q, r);
-  return r;
-}
-
-// Rigorous rational enclosure of q over [lo, hi] (Horner with interval products).
-void enclose(const Poly& q, const Rational& lo, const Rational& hi, Rational& a, Rational& b) {
-  if (q.zero()) {
-    a = b = 0;
-    return;
-  }
-  a = b = q.lead();
-  for (int k = q.degree() - 1; k >= 0; --k) {
-    const Rational p1 = a * lo, p2 = a * hi, p3 = b * lo, p4 = b * hi;
-    a = std::min({p1, p2, p3, p4}) + q.coeff(k);
-    b = std::max({p1, p2, p3, p4}) + q.coeff(k);
-  }
-}
-
 // The field element y = R(alpha), deg R < d, from an integer relation on
 // (1, alpha, ..., alpha^{d-1}, y); false if none is found.
 bool field_element(const std::vector<Big>& powers, const Big& y, long scale, Poly* R, bool* insignificant) {
@@ -746,18 +771,197 @@ bool field_element(const std::vector<Big>& powers, const Big& y, long scale, Pol
   return true;
 }
 
-struct Attempt {
-  bool ok = false;
-  bool no_relation = false;   // no significant degree-d relation at this precision
-  bool more_bits = false;     // a relation, but a coordinate needs more precision
-  std::string why;
-  Algebraic alpha;
-  std::array<Poly, 4> S;
-};
+// Rigorous MPFI enclosure of q over [lo, hi] (Horner at `prec` bits, outward rounding).
+Interval enclose_mp(const Poly& q, const Rational& lo, const Rational& hi, unsigned long prec) {
+  if (q.zero()) return Interval(0L, prec);
+  const Interval x = lo == hi ? Interval(lo, prec) : hull(Interval(lo, prec), Interval(hi, prec));
+  Interval r(q.lead(), prec);
+  for (int k = q.degree() - 1; k >= 0; --k) {
+    r *= x;
+    r += Interval(q.coeff(k), prec);
+  }
+  return r;
+}
 
-// Tries degree d at the precision of k: finds P and the coordinates, then verifies.
-Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
-  Attempt at;
+// The working precision of enclosures at alpha: the bits of its isolating interval
+// plus the coefficients' (cancellation), at least 256.
+unsigned long enclosure_bits(const Algebraic& al, const Poly& q) {
+  long bits = 256;
+  if (!al.is_rational) {
+    const Rational w = al.hi - al.lo;
+    bits = std::max<long>(bits, static_cast<long>(mpz_sizeinbase(w.get_den_mpz_t(), 2)) + 64);
+  }
+  long cb = 0;
+  for (const Rational& c : q.coeffs())
+    cb = std::max<long>(cb, static_cast<long>(mpz_sizeinbase(c.get_num_mpz_t(), 2)) -
+                                static_cast<long>(mpz_sizeinbase(c.get_den_mpz_t(), 2)));
+  return static_cast<unsigned long>(bits + std::max<long>(cb, 0));
+}
+
+// P has exactly one root in (lo, hi): a sign change at the ends, and either P' has
+// no root in [lo, hi] (an MPFI enclosure without 0: P is monotone there) or Sturm's count.
+bool isolates(const Poly& P, const Rational& lo, const Rational& hi) {
+  const int a = sgn(P.eval(lo)), b = sgn(P.eval(hi));
+  if (a == 0 || b == 0 || a == b) return false;
+  if (P.degree() == 1) return true;
+  const Poly dP = P.derivative();
+  Algebraic box;
+  box.lo = lo;
+  box.hi = hi;
+  const Interval e = enclose_mp(dP, lo, hi, enclosure_bits(box, dP));
+  if (e.positive() || e.negative()) return true;
+  return complex::Sturm(P).count(lo, hi) == 1;
+}
+
+// Elements of Q[x] as an integer polynomial over a positive integer denominator,
+// without gcds (the rational Poly canonicalises after every operation, which cost
+// most of the verification); reduced modulo P by pseudo-division with P's primitive
+// integer form. Equalities at alpha are tested as "the reduced numerator is 0".
+struct ZP {
+  std::vector<Integer> c;  // lowest degree first, no trailing zeros
+  Integer den = 1;
+  void trim() {
+    while (!c.empty() && c.back() == 0) c.pop_back();
+  }
+  bool zero() const { return c.empty(); }
+  int degree() const { return static_cast<int>(c.size()) - 1; }
+};
+ZP zp_const(const Rational& q) {
+  ZP r;
+  if (q != 0) r.c.push_back(q.get_num());
+  r.den = q.get_den();
+  return r;
+}
+ZP zp_of(const Poly& p) {
+  ZP r;
+  for (const Rational& q : p.coeffs()) mpz_lcm(r.den.get_mpz_t(), r.den.get_mpz_t(), q.get_den_mpz_t());
+  for (const Rational& q : p.coeffs()) r.c.push_back(Integer(q.get_num() * (r.den / q.get_den())));
+  r.trim();
+  return r;
+}
+Poly poly_of(const ZP& a) {
+  std::vector<Rational> c;
+  for (const Integer& v : a.c) {
+    Rational q(v, a.den);
+    q.canonicalize();
+    c.push_back(q);
+  }
+  return Poly(c);
+}
+ZP operator+(const ZP& a, const ZP& b) {
+  if (a.zero()) return b;
+  if (b.zero()) return a;
+  ZP r;
+  r.c.assign(std::max(a.c.size(), b.c.size()), Integer(0));
+  if (a.den == b.den) {
+    r.den = a.den;
+    for (std::size_t i = 0; i < a.c.size(); ++i) r.c[i] = a.c[i];
+    for (std::size_t i = 0; i < b.c.size(); ++i) r.c[i] += b.c[i];
+  } else {
+    // over the lcm (one gcd per operation, not one per coefficient)
+    mpz_lcm(r.den.get_mpz_t(), a.den.get_mpz_t(), b.den.get_mpz_t());
+    const Integer fa = r.den / a.den, fb = r.den / b.den;
+    for (std::size_t i = 0; i < a.c.size(); ++i) r.c[i] = a.c[i] * fa;
+    for (std::size_t i = 0; i < b.c.size(); ++i) mpz_addmul(r.c[i].get_mpz_t(), b.c[i].get_mpz_t(), fb.get_mpz_t());
+  }
+  r.trim();
+  return r;
+}
+ZP operator-(const ZP& a) {
+  ZP r = a;
+  for (auto& v : r.c) v = -v;
+  return r;
+}
+ZP operator-(const ZP& a, const ZP& b) { return a + (-b); }
+ZP operator*(const ZP& a, const ZP& b) {
+  ZP r;
+  r.den = a.den * b.den;
+  if (a.zero() || b.zero()) return r;
+  r.c.assign(a.c.size() + b.c.size() - 1, Integer(0));
+  for (std::size_t i = 0; i < a.c.size(); ++i)
+    for (std::size_t j = 0; j < b.c.size(); ++j) mpz_addmul(r.c[i + j].get_mpz_t(), a.c[i].get_mpz_t(), b.c[j].get_mpz_t());
+  r.trim();
+  return r;
+}
+ZP operator*(const ZP& a, const Rational& q) {
+  ZP r;
+  if (q == 0) return r;
+  r.den = a.den * q.get_den();
+  for (const Integer& v : a.c) r.c.push_back(Integer(v * q.get_num()));
+  return r;
+}
+// a mod P (Pz: P's primitive integer coefficients, leading one positive)
+ZP zreduce(ZP a, const std::vector<Integer>& Pz) {
+  const int d = static_cast<int>(Pz.size()) - 1;
+  while (a.degree() >= d) {
+    const Integer t = a.c.back();
+    const int sh = a.degree() - d;
+    for (auto& v : a.c) v *= Pz.back();
+    for (int i = 0; i <= d; ++i) mpz_submul(a.c[sh + i].get_mpz_t(), t.get_mpz_t(), Pz[i].get_mpz_t());
+    a.den *= Pz.back();
+    a.trim();
+  }
+  return a;
+}
+// sign at alpha (exact): the numerator's MPFI enclosure, else the exact sign
+int sign_at_root(const Algebraic& al, const ZP& q) {
+  if (q.zero()) return 0;
+  if (al.is_rational) {
+    Rational v(0);
+    for (int k = q.degree(); k >= 0; --k) v = v * al.value + Rational(q.c[k]);
+    return sgn(v);
+  }
+  long cb = 0;
+  for (const Integer& v : q.c) cb = std::max<long>(cb, static_cast<long>(mpz_sizeinbase(v.get_mpz_t(), 2)));
+  const Rational w = al.hi - al.lo;
+  const unsigned long prec = static_cast<unsigned long>(cb + static_cast<long>(mpz_sizeinbase(w.get_den_mpz_t(), 2)) + 64);
+  const Interval x = hull(Interval(al.lo, prec), Interval(al.hi, prec));
+  Interval r(Rational(q.c.back()), prec);
+  for (int k = q.degree() - 1; k >= 0; --k) {
+    r *= x;
+    r += Interval(Rational(q.c[k]), prec);
+  }
+  if (r.positive()) return 1;
+  if (r.negative()) return -1;
+  return al.sign_at(poly_of(q));
+}
+// Determinant of a small square matrix over Q[x]/(P) (Laplace expansion, n <= 4).
+ZP zdet(const std::vector<std::vector<ZP>>& M, const std::vector<Integer>& Pz) {
+  const std::size_t n = M.size();
+  if (n == 1) return M[0][0];
+  ZP r;
+  for (std::size_t c = 0; c < n; ++c) {
+    if (M[0][c].zero()) continue;
+    std::vector<std::vector<ZP>> sub;
+    for (std::size_t i = 1; i < n; ++i) {
+      std::vector<ZP> row;
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != c) row.push_back(M[i][j]);
+      sub.push_back(std::move(row));
+    }
+    const ZP t = zreduce(M[0][c] * zdet(sub, Pz), Pz);
+    r = c % 2 ? r - t : r + t;
+  }
+  return r;
+}
+
+long height_bits(const std::vector<Integer>& c) {
+  long bits = 0;
+  for (const Integer& v : c) bits = std::max<long>(bits, static_cast<long>(mpz_sizeinbase(v.get_mpz_t(), 2)));
+  return bits;
+}
+
+// A candidate minimal polynomial of m*: a significant degree-d integer relation on
+// (1, m, .., m^d) at k's precision, squarefree, with its root next to m isolated.
+struct MinPoly {
+  bool ok = false;
+  bool no_relation = false;  // no significant degree-d relation at this precision
+  std::string why;
+  Poly P;
+  long height = 0;  // log2 of the relation's largest coefficient
+};
+MinPoly find_minpoly(const KktPoint& k, int d) {
+  MinPoly mp;
   const unsigned prec = k.prec;
   const long scale = static_cast<long>(prec) - 96;
   std::vector<Big> powers;
@@ -768,20 +972,27 @@ Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
   }
   const std::vector<Integer> c = integer_relation(powers, scale);
   if (!relation_significant(c, scale) || c[d] == 0) {
-    at.no_relation = true;
-    at.why = "no integer relation of degree " + std::to_string(d) + " at " + std::to_string(prec) + " bits";
-    return at;
+    mp.no_relation = true;
+    mp.why = "no integer relation of degree " + std::to_string(d) + " at " + std::to_string(prec) + " bits";
+    return mp;
   }
   Poly P = Poly::from_integers(c);
-  if (P.degree() != d) return at;
-  P = P.squarefree();
+  if (P.degree() != d) return mp;
+  if (!squarefree_mod_p(c)) P = P.squarefree();
   if (P.degree() != d) {
-    at.why = "not squarefree";
-    return at;
+    mp.why = "not squarefree";
+    return mp;
   }
-  // isolate the root next to m
-  // (narrow from the start: 2^-(prec/2) around the Newton value, accurate to about
-  // 2^-(prec-48), so that enclosures at alpha need no bisection; 2^-(prec/3) if not)
+  mp.ok = true;
+  mp.P = P;
+  mp.height = height_bits(c);
+  return mp;
+}
+
+// The root of P next to k.m, isolated in an interval of width 2^-(prec/2) (accurate
+// to about 2^-(prec-48), so that enclosures at alpha need no bisection; 2^-(prec/3)
+// if not); false if P has no root there.
+bool isolate_near(const Poly& P, const KktPoint& k, Algebraic* out) {
   const Rational mq = exact_of(k.m);
   Algebraic al;
   al.p = P;
@@ -791,27 +1002,62 @@ Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
   } else {
     bool isolated = false;
     for (const long div : {2L, 3L}) {
-      const Rational w = two_pow(-static_cast<long>(prec) / div);
+      const Rational w = two_pow(-static_cast<long>(k.prec) / div);
       al.lo = mq - w;
       al.hi = mq + w;
-      const int a = sgn(P.eval(al.lo)), b = sgn(P.eval(al.hi));
-      if (a != 0 && b != 0 && a != b && complex::Sturm(P).count(al.lo, al.hi) == 1) {
+      if (isolates(P, al.lo, al.hi)) {
         isolated = true;
         break;
       }
     }
-    if (!isolated) {
-      at.why = "no isolated root next to the float value";
-      return at;
-    }
+    if (!isolated) return false;
   }
-  if (d == 1 && !al.is_rational) {
+  if (P.degree() == 1 && !al.is_rational) {
     al.is_rational = true;
     al.value = Rational(-P.coeff(0) / P.coeff(1));
     al.lo = al.hi = al.value;
   }
-  // coordinates in Q(alpha)
-  std::vector<Big> base(powers.begin(), powers.begin() + d);
+  *out = al;
+  return true;
+}
+
+// The precision for the fingers' relations once P (degree d, height 2^h) is known:
+// (d + 1) reals of height up to ~1.6 h must pass relation_significant.
+unsigned finger_precision(int d, long h) {
+  const long scale = (d + 1) * (h * 8 / 5 + d + 1 + kRelationMargin + 8);
+  return static_cast<unsigned>((scale + 96 + 63) / 64 * 64);
+}
+
+struct Attempt {
+  bool ok = false;
+  bool more_bits = false;  // a coordinate needs more precision
+  std::string why;
+  Algebraic alpha;
+  std::array<Poly, 4> S;
+};
+
+// Given the candidate P (root alpha next to m*): the free fingers in Q(alpha) by
+// integer relations, the multipliers by exact linear algebra over Q[x]/(P) (the
+// stationarity rows are linear in nu; integer relations only where that system does
+// not determine them), then the exact verification of the whole KKT point.
+Attempt derive(const FacetAlgebra<Rational>& f, const KktPoint& k, const Poly& P) {
+  Attempt at;
+  const int d = P.degree();
+  const unsigned prec = k.prec;
+  const long scale = static_cast<long>(prec) - 96;
+  Algebraic al;
+  if (!isolate_near(P, k, &al)) {
+    at.why = "no isolated root next to the float value";
+    return at;
+  }
+  std::vector<Big> base;
+  {
+    Big x(1, prec);
+    for (int i = 0; i < d; ++i) {
+      base.push_back(x);
+      x = Big(x * k.m, prec);
+    }
+  }
   std::array<Poly, 4> S, Nu;
   for (int j = 0; j < 4; ++j) {
     if (k.fixed[j]) {
@@ -821,65 +1067,133 @@ Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
       return at;
     }
   }
+  // Exact arithmetic in Q[x]/(P) on integer numerators (ZP); the fingers over one
+  // common denominator, the affine rows over theirs
+  const std::vector<Integer> Pz = P.primitive_integer();
+  std::array<ZP, 4> T;
+  Integer DS(1);
+  for (int j = 0; j < 4; ++j) {
+    T[j] = zp_of(S[j]);
+    mpz_lcm(DS.get_mpz_t(), DS.get_mpz_t(), T[j].den.get_mpz_t());
+  }
+  for (int j = 0; j < 4; ++j) {
+    const Integer m = DS / T[j].den;
+    for (auto& v : T[j].c) v *= m;
+    T[j].den = DS;
+  }
+  auto aff = [&](const std::array<Rational, 5>& g) {
+    Integer Dg(1);
+    for (const Rational& q : g) mpz_lcm(Dg.get_mpz_t(), Dg.get_mpz_t(), q.get_den_mpz_t());
+    ZP r;
+    r.c.assign(static_cast<std::size_t>(std::max(d, 1)), Integer(0));
+    r.c[0] = Integer(g[0] * Dg) * DS;
+    for (int j = 0; j < 4; ++j) {
+      if (g[1 + j] == 0) continue;
+      const Integer G(g[1 + j] * Dg);
+      for (std::size_t t = 0; t < T[j].c.size(); ++t) mpz_addmul(r.c[t].get_mpz_t(), G.get_mpz_t(), T[j].c[t].get_mpz_t());
+    }
+    r.den = Dg * DS;
+    r.trim();
+    return r;
+  };
+  ZP X;
+  X.c = {Integer(0), Integer(1)};
+  auto sign_at = [&](const ZP& q) { return sign_at_root(al, q); };
+  std::array<ZP, 4> det, F;
+  std::array<std::array<ZP, 4>, 4> dF;
   for (int i = 0; i < 4; ++i) {
+    det[i] = aff(f.det[i]);
+    const ZP kx = aff(f.K[i][0]), ky = aff(f.K[i][1]);
+    const Rational kz = f.K[i][2][0];
+    const ZP Q = zreduce(kx * kx + ky * ky + zp_const(f.rho2 * kz * kz), Pz);
+    F[i] = zreduce(det[i] * det[i] - X * Q, Pz);
     if (!k.active[i]) continue;
-    if (!field_element(base, k.nu[i], scale, &Nu[i], &at.more_bits)) {
-      at.why = at.more_bits ? "a multiplier needs more than " + std::to_string(prec) + " bits" : "multiplier not in Q(M_w^2)";
+    for (int j = 0; j < 4; ++j)
+      dF[i][j] = zreduce(det[i] * Rational(2 * f.det[i][1 + j]) -
+                             X * (kx * Rational(2 * f.K[i][0][1 + j]) + ky * Rational(2 * f.K[i][1][1 + j])),
+                         Pz);
+  }
+  for (int i = 0; i < 4; ++i)
+    if (k.active[i] && !F[i].zero()) {
+      at.why = "active facet equation fails";
+      return at;
+    }
+  // Multipliers nu_i = N_i / D: Cramer's rule on the sum row and |A| - 1 of the rows
+  // sum_i nu_i dF_i/ds_j = 0 (j free, or fixed inside the box), D(alpha) != 0; the
+  // other rows are verified below. (Integer relations only where no such choice works.)
+  std::vector<int> A;
+  for (int i = 0; i < 4; ++i)
+    if (k.active[i]) A.push_back(i);
+  const std::size_t na = A.size();
+  std::array<ZP, 4> N;
+  ZP D;
+  {
+    std::vector<int> eq;  // the equality rows' fingers
+    for (int j = 0; j < 4; ++j)
+      if (!k.fixed[j] || (k.fixed_at[j] != 0 && k.fixed_at[j] != 1)) eq.push_back(j);
+    bool found = false;
+    const int ne = static_cast<int>(eq.size());
+    for (int mask = 0; mask < (1 << ne) && !found; ++mask) {
+      if (__builtin_popcount(mask) != static_cast<int>(na) - 1) continue;
+      std::vector<std::vector<ZP>> M;  // rows: the chosen stationarity rows, then the sum row
+      for (int q = 0; q < ne; ++q)
+        if ((mask >> q) & 1) {
+          std::vector<ZP> row;
+          for (int i : A) row.push_back(dF[i][eq[q]]);
+          M.push_back(std::move(row));
+        }
+      M.emplace_back(na, zp_const(Rational(1)));
+      const ZP det_m = zdet(M, Pz);
+      if (det_m.zero() || sign_at(det_m) == 0) continue;
+      // N_c: column c replaced by the right-hand side (0, .., 0, 1)
+      for (std::size_t c = 0; c < na; ++c) {
+        std::vector<std::vector<ZP>> Mc = M;
+        for (std::size_t r = 0; r < na; ++r) Mc[r][c] = r + 1 == na ? zp_const(Rational(1)) : ZP();
+        N[A[c]] = zdet(Mc, Pz);
+      }
+      D = det_m;
+      found = true;
+    }
+    if (!found) {
+      for (int i : A) {
+        Poly nu;
+        if (!field_element(base, k.nu[i], scale, &nu, &at.more_bits)) {
+          at.why = at.more_bits ? "a multiplier needs more than " + std::to_string(prec) + " bits" : "multiplier not in Q(M_w^2)";
+          return at;
+        }
+        N[i] = zp_of(nu);
+      }
+      D = zp_const(Rational(1));
+    }
+  }
+  const int sD = sign_at(D);
+  // exact verification modulo P (nu = N / D: equalities on N, signs times sign(D))
+  {
+    ZP sum = -D;
+    for (int i : A) sum = sum + N[i];
+    if (!zreduce(sum, Pz).zero()) {
+      at.why = "multipliers do not sum to 1";
       return at;
     }
   }
-  // exact verification modulo P
-  const Poly X = Poly::x();
-  auto aff = [&](const std::array<Rational, 5>& g) {
-    Poly r = Poly::constant(g[0]);
-    for (int j = 0; j < 4; ++j)
-      if (g[1 + j] != 0) r = r + S[j] * g[1 + j];
-    return reduce(r, P);
-  };
-  auto sign_at = [&](const Poly& q) { return al.is_rational ? sgn(q.eval(al.value)) : al.sign_at(q); };
-  std::array<Poly, 4> det, F;
-  std::array<std::array<Poly, 4>, 4> dF;
-  for (int i = 0; i < 4; ++i) {
-    det[i] = aff(f.det[i]);
-    const Poly kx = aff(f.K[i][0]), ky = aff(f.K[i][1]);
-    const Rational kz = f.K[i][2][0];
-    const Poly Q = reduce(kx * kx + ky * ky + Poly::constant(f.rho2 * kz * kz), P);
-    F[i] = reduce(det[i] * det[i] - X * Q, P);
-    for (int j = 0; j < 4; ++j)
-      dF[i][j] = reduce(det[i] * (2 * f.det[i][1 + j]) - X * (kx * (2 * f.K[i][0][1 + j]) + ky * (2 * f.K[i][1][1 + j])), P);
-  }
-  Poly sum;
-  for (int i = 0; i < 4; ++i)
-    if (k.active[i]) {
-      if (!F[i].zero()) {
-        at.why = "active facet equation fails";
-        return at;
-      }
-      sum = sum + Nu[i];
-    }
-  if (!(reduce(sum, P) == Poly::constant(1))) {
-    at.why = "multipliers do not sum to 1";
-    return at;
-  }
   for (int j = 0; j < 4; ++j) {
-    Poly g;
-    for (int i = 0; i < 4; ++i)
-      if (k.active[i]) g = g + reduce(Nu[i] * dF[i][j], P);
-    g = reduce(g, P);
+    ZP g;
+    for (int i : A) g = g + N[i] * dF[i][j];
+    g = zreduce(g, Pz);
     if (!k.fixed[j]) {
       if (!g.zero()) {
         at.why = "stationarity fails";
         return at;
       }
-      // the free finger strictly inside the box ... checked as 0 <= s_j <= 1 below
-      const int lo = sign_at(S[j]), hi = sign_at(Poly::constant(1) - S[j]);
+      // the free finger inside the box: 0 <= s_j <= 1
+      const int lo = sign_at(T[j]), hi = sign_at(zp_const(Rational(1)) - T[j]);
       if (lo < 0 || hi < 0) {
         at.why = "free finger outside [0, 1]";
         return at;
       }
       continue;
     }
-    const int sg = sign_at(g);
+    const int sg = sign_at(g) * sD;
     if (k.fixed_at[j] == 0 && sg > 0) {
       at.why = "a finger at s = 0 wants to move in";
       return at;
@@ -902,7 +1216,7 @@ Attempt try_degree(const FacetAlgebra<Rational>& f, const KktPoint& k, int d) {
       at.why = "an inactive facet is nearer";
       return at;
     }
-    if (k.active[i] && sign_at(Nu[i]) < 0) {
+    if (k.active[i] && sign_at(N[i]) * sD < 0) {
       at.why = "negative multiplier";
       return at;
     }
@@ -927,6 +1241,18 @@ void output_interval(const Algebraic& x, Rational* lo, Rational* hi) {
   }
 }
 
+namespace {
+// dst = src at src's precision (an mpf assignment keeps the target's precision).
+void assign_kkt(KktPoint& dst, const KktPoint& src) {
+  for (int j = 0; j < 4; ++j) {
+    dst.s[j].set_prec(src.prec);
+    dst.nu[j].set_prec(src.prec);
+  }
+  dst.m.set_prec(src.prec);
+  dst = src;
+}
+}  // namespace
+
 ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* kkt) {
   ExactMw out;
   if (!P.rational_normal()) {
@@ -936,9 +1262,38 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
   const FacetAlgebra<Rational> f = facet_algebra_exact(P, p.as, p.sigma);
   const std::array<Rational, 4> lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
   KktPoint prev;
+  {
+    // Newton's first steps from the float point at 256 bits (cheap), then each tier
+    // from the previous one (about two steps)
+    const PrecScope scope(256);
+    const KktPoint k0 = polish_kkt(P, p, s0, lo, hi, 256);
+    if (k0.ok) assign_kkt(prev, k0);
+  }
   // Precision and degree grow together (a degree-d relation of height H needs about
   // (d + 1) log2 H bits); a degree is tried only when a significant relation shows.
-  for (const ExactTier& t : kExactTiers) {
+  // The first tier is predicted from the facet algebra's coefficients: on the bench
+  // and paper30 polygons P's height is 1.1-1.13x their largest numerator's bits (a
+  // wrong guess costs time, never a result).
+  std::vector<ExactTier> tiers;
+  {
+    long nb = 0;
+    auto acc = [&](const Rational& q) { nb = std::max<long>(nb, static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2))); };
+    for (const auto& r : f.det)
+      for (const Rational& q : r) acc(q);
+    for (const auto& c : f.K)
+      for (const auto& r : c)
+        for (const Rational& q : r) acc(q);
+    acc(f.rho2);
+    const long h = nb * 9 / 8 + 32;  // a degree-3 P's height, predicted
+    const long p0 = std::min<long>(kExactTiers.back().prec, std::max<long>(kExactTiers.front().prec, (4 * (h + 28) + 96 + 63) / 64 * 64));
+    int dmax = p0 <= kExactTiers.front().prec ? kExactTiers.front().dmax : 4;
+    for (const ExactTier& t : kExactTiers)
+      if (t.prec <= p0) dmax = std::max(dmax, t.dmax);
+    tiers.push_back({static_cast<unsigned>(p0), dmax});
+    for (const ExactTier& t : kExactTiers)
+      if (t.prec > p0 * 5 / 4) tiers.push_back(t);
+  }
+  for (const ExactTier& t : tiers) {
     const PrecScope scope(t.prec);
     KktPoint k = polish_kkt(P, p, s0, lo, hi, t.prec, prev.ok ? &prev : nullptr);
     if (!k.ok && prev.ok) k = polish_kkt(P, p, s0, lo, hi, t.prec);  // (cold, as at the first tier)
@@ -946,13 +1301,41 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
       out.note = k.note;
       return out;
     }
-    prev = k;
+    assign_kkt(prev, k);
     if (kkt) *kkt = k;  // (at the caller's precision)
     bool more_bits = false;
     for (int d = 1; d <= t.dmax && !more_bits; ++d) {
-      Attempt at = try_degree(f, k, d);
+      const MinPoly mp = find_minpoly(k, d);
+      if (!mp.ok) {
+        if (!mp.no_relation) out.note = "degree " + std::to_string(d) + ": " + mp.why;
+        continue;
+      }
+      // P is known: the fingers' relations (heights up to ~1.5x P's on the bench and
+      // paper30 polygons) at the precision that this predicts, raised x1.5 if short
+      // (first at this tier's precision when fingers as high as P would pass: on half
+      // of the bench polygons they are)
+      Attempt at;
+      unsigned want = finger_precision(d, mp.height);
+      if (static_cast<long>(k.prec) - 96 >= (d + 1) * (mp.height + d + 1 + kRelationMargin + 8)) want = k.prec;
+      for (;;) {
+        if (want > k.prec) {
+          KktPoint k2 = polish_kkt(P, p, s0, lo, hi, want, &k);
+          if (!k2.ok) k2 = polish_kkt(P, p, s0, lo, hi, want);
+          if (!k2.ok) {
+            at.why = k2.note;
+            break;
+          }
+          assign_kkt(k, k2);
+          if (kkt) *kkt = k;
+        }
+        const PrecScope inner(k.prec);
+        at = derive(f, k, mp.P);
+        if (at.ok || !at.more_bits || k.prec >= kExactTiers.back().prec) break;
+        want = std::min(kExactTiers.back().prec,
+                        std::max(finger_precision(d, mp.height), (k.prec * 3 / 2 + 63) / 64 * 64));
+      }
       if (!at.ok) {
-        if (!at.no_relation) out.note = "degree " + std::to_string(d) + ": " + at.why;
+        out.note = "degree " + std::to_string(d) + ": " + at.why;
         more_bits = at.more_bits;
         continue;
       }
@@ -982,8 +1365,14 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
             out.s[j] = at.S[j].eval(b.value);
             break;
           }
-          Rational lo, hi;
-          enclose(at.S[j], b.lo, b.hi, lo, hi);
+          // an MPFI enclosure, rounded outward to multiples of 2^-128
+          const Interval e = enclose_mp(at.S[j], b.lo, b.hi, enclosure_bits(b, at.S[j]));
+          const Rational g = two_pow(128);
+          Integer l, h;
+          const Rational el = e.lower_rational() * g, eh = e.upper_rational() * g;
+          mpz_fdiv_q(l.get_mpz_t(), el.get_num_mpz_t(), el.get_den_mpz_t());
+          mpz_cdiv_q(h.get_mpz_t(), eh.get_num_mpz_t(), eh.get_den_mpz_t());
+          const Rational lo = Rational(l) / g, hi = Rational(h) / g;
           if (hi - lo < two_pow(-112)) {
             out.s[j] = complex::simplest_rational(lo, hi);
             break;
@@ -1022,13 +1411,11 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
       for (long bits = 200;; bits += 100) {
         const Rational e = two_pow(-bits);
         const Rational klo = exact_of(kf) - e, khi = exact_of(kf) + e;
-        const int a = sgn(mw.p.eval(klo)), b = sgn(mw.p.eval(khi));
         // (klo^2, khi^2) contains alpha's isolating interval and no other root of P,
         // so sqrt(alpha) is the one root of P(x^2) in (klo, khi)
         const Rational l2 = klo * klo, h2 = khi * khi;
-        if (klo > 0 && a != 0 && b != 0 && a != b && complex::Sturm(mw.p).count(klo, khi) == 1 &&
-            (sq.is_rational ? (l2 < sq.value && h2 > sq.value)
-                            : (l2 <= sq.lo && h2 >= sq.hi && complex::Sturm(sq.p).count(l2, h2) == 1))) {
+        if (klo > 0 && isolates(mw.p, klo, khi) &&
+            (sq.is_rational ? (l2 < sq.value && h2 > sq.value) : (l2 <= sq.lo && h2 >= sq.hi && isolates(sq.p, l2, h2)))) {
           mw.lo = klo;
           mw.hi = khi;
           break;
@@ -1042,6 +1429,7 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
       out.mw = mw;
       return out;
     }
+    if (more_bits) break;  // (the fingers need more than the last tier's precision)
   }
   out.budget = true;
   out.note = "beyond the exact derivation's budget (degree <= " + std::to_string(kExactTiers.back().dmax) + ", " +
@@ -1115,6 +1503,13 @@ MwFinish finish_mw_exact(const Polygon& P, const OptimizeOptions& o, const FastP
   };
   std::vector<Cand> got;
   std::size_t failed = 0;
+  // GMP's default float precision is process-wide and the derivation's precision
+  // scopes raise and restore it: concurrent optimize() calls (grasp experiment's
+  // threads) must not interleave them, or a scope's exit would lower another's working
+  // precision (a slower or failed derivation, never a wrong one: the proof is exact).
+  static std::mutex exact_mutex;
+  std::unique_lock<std::mutex> lock(exact_mutex, std::defer_lock);
+  if (rn) lock.lock();
   for (const NearOptimum& c : near) {
     if (c.value < best * (1 - kNearTie)) continue;
     const Problem p = make_problem(F, c.a, c.sigma);
@@ -1166,7 +1561,7 @@ void set_mw_algebraic(const Polygon& P, const MwFinish& fin, OptimizeResult& r) 
     if (!P.rational_normal()) {
       r.algebraic_missing = "the polygon is not rational-normal";
     } else if (!fin.requested) {
-      r.algebraic_missing = "not requested (--exact)";
+      r.algebraic_missing = "turned off (--no-exact)";
     } else {
       r.algebraic_missing = "could not be derived: " + fin.why;
       r.notes.push_back("the exact M_w optimum could not be derived (" + fin.why + "); the optimum is a float");
