@@ -141,6 +141,20 @@ void BM_eps_float_prepared(benchmark::State& st) {
   st.counters["mean_eps"] = sum / static_cast<double>(st.iterations() * G.size());
 }
 
+// The exact verdict with the polygon's intervals converted once (FrictionFloatPolygon::force_closure):
+// the same filter and exact fallback, beside the prepared float path.
+void BM_closure_exact_prepared(benchmark::State& st) {
+  const Polygon& P = polygon(30);
+  const grasp::FrictionFloatPolygon F(P);
+  const auto& G = generic(static_cast<int>(st.range(0)));
+  const Rational mu(1, 2);
+  long n = 0;
+  for (auto _ : st)
+    for (const auto& f : G) n += F.force_closure(f, mu);
+  st.SetItemsProcessed(static_cast<long>(st.iterations() * G.size()));
+  st.counters["closed"] = static_cast<double>(n) / static_cast<double>(st.iterations() * G.size());
+}
+
 void BM_closure_exact(benchmark::State& st) {
   const Polygon& P = polygon(30);
   const auto& G = generic(static_cast<int>(st.range(0)));
@@ -205,6 +219,7 @@ BENCHMARK(BM_eps_qhull_graspit)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_eps_float)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_eps_float_prepared)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_closure_exact)->Arg(2)->Arg(3)->Arg(4);
+BENCHMARK(BM_closure_exact_prepared)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_eps_exact_enclosure)->Arg(2)->Arg(3)->Arg(4);
 BENCHMARK(BM_mu_star_exact)->Arg(2)->Arg(3);
 BENCHMARK(BM_least_friction3)->Args({1, 30})->Args({0, 10})->Args({0, 30})->Unit(benchmark::kMillisecond)->UseRealTime();

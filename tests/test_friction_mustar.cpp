@@ -293,4 +293,50 @@ TEST(Issue12FloatPath, FasterPathSameDoubles) {
   EXPECT_THROW(grasp::friction_eps_double(make(unit_square()), seven, 0.5), grasp::InputError);
 }
 
+// The prepared exact verdict (FrictionFloatPolygon::force_closure) is the exact verdict:
+// equal to friction_force_closure on random grasps, and to the stated exact verdict of every
+// shipped near-boundary case (fingers 1e-10..1e-30 from the closure boundary, where the
+// filter must hand over to the exact decision), at rational mu and at mu = 0.
+TEST(Issue12FloatPath, PreparedExactVerdictIsExact) {
+  std::mt19937 rng(78);
+  int closed = 0, total = 0;
+  for (const auto& shape : {hexagon_345(), l_shape(), quad_irrational(), triangle_345(), unit_square()}) {
+    const Polygon P = make(shape);
+    const grasp::FrictionFloatPolygon F(P);
+    for (int t = 0; t < 200; ++t) {
+      const int K = 2 + t % 5;
+      std::vector<Finger> f;
+      for (int j = 0; j < K; ++j) f.push_back(Finger{rng() % P.size(), q(static_cast<long>(rng() % 1001), 1000)});
+      for (const Rational& mu : {q(0), q(1, 10), q(1, 2), q(13, 10)}) {
+        const bool exact = grasp::friction_force_closure(P, f, mu);
+        EXPECT_EQ(F.force_closure(f, mu), exact);
+        closed += exact, ++total;
+      }
+    }
+  }
+  EXPECT_GT(closed, total / 10);
+  EXPECT_LT(closed, total);
+  const std::string base = std::string(GRASP_SOURCE_DIR) + "/datasets/exactness/friction/";
+  int cases = 0, disagreeing_floats = 0;
+  for (const std::string sub : {"", "k3/", "k4/"}) {
+    std::ifstream idx(base + sub + "index.tsv");
+    std::string line;
+    std::getline(idx, line);
+    while (std::getline(idx, line)) {
+      const std::string file = base + sub + line.substr(0, line.find('\t')) + ".json";
+      const auto j = nlohmann::json::parse(gt::read_file(file));
+      const Polygon P = grasp::load_polygon(file);
+      std::vector<Finger> f;
+      for (const auto& x : j["fingers"]) f.push_back(Finger{x["edge"].get<std::size_t>(), grasp::parse_rational(x["s"].get<std::string>())});
+      const Rational mu = grasp::parse_rational(j["mu"].get<std::string>());
+      const bool expected = j["expected"]["force_closure"].get<bool>();
+      EXPECT_EQ(grasp::FrictionFloatPolygon(P).force_closure(f, mu), expected) << file;
+      disagreeing_floats += j["float_path"]["force_closure"].get<bool>() != expected;
+      ++cases;
+    }
+  }
+  EXPECT_GE(cases, 3 * 84);
+  EXPECT_GT(disagreeing_floats, 0);  // the cases are hard: the float path is wrong on some
+}
+
 }  // namespace

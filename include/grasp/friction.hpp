@@ -167,17 +167,26 @@ double friction_eps_double(const Polygon& poly, const std::vector<Finger>& finge
 // polygon: benches, searches). eps(fingers, mu) == friction_eps_double(poly, fingers, mu),
 // bit for bit (the same operations on the same doubles). Both throw InputError(BadFinger) for
 // more than 6 fingers.
+// force_closure(fingers, mu) is the exact verdict, == friction_force_closure(poly, fingers, mu)
+// always: the same certified interval filter on the polygon's numbers converted once, then
+// the same exact decision where the filter cannot decide. The polygon must outlive it.
 class FrictionFloatPolygon {
  public:
   explicit FrictionFloatPolygon(const Polygon& poly);
   double eps(const std::vector<Finger>& fingers, double mu) const;
+  bool force_closure(const std::vector<Finger>& fingers, const Rational& mu) const;
 
  private:
   struct E {
     double ax, ay, dx, dy, unx, uny;
   };
+  const Polygon* poly_;
   std::vector<E> e_;
   double cx_, cy_, rho_;
+  // outward [lo, hi] of a_x, a_y, d_x, d_y per edge and of the centroid (the filter's inputs)
+  std::vector<std::array<std::array<double, 2>, 4>> ie_;
+  std::array<double, 2> icx_{}, icy_{};
+  bool filter_ok_ = true;
 };
 
 }  // namespace grasp

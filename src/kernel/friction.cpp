@@ -440,22 +440,31 @@ namespace {
 // The fast path of friction_force_closure: the rows in certified double intervals straight
 // from the input rationals (no GMP arithmetic). Returns 1 / 0 when every triple sign is
 // decided by the filter (then the verdict is exact), -1 when the exact path must decide.
+// The filter on converted inputs: per finger (a_x, a_y, d_x, d_y, s) as intervals.
+using FilterInputs = std::array<std::array<I, 5>, kMaxFrictionFingers>;
+int closure_filter_on(const FilterInputs& in, std::size_t k, const I& cx, const I& cy, const I& imu, bool fric);
+
 int closure_filter(const Polygon& poly, const std::vector<Finger>& fingers, const Rational& mu) {
   const std::size_t k = fingers.size();
   const bool fric = sgn(mu) != 0;
-  const std::size_t m = fric ? 2 * k : k;
-  if (m < 4) return 0;
-  std::array<std::array<I, 3>, 2 * kMaxFrictionFingers> r;
+  if ((fric ? 2 * k : k) < 4) return 0;
   I cx, cy, imu;
   if (!to_interval(poly.centroid().x, &cx) || !to_interval(poly.centroid().y, &cy) || !to_interval(mu, &imu)) return -1;
   // Conversions in the default rounding mode, then the arithmetic rounding upward.
-  std::array<std::array<I, 5>, kMaxFrictionFingers> in;
+  FilterInputs in;
   for (std::size_t j = 0; j < k; ++j) {
     const Edge& e = poly.edge(fingers[j].edge);
     if (!to_interval(e.a.x, &in[j][0]) || !to_interval(e.a.y, &in[j][1]) || !to_interval(e.dx, &in[j][2]) ||
         !to_interval(e.dy, &in[j][3]) || !to_interval(fingers[j].s, &in[j][4]))
       return -1;
   }
+  return closure_filter_on(in, k, cx, cy, imu, fric);
+}
+
+int closure_filter_on(const FilterInputs& in, std::size_t k, const I& cx, const I& cy, const I& imu, bool fric) {
+  const std::size_t m = fric ? 2 * k : k;
+  if (m < 4) return 0;
+  std::array<std::array<I, 3>, 2 * kMaxFrictionFingers> r;
   CGAL::Protect_FPU_rounding<true> guard;
   for (std::size_t j = 0; j < k; ++j) {
     const I &ax = in[j][0], &ay = in[j][1], &dx = in[j][2], &dy = in[j][3], &sj = in[j][4];
@@ -990,8 +999,40 @@ double friction_eps_double(const Polygon& poly, const std::vector<Finger>& finge
 }
 
 FrictionFloatPolygon::FrictionFloatPolygon(const Polygon& poly)
-    : cx_(trunc_d(poly.centroid().x)), cy_(trunc_d(poly.centroid().y)), rho_(poly.rho_double()) {
+    : poly_(&poly), cx_(trunc_d(poly.centroid().x)), cy_(trunc_d(poly.centroid().y)), rho_(poly.rho_double()) {
   for (const Edge& e : poly.edges()) e_.push_back({trunc_d(e.a.x), trunc_d(e.a.y), trunc_d(e.dx), trunc_d(e.dy), e.unx, e.uny});
+  // The filter's outward intervals of the same numbers (a number that does not fit a
+  // double leaves the filter off: every verdict then goes to the exact decision).
+  auto put = [&](const Rational& q, std::array<double, 2>& out) {
+    I x;
+    filter_ok_ = filter_ok_ && to_interval(q, &x);
+    out = {x.inf(), x.sup()};
+  };
+  put(poly.centroid().x, icx_);
+  put(poly.centroid().y, icy_);
+  for (const Edge& e : poly.edges()) {
+    std::array<std::array<double, 2>, 4> v{};
+    put(e.a.x, v[0]), put(e.a.y, v[1]), put(e.dx, v[2]), put(e.dy, v[3]);
+    ie_.push_back(v);
+  }
+}
+
+bool FrictionFloatPolygon::force_closure(const std::vector<Finger>& fingers, const Rational& mu) const {
+  check_fingers(fingers, mu);
+  const std::size_t k = fingers.size();
+  I imu;
+  FilterInputs in;
+  bool ok = filter_ok_ && to_interval(mu, &imu);
+  for (std::size_t j = 0; ok && j < k; ++j) {
+    const auto& v = ie_.at(fingers[j].edge);
+    for (int c = 0; c < 4; ++c) in[j][c] = I(v[c][0], v[c][1]);
+    ok = to_interval(fingers[j].s, &in[j][4]);
+  }
+  if (ok) {
+    const int f = closure_filter_on(in, k, I(icx_[0], icx_[1]), I(icy_[0], icy_[1]), imu, sgn(mu) != 0);
+    if (f >= 0) return f == 1;
+  }
+  return closure_at(symbolic_rows(*poly_, fingers), mu);
 }
 
 double FrictionFloatPolygon::eps(const std::vector<Finger>& fingers, double mu) const {
