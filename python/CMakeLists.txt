@@ -21,7 +21,11 @@ if(GRASP_BUILD_TESTS)
   # One ctest entry for the pytest suite in tests/python/ (<= 60 s).
   add_test(NAME Issue9Python.Pytest
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
-  set_tests_properties(Issue9Python.Pytest PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRASP_EXE=$<TARGET_FILE:grasp>;GRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-    TIMEOUT 300)
+  set(env "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRASP_EXE=$<TARGET_FILE:grasp>;GRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # Sanitizer builds (tools/ci-extra.sh): the interpreter is not instrumented, so the
+  # sanitizer runtime is preloaded into it; CPython's own exit-time allocations are no leaks.
+  if(GRASP_TEST_PRELOAD)
+    string(APPEND env ";LD_PRELOAD=${GRASP_TEST_PRELOAD};ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  set_tests_properties(Issue9Python.Pytest PROPERTIES ENVIRONMENT "${env}" TIMEOUT 300)
 endif()

@@ -14,6 +14,12 @@ add_dependencies(grasp_tests grasp)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.cpp PROPERTIES
   OBJECT_DEPENDS ${PROJECT_SOURCE_DIR}/datasets/bad/expected.tsv)
 gtest_discover_tests(grasp_tests DISCOVERY_TIMEOUT 60)
+# Label `no_sanitizer`: tests that cannot run in a sanitizer build; tools/ci-extra.sh skips
+# them there (ctest -LE no_sanitizer), ./test runs them (docs/ROBUSTNESS.md, CI: why each).
+# A discovered test is labelled by a script ctest reads after the discovered list.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/no_sanitizer_labels.cmake
+     "set_tests_properties(Issue10Limits.CertifyMemoryFollowsTheCertificate PROPERTIES LABELS no_sanitizer)\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/no_sanitizer_labels.cmake)
 
 # Issue 9: install into a temporary prefix and build examples/consumer/ against it.
 find_program(GRASP_CCACHE ccache)
@@ -25,3 +31,4 @@ add_test(NAME Issue9Install.Consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test_tmp -DLAUNCHER=${GRASP_CCACHE}
                  ${GRASP_INSTALL_TEST_PYTHON} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(Issue9Install.Consumer PROPERTIES LABELS no_sanitizer)
