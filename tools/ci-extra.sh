@@ -51,13 +51,15 @@ for step in "${steps[@]}"; do
   case "$step" in
     ci)
       # -shared-libasan: the executables and the Python extension share one runtime, the
-      # one preloaded into the (uninstrumented) interpreter for the Python test.
+      # one preloaded into the (uninstrumented) interpreter for the Python test. The
+      # coverage ignorelist keeps the instrumentation out of IFUNC resolvers (its comment).
       rt=$(clang++ -print-file-name=libclang_rt.asan-x86_64.so)
       CXX=clang++ cmake -S . -B build-ci -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRASP_BUILD_BENCH=OFF \
         -DGRASP_EXPENSIVE_CHECKS=ON -DGRASP_BUILD_FUZZ=ON "${launcher[@]}" \
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
-        -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer -shared-libasan" \
+        -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer -shared-libasan -fsanitize-coverage-ignorelist=$root/tests/sanitizer-suppressions/coverage-ignorelist.txt" \
         -DCMAKE_EXE_LINKER_FLAGS="-Wl,-rpath,$(dirname "$rt")" -DCMAKE_SHARED_LINKER_FLAGS="-Wl,-rpath,$(dirname "$rt")" \
+        -DCMAKE_MODULE_LINKER_FLAGS="-Wl,-rpath,$(dirname "$rt")" \
         -DGRASP_TEST_PRELOAD="$rt"
       cmake --build build-ci -j "$jobs"
       b=$(date +%s); echo "ci-extra: ci build took $(( b - s0 )) s"
