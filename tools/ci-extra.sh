@@ -34,13 +34,14 @@ sanitized_suite() {
     ctest --output-on-failure -j "$jobs" -LE no_sanitizer)
 }
 
-# The fuzz targets of build dir $1, FUZZ_SECONDS each. New inputs go to a scratch corpus;
-# a crash leaves crash-* in $1/ and fails the step: keep it in tests/fuzz/corpus/<target>/
-# as a regression case (the corpus-replay test then runs it in every suite).
+# The fuzz targets of build dir $1, FUZZ_SECONDS each, with $2 (if any) preloaded. New
+# inputs go to a scratch corpus; a crash leaves crash-* in $1/ and fails the step: keep it
+# in tests/fuzz/corpus/<target>/ as a regression case (the corpus-replay test then runs it
+# in every suite).
 run_fuzzers() {
   for t in "${fuzz_targets[@]}"; do
     mkdir -p "$1/corpus-$t"
-    (cd "$1" && UBSAN_OPTIONS="halt_on_error=1:suppressions=$supp" \
+    (cd "$1" && LD_PRELOAD="${2:-}" UBSAN_OPTIONS="halt_on_error=1:suppressions=$supp" \
       "./tests/fuzz/fuzz_$t" -max_total_time="$FUZZ_SECONDS" -max_len=65536 -timeout=20 -rss_limit_mb=2048 \
       "corpus-$t" "$root/tests/fuzz/corpus/$t")
   done
@@ -65,7 +66,8 @@ for step in "${steps[@]}"; do
       b=$(date +%s); echo "ci-extra: ci build took $(( b - s0 )) s"
       sanitized_suite build-ci
       f=$(date +%s); echo "ci-extra: ci suite took $(( f - b )) s"
-      run_fuzzers build-ci
+      # libFuzzer puts libstdc++ before the shared ASan runtime in the link: preloaded.
+      run_fuzzers build-ci "$rt"
       echo "ci-extra: ci fuzzing took $(( $(date +%s) - f )) s"
       ;;
     asan)
