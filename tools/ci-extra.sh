@@ -71,9 +71,11 @@ for step in "${steps[@]}"; do
       echo "ci-extra: ci fuzzing took $(( $(date +%s) - f )) s"
       ;;
     asan)
+      # libstdc++ is preloaded with gcc's ASan runtime: otherwise its __cxa_throw interceptor
+      # finds no real __cxa_throw in the interpreter and the first C++ exception aborts.
       cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRASP_BUILD_BENCH=OFF "${launcher[@]}" \
         -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
-        -DGRASP_TEST_PRELOAD="$(gcc -print-file-name=libasan.so)"
+        -DGRASP_TEST_PRELOAD="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libstdc++.so)"
       cmake --build build-asan -j "$jobs"
       sanitized_suite build-asan
       ;;
