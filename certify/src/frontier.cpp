@@ -40,7 +40,7 @@ T excess(const Field<T>& F, const std::array<T, 3>& d, std::size_t e, int t, lon
 }  // namespace
 
 Frontier::Frontier(const Polygon& P, char metric, const Rational& k, const std::vector<Direction>& table)
-    : P_(P), mw_(metric == 'w'), k_(k), n_(P.size()), words_((table.size() + 63) / 64),
+    : mw_(metric == 'w'), k_(k), n_(P.size()), words_((table.size() + 63) / 64),
       fs_(std::make_shared<Fields>(P, k)) {
   if (table.empty() || table.size() > 4096) invalid_ = "the table has " + std::to_string(table.size()) + " directions (1..4096)";
   for (std::size_t i = 0; i < table.size() && invalid_.empty(); ++i)

@@ -82,7 +82,6 @@ class Frontier {
 
  private:
   void range(std::size_t lo, std::size_t hi, std::uint64_t* out) const;
-  const Polygon& P_;
   bool mw_;
   Rational k_;
   std::size_t n_, words_;

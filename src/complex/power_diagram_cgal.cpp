@@ -19,7 +19,6 @@ using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K, Vbb>;
 using Fb = CGAL::Regular_triangulation_face_base_2<K>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using RT = CGAL::Regular_triangulation_2<K, Tds>;
-constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 }  // namespace
 
 PowerDiagram build_power_diagram(const std::vector<std::array<Rational, 3>>& in) {
