@@ -1004,7 +1004,7 @@ FrictionFloatPolygon::FrictionFloatPolygon(const Polygon& poly)
   // The filter's outward intervals of the same numbers (a number that does not fit a
   // double leaves the filter off: every verdict then goes to the exact decision).
   auto put = [&](const Rational& q, std::array<double, 2>& out) {
-    I x;
+    I x(0.0);
     filter_ok_ = filter_ok_ && to_interval(q, &x);
     out = {x.inf(), x.sup()};
   };
