@@ -3,6 +3,7 @@
 // and the faster float eps_mu path giving the same doubles as before.
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <random>
 
 #include <nlohmann/json.hpp>
@@ -245,6 +246,30 @@ double reference_float_eps(const Polygon& poly, const std::vector<Finger>& finge
   return best;
 }
 
+// Every shipped near-boundary frictional case (datasets/exactness/friction, k3/, k4/):
+// f(its JSON, the polygon, the fingers). Returns the number of cases.
+int for_each_shipped_friction_case(
+    const std::function<void(const nlohmann::json&, const Polygon&, const std::vector<Finger>&)>& f) {
+  const std::string base = std::string(GRASP_SOURCE_DIR) + "/datasets/exactness/friction/";
+  int cases = 0;
+  for (const std::string sub : {"", "k3/", "k4/"}) {
+    std::ifstream idx(base + sub + "index.tsv");
+    std::string line;
+    std::getline(idx, line);
+    while (std::getline(idx, line)) {
+      const std::string file = base + sub + line.substr(0, line.find('\t')) + ".json";
+      const auto j = nlohmann::json::parse(gt::read_file(file));
+      const Polygon P = grasp::load_polygon(file);
+      std::vector<Finger> fingers;
+      for (const auto& x : j["fingers"])
+        fingers.push_back(Finger{x["edge"].get<std::size_t>(), grasp::parse_rational(x["s"].get<std::string>())});
+      f(j, P, fingers);
+      ++cases;
+    }
+  }
+  return cases;
+}
+
 // The float path (one-shot and prepared) gives the reference's double exactly, on random
 // grasps of 2..6 fingers at several mu (closure and not) and on every shipped
 // near-boundary frictional case.
@@ -269,25 +294,13 @@ TEST(Issue12FloatPath, FasterPathSameDoubles) {
   }
   EXPECT_GT(closed, total / 10);
   EXPECT_LT(closed, total);
-  const std::string base = std::string(GRASP_SOURCE_DIR) + "/datasets/exactness/friction/";
-  int cases = 0;
-  for (const std::string sub : {"", "k3/", "k4/"}) {
-    std::ifstream idx(base + sub + "index.tsv");
-    std::string line;
-    std::getline(idx, line);
-    while (std::getline(idx, line)) {
-      const auto j = nlohmann::json::parse(gt::read_file(base + sub + line.substr(0, line.find('\t')) + ".json"));
-      const Polygon P = grasp::load_polygon(base + sub + line.substr(0, line.find('\t')) + ".json");
-      std::vector<Finger> f;
-      for (const auto& x : j["fingers"]) f.push_back(Finger{x["edge"].get<std::size_t>(), grasp::parse_rational(x["s"].get<std::string>())});
-      const double mu = grasp::to_double(grasp::parse_rational(j["mu"].get<std::string>()));
-      const double ref = reference_float_eps(P, f, mu);
-      EXPECT_EQ(grasp::friction_eps_double(P, f, mu), ref);
-      EXPECT_EQ(grasp::FrictionFloatPolygon(P).eps(f, mu), ref);
-      EXPECT_EQ(ref > 0, j["float_path"]["force_closure"].get<bool>());
-      ++cases;
-    }
-  }
+  const int cases = for_each_shipped_friction_case([&](const nlohmann::json& j, const Polygon& P, const std::vector<Finger>& f) {
+    const double mu = grasp::to_double(grasp::parse_rational(j["mu"].get<std::string>()));
+    const double ref = reference_float_eps(P, f, mu);
+    EXPECT_EQ(grasp::friction_eps_double(P, f, mu), ref);
+    EXPECT_EQ(grasp::FrictionFloatPolygon(P).eps(f, mu), ref);
+    EXPECT_EQ(ref > 0, j["float_path"]["force_closure"].get<bool>());
+  });
   EXPECT_GE(cases, 3 * 84);
   std::vector<Finger> seven(7, Finger{0, q(1, 2)});
   EXPECT_THROW(grasp::friction_eps_double(make(unit_square()), seven, 0.5), grasp::InputError);
@@ -316,25 +329,13 @@ TEST(Issue12FloatPath, PreparedExactVerdictIsExact) {
   }
   EXPECT_GT(closed, total / 10);
   EXPECT_LT(closed, total);
-  const std::string base = std::string(GRASP_SOURCE_DIR) + "/datasets/exactness/friction/";
-  int cases = 0, disagreeing_floats = 0;
-  for (const std::string sub : {"", "k3/", "k4/"}) {
-    std::ifstream idx(base + sub + "index.tsv");
-    std::string line;
-    std::getline(idx, line);
-    while (std::getline(idx, line)) {
-      const std::string file = base + sub + line.substr(0, line.find('\t')) + ".json";
-      const auto j = nlohmann::json::parse(gt::read_file(file));
-      const Polygon P = grasp::load_polygon(file);
-      std::vector<Finger> f;
-      for (const auto& x : j["fingers"]) f.push_back(Finger{x["edge"].get<std::size_t>(), grasp::parse_rational(x["s"].get<std::string>())});
-      const Rational mu = grasp::parse_rational(j["mu"].get<std::string>());
-      const bool expected = j["expected"]["force_closure"].get<bool>();
-      EXPECT_EQ(grasp::FrictionFloatPolygon(P).force_closure(f, mu), expected) << file;
-      disagreeing_floats += j["float_path"]["force_closure"].get<bool>() != expected;
-      ++cases;
-    }
-  }
+  int disagreeing_floats = 0;
+  const int cases = for_each_shipped_friction_case([&](const nlohmann::json& j, const Polygon& P, const std::vector<Finger>& f) {
+    const Rational mu = grasp::parse_rational(j["mu"].get<std::string>());
+    const bool expected = j["expected"]["force_closure"].get<bool>();
+    EXPECT_EQ(grasp::FrictionFloatPolygon(P).force_closure(f, mu), expected) << j["name"];
+    disagreeing_floats += j["float_path"]["force_closure"].get<bool>() != expected;
+  });
   EXPECT_GE(cases, 3 * 84);
   EXPECT_GT(disagreeing_floats, 0);  // the cases are hard: the float path is wrong on some
 }

@@ -196,6 +196,33 @@ std::string file_stem(std::string stem) {
 }
 
 // K = 3, 4: the last finger on a root of an affine determinant where closure at mu switches.
+// The cases of one boundary grasp `on` (its last finger at s = sb, on the frictional closure
+// boundary at mu): the grasp itself, then that finger moved by +-1e-10, 1e-20, 1e-30, each
+// with its exact verdict and the float path's; names `prefix` + _exact / _plus10 / _minus10 ...
+void add_nudged_cases(const Polygon& P, const std::string& pname, const Rational& mu, const std::vector<Finger>& on,
+                      const Rational& sb, const std::string& prefix, std::vector<FrictionExactnessCase>& out) {
+  for (int k : {0, 10, 20, 30})
+    for (int dir : {1, -1}) {
+      if (k == 0 && dir < 0) continue;
+      FrictionExactnessCase c;
+      c.polygon_name = pname;
+      c.vertices = P.vertices();
+      c.mu = mu;
+      c.moved_finger = on.size() - 1;
+      c.boundary_s = sb;
+      c.nudge_exponent = k;
+      c.nudge_sign = k ? dir : 0;
+      c.fingers = on;
+      if (k) c.fingers.back().s = sb + dir * pow10_inv(k);
+      c.force_closure = friction_force_closure(P, c.fingers, mu);
+      c.float_path = friction_eps_double(P, c.fingers, to_double(mu)) > 0;
+      c.name = prefix + (k == 0 ? std::string("_exact") : std::string(dir > 0 ? "_plus" : "_minus") + std::to_string(k));
+      for (char& ch : c.name)
+        if (ch == '/') ch = '_';
+      out.push_back(std::move(c));
+    }
+}
+
 std::vector<FrictionExactnessCase> friction_cases_many(const std::vector<std::pair<std::string, Polygon>>& polys,
                                                        const Rational& mu, int K) {
   constexpr int kPerPolygon = 2;  // boundary grasps per polygon
@@ -250,27 +277,8 @@ std::vector<FrictionExactnessCase> friction_cases_many(const std::vector<std::pa
           ++made;
           std::string edges;
           for (std::size_t j = 0; j < h.size(); ++j) edges += (j ? "-" : "") + std::to_string(h[j].edge);
-          for (int k : {0, 10, 20, 30})
-            for (int dir : {1, -1}) {
-              if (k == 0 && dir < 0) continue;
-              FrictionExactnessCase c;
-              c.polygon_name = pname;
-              c.vertices = P.vertices();
-              c.mu = mu;
-              c.moved_finger = h.size() - 1;
-              c.boundary_s = sb;
-              c.nudge_exponent = k;
-              c.nudge_sign = k ? dir : 0;
-              c.fingers = h;
-              if (k) c.fingers.back().s = sb + dir * pow10_inv(k);
-              c.force_closure = friction_force_closure(P, c.fingers, mu);
-              c.float_path = friction_eps_double(P, c.fingers, to_double(mu)) > 0;
-              c.name = stem + "_mu" + to_string(mu) + "_k" + std::to_string(K) + "_e" + edges + "_r" + std::to_string(q) +
-                       (k == 0 ? std::string("_exact") : std::string(dir > 0 ? "_plus" : "_minus") + std::to_string(k));
-              for (char& ch : c.name)
-                if (ch == '/') ch = '_';
-              out.push_back(std::move(c));
-            }
+          add_nudged_cases(P, pname, mu, h, sb,
+                           stem + "_mu" + to_string(mu) + "_k" + std::to_string(K) + "_e" + edges + "_r" + std::to_string(q), out);
         }
       }
       // Next fixed edge combination.
@@ -325,26 +333,9 @@ std::vector<FrictionExactnessCase> make_friction_exactness_cases(const std::vect
           const bool down = friction_force_closure(P, {base[0], Finger{j, u - pow10_inv(10)}}, mu);
           if (up == down) continue;
           ++made;
-          for (int k : {0, 10, 20, 30})
-            for (int dir : {1, -1}) {
-              if (k == 0 && dir < 0) continue;
-              FrictionExactnessCase c;
-              c.polygon_name = pname;
-              c.vertices = P.vertices();
-              c.mu = mu;
-              c.boundary_s = u;
-              c.nudge_exponent = k;
-              c.nudge_sign = k ? dir : 0;
-              const Rational s = k ? Rational(u + dir * pow10_inv(k)) : u;
-              c.fingers = {Finger{i, Rational(1, 2)}, Finger{j, s}};
-              c.force_closure = friction_force_closure(P, c.fingers, mu);
-              c.float_path = friction_eps_double(P, c.fingers, to_double(mu)) > 0;
-              c.name = stem + "_mu" + to_string(mu) + "_e" + std::to_string(i) + "-" + std::to_string(j) +
-                       (sg > 0 ? "p" : "m") + (k == 0 ? std::string("_exact") : std::string(dir > 0 ? "_plus" : "_minus") + std::to_string(k));
-              for (char& ch : c.name)
-                if (ch == '/') ch = '_';
-              out.push_back(std::move(c));
-            }
+          add_nudged_cases(P, pname, mu, {Finger{i, Rational(1, 2)}, Finger{j, u}}, u,
+                           stem + "_mu" + to_string(mu) + "_e" + std::to_string(i) + "-" + std::to_string(j) + (sg > 0 ? "p" : "m"),
+                           out);
         }
       }
   }

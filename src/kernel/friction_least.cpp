@@ -130,50 +130,45 @@ struct Searcher {
   }
   double gap(double U) const { return std::max(abs_tol, rel_tol * (std::isfinite(U) ? U : 1.0)); }
 
+  // Bisection on mu for a monotone predicate below(mu) (true below a threshold, false above:
+  // closure only grows with mu): a bracket [a, b] of width <= a quarter of the gap, a from
+  // `from`, b = U (or grown from max(1, 2 from) by factors 4 when U is infinite). False when
+  // below(U) holds, or below stays true up to kMuCap.
+  template <class Below>
+  bool bracket(const Below& below, double from, double U, double* a, double* b) const {
+    *a = from;
+    if (std::isfinite(U)) {
+      if (below(U)) return false;
+      *b = U;
+    } else {
+      *b = std::max(1.0, 2 * from);
+      while (below(*b)) {
+        *a = *b;
+        *b *= 4;
+        if (*b > kMuCap) return false;
+      }
+    }
+    const double tol = 0.25 * gap(U);
+    while (*b - *a > tol) {
+      const double mid = 0.5 * (*a + *b);
+      (below(mid) ? *a : *b) = mid;
+    }
+    return true;
+  }
   // A lower bound on mu*(G) over the box: a mu at which no grasp of the box closes (its
   // corner rows are certainly separated), within the bisection tolerance of the least such.
   // from: a known bound (the parent's). Returns >= U when the box cannot beat U.
   double lower(const Triple& t, const double* lo, const double* hi, double from, double U) const {
     if (from == 0 && test(t, lo, hi, 0) != -1) return 0;
-    double a = from, b;
-    if (std::isfinite(U)) {
-      if (test(t, lo, hi, U) == -1) return U;
-      b = U;
-    } else {
-      b = std::max(1.0, 2 * a);
-      while (test(t, lo, hi, b) == -1) {
-        a = b;
-        b *= 4;
-        if (b > kMuCap) return kInf;
-      }
-    }
-    const double tol = 0.25 * gap(U);
-    while (b - a > tol) {
-      const double mid = 0.5 * (a + b);
-      (test(t, lo, hi, mid) == -1 ? a : b) = mid;
-    }
+    double a, b;
+    if (!bracket([&](double mu) { return test(t, lo, hi, mu) == -1; }, from, U, &a, &b)) return std::isfinite(U) ? U : kInf;
     return a;
   }
   // A float mu*(G) of one grasp from above (a mu where it certainly closes), when below U;
   // else +inf. from: a known lower bound.
   double upper(const Triple& t, const double* s, double from, double U) const {
-    double a = from, b;
-    if (std::isfinite(U)) {
-      if (test(t, s, s, U) != 1) return kInf;
-      b = U;
-    } else {
-      b = std::max(1.0, 2 * a);
-      while (test(t, s, s, b) != 1) {
-        a = b;
-        b *= 4;
-        if (b > kMuCap) return kInf;
-      }
-    }
-    const double tol = 0.25 * gap(U);
-    while (b - a > tol) {
-      const double mid = 0.5 * (a + b);
-      (test(t, s, s, mid) == 1 ? b : a) = mid;
-    }
+    double a, b;
+    if (!bracket([&](double mu) { return test(t, s, s, mu) != 1; }, from, U, &a, &b)) return kInf;
     return b;
   }
 };
