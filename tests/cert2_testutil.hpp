@@ -45,6 +45,14 @@ inline File read(const std::string& path) {
   return f;
 }
 
+// The index of the first record (line after the header) with `key`.
+inline std::size_t first_with(const File& f, const char* key) {
+  for (std::size_t i = 0; i < f.records.size(); ++i)
+    if (f.records[i].contains(key)) return i;
+  ADD_FAILURE() << "no record with " << key;
+  return 0;
+}
+
 inline void write(const std::string& path, const File& f) {
   std::ofstream out(path);
   out << f.header.dump() << "\n";

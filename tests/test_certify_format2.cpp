@@ -54,13 +54,6 @@ certify::Result tampered(const Case& c, const std::function<void(cert2::File&)>&
   return check(f);
 }
 
-std::size_t first_with(const cert2::File& f, const char* key) {
-  for (std::size_t i = 0; i < f.records.size(); ++i)
-    if (f.records[i].contains(key)) return i;
-  ADD_FAILURE() << "no record with " << key;
-  return 0;
-}
-
 #define EXPECT_REJECTED_BY(result, name)                                          \
   do {                                                                            \
     const certify::Result r_ = (result);                                          \
@@ -90,20 +83,20 @@ TEST(Issue11Format2, WrittenCertificatesCertify) {
 }
 
 TEST(Issue11Format2, DirectionChanged) {
-  const std::size_t i = first_with(star_w().file, "direction");
+  const std::size_t i = cert2::first_with(star_w().file, "direction");
   EXPECT_REJECTED_BY(tampered(star_w(), [&](cert2::File& f) { f.records[i]["direction"] = {"0", "0", "1"}; }), "record");
-  const std::size_t j = first_with(star_f().file, "direction");
+  const std::size_t j = cert2::first_with(star_f().file, "direction");
   EXPECT_REJECTED_BY(tampered(star_f(), [&](cert2::File& f) { f.records[j]["direction"] = {"0", "0", "1"}; }), "record");
 }
 
 TEST(Issue11Format2, AdversaryVertexChanged) {
-  const std::size_t j = first_with(star_f().file, "direction");
+  const std::size_t j = cert2::first_with(star_f().file, "direction");
   const std::size_t v = star_f().file.records[j]["vertex"].get<std::size_t>();
   EXPECT_REJECTED_BY(tampered(star_f(), [&](cert2::File& f) { f.records[j]["vertex"] = (v + 3) % 28; }), "record");
 }
 
 TEST(Issue11Format2, ProofLeafChanged) {
-  const std::size_t i = first_with(star_w().file, "proofs");
+  const std::size_t i = cert2::first_with(star_w().file, "proofs");
   EXPECT_REJECTED_BY(tampered(star_w(),
                               [&](cert2::File& f) {
                                 json* n = &f.records[i]["proofs"]["-"];

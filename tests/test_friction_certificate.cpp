@@ -53,12 +53,6 @@ grasp::certify::Result tampered(const std::function<void(cert2::File&)>& edit) {
   edit(f);
   return check(f);
 }
-std::size_t first_with(const cert2::File& f, const char* key) {
-  for (std::size_t i = 0; i < f.records.size(); ++i)
-    if (f.records[i].contains(key)) return i;
-  ADD_FAILURE() << "no line with " << key;
-  return 0;
-}
 std::string rat(const Rational& x) { return x.get_str(); }
 
 }  // namespace
@@ -151,7 +145,7 @@ TEST(Issue12FrictionCertificate, TamperedLevelOrFriction) {
 
 TEST(Issue12FrictionCertificate, TamperedTree) {
   const cert2::File& f0 = square3().file;
-  const std::size_t d = first_with(f0, "direction"), s = first_with(f0, "split");
+  const std::size_t d = cert2::first_with(f0, "direction"), s = cert2::first_with(f0, "split");
   // a direction shortened below length 1, or turned away
   auto r = tampered([&](cert2::File& f) {
     for (auto& x : f.records[d]["direction"]) x = rat(cert2::q(x) / 2);
