@@ -228,7 +228,10 @@ std::vector<FrictionExactnessCase> friction_cases_many(const std::vector<std::pa
   constexpr int kPerPolygon = 2;  // boundary grasps per polygon
   const Rational fixed_s[3] = {Rational(1, 2), Rational(1, 3), Rational(2, 5)};
   std::vector<FrictionExactnessCase> out;
-  for (const auto& [pname, P] : polys) {
+  for (const auto& named : polys) {
+    // Plain references, not a structured binding: clang before 16 cannot capture a binding in the lambda below.
+    const std::string& pname = named.first;
+    const Polygon& P = named.second;
     const std::size_t n = P.size();
     if (n < static_cast<std::size_t>(K)) continue;
     int made = 0;
