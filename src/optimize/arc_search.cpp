@@ -289,12 +289,12 @@ std::array<std::size_t, 4> edges_of(const ArcNode& a) {
   return {a.lo[0], a.lo[1], a.lo[2], a.lo[3]};
 }
 
-}  // namespace
-
-// popcnt where the CPU has it (dispatched at load time), the generic code elsewhere.
-__attribute__((target_clones("popcnt", "default"))) int ArcMasks::classify(const ArcNode& a) const {
-  std::array<Mask, 4> q;
-  for (int j = 0; j < k_; ++j) q[j] = range(a.lo[j], a.hi[j]);
+// ArcMasks::classify on the arcs' masks q[0..k_-1]. popcnt where the CPU has it
+// (dispatched at load time), the generic code elsewhere. A file-local function: clang
+// cannot link a call from another translation unit to a target_clones member.
+__attribute__((target_clones("popcnt", "default"))) int classify_masks(const std::array<Mask, 4>& q, int k_,
+                                                                       const ArcNode& a) {
+  constexpr int kRefuted = ArcMasks::kRefuted, kSingle = ArcMasks::kSingle;
   // pre[j]: OR of q[0..j-1]; suf[j]: OR of q[j+1..k-1]
   std::array<Mask, 5> pre, suf;
   for (int j = 0; j < k_; ++j) {
@@ -320,6 +320,14 @@ __attribute__((target_clones("popcnt", "default"))) int ArcMasks::classify(const
     }
   }
   return best;
+}
+
+}  // namespace
+
+int ArcMasks::classify(const ArcNode& a) const {
+  std::array<Mask, 4> q;
+  for (int j = 0; j < k_; ++j) q[j] = range(a.lo[j], a.hi[j]);
+  return classify_masks(q, k_, a);
 }
 
 namespace {
