@@ -28,7 +28,7 @@ struct Case {
 };
 
 Case make(const std::vector<Point>& v, const Rational& mu, int K) {
-  Case c{Polygon::from_vertices(v), {}, {}, temp_path("issue12-friction.cert")};
+  Case c{Polygon::from_vertices(v), grasp::FrictionOptimizeResult(), cert2::File(), temp_path("issue12-friction.cert")};
   grasp::FrictionOptimizeOptions o;
   o.mu = mu;
   o.fingers = K;
