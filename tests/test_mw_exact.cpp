@@ -264,6 +264,28 @@ TEST(Issue13Exact, NonRationalNormalGapIsAtMostOneFemto) {
   EXPECT_TRUE(c.certified) << c.summary();
 }
 
+// Optima with two fingers on one edge whose active facet passes through both: the
+// facet's distance is constant (M_w^2 = 1/26 on the 5-12-13 triangle, 1/50 on poly_024),
+// so the optimum is a whole region and its boxes meet the diagonal s_a = s_b, where the
+// level's leaf vanishes. The proofs failed at every tight level there and the gap was
+// raised to 1e-11 .. 1e-7; with the tangent at the level's own maximiser and the flat
+// pair (mw_certificate.hpp, with_flat_pair) each certifies at the default gap: 2^-100
+// with an exact optimum, 1e-15 otherwise. (sliver_quad also does, in ~5 s: left to the
+// measurement in docs/PERFORMANCE.md.)
+TEST(Issue13Gap, FlatPairOptimaCertifyAtTheDefaultGap) {
+  for (const char* f : {"datasets/shapes/triangle_5_12_13.txt", "datasets/paper30/poly_024.txt",
+                        "datasets/shapes/sliver_triangle_rational.txt", "datasets/shapes/sliver_triangle.txt"}) {
+    SCOPED_TRACE(f);
+    std::string path;
+    const OptimizeResult r = mw(f, &path);
+    ASSERT_TRUE(r.certificate.written);
+    EXPECT_GT(r.cert_gap, 0);
+    EXPECT_LE(r.cert_gap, r.has_algebraic ? 1e-29 : 1e-15);
+    const certify::Result c = certify::certify_file(path);
+    EXPECT_TRUE(c.certified) << c.summary();
+  }
+}
+
 // --gap asks for a wider gap: the certificate's epsilon follows it.
 TEST(Issue13Exact, RequestedGapIsUsed) {
   std::string path;

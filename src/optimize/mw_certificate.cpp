@@ -320,6 +320,42 @@ double LeafChecker::scale(const ProofNode& leaf, double k) const {
   return sum;
 }
 
+ProofNode LeafChecker::with_flat_pair(const ProofNode& leaf, int a, int b, const std::array<Rational, 4>& lo,
+                                      const std::array<Rational, 4>& hi, const Rational& eps) const {
+  auto mid = [](const DI& x) { return 0.5 * (x.lo + x.hi); };
+  std::array<double, 4> s;
+  for (int j = 0; j < 4; ++j) s[j] = 0.5 * (to_double(lo[j]) + to_double(hi[j]));
+  const double lo_ab = std::max(to_double(lo[a]), to_double(lo[b])), hi_ab = std::min(to_double(hi[a]), to_double(hi[b]));
+  s[a] = s[b] = lo_ab <= hi_ab ? 0.5 * (lo_ab + hi_ab) : 0.5 * (s[a] + s[b]);
+  double T[3];
+  for (int c = 0; c < 3; ++c) {
+    T[c] = mid(K_[a][c][0]);
+    for (int j = 0; j < 4; ++j) T[c] += mid(K_[a][c][1 + j]) * s[j];
+  }
+  T[2] *= mid(rho_);
+  const double len = std::sqrt(T[0] * T[0] + T[1] * T[1] + T[2] * T[2]);
+  ProofNode n;  // (a leaf: no children to copy)
+  n.mu = leaf.mu;
+  n.v = leaf.v;
+  if (!(len > 0)) return n;
+  std::array<Rational, 3> u;
+  for (int c = 0; c < 3; ++c) {
+    u[c] = Rational(Integer(std::trunc(T[c] / len * (1 - 0x1p-40) * 0x1p60)), Integer(Integer(1) << 60));
+    u[c].canonicalize();
+  }
+  if (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] > 1) return n;  // (the shrink keeps |u| <= 1)
+  for (const int i : {a, b}) {
+    // mu'_i v'_i = mu_i v_i + eps u: a convex combination of unit-ball vectors stays in the ball
+    const Rational m = n.mu[i] + eps;
+    for (int c = 0; c < 3; ++c) {
+      n.v[i][c] = (n.mu[i] * n.v[i][c] + eps * u[c]) / m;
+      n.v[i][c].canonicalize();
+    }
+    n.mu[i] = m;
+  }
+  return n;
+}
+
 ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
   // coarse: 9 decimals (short certificate lines; enough away from the optimum);
   // else multiples of 2^-60. v_i is rounded toward zero after scaling it to length
@@ -356,6 +392,13 @@ ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
 
 namespace {
 
+Rational two_pow_q(int e) {
+  Rational r(1);
+  if (e >= 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(e));
+  else mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(-e));
+  return r;
+}
+
 // Relative rounding of a float quality near the optimum: a float value above the
 // level by less is not evidence of a better grasp.
 constexpr double kFloatNoise = 1e-12;  // may decide: whether a proof attempt reports a grasp above the level
@@ -373,9 +416,22 @@ struct Prover {
   Vec4* better;
   const Polygon* poly;
   double margin;
+  Rational Klevel;  // K exactly (the polished leaves' level)
   bool found_better = false;
 
+  // The first j with fingers j and j + 1 on one edge whose ranges meet (the box
+  // touches their diagonal s_j = s_j+1), or -1.
+  int pair_on_diagonal(const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi) const {
+    for (int j = 0; j < 3; ++j)
+      if (p.as.edges[j] == p.as.edges[j + 1] && hi[j] >= lo[j + 1] && hi[j + 1] >= lo[j]) return j;
+    return -1;
+  }
+
   std::shared_ptr<ProofNode> node(const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi, int depth) {
+    if (++st.nodes > kProofNodeBudget) {
+      ++st.failures;
+      return nullptr;
+    }
     Box fb;
     for (int j = 0; j < 4; ++j) {
       fb.lo[j] = to_double(lo[j]);
@@ -409,6 +465,16 @@ struct Prover {
         }
       }
     }
+    // A box on the diagonal of two fingers on one edge: close enough to it the flat
+    // pair alone refutes the level (the wrench tetrahedron flattens as the fingers meet).
+    const int pair = pair_on_diagonal(lo, hi);
+    if (pair >= 0) {
+      ProofNode leaf = chk.with_flat_pair(ProofNode{}, pair, pair + 1, lo, hi, Rational(1));
+      if (chk.refutes(leaf, lo, hi, K, margin * chk.scale(leaf, Kd))) {
+        ++st.leaves;
+        return std::make_shared<ProofNode>(std::move(leaf));
+      }
+    }
     if (poly) {
       // The level is too close to the box's optimum for float multipliers: polish
       // the box's KKT point in high precision and take its multipliers.
@@ -425,11 +491,25 @@ struct Prover {
             found_better = true;
             return nullptr;
           }
-          auto leaf = std::make_shared<ProofNode>(kkt_leaf(*poly, k, 240));
-          if (chk.refutes(*leaf, lo, hi, K, margin * chk.scale(*leaf, Kd))) {
-            ++st.leaves;
-            ++st.precise;
-            return leaf;
+          // the tangent at the level's own maximiser first (exact at any level), then at s*
+          const LeafLevel at{Klevel, lo, hi};
+          for (const LeafLevel* lv : {&at, static_cast<const LeafLevel*>(nullptr)}) {
+            ProofNode base = kkt_leaf(*poly, k, 240, lv);
+            if (chk.refutes(base, lo, hi, K, margin * chk.scale(base, Kd))) {
+              ++st.leaves;
+              ++st.precise;
+              return std::make_shared<ProofNode>(std::move(base));
+            }
+            // a box on the diagonal of two fingers on one edge: add their flat pair
+            if (pair >= 0)
+              for (int e = 4; e <= 400; e += 6) {
+                ProofNode leaf = chk.with_flat_pair(base, pair, pair + 1, lo, hi, two_pow_q(-e));
+                if (chk.refutes(leaf, lo, hi, K, margin * chk.scale(leaf, Kd))) {
+                  ++st.leaves;
+                  ++st.precise;
+                  return std::make_shared<ProofNode>(std::move(leaf));
+                }
+              }
           }
         }
       }
@@ -438,9 +518,13 @@ struct Prover {
       ++st.failures;
       return nullptr;
     }
+    // the widest finger; across a pair's diagonal the wider of the pair (only there
+    // does a split bring the flat pair's box closer to refutable)
     int j = 0;
     for (int c = 1; c < 4; ++c)
       if (hi[c] - lo[c] > hi[j] - lo[j]) j = c;
+    if (pair >= 0 && hi[pair] > lo[pair + 1] && hi[pair + 1] > lo[pair])
+      j = hi[pair + 1] - lo[pair + 1] > hi[pair] - lo[pair] ? pair + 1 : pair;
     auto split = std::make_shared<ProofNode>();
     split->split_finger = j;
     split->split_at = (lo[j] + hi[j]) / 2;
@@ -463,7 +547,7 @@ struct Prover {
 
 std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, double Kd, int max_depth,
                                  ProveStats& st, Vec4* better, const Polygon* poly, double margin) {
-  Prover pr{p, chk, Interval(K, std::max<unsigned long>(256, chk.precision())), Kd, st, better, poly, margin};
+  Prover pr{p, chk, Interval(K, std::max<unsigned long>(256, chk.precision())), Kd, st, better, poly, margin, K};
   std::array<Rational, 4> lo, hi;
   for (int j = 0; j < 4; ++j) {
     lo[j] = 0;
@@ -484,6 +568,9 @@ constexpr double kMaxGap = 1e-6;
 // Below this relative gap, leaf checks run in more precision and polished multipliers
 // are used (a cost switch, never a claim: every leaf is verified).
 constexpr double kTightGap = 1e-11;
+// The proof tree's depth per assignment and pattern at tight levels (a cost limit): the
+// boxes along a flat pair's diagonal (two fingers on one edge) need more splits there.
+constexpr int kTightDepth = 22;
 
 // epsilon ~ relative * value, rounded up to three significant decimal digits.
 Rational choose_epsilon(double value, double relative) {
@@ -531,7 +618,7 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
         const int sigma = pi ? -1 : 1;
         ProveStats st;
         Vec4 b{-1, -1, -1, -1};
-        out[pi] = prove(make_problem(F, a, sigma), LeafChecker(poly, E, a, sigma, prec), K, Kd, 10, st, &b,
+        out[pi] = prove(make_problem(F, a, sigma), LeafChecker(poly, E, a, sigma, prec), K, Kd, tight ? kTightDepth : 10, st, &b,
                         tight ? &poly : nullptr, margin);
         leaves += st.leaves;
         precise += st.precise;

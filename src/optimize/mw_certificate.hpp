@@ -53,6 +53,16 @@ class LeafChecker {
   // lambda_i / (rho L_a L_b L_c), v_i rounded to rationals with v_i . v_i <= 1 exactly;
   // coarse: to 9 decimals (short), else to multiples of 2^-60.
   ProofNode make_leaf(const Dual& d, bool coarse = false) const;
+  // The leaf plus eps times the flat pair of fingers a < b on one edge (issue 13).
+  // Where s_a = s_b the facets opposite a and b are one plane with opposite
+  // orientations (det_a = -det_b, Kt_a = Kt_b = T), so with v = T/|T| for both their
+  // terms sum to -2 k |T|. The facets through both fingers have a constant distance
+  // (the wrench segments of one edge and of any other lie in one plane: both are
+  // parallel to the torque axis), and their leaf terms vanish on that diagonal: this
+  // sum is what makes a box that touches it refutable at a level just above the
+  // optimum. T is taken at the box's diagonal point nearest its centre.
+  ProofNode with_flat_pair(const ProofNode& leaf, int a, int b, const std::array<Rational, 4>& lo,
+                           const std::array<Rational, 4>& hi, const Rational& eps) const;
   unsigned long precision() const { return prec_; }
 
  private:
@@ -72,14 +82,17 @@ class LeafChecker {
 };
 
 struct ProveStats {
-  std::size_t leaves = 0, splits = 0, solves = 0, failures = 0, precise = 0;
+  std::size_t leaves = 0, splits = 0, solves = 0, failures = 0, precise = 0, nodes = 0;
 };
 
 constexpr double kDefaultGap = 1e-15;  // default relative certificate gap (issue 13)
+// Boxes one proof may visit (a cost limit: a level that cannot be refuted within it
+// fails, and the caller raises the gap); deep trees are allowed where they are narrow.
+constexpr std::size_t kProofNodeBudget = 6000;
 
 // A proof tree that refutes level K (as a rational and a double) for the assignment
 // and pattern on the whole box [0,1]^4, or nullptr if none was found within
-// max_depth splits. *better receives a point of quality > K if the solver met one.
+// max_depth splits (and kProofNodeBudget boxes). *better receives a point of quality > K if the solver met one.
 // poly (optional): enables leaves from KKT multipliers polished in high precision
 // (mw_exact.hpp) where the float ones fail: needed for levels within ~1e-12 of
 // the assignment's optimum. A leaf is accepted when its verified box maximum is

@@ -335,8 +335,30 @@ FacetAlgebra<Big> facet_algebra_big(const Polygon& P, const Assignment& a, int s
   return f;
 }
 
+namespace {
+KktPoint polish_kkt_at(const Polygon& P, const Problem& p, const Vec4& s0, const std::array<Rational, 4>& lo,
+                       const std::array<Rational, 4>& hi, unsigned prec, const KktPoint* warm, bool snap);
+}  // namespace
+
 KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const std::array<Rational, 4>& lo,
                     const std::array<Rational, 4>& hi, unsigned prec, const KktPoint* warm) {
+  KktPoint k = polish_kkt_at(P, p, s0, lo, hi, prec, warm, true);
+  if (k.ok) return k;
+  // A float finger within 1e-9 of a bound but not on it may be an interior optimum
+  // (star5: s = 4.8e-13): the system with such fingers free.
+  for (int j = 0; j < 4; ++j) {
+    const double l = to_double(lo[j]), h = to_double(hi[j]), w = h - l;
+    if ((s0[j] > l && s0[j] - l < 1e-9 * w) || (s0[j] < h && h - s0[j] < 1e-9 * w)) {
+      KktPoint u = polish_kkt_at(P, p, s0, lo, hi, prec, warm, false);
+      return u.ok ? u : k;
+    }
+  }
+  return k;
+}
+
+namespace {
+KktPoint polish_kkt_at(const Polygon& P, const Problem& p, const Vec4& s0, const std::array<Rational, 4>& lo,
+                       const std::array<Rational, 4>& hi, unsigned prec, const KktPoint* warm, bool snap) {
   const PrecScope scope(prec);
   KktPoint out;
   out.a = p.as;
@@ -355,10 +377,10 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
   std::array<Rational, 4> fixed_at;
   for (int j = 0; j < 4; ++j) {
     const double l = to_double(lo[j]), h = to_double(hi[j]), w = h - l;
-    if (s0[j] - l < 1e-9 * w) {
+    if (snap ? s0[j] - l < 1e-9 * w : s0[j] <= l) {
       fixed[j] = 1;
       fixed_at[j] = lo[j];
-    } else if (h - s0[j] < 1e-9 * w) {
+    } else if (snap ? h - s0[j] < 1e-9 * w : s0[j] >= h) {
       fixed[j] = 1;
       fixed_at[j] = hi[j];
     }
@@ -586,6 +608,7 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
   out.note = "no regular KKT system on the tied facets converged";
   return out;
 }
+}  // namespace
 
 // ---- irreducibility over Q by reduction mod p ----------------------------------------
 // If p does not divide the leading coefficient of P in Z[x] and P mod p is irreducible
@@ -1437,29 +1460,161 @@ ExactMw exact_mw(const Polygon& P, const Problem& p, const Vec4& s0, KktPoint* k
   return out;
 }
 
-ProofNode kkt_leaf(const Polygon& P, const KktPoint& k, int bits) {
+namespace {
+
+// Kt_i(s) with its z component scaled by rho, and det_i(s).
+struct FacetAt {
+  Big d;
+  std::array<Big, 3> K;
+};
+FacetAt facet_at(const FacetAlgebra<Big>& f, const Big& rho, int i, const std::array<Big, 4>& s, unsigned prec) {
+  FacetAt a{Big(f.det[i][0], prec), {}};
+  for (int c = 0; c < 3; ++c) a.K[c] = Big(f.K[i][c][0], prec);
+  for (int j = 0; j < 4; ++j) {
+    a.d += f.det[i][1 + j] * s[j];
+    for (int c = 0; c < 3; ++c) a.K[c] += f.K[i][c][1 + j] * s[j];
+  }
+  a.K[2] = Big(a.K[2] * rho, prec);
+  return a;
+}
+
+// The maximiser over the box of L_K(s) = sum_i mu_i (det_i(s) - K |Kt_i(s)|) (concave),
+// by projected Newton steps from s (a search: the leaf built from it is verified).
+std::array<Big, 4> level_point(const FacetAlgebra<Big>& f, const Big& rho, const std::array<Big, 4>& mu,
+                               const LeafLevel& lv, std::array<Big, 4> s, unsigned prec) {
+  const Big K = mk(lv.K, prec);
+  std::array<Big, 4> lo, hi;
+  for (int j = 0; j < 4; ++j) {
+    lo[j] = mk(lv.lo[j], prec);
+    hi[j] = mk(lv.hi[j], prec);
+    if (s[j] < lo[j]) s[j] = lo[j];
+    if (s[j] > hi[j]) s[j] = hi[j];
+  }
+  // the column j of Kt_i (z scaled; K_z is constant)
+  auto col = [&](int i, int j) {
+    return std::array<Big, 3>{Big(f.K[i][0][1 + j], prec), Big(f.K[i][1][1 + j], prec), Big(0, prec)};
+  };
+  // L_K(x), and false where a facet of the leaf degenerates (|Kt_i| = 0: two fingers at
+  // one point, where L_K is not smooth): such points are never taken
+  auto value = [&](const std::array<Big, 4>& x, Big& L) {
+    L = Big(0, prec);
+    for (int i = 0; i < 4; ++i) {
+      if (sgn(mu[i]) == 0) continue;
+      const FacetAt a = facet_at(f, rho, i, x, prec);
+      const Big n(sqrt(a.K[0] * a.K[0] + a.K[1] * a.K[1] + a.K[2] * a.K[2]), prec);
+      if (sgn(n) == 0) return false;
+      L += mu[i] * (a.d - K * n);
+    }
+    return true;
+  };
+  Big cur(0, prec);
+  if (!value(s, cur)) return s;
+  const Big stop = pow2(-static_cast<long>(prec) + 48, prec);
+  for (int it = 0; it < 80; ++it) {
+    std::array<Big, 4> g;
+    std::array<std::array<Big, 4>, 4> H;
+    for (int j = 0; j < 4; ++j) {
+      g[j] = Big(0, prec);
+      for (auto& h : H[j]) h = Big(0, prec);
+    }
+    Big size(0, prec);  // the scale of L's terms, for the stopping test
+    for (int i = 0; i < 4; ++i) {
+      if (sgn(mu[i]) == 0) continue;
+      const FacetAt a = facet_at(f, rho, i, s, prec);
+      const Big n(sqrt(a.K[0] * a.K[0] + a.K[1] * a.K[1] + a.K[2] * a.K[2]), prec);
+      size += mu[i] * (abs(a.d) + K * n);
+      std::array<std::array<Big, 3>, 4> C;
+      std::array<Big, 4> kc;
+      for (int j = 0; j < 4; ++j) {
+        C[j] = col(i, j);
+        kc[j] = Big(a.K[0] * C[j][0] + a.K[1] * C[j][1], prec);
+        g[j] += mu[i] * (f.det[i][1 + j] - K * kc[j] / n);
+      }
+      for (int j = 0; j < 4; ++j)
+        for (int l = 0; l < 4; ++l) {
+          const Big cc(C[j][0] * C[l][0] + C[j][1] * C[l][1], prec);
+          H[j][l] -= K * mu[i] * (cc / n - kc[j] * kc[l] / (n * n * n));
+        }
+    }
+    // free coordinates: not held at a bound by the gradient
+    std::array<bool, 4> fr{};
+    Big worst(0, prec);
+    for (int j = 0; j < 4; ++j) {
+      fr[j] = !((s[j] <= lo[j] && sgn(g[j]) <= 0) || (s[j] >= hi[j] && sgn(g[j]) >= 0));
+      if (fr[j]) worst = std::max(worst, Big(abs(g[j]) * (hi[j] - lo[j]), prec));
+    }
+    if (worst <= stop * size) break;
+    // (-H + tau I) d = g on the free coordinates; tau regularises the directions in
+    // which L is affine (their steps then run to a bound).
+    Big hmax(0, prec);
+    for (int j = 0; j < 4; ++j)
+      for (int l = 0; l < 4; ++l) hmax = std::max(hmax, Big(abs(H[j][l]), prec));
+    const Big tau = Big(hmax * pow2(-static_cast<long>(prec) / 2, prec) + pow2(-static_cast<long>(prec), prec), prec);
+    std::vector<int> F;
+    for (int j = 0; j < 4; ++j)
+      if (fr[j]) F.push_back(j);
+    const std::size_t m = F.size();
+    std::vector<std::vector<Big>> A(m, std::vector<Big>(m + 1, Big(0, prec)));
+    for (std::size_t a = 0; a < m; ++a) {
+      for (std::size_t b = 0; b < m; ++b) A[a][b] = Big(-H[F[a]][F[b]], prec);
+      A[a][a] += tau;
+      A[a][m] = g[F[a]];
+    }
+    for (std::size_t c = 0; c < m; ++c) {  // -H + tau I is positive definite: no pivoting needed
+      for (std::size_t r = c + 1; r < m; ++r) {
+        const Big t(A[r][c] / A[c][c], prec);
+        for (std::size_t k2 = c; k2 <= m; ++k2) A[r][k2] -= t * A[c][k2];
+      }
+    }
+    std::vector<Big> d(m, Big(0, prec));
+    for (std::size_t c = m; c-- > 0;) {
+      Big t(A[c][m], prec);
+      for (std::size_t k2 = c + 1; k2 < m; ++k2) t -= A[c][k2] * d[k2];
+      d[c] = Big(t / A[c][c], prec);
+    }
+    bool improved = false;
+    Big step(1, prec);
+    for (int halve = 0; halve < 60 && !improved; ++halve, step /= 2) {
+      std::array<Big, 4> x = s;
+      for (std::size_t a = 0; a < m; ++a) {
+        x[F[a]] += step * d[a];
+        if (x[F[a]] < lo[F[a]]) x[F[a]] = lo[F[a]];
+        if (x[F[a]] > hi[F[a]]) x[F[a]] = hi[F[a]];
+      }
+      Big val(0, prec);
+      if (value(x, val) && val >= cur) {
+        improved = val > cur || step == 1;
+        s = x;
+        cur = val;
+      }
+    }
+    if (!improved) break;
+  }
+  return s;
+}
+
+}  // namespace
+
+ProofNode kkt_leaf(const Polygon& P, const KktPoint& k, int bits, const LeafLevel* level) {
   const PrecScope scope(std::max<unsigned>(k.prec, 2 * bits + 64));
   ProofNode n;
   const unsigned prec = std::max<unsigned>(k.prec, 2 * bits + 64);
   const FacetAlgebra<Big> f = facet_algebra_big(P, k.a, k.sigma, prec);
   const Big rho(sqrt(f.rho2), prec);
-  std::array<Big, 4> mu;
+  std::array<Big, 4> mu, s;
+  for (int j = 0; j < 4; ++j) s[j] = Big(k.s[j], prec);
   Big mx(0, prec);
+  for (int i = 0; i < 4; ++i) {
+    const FacetAt a = facet_at(f, rho, i, s, prec);
+    mu[i] = Big(k.active[i] && sgn(k.nu[i]) > 0 ? Big(k.nu[i] * a.d, prec) : Big(0, prec), prec);
+    if (mu[i] > mx) mx = mu[i];
+  }
+  if (level) s = level_point(f, rho, mu, *level, s, prec);
   std::array<std::array<Big, 3>, 4> v;
   for (int i = 0; i < 4; ++i) {
-    Big d(f.det[i][0], prec);
-    std::array<Big, 3> K;
-    for (int c = 0; c < 3; ++c) K[c] = Big(f.K[i][c][0], prec);
-    for (int j = 0; j < 4; ++j) {
-      const Big sj(k.s[j], prec);
-      d += f.det[i][1 + j] * sj;
-      for (int c = 0; c < 3; ++c) K[c] += f.K[i][c][1 + j] * sj;
-    }
-    K[2] = Big(K[2] * rho, prec);
-    const Big nn(sqrt(K[0] * K[0] + K[1] * K[1] + K[2] * K[2]), prec);
-    for (int c = 0; c < 3; ++c) v[i][c] = Big(K[c] / nn, prec);
-    mu[i] = Big(k.active[i] && sgn(k.nu[i]) > 0 ? Big(k.nu[i] * d, prec) : Big(0, prec), prec);
-    if (mu[i] > mx) mx = mu[i];
+    const FacetAt a = facet_at(f, rho, i, s, prec);
+    const Big nn(sqrt(a.K[0] * a.K[0] + a.K[1] * a.K[1] + a.K[2] * a.K[2]), prec);
+    for (int c = 0; c < 3; ++c) v[i][c] = sgn(nn) > 0 ? Big(a.K[c] / nn, prec) : Big(0, prec);
   }
   const Big scale = pow2(bits, prec);
   auto dyadic = [&](const Big& x) {

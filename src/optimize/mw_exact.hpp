@@ -110,7 +110,19 @@ void output_interval(const complex::Algebraic& x, Rational* lo, Rational* hi);
 // Certificate leaf from a KKT point (facet-scale multipliers mu_i = nu_i det_i(s*),
 // normalised to max 1, and v_i = Kt_i(s*)/|Kt_i(s*)|, both rounded to multiples of
 // 2^-bits, v shrunk until v . v <= 1 exactly).
-ProofNode kkt_leaf(const Polygon& P, const KktPoint& k, int bits = 240);
+// With `level` (the certificate's level K and the leaf's box): v_i is taken at the
+// point s_K of the box where the leaf's Lagrangian at level K,
+//   L_K(s) = sum_i mu_i (det_i(s) - K |Kt_i(s)|)      (concave: det_i affine, |Kt_i| convex),
+// is largest, instead of at s*. The leaf's affine function is L_K's tangent plane at
+// s_K, so its maximum over the box is L_K(s_K) < 0 for K above the box's optimum. The
+// tangent at s* overshoots that by about (K - opt) |grad |Kt|| times the box width,
+// which at a level 2^-100 above the optimum can exceed the margin on boxes no finite
+// split depth makes small enough (issue 13: the triangles' flat optima).
+struct LeafLevel {
+  Rational K;
+  std::array<Rational, 4> lo, hi;
+};
+ProofNode kkt_leaf(const Polygon& P, const KktPoint& k, int bits = 240, const LeafLevel* level = nullptr);
 
 // Integer relation (heuristic, fplll's LLL on (I | 2^scale x)): c with sum c_i x_i ~ 0
 // (the reduced basis's first vector; integer_relations: all of them), or empty when
