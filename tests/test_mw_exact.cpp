@@ -271,10 +271,13 @@ TEST(Issue13Exact, NonRationalNormalGapIsAtMostOneFemto) {
 // raised to 1e-11 .. 1e-7; with the tangent at the level's own maximiser and the flat
 // pair (mw_certificate.hpp, with_flat_pair) each certifies at the default gap: 2^-100
 // with an exact optimum, 1e-15 otherwise. (sliver_quad also does, in ~5 s: left to the
-// measurement in docs/PERFORMANCE.md.)
+// measurement in docs/PERFORMANCE.md.) star5 is another case: four facets tied at
+// fingers on two vertices, whose KKT multipliers the polish rejected because it summed
+// a zero gradient in doubles against a 1e-20 tolerance (gap 1e-11 before).
 TEST(Issue13Gap, FlatPairOptimaCertifyAtTheDefaultGap) {
   for (const char* f : {"datasets/shapes/triangle_5_12_13.txt", "datasets/paper30/poly_024.txt",
-                        "datasets/shapes/sliver_triangle_rational.txt", "datasets/shapes/sliver_triangle.txt"}) {
+                        "datasets/shapes/sliver_triangle_rational.txt", "datasets/shapes/sliver_triangle.txt",
+                        "datasets/shapes/star5.txt"}) {
     SCOPED_TRACE(f);
     std::string path;
     const OptimizeResult r = mw(f, &path);

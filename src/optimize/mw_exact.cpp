@@ -265,14 +265,18 @@ bool plausible(const Sys& y, const std::array<Rational, 4>& lo, const std::array
   }
   for (int j = 0; j < 4; ++j) {
     if (!y.fixed[j]) continue;
-    double g = 0, scale = 0;
+    // the sum in the system's precision: a gradient that a row of the system sets to
+    // zero is zero far below double rounding, and the tolerance (1e-20) is below it too
+    Big gb(0, y.prec);
+    double scale = 0;
     for (int i = 0; i < 4; ++i)
       if (y.act[i]) {
-        g += y.nu[i].get_d() * L[i].dF[j].get_d();
+        gb += y.nu[i] * L[i].dF[j];
         // the size of the two terms of dF (they cancel on a flat facet)
         scale += std::fabs(y.nu[i].get_d()) * (std::fabs(2 * L[i].det.get_d() * y.f.det[i][1 + j].get_d()) +
                                                std::fabs(y.m.get_d() * L[i].dQ[j].get_d()));
       }
+    const double g = gb.get_d();
     const bool at_lo = exact_of(y.s[j]) == lo[j], at_hi = exact_of(y.s[j]) == hi[j];
     if (at_lo && !at_hi && g > tol * scale) return false;
     if (at_hi && !at_lo && g < -tol * scale) return false;
@@ -592,8 +596,9 @@ KktPoint polish_kkt_at(const Polygon& P, const Problem& p, const Vec4& s0, const
           }
       }
     }
-    out.note = "no vertex solution with non-negative multipliers";
-    return out;
+    // No vertex: the float tie test may have counted facets that are only nearly tied
+    // (star5: two facets 2.7e-15 above the optimum); the stationary case below tries
+    // the smaller active sets.
   }
   // Stationary case: the full KKT system on the tied facets (or a subset).
   for (int size = nt; size >= 1; --size)
