@@ -289,6 +289,41 @@ TEST(Issue13Gap, FlatPairOptimaCertifyAtTheDefaultGap) {
   }
 }
 
+// A flat pair on two parallel edges (same outward normal): polygon 20 of `grasp generate
+// --seed 7 --count 25 --min-vertices 3 --max-vertices 12` (M_w^2 = 256/1625, fingers on
+// edges 3, 6, 7, 9). Its optimum is a region too; the pair's diagonal is tau_a = tau_b,
+// not s_a = s_b, and the KKT polish's bound-multiplier test rejected its point (a
+// derivative zero up to the rounding of a cross product of parallel normals was measured
+// against that rounding): gap 9.8e-12 before, 2^-100 now.
+TEST(Issue13Gap, ParallelEdgeFlatPairCertifiesAtTheDefaultGap) {
+  GenerateOptions g;
+  g.count = 25;
+  g.seed = 7;
+  g.min_vertices = 3;
+  g.max_vertices = 12;
+  const auto polys = generate_polygons(g).polygons;
+  ASSERT_GT(polys.size(), 20u);
+  const Polygon P = Polygon::from_vertices(polys[20].vertices);
+  OptimizeOptions o;
+  o.metric = Metric::W;
+  o.certificate_path = gt::temp_path("issue13_parallel.cert");
+  const OptimizeResult r = optimize(P, o);
+  ASSERT_TRUE(r.certificate.written);
+  ASSERT_TRUE(r.has_algebraic);
+  EXPECT_LE(r.cert_gap, 1e-29);
+  // the case it is about: two optimal fingers on distinct edges with one outward normal
+  bool parallel_pair = false;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const Edge &a = P.edge(r.fingers[i].edge), &b = P.edge(r.fingers[j].edge);
+      parallel_pair = parallel_pair || (r.fingers[i].edge != r.fingers[j].edge && a.nx * b.ny == a.ny * b.nx &&
+                                        a.nx * b.nx + a.ny * b.ny > 0);
+    }
+  EXPECT_TRUE(parallel_pair);
+  const certify::Result c = certify::certify_file(o.certificate_path);
+  EXPECT_TRUE(c.certified) << c.summary();
+}
+
 // --gap asks for a wider gap: the certificate's epsilon follows it.
 TEST(Issue13Exact, RequestedGapIsUsed) {
   std::string path;

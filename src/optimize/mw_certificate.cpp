@@ -238,6 +238,26 @@ LeafChecker::LeafChecker(const Polygon& P, const LeafEdges& E, const Assignment&
     const int A = kOthers[i][0], B = kOthers[i][1], C = kOthers[i][2];
     facet_scale_[i] = P.rho_double() * P.edge(a.edges[A]).L * P.edge(a.edges[B]).L * P.edge(a.edges[C]).L;
   }
+  for (int j = 0; j < 4; ++j) {
+    const Edge& e = P.edge(a.edges[j]);
+    tau0_[j] = to_double(e.m0) / e.L;
+    tauL_[j] = e.L;
+  }
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const Edge &ei = P.edge(a.edges[i]), &ej = P.edge(a.edges[j]);
+      if (ei.nx * ej.ny == ei.ny * ej.nx && ei.nx * ej.nx + ei.ny * ej.ny > 0) pairs_.push_back({i, j});
+    }
+}
+
+std::array<double, 2> LeafChecker::pair_delta(const Pair& q, const std::array<Rational, 4>& lo,
+                                              const std::array<Rational, 4>& hi) const {
+  // tau_a increases with s_a, tau_b with s_b. On one edge tau_a - tau_b = L (s_a - s_b),
+  // its zeros exact (a box that touches the diagonal at its boundary is seen to).
+  if (a_.edges[q.a] == a_.edges[q.b])
+    return {tauL_[q.a] * to_double(lo[q.a] - hi[q.b]), tauL_[q.a] * to_double(hi[q.a] - lo[q.b])};
+  return {tau0_[q.a] + to_double(lo[q.a]) * tauL_[q.a] - tau0_[q.b] - to_double(hi[q.b]) * tauL_[q.b],
+          tau0_[q.a] + to_double(hi[q.a]) * tauL_[q.a] - tau0_[q.b] - to_double(lo[q.b]) * tauL_[q.b]};
 }
 
 LeafChecker::~LeafChecker() = default;
@@ -320,35 +340,51 @@ double LeafChecker::scale(const ProofNode& leaf, double k) const {
   return sum;
 }
 
-ProofNode LeafChecker::with_flat_pair(const ProofNode& leaf, int a, int b, const std::array<Rational, 4>& lo,
+ProofNode LeafChecker::with_flat_pair(const ProofNode& leaf, const Pair& q, const std::array<Rational, 4>& lo,
                                       const std::array<Rational, 4>& hi, const Rational& eps) const {
   auto mid = [](const DI& x) { return 0.5 * (x.lo + x.hi); };
-  std::array<double, 4> s;
-  for (int j = 0; j < 4; ++j) s[j] = 0.5 * (to_double(lo[j]) + to_double(hi[j]));
-  const double lo_ab = std::max(to_double(lo[a]), to_double(lo[b])), hi_ab = std::min(to_double(hi[a]), to_double(hi[b]));
-  s[a] = s[b] = lo_ab <= hi_ab ? 0.5 * (lo_ab + hi_ab) : 0.5 * (s[a] + s[b]);
-  double T[3];
-  for (int c = 0; c < 3; ++c) {
-    T[c] = mid(K_[a][c][0]);
-    for (int j = 0; j < 4; ++j) T[c] += mid(K_[a][c][1 + j]) * s[j];
+  const int a = q.a, b = q.b;
+  std::array<double, 4> s, l, h;
+  for (int j = 0; j < 4; ++j) {
+    l[j] = to_double(lo[j]);
+    h[j] = to_double(hi[j]);
+    s[j] = 0.5 * (l[j] + h[j]);
   }
-  T[2] *= mid(rho_);
-  const double len = std::sqrt(T[0] * T[0] + T[1] * T[1] + T[2] * T[2]);
+  // the diagonal point: s_b from s_a, then s_a back from the clamped s_b
+  s[b] = std::clamp((tau0_[a] + s[a] * tauL_[a] - tau0_[b]) / tauL_[b], l[b], h[b]);
+  s[a] = std::clamp((tau0_[b] + s[b] * tauL_[b] - tau0_[a]) / tauL_[a], l[a], h[a]);
+  std::array<std::array<double, 3>, 2> T;
+  std::array<double, 2> len;
+  for (int k = 0; k < 2; ++k) {
+    const int i = k ? b : a;
+    for (int c = 0; c < 3; ++c) {
+      T[k][c] = mid(K_[i][c][0]);
+      for (int j = 0; j < 4; ++j) T[k][c] += mid(K_[i][c][1 + j]) * s[j];
+    }
+    T[k][2] *= mid(rho_);
+    len[k] = std::sqrt(T[k][0] * T[k][0] + T[k][1] * T[k][1] + T[k][2] * T[k][2]);
+  }
   ProofNode n;  // (a leaf: no children to copy)
   n.mu = leaf.mu;
   n.v = leaf.v;
-  if (!(len > 0)) return n;
-  std::array<Rational, 3> u;
-  for (int c = 0; c < 3; ++c) {
-    u[c] = Rational(Integer(std::trunc(T[c] / len * (1 - 0x1p-40) * 0x1p60)), Integer(Integer(1) << 60));
-    u[c].canonicalize();
-  }
-  if (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] > 1) return n;  // (the shrink keeps |u| <= 1)
-  for (const int i : {a, b}) {
-    // mu'_i v'_i = mu_i v_i + eps u: a convex combination of unit-ball vectors stays in the ball
-    const Rational m = n.mu[i] + eps;
+  if (!(len[0] > 0) || !(len[1] > 0)) return n;
+  const double least = std::min(len[0], len[1]);
+  auto dyadic = [](double x, double scale) {
+    Rational r(Integer(std::trunc(x * scale)), Integer(Integer(1) << 60));
+    r.canonicalize();
+    return r;
+  };
+  for (int k = 0; k < 2; ++k) {
+    const int i = k ? b : a;
+    std::array<Rational, 3> u;
+    for (int c = 0; c < 3; ++c) u[c] = dyadic(T[k][c] / len[k] * (1 - 0x1p-40), 0x1p60);  // the shrink keeps |u| <= 1
+    if (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] > 1) return ProofNode{};
+    // weight eps |Kt|_min / |Kt_i| (rounded: the det terms then cancel to 2^-60 on the diagonal)
+    const Rational w = eps * dyadic(least / len[k], 0x1p60);
+    // mu'_i v'_i = mu_i v_i + w u: a convex combination of unit-ball vectors stays in the ball
+    const Rational m = n.mu[i] + w;
     for (int c = 0; c < 3; ++c) {
-      n.v[i][c] = (n.mu[i] * n.v[i][c] + eps * u[c]) / m;
+      n.v[i][c] = (n.mu[i] * n.v[i][c] + w * u[c]) / m;
       n.v[i][c].canonicalize();
     }
     n.mu[i] = m;
@@ -419,12 +455,18 @@ struct Prover {
   Rational Klevel;  // K exactly (the polished leaves' level)
   bool found_better = false;
 
-  // The first j with fingers j and j + 1 on one edge whose ranges meet (the box
-  // touches their diagonal s_j = s_j+1), or -1.
-  int pair_on_diagonal(const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi) const {
-    for (int j = 0; j < 3; ++j)
-      if (p.as.edges[j] == p.as.edges[j + 1] && hi[j] >= lo[j + 1] && hi[j + 1] >= lo[j]) return j;
-    return -1;
+  // The first flat pair whose diagonal the box meets (*across: the box has points on
+  // both sides of it), or one with a = -1.
+  LeafChecker::Pair pair_on_diagonal(const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi,
+                                     bool* across) const {
+    for (const LeafChecker::Pair& q : chk.flat_pairs()) {
+      const std::array<double, 2> d = chk.pair_delta(q, lo, hi);
+      if (d[0] <= 0 && d[1] >= 0) {
+        *across = d[0] < 0 && d[1] > 0;
+        return q;
+      }
+    }
+    return {};
   }
 
   std::shared_ptr<ProofNode> node(const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi, int depth) {
@@ -467,9 +509,10 @@ struct Prover {
     }
     // A box on the diagonal of two fingers on one edge: close enough to it the flat
     // pair alone refutes the level (the wrench tetrahedron flattens as the fingers meet).
-    const int pair = pair_on_diagonal(lo, hi);
-    if (pair >= 0) {
-      ProofNode leaf = chk.with_flat_pair(ProofNode{}, pair, pair + 1, lo, hi, Rational(1));
+    bool across = false;
+    const LeafChecker::Pair pair = pair_on_diagonal(lo, hi, &across);
+    if (pair.a >= 0) {
+      ProofNode leaf = chk.with_flat_pair(ProofNode{}, pair, lo, hi, Rational(1));
       if (chk.refutes(leaf, lo, hi, K, margin * chk.scale(leaf, Kd))) {
         ++st.leaves;
         return std::make_shared<ProofNode>(std::move(leaf));
@@ -501,9 +544,9 @@ struct Prover {
               return std::make_shared<ProofNode>(std::move(base));
             }
             // a box on the diagonal of two fingers on one edge: add their flat pair
-            if (pair >= 0)
+            if (pair.a >= 0)
               for (int e = 4; e <= 400; e += 6) {
-                ProofNode leaf = chk.with_flat_pair(base, pair, pair + 1, lo, hi, two_pow_q(-e));
+                ProofNode leaf = chk.with_flat_pair(base, pair, lo, hi, two_pow_q(-e));
                 if (chk.refutes(leaf, lo, hi, K, margin * chk.scale(leaf, Kd))) {
                   ++st.leaves;
                   ++st.precise;
@@ -518,13 +561,17 @@ struct Prover {
       ++st.failures;
       return nullptr;
     }
-    // the widest finger; across a pair's diagonal the wider of the pair (only there
-    // does a split bring the flat pair's box closer to refutable)
+    // the widest finger; across a pair's diagonal the one of the pair whose range moves
+    // its torque more (only there does a split bring the flat pair's box closer to
+    // refutable)
     int j = 0;
     for (int c = 1; c < 4; ++c)
       if (hi[c] - lo[c] > hi[j] - lo[j]) j = c;
-    if (pair >= 0 && hi[pair] > lo[pair + 1] && hi[pair + 1] > lo[pair])
-      j = hi[pair + 1] - lo[pair + 1] > hi[pair] - lo[pair] ? pair + 1 : pair;
+    if (pair.a >= 0 && across)  // the finger whose range moves its torque more
+      j = to_double(hi[pair.b] - lo[pair.b]) * chk.torque_slope(pair.b) >
+                  to_double(hi[pair.a] - lo[pair.a]) * chk.torque_slope(pair.a)
+              ? pair.b
+              : pair.a;
     auto split = std::make_shared<ProofNode>();
     split->split_finger = j;
     split->split_at = (lo[j] + hi[j]) / 2;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "grasp/double_interval.hpp"
 #include "grasp/optimize.hpp"
@@ -53,15 +54,26 @@ class LeafChecker {
   // lambda_i / (rho L_a L_b L_c), v_i rounded to rationals with v_i . v_i <= 1 exactly;
   // coarse: to 9 decimals (short), else to multiples of 2^-60.
   ProofNode make_leaf(const Dual& d, bool coarse = false) const;
-  // The leaf plus eps times the flat pair of fingers a < b on one edge (issue 13).
-  // Where s_a = s_b the facets opposite a and b are one plane with opposite
-  // orientations (det_a = -det_b, Kt_a = Kt_b = T), so with v = T/|T| for both their
-  // terms sum to -2 k |T|. The facets through both fingers have a constant distance
-  // (the wrench segments of one edge and of any other lie in one plane: both are
-  // parallel to the torque axis), and their leaf terms vanish on that diagonal: this
-  // sum is what makes a box that touches it refutable at a level just above the
-  // optimum. T is taken at the box's diagonal point nearest its centre.
-  ProofNode with_flat_pair(const ProofNode& leaf, int a, int b, const std::array<Rational, 4>& lo,
+  // Flat pairs (issue 13): fingers a < b on edges with the same outward normal (one
+  // edge, or two parallel ones). Their wrench segments lie on one line parallel to the
+  // torque axis, and so does every edge's: the facets through both fingers have a
+  // distance that does not depend on s at all, and where the two wrenches coincide
+  // (the pair's diagonal, equal unit torques tau_a(s_a) = tau_b(s_b)) the leaf terms of
+  // those facets vanish. There the facets opposite a and b are one plane with opposite
+  // orientations (det_a / |Kt_a| = -det_b / |Kt_b|), so with weights 1/|Kt_i| and
+  // v_i = Kt_i / |Kt_i| their terms sum to -2 k. with_flat_pair adds eps times that sum
+  // to the leaf, Kt_i taken at the box's diagonal point nearest its centre: what makes a
+  // box that meets the diagonal refutable at a level just above the optimum.
+  struct Pair {
+    int a = -1, b = -1;
+  };
+  const std::vector<Pair>& flat_pairs() const { return pairs_; }
+  double torque_slope(int j) const { return tauL_[j]; }  // d tau_j / d s_j = L_j
+  // tau_a(s_a) - tau_b(s_b) over the box: its least and largest value (floats: a search
+  // decision).
+  std::array<double, 2> pair_delta(const Pair& q, const std::array<Rational, 4>& lo,
+                                   const std::array<Rational, 4>& hi) const;
+  ProofNode with_flat_pair(const ProofNode& leaf, const Pair& q, const std::array<Rational, 4>& lo,
                            const std::array<Rational, 4>& hi, const Rational& eps) const;
   unsigned long precision() const { return prec_; }
 
@@ -78,6 +90,8 @@ class LeafChecker {
   std::array<std::array<DI, 5>, 4> det_;               // sgn_i det'_i(s): constant, then d/ds_j
   std::array<std::array<std::array<DI, 5>, 3>, 4> K_;  // K_i(s) components, same layout
   std::array<double, 4> facet_scale_;                  // rho L_a L_b L_c (double)
+  std::array<double, 4> tau0_, tauL_;                   // unit torque m0/L + s L (double)
+  std::vector<Pair> pairs_;
   mutable std::unique_ptr<Mp> mp_;
 };
 

@@ -272,9 +272,15 @@ bool plausible(const Sys& y, const std::array<Rational, 4>& lo, const std::array
     for (int i = 0; i < 4; ++i)
       if (y.act[i]) {
         gb += y.nu[i] * L[i].dF[j];
-        // the size of the two terms of dF (they cancel on a flat facet)
-        scale += std::fabs(y.nu[i].get_d()) * (std::fabs(2 * L[i].det.get_d() * y.f.det[i][1 + j].get_d()) +
-                                               std::fabs(y.m.get_d() * L[i].dQ[j].get_d()));
+        // the size of the two terms of dF (they cancel on a flat facet), over every
+        // finger: a derivative that is zero only up to the rounding of the facet data
+        // (a finger whose coefficient is a cross product of two parallel normals) is
+        // measured against the facet's scale, not against its own rounding
+        double most = 0;
+        for (int t = 0; t < 4; ++t)
+          most = std::max(most, std::fabs(2 * L[i].det.get_d() * y.f.det[i][1 + t].get_d()) +
+                                    std::fabs(y.m.get_d() * L[i].dQ[t].get_d()));
+        scale += std::fabs(y.nu[i].get_d()) * most;
       }
     const double g = gb.get_d();
     const bool at_lo = exact_of(y.s[j]) == lo[j], at_hi = exact_of(y.s[j]) == hi[j];
