@@ -345,30 +345,8 @@ FacetAlgebra<Big> facet_algebra_big(const Polygon& P, const Assignment& a, int s
   return f;
 }
 
-namespace {
-KktPoint polish_kkt_at(const Polygon& P, const Problem& p, const Vec4& s0, const std::array<Rational, 4>& lo,
-                       const std::array<Rational, 4>& hi, unsigned prec, const KktPoint* warm, bool snap);
-}  // namespace
-
 KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const std::array<Rational, 4>& lo,
                     const std::array<Rational, 4>& hi, unsigned prec, const KktPoint* warm) {
-  KktPoint k = polish_kkt_at(P, p, s0, lo, hi, prec, warm, true);
-  if (k.ok) return k;
-  // A float finger within 1e-9 of a bound but not on it may be an interior optimum
-  // (star5: s = 4.8e-13): the system with such fingers free.
-  for (int j = 0; j < 4; ++j) {
-    const double l = to_double(lo[j]), h = to_double(hi[j]), w = h - l;
-    if ((s0[j] > l && s0[j] - l < 1e-9 * w) || (s0[j] < h && h - s0[j] < 1e-9 * w)) {
-      KktPoint u = polish_kkt_at(P, p, s0, lo, hi, prec, warm, false);
-      return u.ok ? u : k;
-    }
-  }
-  return k;
-}
-
-namespace {
-KktPoint polish_kkt_at(const Polygon& P, const Problem& p, const Vec4& s0, const std::array<Rational, 4>& lo,
-                       const std::array<Rational, 4>& hi, unsigned prec, const KktPoint* warm, bool snap) {
   const PrecScope scope(prec);
   KktPoint out;
   out.a = p.as;
@@ -387,10 +365,10 @@ KktPoint polish_kkt_at(const Polygon& P, const Problem& p, const Vec4& s0, const
   std::array<Rational, 4> fixed_at;
   for (int j = 0; j < 4; ++j) {
     const double l = to_double(lo[j]), h = to_double(hi[j]), w = h - l;
-    if (snap ? s0[j] - l < 1e-9 * w : s0[j] <= l) {
+    if (s0[j] - l < 1e-9 * w) {
       fixed[j] = 1;
       fixed_at[j] = lo[j];
-    } else if (snap ? h - s0[j] < 1e-9 * w : s0[j] >= h) {
+    } else if (h - s0[j] < 1e-9 * w) {
       fixed[j] = 1;
       fixed_at[j] = hi[j];
     }
@@ -619,7 +597,6 @@ KktPoint polish_kkt_at(const Polygon& P, const Problem& p, const Vec4& s0, const
   out.note = "no regular KKT system on the tied facets converged";
   return out;
 }
-}  // namespace
 
 // ---- irreducibility over Q by reduction mod p ----------------------------------------
 // If p does not divide the leading coefficient of P in Z[x] and P mod p is irreducible
@@ -1583,6 +1560,7 @@ std::array<Big, 4> level_point(const FacetAlgebra<Big>& f, const Big& rho, const
       for (std::size_t k2 = c + 1; k2 < m; ++k2) t -= A[c][k2] * d[k2];
       d[c] = Big(t / A[c][c], prec);
     }
+    // the projected step, halved until L_K grows (no growth: converged)
     bool improved = false;
     Big step(1, prec);
     for (int halve = 0; halve < 60 && !improved; ++halve, step /= 2) {
@@ -1593,8 +1571,8 @@ std::array<Big, 4> level_point(const FacetAlgebra<Big>& f, const Big& rho, const
         if (x[F[a]] > hi[F[a]]) x[F[a]] = hi[F[a]];
       }
       Big val(0, prec);
-      if (value(x, val) && val >= cur) {
-        improved = val > cur || step == 1;
+      if (value(x, val) && val > cur) {
+        improved = true;
         s = x;
         cur = val;
       }
