@@ -284,6 +284,17 @@ const LeafChecker::Mp& LeafChecker::mp() const {
 
 Interval LeafChecker::leaf_max_mp(const ProofNode& leaf, const std::array<Rational, 4>& lo,
                                   const std::array<Rational, 4>& hi, const Interval& k) const {
+  return box_max(leaf_coefs_mp(leaf, k), lo, hi);
+}
+
+Interval LeafChecker::box_max(const std::array<Interval, 5>& coef, const std::array<Rational, 4>& lo,
+                              const std::array<Rational, 4>& hi) const {
+  Interval m = coef[0];
+  for (int j = 0; j < 4; ++j) m += max(coef[1 + j] * Interval(lo[j], prec_), coef[1 + j] * Interval(hi[j], prec_));
+  return m;
+}
+
+std::array<Interval, 5> LeafChecker::leaf_coefs_mp(const ProofNode& leaf, const Interval& k) const {
   const Mp& M = mp();
   std::array<Interval, 5> coef;
   for (auto& c : coef) c = Interval(0L, prec_);
@@ -297,9 +308,31 @@ Interval LeafChecker::leaf_max_mp(const ProofNode& leaf, const std::array<Ration
       coef[t] += mu * term;
     }
   }
-  Interval m = coef[0];
-  for (int j = 0; j < 4; ++j) m += max(coef[1 + j] * Interval(lo[j], prec_), coef[1 + j] * Interval(hi[j], prec_));
-  return m;
+  return coef;
+}
+
+bool LeafChecker::refutes_with_pair(const ProofNode& base, const Pair& q, const std::array<Rational, 4>& lo,
+                                    const std::array<Rational, 4>& hi, const Interval& k, double margin, double kd,
+                                    ProofNode* out) const {
+  // g(base + eps pair) = g(base) + eps g(pair): each eps costs five interval products,
+  // and only the one that passes is built and checked as a leaf
+  const ProofNode unit = with_flat_pair(ProofNode{}, q, lo, hi, Rational(1));
+  const std::array<Interval, 5> b = leaf_coefs_mp(base, k), u = leaf_coefs_mp(unit, k);
+  for (int e = 4; e <= 400; e += 6) {
+    Rational eps(1);
+    mpq_div_2exp(eps.get_mpq_t(), eps.get_mpq_t(), static_cast<unsigned long>(e));
+    const Interval ie(eps, prec_);
+    std::array<Interval, 5> c;
+    for (int t = 0; t < 5; ++t) c[t] = b[t] + ie * u[t];
+    const double scale = this->scale(base, kd) + to_double(eps) * this->scale(unit, kd);
+    if (!(box_max(c, lo, hi).upper() < -margin * scale)) continue;
+    ProofNode leaf = with_flat_pair(base, q, lo, hi, eps);
+    if (refutes(leaf, lo, hi, k, margin * this->scale(leaf, kd))) {
+      *out = std::move(leaf);
+      return true;
+    }
+  }
+  return false;
 }
 
 bool LeafChecker::refutes(const ProofNode& leaf, const std::array<Rational, 4>& lo,
@@ -428,13 +461,6 @@ ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
 
 namespace {
 
-Rational two_pow_q(int e) {
-  Rational r(1);
-  if (e >= 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(e));
-  else mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(-e));
-  return r;
-}
-
 // Relative rounding of a float quality near the optimum: a float value above the
 // level by less is not evidence of a better grasp.
 constexpr double kFloatNoise = 1e-12;  // may decide: whether a proof attempt reports a grasp above the level
@@ -543,16 +569,13 @@ struct Prover {
               ++st.precise;
               return std::make_shared<ProofNode>(std::move(base));
             }
-            // a box on the diagonal of two fingers on one edge: add their flat pair
-            if (pair.a >= 0)
-              for (int e = 4; e <= 400; e += 6) {
-                ProofNode leaf = chk.with_flat_pair(base, pair, lo, hi, two_pow_q(-e));
-                if (chk.refutes(leaf, lo, hi, K, margin * chk.scale(leaf, Kd))) {
-                  ++st.leaves;
-                  ++st.precise;
-                  return std::make_shared<ProofNode>(std::move(leaf));
-                }
-              }
+            // a box on a flat pair's diagonal: the leaf plus 2^-e times the pair
+            ProofNode leaf;
+            if (pair.a >= 0 && chk.refutes_with_pair(base, pair, lo, hi, K, margin, Kd, &leaf)) {
+              ++st.leaves;
+              ++st.precise;
+              return std::make_shared<ProofNode>(std::move(leaf));
+            }
           }
         }
       }

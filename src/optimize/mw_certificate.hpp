@@ -75,6 +75,12 @@ class LeafChecker {
                                    const std::array<Rational, 4>& hi) const;
   ProofNode with_flat_pair(const ProofNode& leaf, const Pair& q, const std::array<Rational, 4>& lo,
                            const std::array<Rational, 4>& hi, const Rational& eps) const;
+  // The first eps = 2^-e (e = 4, 10, ..., 400) for which with_flat_pair(base, q, ...,
+  // eps) refutes k on the box below -margin times its scale (kd: k as a double), into
+  // *out; false if none does. The candidates are screened by linearity in eps.
+  bool refutes_with_pair(const ProofNode& base, const Pair& q, const std::array<Rational, 4>& lo,
+                         const std::array<Rational, 4>& hi, const Interval& k, double margin, double kd,
+                         ProofNode* out) const;
   unsigned long precision() const { return prec_; }
 
  private:
@@ -82,6 +88,9 @@ class LeafChecker {
   const Mp& mp() const;
   Interval leaf_max_mp(const ProofNode& leaf, const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi,
                        const Interval& k) const;
+  std::array<Interval, 5> leaf_coefs_mp(const ProofNode& leaf, const Interval& k) const;  // g's constant, d/ds_j
+  Interval box_max(const std::array<Interval, 5>& coef, const std::array<Rational, 4>& lo,
+                   const std::array<Rational, 4>& hi) const;
   const Polygon& P_;
   Assignment a_;
   int sigma_;
