@@ -402,18 +402,18 @@ ProofNode LeafChecker::with_flat_pair(const ProofNode& leaf, const Pair& q, cons
   n.v = leaf.v;
   if (!(len[0] > 0) || !(len[1] > 0)) return n;
   const double least = std::min(len[0], len[1]);
-  auto dyadic = [](double x, double scale) {
-    Rational r(Integer(std::trunc(x * scale)), Integer(Integer(1) << 60));
+  auto dyadic = [](double x) {  // x rounded toward zero to a multiple of 2^-60
+    Rational r(Integer(std::trunc(x * 0x1p60)), Integer(Integer(1) << 60));
     r.canonicalize();
     return r;
   };
   for (int k = 0; k < 2; ++k) {
     const int i = k ? b : a;
     std::array<Rational, 3> u;
-    for (int c = 0; c < 3; ++c) u[c] = dyadic(T[k][c] / len[k] * (1 - 0x1p-40), 0x1p60);  // the shrink keeps |u| <= 1
+    for (int c = 0; c < 3; ++c) u[c] = dyadic(T[k][c] / len[k] * (1 - 0x1p-40));  // the shrink keeps |u| <= 1
     if (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] > 1) return ProofNode{};
     // weight eps |Kt|_min / |Kt_i| (rounded: the det terms then cancel to 2^-60 on the diagonal)
-    const Rational w = eps * dyadic(least / len[k], 0x1p60);
+    const Rational w = eps * dyadic(least / len[k]);
     // mu'_i v'_i = mu_i v_i + w u: a convex combination of unit-ball vectors stays in the ball
     const Rational m = n.mu[i] + w;
     for (int c = 0; c < 3; ++c) {
@@ -533,8 +533,8 @@ struct Prover {
         }
       }
     }
-    // A box on the diagonal of two fingers on one edge: close enough to it the flat
-    // pair alone refutes the level (the wrench tetrahedron flattens as the fingers meet).
+    // A box on a flat pair's diagonal: close enough to it the pair alone refutes the
+    // level (the wrench tetrahedron flattens as the two wrenches meet).
     bool across = false;
     const LeafChecker::Pair pair = pair_on_diagonal(lo, hi, &across);
     if (pair.a >= 0) {
@@ -590,7 +590,7 @@ struct Prover {
     int j = 0;
     for (int c = 1; c < 4; ++c)
       if (hi[c] - lo[c] > hi[j] - lo[j]) j = c;
-    if (pair.a >= 0 && across)  // the finger whose range moves its torque more
+    if (pair.a >= 0 && across)
       j = to_double(hi[pair.b] - lo[pair.b]) * chk.torque_slope(pair.b) >
                   to_double(hi[pair.a] - lo[pair.a]) * chk.torque_slope(pair.a)
               ? pair.b
@@ -639,7 +639,7 @@ constexpr double kMaxGap = 1e-6;
 // are used (a cost switch, never a claim: every leaf is verified).
 constexpr double kTightGap = 1e-11;
 // The proof tree's depth per assignment and pattern at tight levels (a cost limit): the
-// boxes along a flat pair's diagonal (two fingers on one edge) need more splits there.
+// boxes along a flat pair's diagonal need more splits there.
 constexpr int kTightDepth = 22;
 
 // epsilon ~ relative * value, rounded up to three significant decimal digits.
@@ -688,8 +688,8 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
         const int sigma = pi ? -1 : 1;
         ProveStats st;
         Vec4 b{-1, -1, -1, -1};
-        out[pi] = prove(make_problem(F, a, sigma), LeafChecker(poly, E, a, sigma, prec), K, Kd, tight ? kTightDepth : 10, st, &b,
-                        tight ? &poly : nullptr, margin);
+        out[pi] = prove(make_problem(F, a, sigma), LeafChecker(poly, E, a, sigma, prec), K, Kd,
+                        tight ? kTightDepth : 10, st, &b, tight ? &poly : nullptr, margin);
         leaves += st.leaves;
         precise += st.precise;
         splits += st.splits;

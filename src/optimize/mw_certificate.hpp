@@ -99,7 +99,7 @@ class LeafChecker {
   std::array<std::array<DI, 5>, 4> det_;               // sgn_i det'_i(s): constant, then d/ds_j
   std::array<std::array<std::array<DI, 5>, 3>, 4> K_;  // K_i(s) components, same layout
   std::array<double, 4> facet_scale_;                  // rho L_a L_b L_c (double)
-  std::array<double, 4> tau0_, tauL_;                   // unit torque m0/L + s L (double)
+  std::array<double, 4> tau0_, tauL_;                  // unit torque m0/L + s L (double)
   std::vector<Pair> pairs_;
   mutable std::unique_ptr<Mp> mp_;
 };
@@ -115,7 +115,8 @@ constexpr std::size_t kProofNodeBudget = 6000;
 
 // A proof tree that refutes level K (as a rational and a double) for the assignment
 // and pattern on the whole box [0,1]^4, or nullptr if none was found within
-// max_depth splits (and kProofNodeBudget boxes). *better receives a point of quality > K if the solver met one.
+// max_depth splits (and kProofNodeBudget boxes). *better receives a point of quality
+// > K if the solver met one.
 // poly (optional): enables leaves from KKT multipliers polished in high precision
 // (mw_exact.hpp) where the float ones fail: needed for levels within ~1e-12 of
 // the assignment's optimum. A leaf is accepted when its verified box maximum is
