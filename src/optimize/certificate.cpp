@@ -136,13 +136,19 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
   auto flush = [&] {
     std::vector<std::string> lines(chunk.size()), fails(chunk.size());
     std::vector<char> betters(chunk.size(), 0), dirs_used(chunk.size(), 0);
-    std::atomic<std::size_t> next{0};
+    // A record that cannot be proved ends the level: the records after the first such
+    // are skipped (it only decreases, so every record before it is still done, and the
+    // failure reported is the one a single thread reports).
+    std::atomic<std::size_t> next{0}, first_fail{chunk.size()};
     auto work = [&] {
       for (std::size_t i; (i = next.fetch_add(1)) < chunk.size();) {
+        if (i > first_fail.load()) continue;
         bool b = false, d = false;
         lines[i] = record(chunk[i], &fails[i], &b, &d);
         betters[i] = b;
         dirs_used[i] = d;
+        for (std::size_t f0 = first_fail.load(); lines[i].empty() && i < f0 && !first_fail.compare_exchange_weak(f0, i);) {
+        }
       }
     };
     std::vector<std::thread> pool;
