@@ -50,19 +50,17 @@ Frontier::Frontier(const Polygon& P, char metric, const Rational& k, const std::
   const Field<DI>& F = fs_->di;
   std::vector<std::uint64_t> base(n_ * words_, 0);
   std::vector<std::array<DI, 3>> w(2 * n_);  // the end wrenches, u = 2j + t
+  std::vector<DI> dw(2 * n_);                 // d . w_u for the direction d at hand
   for (std::size_t u = 0; u < 2 * n_; ++u) w[u] = wrench(F, u / 2, int(u % 2));
   for (std::size_t i = 0; i < table.size(); ++i) {
     const std::array<DI, 3> d{F.of(table[i][0]), F.of(table[i][1]), F.of(table[i][2])};
     DI thr = F.k;  // M_w: k; M_f: -k d . w_v for the v with the largest lower bound of -d . w_v
-    if (!mw_) {
-      double best = -kInf;
-      for (std::size_t u = 0; u < 2 * n_; ++u) {
-        const DI x = dot3(d, w[u]);
-        if (-x.hi > best) best = -x.hi, thr = -(F.k * x);
-      }
-    }
+    for (std::size_t u = 0; u < 2 * n_; ++u) dw[u] = dot3(d, w[u]);
+    double best = -kInf;
+    for (std::size_t u = 0; u < 2 * n_ && !mw_; ++u)
+      if (-dw[u].hi > best) best = -dw[u].hi, thr = -(F.k * dw[u]);
     for (std::size_t e = 0; e < n_; ++e)
-      if (!(lt0(dot3(d, w[2 * e]) - thr) && lt0(dot3(d, w[2 * e + 1]) - thr)))
+      if (!(lt0(dw[2 * e] - thr) && lt0(dw[2 * e + 1] - thr)))
         base[e * words_ + i / 64] |= std::uint64_t(1) << (i % 64);
   }
   full_.assign(words_, ~std::uint64_t(0));
