@@ -318,16 +318,16 @@ bool LeafChecker::refutes_with_pair(const ProofNode& base, const Pair& q, const 
   // and only the one that passes is built and checked as a leaf
   const ProofNode unit = with_flat_pair(ProofNode{}, q, lo, hi, Rational(1));
   const std::array<Interval, 5> b = leaf_coefs_mp(base, k), u = leaf_coefs_mp(unit, k);
+  const double base_scale = scale(base, kd), unit_scale = scale(unit, kd);
   for (int e = 4; e <= 400; e += 6) {
     Rational eps(1);
     mpq_div_2exp(eps.get_mpq_t(), eps.get_mpq_t(), static_cast<unsigned long>(e));
     const Interval ie(eps, prec_);
     std::array<Interval, 5> c;
     for (int t = 0; t < 5; ++t) c[t] = b[t] + ie * u[t];
-    const double scale = this->scale(base, kd) + to_double(eps) * this->scale(unit, kd);
-    if (!(box_max(c, lo, hi).upper() < -margin * scale)) continue;
+    if (!(box_max(c, lo, hi).upper() < -margin * (base_scale + to_double(eps) * unit_scale))) continue;
     ProofNode leaf = with_flat_pair(base, q, lo, hi, eps);
-    if (refutes(leaf, lo, hi, k, margin * this->scale(leaf, kd))) {
+    if (refutes(leaf, lo, hi, k, margin * scale(leaf, kd))) {
       *out = std::move(leaf);
       return true;
     }

@@ -117,6 +117,13 @@ long log2abs(const Big& x) {
   mpf_get_d_2exp(&e, x.get_mpf_t());
   return e;
 }
+// An affine form g[0] + sum_j g[1 + j] s_j of the facet algebra at s.
+Big affine_at(const std::array<Big, 5>& g, const std::array<Big, 4>& s, unsigned prec) {
+  Big r(g[0], prec);
+  for (int j = 0; j < 4; ++j) r += g[1 + j] * s[j];
+  return r;
+}
+
 struct Sys {
   const FacetAlgebra<Big>& f;
   unsigned prec;
@@ -127,11 +134,7 @@ struct Sys {
   std::array<Big, 4> nu;
   bool with_nu = true;  // false: the point alone from F_i = 0 (i in act), nv + 1 of them
 
-  Big aff(const std::array<Big, 5>& g) const {
-    Big r(g[0], prec);
-    for (int j = 0; j < 4; ++j) r += g[1 + j] * s[j];
-    return r;
-  }
+  Big aff(const std::array<Big, 5>& g) const { return affine_at(g, s, prec); }
   // F_i, dF_i/ds_j, d2F_i/ds_j ds_l, dQ_i/ds_j, Q_i at the current point
   struct Local {
     Big det, Q, F;
@@ -1456,14 +1459,8 @@ struct FacetAt {
   std::array<Big, 3> K;
 };
 FacetAt facet_at(const FacetAlgebra<Big>& f, const Big& rho, int i, const std::array<Big, 4>& s, unsigned prec) {
-  FacetAt a{Big(f.det[i][0], prec), {}};
-  for (int c = 0; c < 3; ++c) a.K[c] = Big(f.K[i][c][0], prec);
-  for (int j = 0; j < 4; ++j) {
-    a.d += f.det[i][1 + j] * s[j];
-    for (int c = 0; c < 3; ++c) a.K[c] += f.K[i][c][1 + j] * s[j];
-  }
-  a.K[2] = Big(a.K[2] * rho, prec);
-  return a;
+  return {affine_at(f.det[i], s, prec),
+          {affine_at(f.K[i][0], s, prec), affine_at(f.K[i][1], s, prec), Big(affine_at(f.K[i][2], s, prec) * rho, prec)}};
 }
 
 // The maximiser over the box of L_K(s) = sum_i mu_i (det_i(s) - K |Kt_i(s)|) (concave),
@@ -1478,10 +1475,6 @@ std::array<Big, 4> level_point(const FacetAlgebra<Big>& f, const Big& rho, const
     if (s[j] < lo[j]) s[j] = lo[j];
     if (s[j] > hi[j]) s[j] = hi[j];
   }
-  // the column j of Kt_i (z scaled; K_z is constant)
-  auto col = [&](int i, int j) {
-    return std::array<Big, 3>{Big(f.K[i][0][1 + j], prec), Big(f.K[i][1][1 + j], prec), Big(0, prec)};
-  };
   // L_K(x), and false where a facet of the leaf degenerates (|Kt_i| = 0: two fingers at
   // one point, where L_K is not smooth): such points are never taken
   auto value = [&](const std::array<Big, 4>& x, Big& L) {
@@ -1511,16 +1504,17 @@ std::array<Big, 4> level_point(const FacetAlgebra<Big>& f, const Big& rho, const
       const FacetAt a = facet_at(f, rho, i, s, prec);
       const Big n(sqrt(a.K[0] * a.K[0] + a.K[1] * a.K[1] + a.K[2] * a.K[2]), prec);
       size += mu[i] * (abs(a.d) + K * n);
-      std::array<std::array<Big, 3>, 4> C;
-      std::array<Big, 4> kc;
+      // d Kt_i / d s_j has no z component (K_z is constant)
+      const auto& Kx = f.K[i][0];
+      const auto& Ky = f.K[i][1];
+      std::array<Big, 4> kc;  // Kt_i . d Kt_i / d s_j
       for (int j = 0; j < 4; ++j) {
-        C[j] = col(i, j);
-        kc[j] = Big(a.K[0] * C[j][0] + a.K[1] * C[j][1], prec);
+        kc[j] = Big(a.K[0] * Kx[1 + j] + a.K[1] * Ky[1 + j], prec);
         g[j] += mu[i] * (f.det[i][1 + j] - K * kc[j] / n);
       }
       for (int j = 0; j < 4; ++j)
         for (int l = 0; l < 4; ++l) {
-          const Big cc(C[j][0] * C[l][0] + C[j][1] * C[l][1], prec);
+          const Big cc(Kx[1 + j] * Kx[1 + l] + Ky[1 + j] * Ky[1 + l], prec);
           H[j][l] -= K * mu[i] * (cc / n - kc[j] * kc[l] / (n * n * n));
         }
     }
