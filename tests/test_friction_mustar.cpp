@@ -270,6 +270,13 @@ int for_each_shipped_friction_case(
   return cases;
 }
 
+// K fingers on random edges of P at random s in {0, 1/1000, ..., 1}.
+std::vector<Finger> random_grasp(const Polygon& P, std::mt19937& rng, int K) {
+  std::vector<Finger> f;
+  for (int j = 0; j < K; ++j) f.push_back(Finger{rng() % P.size(), q(static_cast<long>(rng() % 1001), 1000)});
+  return f;
+}
+
 // The float path (one-shot and prepared) gives the reference's double exactly, on random
 // grasps of 2..6 fingers at several mu (closure and not) and on every shipped
 // near-boundary frictional case.
@@ -280,9 +287,7 @@ TEST(Issue12FloatPath, FasterPathSameDoubles) {
     const Polygon P = make(shape);
     const grasp::FrictionFloatPolygon F(P);
     for (int t = 0; t < 300; ++t) {
-      const int K = 2 + t % 5;
-      std::vector<Finger> f;
-      for (int j = 0; j < K; ++j) f.push_back(Finger{rng() % P.size(), q(static_cast<long>(rng() % 1001), 1000)});
+      const std::vector<Finger> f = random_grasp(P, rng, 2 + t % 5);
       for (double mu : {0.0, 0.1, 0.5, 1.3}) {
         const double ref = reference_float_eps(P, f, mu);
         EXPECT_EQ(grasp::friction_eps_double(P, f, mu), ref);
@@ -317,9 +322,7 @@ TEST(Issue12FloatPath, PreparedExactVerdictIsExact) {
     const Polygon P = make(shape);
     const grasp::FrictionFloatPolygon F(P);
     for (int t = 0; t < 200; ++t) {
-      const int K = 2 + t % 5;
-      std::vector<Finger> f;
-      for (int j = 0; j < K; ++j) f.push_back(Finger{rng() % P.size(), q(static_cast<long>(rng() % 1001), 1000)});
+      const std::vector<Finger> f = random_grasp(P, rng, 2 + t % 5);
       for (const Rational& mu : {q(0), q(1, 10), q(1, 2), q(13, 10)}) {
         const bool exact = grasp::friction_force_closure(P, f, mu);
         EXPECT_EQ(F.force_closure(f, mu), exact);
