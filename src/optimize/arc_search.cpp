@@ -27,10 +27,6 @@ constexpr double kMaskMargin = 1e-9;
 // May decide: whether a single assignment's hull bound refutes the prune level (the
 // bound must fall below the level by this relative margin).
 constexpr double kHullMargin = 1e-9;
-// May decide: which triples of wrench points span a hull facet (relative to the
-// points' scale); a near-degenerate triple is skipped, which can only weaken the bound
-// when another triple spans the same facet, and the bound stays valid (see hull_facets).
-constexpr double kFacetTol = 1e-12;
 // The levels of the rounds: each is this fraction of the previous one.
 constexpr double kLevelStep = 0.9;
 // While nothing has been seen at all and the level is below kEmptyFastBelow U, the levels
@@ -85,41 +81,6 @@ std::size_t certificate_direction_count(std::size_t n) { return n <= 64 ? 512 : 
 
 namespace {
 
-// Facets of the hull of a few points: for every triple spanning a plane with every
-// point on one side, visit(its outward unit normal, its offset h = n . p on the
-// facet), until visit returns false.
-// Fewer than 4 affinely independent points: no facet (the hull is flat, the origin
-// cannot be interior). Every facet of the hull is spanned by some triple of its
-// vertices, so the minimum over the facets found is the minimum over the hull's facets.
-template <class Visit>
-void hull_facets(const W3* p, int m, Visit&& visit) {
-  double scale = 0;
-  for (int q = 0; q < m; ++q) scale = std::max({scale, std::fabs(p[q][0]), std::fabs(p[q][1]), std::fabs(p[q][2])});
-  for (int a = 0; a < m; ++a)
-    for (int b = a + 1; b < m; ++b)
-      for (int c = b + 1; c < m; ++c) {
-        const W3 u{p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2]};
-        const W3 v{p[c][0] - p[a][0], p[c][1] - p[a][1], p[c][2] - p[a][2]};
-        W3 N = crossw(u, v);
-        const double nn = std::sqrt(dot(N, N));
-        if (!(nn > kFacetTol * scale * scale)) continue;
-        for (double& x : N) x /= nn;
-        double h = dot(N, p[a]);
-        int pos = 0, neg = 0;
-        for (int q = 0; q < m; ++q) {
-          const double t = dot(N, p[q]) - h;
-          pos += t > kFacetTol * scale;
-          neg += t < -kFacetTol * scale;
-        }
-        if (pos && neg) continue;
-        if (pos) {  // outward is -N
-          for (double& x : N) x = -x;
-          h = -h;
-        }
-        if (!visit(N, h)) return;
-      }
-}
-
 int gather_points(const ArcGeometry& G, const std::array<std::size_t, 4>& e, W3* p) {
   int m = 0;
   for (int j = 0; j < G.k; ++j) {
@@ -160,7 +121,7 @@ double single_bound(const ArcGeometry& G, const std::array<std::size_t, 4>& edge
   const int m = gather_points(G, edges, p);
   double best = kInf;
   bool any = false;
-  hull_facets(p, m, [&](const W3& N, double h) {
+  hull_facets(p, m, [&](const W3& N, double h, bool) {
     any = true;
     if (G.adversary.empty()) {
       best = std::min(best, std::max(h, 0.0));
@@ -182,7 +143,7 @@ bool single_refutes(const ArcGeometry& G, const std::array<std::size_t, 4>& edge
   const double k = level * (1 - kHullMargin);
   thread_local std::size_t hot = 0;  // the adversary that refuted last: tried first (speed only)
   bool any = false, refuted = false;
-  hull_facets(p, m, [&](const W3& N, double h) {
+  hull_facets(p, m, [&](const W3& N, double h, bool) {
     any = true;
     if (G.adversary.empty()) return !(refuted = h < k);
     if (!(h > 0)) return !(refuted = true);
@@ -202,7 +163,7 @@ HullDirection hull_direction(const ArcGeometry& G, const std::array<std::size_t,
   const int m = gather_points(G, edges, p);
   HullDirection out;
   double best = 0;  // the largest relative violation
-  hull_facets(p, m, [&](const W3& N, double h) {
+  hull_facets(p, m, [&](const W3& N, double h, bool) {
     if (G.adversary.empty()) {
       if (k - h > best * k) best = (k - h) / k, out = {true, N, -1};
       return true;

@@ -18,8 +18,10 @@
 // certificate is checked independently), and the margins below keep it conservative.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -43,6 +45,47 @@ inline bool is_single(const ArcNode& a, int k) {
   for (int j = 0; j < k; ++j)
     if (a.lo[j] != a.hi[j]) return false;
   return true;
+}
+
+// ---- hulls of a few wrench points (floats, search only) ---------------------------------
+// May decide: which triples of wrench points span a hull facet (relative to the
+// points' scale); a near-degenerate triple is skipped, which can only weaken a bound
+// when another triple spans the same facet, and the bound stays valid.
+inline constexpr double kFacetTol = 1e-12;
+
+// For every triple of p[0..m) spanning a plane with every point on one side:
+// visit(N, h, flat), N its unit normal and h = N . p on the plane, until visit returns
+// false. N is outward, except on a flat set (flat: every point on the plane, no interior),
+// where it is the triple's normal as computed, of either sign. Every facet of the hull is
+// spanned by some triple of its vertices, so the minimum over the planes visited is the
+// minimum over the hull's facets. Used by the arc search and the frictional optimizer.
+template <class Visit>
+void hull_facets(const W3* p, int m, Visit&& visit) {
+  double scale = 0;
+  for (int q = 0; q < m; ++q) scale = std::max({scale, std::fabs(p[q][0]), std::fabs(p[q][1]), std::fabs(p[q][2])});
+  for (int a = 0; a < m; ++a)
+    for (int b = a + 1; b < m; ++b)
+      for (int c = b + 1; c < m; ++c) {
+        const W3 u{p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2]};
+        const W3 v{p[c][0] - p[a][0], p[c][1] - p[a][1], p[c][2] - p[a][2]};
+        W3 N = crossw(u, v);
+        const double nn = std::sqrt(dot(N, N));
+        if (!(nn > kFacetTol * scale * scale)) continue;
+        for (double& x : N) x /= nn;
+        double h = dot(N, p[a]);
+        int pos = 0, neg = 0;
+        for (int q = 0; q < m && !(pos && neg); ++q) {
+          const double t = dot(N, p[q]) - h;
+          pos += t > kFacetTol * scale;
+          neg += t < -kFacetTol * scale;
+        }
+        if (pos && neg) continue;
+        if (pos) {  // outward is -N
+          for (double& x : N) x = -x;
+          h = -h;
+        }
+        if (!visit(N, h, !pos && !neg)) return;
+      }
 }
 
 // ---- direction masks -------------------------------------------------------------------

@@ -52,10 +52,6 @@ constexpr double kLeafRelTol = 1e-7;
 constexpr double kMinBoxWidth = 1e-12;
 // Work limit per assignment and level (boxes); reaching it is reported in the notes.
 constexpr std::size_t kMaxLeafBoxes = 50000;
-// May decide: coplanarity in the float hull enumeration (relative to the points' scale);
-// a skipped near-degenerate triple only weakens a bound when another triple spans the
-// same facet.
-constexpr double kFacetTol = 1e-12;
 // Snap a finger parameter to the simplest rational within this distance when that does
 // not lower the float quality (readable optima such as 1/2; a search choice only).
 constexpr double kSnap = 1e-9;
@@ -90,33 +86,17 @@ std::vector<FEdge> friction_edges(const Polygon& P, double mu) {
 // The distance from the origin to the boundary of conv(p[0..m)), 0 if the origin is
 // not interior (floats). Every facet is spanned by a triple of points.
 double hull_depth(const W3* p, int m) {
-  double scale = 0;
-  for (int q = 0; q < m; ++q) scale = std::max({scale, std::fabs(p[q][0]), std::fabs(p[q][1]), std::fabs(p[q][2])});
   double best = kInf;
   bool any = false;
-  for (int a = 0; a < m; ++a)
-    for (int b = a + 1; b < m; ++b)
-      for (int c = b + 1; c < m; ++c) {
-        const W3 u{p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2]};
-        const W3 v{p[c][0] - p[a][0], p[c][1] - p[a][1], p[c][2] - p[a][2]};
-        W3 N = optimizer::crossw(u, v);
-        const double nn = std::sqrt(optimizer::dot(N, N));
-        if (!(nn > kFacetTol * scale * scale)) continue;
-        for (double& x : N) x /= nn;
-        double h = optimizer::dot(N, p[a]);
-        int pos = 0, neg = 0;
-        for (int q = 0; q < m && !(pos && neg); ++q) {
-          const double t = optimizer::dot(N, p[q]) - h;
-          pos += t > kFacetTol * scale;
-          neg += t < -kFacetTol * scale;
-        }
-        if (pos && neg) continue;
-        if (!pos && !neg) return 0.0;  // every point on one plane: a flat hull, no interior
-        if (pos) h = -h;  // outward normal is -N
-        any = true;
-        best = std::min(best, h);
-        if (!(best > 0)) return 0.0;
-      }
+  optimizer::hull_facets(p, m, [&](const W3&, double h, bool flat) {
+    if (flat) {  // every point on one plane: a flat hull, no interior
+      best = 0;
+      return false;
+    }
+    any = true;
+    best = std::min(best, h);
+    return best > 0;
+  });
   return any ? std::max(best, 0.0) : 0.0;
 }
 
@@ -160,31 +140,17 @@ constexpr int kCertDigits = 12;             // decimals of a written direction
 // The best single direction for a point set: over the planes through three points with
 // every point on one side (both sides for a flat set), the least max_p u . p (floats).
 std::pair<double, W3> best_direction(const W3* p, int m) {
-  double scale = 0;
-  for (int q = 0; q < m; ++q) scale = std::max({scale, std::fabs(p[q][0]), std::fabs(p[q][1]), std::fabs(p[q][2])});
   std::pair<double, W3> best{kInf, W3{}};
-  for (int a = 0; a < m; ++a)
-    for (int b = a + 1; b < m; ++b)
-      for (int c = b + 1; c < m; ++c) {
-        W3 N = optimizer::crossw({p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2]},
-                                 {p[c][0] - p[a][0], p[c][1] - p[a][1], p[c][2] - p[a][2]});
-        const double nn = std::sqrt(optimizer::dot(N, N));
-        if (!(nn > kFacetTol * scale * scale)) continue;
-        for (double& x : N) x /= nn;
-        const double h = optimizer::dot(N, p[a]);
-        int pos = 0, neg = 0;
-        for (int q = 0; q < m; ++q) {
-          const double t = optimizer::dot(N, p[q]) - h;
-          pos += t > kFacetTol * scale, neg += t < -kFacetTol * scale;
-        }
-        for (double sg : {1.0, -1.0}) {
-          if ((sg > 0 && pos) || (sg < 0 && neg)) continue;
-          const W3 u{sg * N[0], sg * N[1], sg * N[2]};
-          double mx = -kInf;
-          for (int q = 0; q < m; ++q) mx = std::max(mx, optimizer::dot(u, p[q]));
-          if (mx < best.first) best = {mx, u};
-        }
-      }
+  auto consider = [&](const W3& u) {
+    double mx = -kInf;
+    for (int q = 0; q < m; ++q) mx = std::max(mx, optimizer::dot(u, p[q]));
+    if (mx < best.first) best = {mx, u};
+  };
+  optimizer::hull_facets(p, m, [&](const W3& N, double, bool flat) {
+    consider(N);
+    if (flat) consider({-N[0], -N[1], -N[2]});
+    return true;
+  });
   return best;
 }
 
