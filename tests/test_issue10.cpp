@@ -88,27 +88,66 @@ TEST(Issue10Similarity, ShapesScaledAndTranslated) {
   }
 }
 
-// Slivers of aspect 1e12: a force-closure optimum, certified. (Aspect 1e16 and 1e20 are
-// beyond what the double search resolves: issue 10, not done; optimize() then fails
-// with an internal error, never a wrong "no grasp" -- see NoGraspIsAnInternalError.)
+// Slivers of aspect 1e12, 1e16 and 1e20 (axis-aligned, so that their doubles resolve
+// them): a force-closure optimum, certified; at 1e20 the M_f certificate is not done
+// (issue 10, open). Before the component-wise hull tolerances, the solver's rescaling and
+// the M_f leaf's rescaling, 1e16 and 1e20 found no grasp, and the 1e-12 rectangle none
+// under M_f.
 TEST(Issue10Similarity, SliversHaveAnOptimum) {
-  const Rational h = pow10(-12);
-  const std::vector<std::pair<std::vector<Point>, std::vector<Metric>>> polys = {
-      {{pt(0, 0), pt(1, 0), pt(Rational(1), h), pt(Rational(0), h)}, {Metric::W}},  // rectangle (M_f: not done)
-      {{pt(0, 0), pt(3, 0), pt(Rational(2), Rational(2) * h), pt(Rational(1), Rational(3) * h)}, {Metric::W, Metric::F}},
-      {{pt(0, 0), pt(Rational(1), h), pt(Rational(1, 2), Rational(3) * h)}, {Metric::W, Metric::F}}};
-  for (const auto& [v, metrics] : polys)
-    for (Metric m : metrics) {
-      const Certified c = optimize_certified(Polygon::from_vertices(v), m);
-      EXPECT_TRUE(c.r.found && c.r.quality.closure.force_closure) << grasp::metric_name(m);
-      EXPECT_TRUE(c.c.certified) << grasp::metric_name(m) << ": " << c.c.summary();
-      EXPECT_GT(c.r.value, 0);
+  struct Case {
+    long aspect;
+    int shape;  // 0 rectangle, 1 quadrilateral, 2 triangle
+    Metric m;
+    bool certified;
+  };
+  const std::vector<Case> cases = {
+      {12, 0, Metric::W, true}, {12, 0, Metric::F, true}, {12, 1, Metric::W, true}, {12, 1, Metric::F, true},
+      {12, 2, Metric::W, true}, {12, 2, Metric::F, true}, {16, 1, Metric::W, true}, {16, 1, Metric::F, true},
+      {20, 1, Metric::W, true}, {20, 1, Metric::F, false}};
+  for (const Case& c : cases) {
+    const Rational h = pow10(-c.aspect);
+    const std::vector<Point> v =
+        c.shape == 0   ? std::vector<Point>{pt(0, 0), pt(1, 0), pt(Rational(1), h), pt(Rational(0), h)}
+        : c.shape == 1 ? std::vector<Point>{pt(0, 0), pt(3, 0), pt(Rational(2), Rational(2) * h), pt(Rational(1), Rational(3) * h)}
+                       : std::vector<Point>{pt(0, 0), pt(Rational(1), h), pt(Rational(1, 2), Rational(3) * h)};
+    const std::string what = "aspect 1e" + std::to_string(c.aspect) + " shape " + std::to_string(c.shape) + " metric " +
+                             grasp::metric_name(c.m);
+    const Polygon P = Polygon::from_vertices(v);
+    if (!c.certified) {
+      grasp::OptimizeOptions o;
+      o.metric = c.m;
+      const grasp::OptimizeResult r = grasp::optimize(P, o);
+      EXPECT_TRUE(r.found && r.quality.closure.force_closure) << what;
+      EXPECT_GT(r.value, 0) << what;
+      continue;
     }
+    const Certified k = optimize_certified(P, c.m);
+    EXPECT_TRUE(k.r.found && k.r.quality.closure.force_closure) << what;
+    EXPECT_TRUE(k.c.certified) << what << ": " << k.c.summary();
+    EXPECT_GT(k.r.value, 0) << what;
+  }
+}
+
+// The M_w optimum of this quadrilateral family is h, the height parameter (the certified
+// optimum at h = 1e-12, which doubles resolve easily, is 1e-12 to 1e-15): at h = 1e-16 the
+// certified interval holds h too, at the default gap.
+TEST(Issue10Similarity, Sliver16HasTheOptimumAtTheDefaultGap) {
+  const Rational h = pow10(-16);
+  const Polygon P = Polygon::from_vertices({pt(0, 0), pt(3, 0), pt(Rational(2), Rational(2) * h), pt(Rational(1), Rational(3) * h)});
+  const Certified k = optimize_certified(P, Metric::W);
+  ASSERT_TRUE(k.c.certified) << k.c.summary();
+  EXPECT_LE(k.r.cert_gap, 1e-15);
+  EXPECT_LE(k.c.lo, h);
+  EXPECT_LT(h, k.c.hi + k.c.epsilon);
 }
 
 // What the search cannot resolve is an internal error (exit 3), not "no grasp" (exit 0).
 TEST(Issue10Similarity, NoGraspIsAnInternalError) {
-  const std::string p = write_temp("sliver16.txt", "0 0\n3 0\n2 2e-16\n1 3e-16\n");
+  // the 1e16 quadrilateral of SliversHaveAnOptimum rotated by (4/5, 3/5): its unit normals
+  // round to the same doubles (not resolved: issue 10, open)
+  const std::string p = write_temp("sliver16r.txt",
+                                   "0 0\n12/5 9/5\n39999999999999997/25000000000000000 7500000000000001/6250000000000000\n"
+                                   "39999999999999991/50000000000000000 7500000000000003/12500000000000000\n");
   for (const char* m : {"w", "f"}) {
     const CliResult r = run_cli("optimize " + shell_quote(p) + " --metric " + m);
     EXPECT_EQ(r.out.find("no force-closure grasp found"), std::string::npos) << r.out;

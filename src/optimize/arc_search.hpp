@@ -48,9 +48,12 @@ inline bool is_single(const ArcNode& a, int k) {
 }
 
 // ---- hulls of a few wrench points (floats, search only) ---------------------------------
-// May decide: which triples of wrench points span a hull facet (relative to the
-// points' scale); a near-degenerate triple is skipped, which can only weaken a bound
-// when another triple spans the same facet, and the bound stays valid.
+// May decide: which triples of wrench points span a hull facet, and which points lie on
+// a facet's plane, each against the rounding of its own terms (component by component, so
+// that a sliver's 1e-16-thin structure is resolved wherever its doubles are: issue 10).
+// A triple is skipped when its normal's rounding bound exceeds kFacetTol times its length
+// (only a bound that another triple spans as well can be weakened, and it stays valid); a
+// point is on the plane within kFacetTol times the size of the terms of its side value.
 inline constexpr double kFacetTol = 1e-12;
 
 // For every triple of p[0..m) spanning a plane with every point on one side:
@@ -61,23 +64,27 @@ inline constexpr double kFacetTol = 1e-12;
 // minimum over the hull's facets. Used by the arc search and the frictional optimizer.
 template <class Visit>
 void hull_facets(const W3* p, int m, Visit&& visit) {
-  double scale = 0;
-  for (int q = 0; q < m; ++q) scale = std::max({scale, std::fabs(p[q][0]), std::fabs(p[q][1]), std::fabs(p[q][2])});
   for (int a = 0; a < m; ++a)
     for (int b = a + 1; b < m; ++b)
       for (int c = b + 1; c < m; ++c) {
         const W3 u{p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2]};
         const W3 v{p[c][0] - p[a][0], p[c][1] - p[a][1], p[c][2] - p[a][2]};
         W3 N = crossw(u, v);
+        // The terms of N's components: its rounding is a few ulps of their sum.
+        const double terms = std::fabs(u[1] * v[2]) + std::fabs(u[2] * v[1]) + std::fabs(u[2] * v[0]) +
+                             std::fabs(u[0] * v[2]) + std::fabs(u[0] * v[1]) + std::fabs(u[1] * v[0]);
         const double nn = std::sqrt(dot(N, N));
-        if (!(nn > kFacetTol * scale * scale)) continue;
+        if (!(nn > kFacetTol * terms)) continue;
         for (double& x : N) x /= nn;
         double h = dot(N, p[a]);
+        const double ha = std::fabs(N[0] * p[a][0]) + std::fabs(N[1] * p[a][1]) + std::fabs(N[2] * p[a][2]);
         int pos = 0, neg = 0;
         for (int q = 0; q < m && !(pos && neg); ++q) {
           const double t = dot(N, p[q]) - h;
-          pos += t > kFacetTol * scale;
-          neg += t < -kFacetTol * scale;
+          const double tol =
+              kFacetTol * (ha + std::fabs(N[0] * p[q][0]) + std::fabs(N[1] * p[q][1]) + std::fabs(N[2] * p[q][2]));
+          pos += t > tol;
+          neg += t < -tol;
         }
         if (pos && neg) continue;
         if (pos) {  // outward is -N

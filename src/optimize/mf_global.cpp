@@ -21,6 +21,11 @@
 
 namespace grasp::optimizer {
 
+namespace {
+// May decide: only the float search's scale (see the leaf step).
+constexpr double kMfRescaleBelow = 0x1p-30;
+}  // namespace
+
 MfExact mf_exact_optimum(const complex::MfPolygon& M, const MfCandidate& c) {
   MfExact e;
   e.A = c.A;
@@ -104,20 +109,30 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
   // M_f(s) > level?) refutes it, or the generalized linear-fractional program is solved.
   const LeafFn leaf = [&](const Assignment& A, double level, std::vector<Finding>& out, LeafCounts& c) {
     const complex::AssignData<double> D = complex::build_double(M, A);
+    // A sliver's optimum can be 1e-20 of the LP's absolute tolerances (issue 10): below
+    // kMfRescaleBelow the numerators and the level are scaled by a power of two (exact),
+    // the values scaled back; a basis and finger parameters do not change.
+    const int e = level > 0 && level < kMfRescaleBelow ? std::ilogb(level) : 0;
+    complex::AssignData<double> Ds = D;
+    if (e)
+      for (auto& a : Ds.det)
+        for (double& x : a.c) x = std::ldexp(x, -e);
+    const double slevel = std::ldexp(level, -e);
     for (int sigma : complex::search_patterns(A)) {
       // a hint for the next level: the box corners (optima often have fingers at vertices)
       for (int m = 0; m < 16 && want_hint(c, level); ++m)
         c.primal = std::max(c.primal, complex::mf_value(D, sigma, {double(m & 1), double(m >> 1 & 1),
                                                                     double(m >> 2 & 1), double(m >> 3 & 1)}));
-      complex::LevelTest t = complex::level_feasible(D, sigma, level, center);
+      complex::LevelTest t = complex::level_feasible(Ds, sigma, slevel, center);
       ++c.solves;
       if (!t.feasible) {
         ++c.refuted;
         continue;
       }
-      complex::GlfpResult g = complex::solve_glfp(D, sigma, t.s, rel);
+      complex::GlfpResult g = complex::solve_glfp(Ds, sigma, t.s, rel);
       c.solves += g.lps;
       if (!g.found) continue;
+      g.value = std::ldexp(g.value, e);
       c.primal = std::max(c.primal, g.value);
       Finding f{g.value, A, sigma, g.s};
       f.basis = g.last_lp.basis;

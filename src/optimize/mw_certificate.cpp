@@ -479,7 +479,17 @@ struct Prover {
   const Polygon* poly;
   double margin;
   Rational Klevel;  // K exactly (the polished leaves' level)
+  const Polygon* judge;
   bool found_better = false;
+
+  // Whether a float value above the level is a grasp above it (the kernel decides when
+  // there is a judge).
+  bool above_level(const Vec4& s) const {
+    if (!judge) return true;
+    const Grasp g = rational_grasp(*judge, p.as, s, 128);
+    const GraspQuality q = evaluate_grasp(*judge, g, 128);
+    return q.closure.force_closure && q.mw.lower_rational() > Klevel;
+  }
 
   // The first flat pair whose diagonal the box meets (*across: the box has points on
   // both sides of it), or one with a = -1.
@@ -519,9 +529,12 @@ struct Prover {
       ++st.solves;
       // A float value above K by more than its rounding is a grasp above the level.
       if (r.lower > Kd * (1 + kFloatNoise)) {
-        if (better) *better = r.s;
-        found_better = true;
-        return nullptr;
+        if (above_level(r.s)) {
+          if (better) *better = r.s;
+          found_better = true;
+          return nullptr;
+        }
+        r.pruned = false;  // float noise: this attempt neither refutes nor finds a grasp
       }
       if (!r.pruned) continue;
       // the short leaf first, the 2^-60 one where it is not enough
@@ -532,6 +545,22 @@ struct Prover {
           return leaf;
         }
       }
+    }
+    // The best weights for the normals at the box centre (a small LP over the simplex's
+    // vertices): where the barrier cannot even start (a sliver's facet far beyond the
+    // level dwarfs the others, issue 10), one facet alone often refutes the level.
+    {
+      Vec4 c;
+      for (int j = 0; j < 4; ++j) c[j] = 0.5 * (fb.lo[j] + fb.hi[j]);
+      Dual d;
+      if (lp_dual(p, fb, c, Kd, &d) < 0)
+        for (const bool coarse : {true, false}) {
+          auto leaf = std::make_shared<ProofNode>(chk.make_leaf(d, coarse));
+          if (chk.refutes(*leaf, lo, hi, K, margin * chk.scale(*leaf, Kd))) {
+            ++st.leaves;
+            return leaf;
+          }
+        }
     }
     // A box on a flat pair's diagonal: close enough to it the pair alone refutes the
     // level (the wrench tetrahedron flattens as the two wrenches meet).
@@ -616,8 +645,9 @@ struct Prover {
 }  // namespace
 
 std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, double Kd, int max_depth,
-                                 ProveStats& st, Vec4* better, const Polygon* poly, double margin) {
-  Prover pr{p, chk, Interval(K, std::max<unsigned long>(256, chk.precision())), Kd, st, better, poly, margin, K};
+                                 ProveStats& st, Vec4* better, const Polygon* poly, double margin,
+                                 const Polygon* judge) {
+  Prover pr{p, chk, Interval(K, std::max<unsigned long>(256, chk.precision())), Kd, st, better, poly, margin, K, judge};
   std::array<Rational, 4> lo, hi;
   for (int j = 0; j < 4; ++j) {
     lo[j] = 0;
@@ -689,7 +719,7 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
         ProveStats st;
         Vec4 b{-1, -1, -1, -1};
         out[pi] = prove(make_problem(F, a, sigma), LeafChecker(poly, E, a, sigma, prec), K, Kd,
-                        tight ? kTightDepth : 10, st, &b, tight ? &poly : nullptr, margin);
+                        tight ? kTightDepth : 10, st, &b, tight ? &poly : nullptr, margin, &poly);
         leaves += st.leaves;
         precise += st.precise;
         splits += st.splits;

@@ -48,6 +48,9 @@ constexpr double kStopMu = 1e-20;
 constexpr double kActiveMultiplier = 1e-2;
 constexpr double kActiveRelative = 1e-6;
 constexpr double kAtBoundFloor = 1e-9;
+// The least offset of the barrier's z below the constraints, relative to their size (a
+// few units in the last place: the barrier's logarithms stay finite).
+constexpr double kZUlps = 0x1p-50;
 // Keeps the relative stopping test defined when the lower bound is 0 or negative.
 constexpr double kTinyLower = 1e-300;
 
@@ -121,10 +124,13 @@ class Barrier {
     return v;
   }
   // Resets z below the constraints (after a change of k or w).
+  // The offset is at least a few units in the last place of z (a rescaled sliver's
+  // facets far from closure are ~2^50 of the level; issue 10).
   void reset_z() {
     Vec4 c, nn;
     constraints(x.s, c, nn);
-    x.z = *std::min_element(c.begin(), c.end()) - mu;
+    const double m = *std::min_element(c.begin(), c.end());
+    x.z = m - std::max(mu, kZUlps * std::fabs(m));
   }
   void set_weights_here() {
     for (int i = 0; i < 4; ++i) w[i] = 1.0 / facet_norm(p_, i, x.s);
@@ -137,24 +143,31 @@ class Barrier {
     double G[5] = {}, M[5][5] = {};  // gradient of psi, and -Hessian
     G[4] = 1.0 / mu;
     for (int i = 0; i < 4; ++i) {
+      // log Q = log(a - b) + log(a + b), b = w k ||N(s)|| convex: its negative Hessian
+      //   g- g-^T / (a - b)^2 + g+ g+^T / (a + b)^2 + H_b 2b / ((a - b)(a + b)),
+      // g-+ = grad(a -+ b), is a sum of positive semidefinite terms, so it stays positive
+      // definite in floats even where a facet far from closure dwarfs its barrier gap (a
+      // rescaled sliver's, issue 10), where the form (h2b - 2 da da) / Q + dQ dQ / Q^2 cancels.
       const double nx = p_.Nx[i](s), ny = p_.Ny[i](s), nz = p_.Nz[i];
-      const double a = w[i] * p_.num[i](s) - x.z;
-      const double wk2 = w[i] * w[i] * k * k;
-      const double b2 = wk2 * (nx * nx + ny * ny + nz * nz);
-      const double Q = a * a - b2;
-      double da[5], dQ[5];
-      for (int j = 0; j < 4; ++j) da[j] = w[i] * p_.num[i].g[j];
-      da[4] = -1;
-      for (int j = 0; j < 4; ++j) dQ[j] = 2 * a * da[j] - 2 * wk2 * (nx * p_.Nx[i].g[j] + ny * p_.Ny[i].g[j]);
-      dQ[4] = 2 * a * da[4];
-      const double iQ = 1.0 / Q, iQ2 = iQ * iQ;
+      const double nn = std::sqrt(nx * nx + ny * ny + nz * nz);
+      const double a = w[i] * p_.num[i](s) - x.z, wk = w[i] * k, b = wk * nn;
+      const double am = a - b, ap = a + b;
+      double dm[5], dp[5], dn[4];
+      for (int j = 0; j < 4; ++j) {
+        dn[j] = nn > 0 ? (nx * p_.Nx[i].g[j] + ny * p_.Ny[i].g[j]) / nn : 0.0;
+        const double da = w[i] * p_.num[i].g[j], db = wk * dn[j];
+        dm[j] = da - db;
+        dp[j] = da + db;
+      }
+      dm[4] = dp[4] = -1;
+      const double hb = b > 0 && nn > 0 ? 2 * b / (am * ap) * wk / nn : 0.0;  // H_b = wk hn, hn = (...)/nn
       for (int r = 0; r < 5; ++r) {
-        G[r] += dQ[r] * iQ;
+        G[r] += dm[r] / am + dp[r] / ap;
         for (int c = 0; c <= r; ++c) {
-          double h2b = 0;  // Hessian of b^2 (s block only)
-          if (r < 4 && c < 4)
-            h2b = 2 * wk2 * (p_.Nx[i].g[r] * p_.Nx[i].g[c] + p_.Ny[i].g[r] * p_.Ny[i].g[c]);
-          M[r][c] += (h2b - 2 * da[r] * da[c]) * iQ + dQ[r] * dQ[c] * iQ2;
+          double h = dm[r] * dm[c] / (am * am) + dp[r] * dp[c] / (ap * ap);
+          if (r < 4 && c < 4 && hb != 0)
+            h += hb * (p_.Nx[i].g[r] * p_.Nx[i].g[c] + p_.Ny[i].g[r] * p_.Ny[i].g[c] - dn[r] * dn[c]);
+          M[r][c] += h;
         }
       }
     }
@@ -415,7 +428,7 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
   bar.set_weights_here();
   bar.mu = 0.25;
   bar.reset_z();
-  bar.x.z -= 1.0 - bar.mu;
+  bar.x.z -= std::max(1.0 - bar.mu, kZUlps * std::fabs(bar.x.z));
 
   auto restart_at_best = [&]() {
     bar.k = std::max(0.0, res.lower);
@@ -554,7 +567,55 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
 
 }  // namespace
 
+namespace {
+
+// The solver's barrier starts at mu = 0.25 and stops at kStopMu, and its KKT polish
+// stops at kKktResidual: absolute figures, right for qualities of order 1 (a polygon's
+// rho-normalised wrenches). A sliver's qualities can be 1e-20 of that (issue 10). Below
+// this scale the problem's numerators and levels are scaled by a power of two (exact), the
+// results scaled back; the dual (lambda, v) is invariant. May decide: only the float
+// search's scale: the largest of the prune level and the box centre's facet values and
+// their changes across the box (a facet whose value is or becomes far larger than the
+// level keeps the problem unscaled: its barrier and the box's stay balanced).
+constexpr double kRescaleBelow = 0x1p-30;
+
+int scale_exponent(const Problem& p, const Box& box, const SolveOptions& o) {
+  Vec4 mid;
+  for (int j = 0; j < 4; ++j) mid[j] = 0.5 * (box.lo[j] + box.hi[j]);
+  double typical = std::max(o.prune_level, 0.0);
+  for (int i = 0; i < 4; ++i) {
+    const double nn = facet_norm(p, i, mid);
+    typical = std::max(typical, std::fabs(p.num[i](mid)) / nn);
+    for (int j = 0; j < 4; ++j) typical = std::max(typical, std::fabs(p.num[i].g[j]) * (box.hi[j] - box.lo[j]) / nn);
+  }
+  if (!(typical > 0) || !std::isfinite(typical) || typical >= kRescaleBelow) return 0;
+  return std::ilogb(typical);
+}
+
+SolveResult solve_scaled(const Problem& p, const Box& box, const SolveOptions& o);
+
+}  // namespace
+
 SolveResult solve(const Problem& p, const Box& box, const SolveOptions& o) {
+  const int e = scale_exponent(p, box, o);
+  if (e == 0) return solve_scaled(p, box, o);
+  Problem q = p;
+  for (Aff& a : q.num) {
+    a.c = std::ldexp(a.c, -e);
+    for (double& g : a.g) g = std::ldexp(g, -e);
+  }
+  SolveOptions so = o;
+  if (so.prune_level > 0) so.prune_level = std::ldexp(so.prune_level, -e);
+  so.refute_margin = std::ldexp(so.refute_margin, -e);
+  SolveResult r = solve_scaled(q, box, so);
+  r.lower = std::ldexp(r.lower, e);
+  r.upper = std::ldexp(r.upper, e);
+  return r;
+}
+
+namespace {
+
+SolveResult solve_scaled(const Problem& p, const Box& box, const SolveOptions& o) {
   SolveResult r = solve_core(p, box, o);
   if (r.pruned || r.converged || !(r.lower > 0) || o.prune_level > 0) return r;
   // The polish fails on degenerate problems (e.g. a constant facet of two fingers
@@ -580,5 +641,7 @@ SolveResult solve(const Problem& p, const Box& box, const SolveOptions& o) {
   }
   return r;
 }
+
+}  // namespace
 
 }  // namespace grasp::optimizer::mw
