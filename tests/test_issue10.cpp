@@ -141,13 +141,43 @@ TEST(Issue10Similarity, Sliver16HasTheOptimumAtTheDefaultGap) {
   EXPECT_LT(h, k.c.hi + k.c.epsilon);
 }
 
-// What the search cannot resolve is an internal error (exit 3), not "no grasp" (exit 0).
+// A sliver along a general direction: its nearly antiparallel unit normals round to the
+// same doubles, so the float search runs on an exactly rotated copy (longest edge along
+// x) and the certificate is restated for the original (directions and leaf vectors
+// rotated back exactly) and certified again. The 1e16 quadrilateral rotated by (4/5, 3/5)
+// (an exact rotation) and mapped by (x, y) -> x (1, 2) + y (-2, 1) (a similarity: a
+// rotation by atan 2, no rational one, times sqrt 5) has the axis-aligned one's optimum
+// under both metrics. Before the rotated frame both found no grasp (exit 3).
+TEST(Issue10Similarity, RotatedSliversHaveTheSameOptimum) {
+  for (long k : {16L, 20L}) {
+    const Rational h = pow10(-k);
+    const std::vector<Point> v = {pt(0, 0), pt(3, 0), pt(Rational(2), Rational(2) * h), pt(Rational(1), Rational(3) * h)};
+    std::vector<Point> rot, gen;
+    for (const Point& p : v) {
+      rot.push_back({Rational(4, 5) * p.x - Rational(3, 5) * p.y, Rational(3, 5) * p.x + Rational(4, 5) * p.y});
+      gen.push_back({p.x - 2 * p.y, 2 * p.x + p.y});
+    }
+    for (Metric m : {Metric::W, Metric::F}) {
+      if (k == 20 && m == Metric::F) continue;  // its certificate is not done (SliversHaveAnOptimum)
+      const std::string what = "aspect 1e" + std::to_string(k) + " metric " + grasp::metric_name(m);
+      const Certified base = optimize_certified(Polygon::from_vertices(v), m);
+      for (const auto& w : {rot, gen}) {
+        const Certified c = optimize_certified(Polygon::from_vertices(w), m);
+        ASSERT_TRUE(c.r.found) << what;
+        expect_same_optimum(base, c, what);
+        bool noted = false;
+        for (const std::string& n : c.r.notes) noted = noted || n.find("exactly rotated copy") != std::string::npos;
+        EXPECT_TRUE(noted) << what;
+      }
+    }
+  }
+}
+
+// What the search cannot resolve is an internal error (exit 3), not "no grasp" (exit 0):
+// the 1e10000 x 1e-10000 triangle, whose similar copy of size 1 is 1e-20000 thin, past
+// the exponent range of doubles (issue 10, not done).
 TEST(Issue10Similarity, NoGraspIsAnInternalError) {
-  // the 1e16 quadrilateral of SliversHaveAnOptimum rotated by (4/5, 3/5): its unit normals
-  // round to the same doubles (not resolved: issue 10, open)
-  const std::string p = write_temp("sliver16r.txt",
-                                   "0 0\n12/5 9/5\n39999999999999997/25000000000000000 7500000000000001/6250000000000000\n"
-                                   "39999999999999991/50000000000000000 7500000000000003/12500000000000000\n");
+  const std::string p = write_temp("tri10000.txt", "0 0\n1e10000 0\n0 1e-10000\n");
   for (const char* m : {"w", "f"}) {
     const CliResult r = run_cli("optimize " + shell_quote(p) + " --metric " + m);
     EXPECT_EQ(r.out.find("no force-closure grasp found"), std::string::npos) << r.out;

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <mpfr.h>
 #include <sstream>
 #include <stdexcept>
 
@@ -82,6 +83,110 @@ std::size_t restate_certificate(const std::string& path, const Polygon& original
   return text.size();
 }
 
+// ---- the rotated search frame of a sliver (issue 10) -------------------------------------
+// A sliver's nearly antiparallel unit normals differ by about 1/aspect; along a general
+// direction that is below the rounding of their doubles, and the float search sees no
+// grasp. Rotated (exactly: a rational rotation, c^2 + s^2 = 1) so that its longest edge
+// lies along the x axis, the differences sit in the small components, which doubles hold
+// with full relative accuracy. Decides only the frame of the float search.
+// A polygon is a sliver when its width across its longest edge is below this fraction of
+// that edge's length (aspect 1e6; the float search resolves far less thin shapes).
+constexpr double kSliverWidth = 0x1p-20;
+// Bits of the rotation's half-angle tangent: twice the aspect's bits (the residual angle
+// is then below the sliver's own angles squared) plus this, at most kMaxRotationBits.
+constexpr long kRotationExtraBits = 64;
+constexpr long kMaxRotationBits = 8192;
+
+struct Rotation {
+  Rational c = 1, s = 0;  // (x, y) -> (c x - s y, s x + c y)
+  bool identity() const { return s == 0; }
+};
+
+Rotation sliver_rotation(const Polygon& P) {
+  Rotation R;
+  const std::vector<Point>& v = P.vertices();
+  const std::size_t n = v.size();
+  std::size_t best = 0;
+  Rational best_len = -1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& a = v[i];
+    const Point& b = v[(i + 1) % n];
+    const Rational l = (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y);
+    if (l > best_len) best_len = l, best = i;
+  }
+  const Point& a = v[best];
+  Rational ux = v[(best + 1) % n].x - a.x, uy = v[(best + 1) % n].y - a.y;
+  if (ux == 0 || uy == 0) return R;  // along an axis already
+  Rational w = 0;  // max |u x (p - a)|: the width times |u|
+  for (const Point& p : v) w = std::max(w, Rational(abs(ux * (p.y - a.y) - uy * (p.x - a.x))));
+  const Rational thin = w / best_len;  // width / |u|
+  if (!(thin < Rational(kSliverWidth))) return R;
+  const long aspect_bits = thin == 0 ? kMaxRotationBits : -log2_floor_estimate(thin) + 1;
+  const long bits = std::min(kMaxRotationBits, 2 * aspect_bits + kRotationExtraBits);
+  if (ux < 0) ux = -ux, uy = -uy;  // the same line, pointing to +x
+  // t = tan(-phi / 2) = -uy / (|u| + ux), phi the angle of u; rounded to `bits` bits
+  mpfr_t m, q;
+  mpfr_inits2(static_cast<mpfr_prec_t>(bits + 16), m, q, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_q(m, best_len.get_mpq_t(), MPFR_RNDN);
+  mpfr_sqrt(m, m, MPFR_RNDN);
+  mpfr_set_q(q, ux.get_mpq_t(), MPFR_RNDN);
+  mpfr_add(m, m, q, MPFR_RNDN);
+  mpfr_set_q(q, uy.get_mpq_t(), MPFR_RNDN);
+  mpfr_div(q, q, m, MPFR_RNDN);
+  mpfr_neg(q, q, MPFR_RNDN);
+  mpfr_prec_round(q, static_cast<mpfr_prec_t>(bits), MPFR_RNDN);
+  Rational t;
+  mpfr_get_q(t.get_mpq_t(), q);
+  mpfr_clears(m, q, static_cast<mpfr_ptr>(nullptr));
+  const Rational d = 1 + t * t;
+  R.c = (1 - t * t) / d;
+  R.s = 2 * t / d;
+  return R;
+}
+
+// A wrench-space vector (f_x, f_y, torque) of the rotated frame, back in the original's:
+// the transpose rotation on the force part (exact; lengths are kept exactly).
+nlohmann::ordered_json unrotate_vector(const nlohmann::ordered_json& j, const Rotation& R) {
+  const Rational x = parse_rational(j.at(0).get<std::string>(), "certificate"),
+                 y = parse_rational(j.at(1).get<std::string>(), "certificate");
+  return nlohmann::ordered_json::array({exact_json(R.c * x + R.s * y), exact_json(R.c * y - R.s * x), j.at(2)});
+}
+
+void unrotate_proof(nlohmann::ordered_json& node, const Rotation& R) {
+  if (node.contains("split")) {
+    unrotate_proof(node["low"], R);
+    unrotate_proof(node["high"], R);
+    return;
+  }
+  if (node.contains("v"))
+    for (auto& v : node["v"]) v = unrotate_vector(v, R);
+}
+
+// The certificate of the rotated copy, restated for the original: its vertices in the
+// header, every direction (the table's and the records') and every M_w leaf's v_i
+// rotated back exactly (M_f leaves are weights: invariant). The checker then decides
+// the same exact predicates on the same geometric vectors.
+std::size_t restate_rotated_certificate(const std::string& path, const Polygon& original, const Rotation& R) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!in || !std::getline(in, line)) throw std::logic_error("certificate: cannot reread '" + path + "'");
+  nlohmann::ordered_json h = nlohmann::ordered_json::parse(line);
+  h["vertices"] = polygon_json(original);
+  for (auto& d : h["directions"]) d = unrotate_vector(d, R);
+  std::ostringstream os;
+  os << h.dump() << "\n";
+  while (std::getline(in, line)) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(line);
+    if (j.contains("direction")) j["direction"] = unrotate_vector(j["direction"], R);
+    if (j.contains("proofs"))
+      for (auto& [k, node] : j["proofs"].items()) unrotate_proof(node, R);
+    os << j.dump() << "\n";
+  }
+  const std::string text = os.str();
+  write_file_atomic(path, text);
+  return text.size();
+}
+
 }  // namespace
 
 // Both metrics and the grasp parameters (edge, s) are invariant under similarities
@@ -96,12 +201,19 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
   const bool far = (sgn(c.x) != 0 && log2_floor_estimate(c.x) > e + kFloatSafeExponent) ||
                    (sgn(c.y) != 0 && log2_floor_estimate(c.y) > e + kFloatSafeExponent);
   OptimizeResult r;
-  if (e >= -kFloatSafeExponent && e <= kFloatSafeExponent && !far) {
+  const Rotation R = o.method == "global" ? sliver_rotation(poly) : Rotation{};
+  if (e >= -kFloatSafeExponent && e <= kFloatSafeExponent && !far && R.identity()) {
     r = dispatch(poly, o);
   } else {
-    const Point t{dyadic_round(c.x, e - kTranslationBits), dyadic_round(c.y, e - kTranslationBits)};
+    const bool scale = !(e >= -kFloatSafeExponent && e <= kFloatSafeExponent && !far);
+    const Point t = scale ? Point{dyadic_round(c.x, e - kTranslationBits), dyadic_round(c.y, e - kTranslationBits)}
+                          : Point{Rational(0), Rational(0)};
+    const long f = scale ? e : 0;
     std::vector<Point> v;
-    for (const Point& p : poly.vertices()) v.push_back({times_pow2(p.x - t.x, -e), times_pow2(p.y - t.y, -e)});
+    for (const Point& p : poly.vertices()) {
+      const Rational x = times_pow2(p.x - t.x, -f), y = times_pow2(p.y - t.y, -f);
+      v.push_back({R.c * x - R.s * y, R.s * x + R.c * y});
+    }
     const Polygon copy = Polygon::from_vertices(v);
     if (copy.size() != poly.size() || copy.reversed()) throw std::logic_error("normalised copy changed the polygon");
     r = dispatch(copy, o);
@@ -109,10 +221,27 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
       const int type = r.type;
       optimizer::finish_result(poly, o, r);
       r.type = type;
-      if (r.certificate.written) r.certificate.bytes = restate_certificate(o.certificate_path, poly);
+      if (r.certificate.written) {
+        if (R.identity()) {
+          r.certificate.bytes = restate_certificate(o.certificate_path, poly);
+        } else {
+          r.certificate.bytes = restate_rotated_certificate(o.certificate_path, poly, R);
+          // the restated file is what the claim rests on: the checker decides it again
+          const certify::Result chk = certify::certify_file(o.certificate_path);
+          if (!chk.certified) {
+            std::remove(o.certificate_path.c_str());
+            throw std::logic_error("certificate: the restated certificate of the rotated copy is rejected: " +
+                                   chk.summary());
+          }
+        }
+      }
     }
-    r.notes.push_back("float search on a similar copy: translated by a dyadic centroid, scaled by 2^" +
-                      std::to_string(-e) + " (exact decisions unchanged)");
+    if (scale)
+      r.notes.push_back("float search on a similar copy: translated by a dyadic centroid, scaled by 2^" +
+                        std::to_string(-e) + " (exact decisions unchanged)");
+    if (!R.identity())
+      r.notes.push_back("float search on an exactly rotated copy (a sliver: its longest edge along the x axis; "
+                        "exact decisions unchanged)");
   }
   // Every simple polygon has a force-closure grasp (four fingers, frictionless).
   if (!r.found) throw std::logic_error("no force-closure grasp found for a valid simple polygon (a bug: please report it)");
