@@ -55,6 +55,15 @@ constexpr std::size_t kMaxLeafBoxes = 50000;
 // Snap a finger parameter to the simplest rational within this distance when that does
 // not lower the float quality (readable optima such as 1/2; a search choice only).
 constexpr double kSnap = 1e-9;
+// May decide (floats, certificate tree shape only): the split's tie-break: a coordinate's
+// score (the larger bound of its halves) is lowered by this weight times its box width
+// times the level, so that of nearly equal scores the wider coordinate is split.
+constexpr double kSplitWidthWeight = 1e-3;
+// May decide: which unfinished assignments (their level within this relative distance of
+// the optimum) raise the reported float upper bound.
+constexpr double kLeftoverRelative = 1e-9;
+// The local pattern search's first and last step (in s; a lower value only).
+constexpr double kPolishFirstStep = 1e-3, kPolishLastStep = 1e-12;
 
 // Per edge: the primitive forces and the torque of each as an affine function of s.
 struct FEdge {
@@ -136,6 +145,12 @@ constexpr double kCertMargin = 1e-8;
 constexpr double kCertLevels[] = {1e-7, 1e-5, 1e-3};
 constexpr std::size_t kCertBoxes = 200000;  // box budget of one single assignment per level
 constexpr int kCertDigits = 12;             // decimals of a written direction
+// A written direction is lengthened by this before rounding to kCertDigits (decides
+// nothing: the checker tests every rounded direction exactly).
+constexpr double kCertDirectionGrow = 1e-10;
+// The certificate's lo is the enclosure's lower end lowered by this (relative), so that
+// it is strictly below the exact value; its epsilon is this fraction of the claimed hi.
+constexpr double kCertLoMargin = 1e-12, kCertEpsilonRelative = 1e-12;
 
 // The best single direction for a point set: over the planes through three points with
 // every point on one side (both sides for a flat set), the least max_p u . p (floats).
@@ -186,7 +201,7 @@ struct CertWriter {
     *text = "{\"direction\":[";
     for (int c = 0; c < 3; ++c) {
       char buf[64];
-      std::snprintf(buf, sizeof buf, "%.*f", kCertDigits, u[c] * (1 + 1e-10));
+      std::snprintf(buf, sizeof buf, "%.*f", kCertDigits, u[c] * (1 + kCertDirectionGrow));
       q[c] = parse_rational(buf);
       (*d)[c] = to_double(q[c]);
       *text += std::string(c ? ",\"" : "\"") + buf + "\"";
@@ -276,7 +291,7 @@ struct CertWriter {
       if (b.hi[j] - b.lo[j] < kMinBoxWidth) continue;
       Box lo = b, hi = b;
       lo.hi[j] = hi.lo[j] = 0.5 * (b.lo[j] + b.hi[j]);
-      const double sc = std::max(box_bound(e, lo).first, box_bound(e, hi).first) - 1e-3 * (b.hi[j] - b.lo[j]) * v;
+      const double sc = std::max(box_bound(e, lo).first, box_bound(e, hi).first) - kSplitWidthWeight * (b.hi[j] - b.lo[j]) * v;
       if (sc < score) score = sc, w = j;
     }
     if (w < 0) return false;
@@ -294,12 +309,12 @@ FrictionCertificate write_friction_certificate(const std::string& path, const Po
                                                double upper, const std::vector<FEdge>& E,
                                                const optimizer::ArcGeometry& G) {
   FrictionCertificate c;
-  c.lo = Rational(q.eps.lower() * (1 - 1e-12));  // strictly below the exact value
+  c.lo = Rational(q.eps.lower() * (1 - kCertLoMargin));  // strictly below the exact value
   const std::string tmp = path + ".tmp~";
   for (double rel : kCertLevels) {
     ++c.attempts;
     const double hi_d = upper * (1 + rel);
-    const Rational hi(hi_d), eps(hi_d * 1e-12);
+    const Rational hi(hi_d), eps(hi_d * kCertEpsilonRelative);
     nlohmann::ordered_json fj = nlohmann::ordered_json::array();
     for (const Finger& f : fingers) fj.push_back({{"edge", f.edge}, {"s", exact_json(f.s)}});
     const nlohmann::ordered_json header{{"format", "grasp-friction-certificate-1"}, {"vertices", polygon_json(P)},
@@ -459,7 +474,7 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
   r.float_value = S.best;
   r.upper_bound = S.best * (1 + kLeafRelTol);
   for (const auto& [lv, ub] : leftovers)
-    if (lv <= S.best * (1 + 1e-9)) r.upper_bound = std::max(r.upper_bound, ub);
+    if (lv <= S.best * (1 + kLeftoverRelative)) r.upper_bound = std::max(r.upper_bound, ub);
   r.rel_tolerance = kLeafRelTol;
   const optimizer::Finding* best = nullptr;
   for (const auto& f : S.near)
@@ -474,7 +489,7 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
   std::array<double, 4> s = best->s;
   {
     double v = L.value(best->a.edges.data(), s.data());
-    for (double step = 1e-3; step >= 1e-12; step *= 0.5) {
+    for (double step = kPolishFirstStep; step >= kPolishLastStep; step *= 0.5) {
       bool improved = true;
       while (improved) {
         improved = false;

@@ -109,6 +109,20 @@ FacetAlgebra<T> facet_algebra(const Polygon& P, const Assignment& a, int sigma, 
 }
 
 // ---- the KKT system in high precision -------------------------------------------
+// Float tolerances of the KKT derivation (issue 10: named, each with what it may decide).
+// None decides a claim: a derived point is proved by exact_mw (exact arithmetic) or
+// verified by the certificate's leaf checks; a wrong decision fails a derivation.
+// May decide: a converged point's float sanity check (an inactive facet's relative value,
+// an active facet's multiplier, may be this far below 0).
+constexpr double kPlausibleSlack = 1e-20;
+// May decide: which facets the derivation starts from as tied (within this relative
+// margin of the float optimum's quality).
+constexpr double kKktTiedRelative = 1e-7;
+// May decide: that a finger sits at a box bound (within this fraction of the box width).
+constexpr double kKktAtBound = 1e-9;
+// May decide: that no tied facet depends on a finger (its derivative within this fraction
+// of the facet's largest derivative term): the finger is fixed at a simple rational.
+constexpr double kKktFlatRelative = 1e-7;
 constexpr long kSingular = 1L << 40;
 constexpr long kTiny = -(1L << 40);
 long log2abs(const Big& x) {
@@ -251,7 +265,7 @@ struct Sys {
 
 // Float-level checks of a converged KKT point (the exact proof is exact_mw's).
 bool plausible(const Sys& y, const std::array<Rational, 4>& lo, const std::array<Rational, 4>& hi) {
-  const double tol = 1e-20;
+  const double tol = kPlausibleSlack;
   for (int j = 0; j < 4; ++j) {
     if (y.fixed[j]) continue;
     const double sj = y.s[j].get_d();
@@ -269,7 +283,7 @@ bool plausible(const Sys& y, const std::array<Rational, 4>& lo, const std::array
   for (int j = 0; j < 4; ++j) {
     if (!y.fixed[j]) continue;
     // the sum in the system's precision: a gradient that a row of the system sets to
-    // zero is zero far below double rounding, and the tolerance (1e-20) is below it too
+    // zero is zero far below double rounding, and the tolerance (kPlausibleSlack) is below it too
     Big gb(0, y.prec);
     double scale = 0;
     for (int i = 0; i < 4; ++i)
@@ -363,15 +377,15 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
   }
   // Tied facets and fixed fingers from the float optimum.
   std::array<bool, 4> tied{};
-  for (int i = 0; i < 4; ++i) tied[i] = facet_value(p, i, s0) <= q * (1 + 1e-7);
+  for (int i = 0; i < 4; ++i) tied[i] = facet_value(p, i, s0) <= q * (1 + kKktTiedRelative);
   std::array<int, 4> fixed{};
   std::array<Rational, 4> fixed_at;
   for (int j = 0; j < 4; ++j) {
     const double l = to_double(lo[j]), h = to_double(hi[j]), w = h - l;
-    if (s0[j] - l < 1e-9 * w) {
+    if (s0[j] - l < kKktAtBound * w) {
       fixed[j] = 1;
       fixed_at[j] = lo[j];
-    } else if (h - s0[j] < 1e-9 * w) {
+    } else if (h - s0[j] < kKktAtBound * w) {
       fixed[j] = 1;
       fixed_at[j] = hi[j];
     }
@@ -387,12 +401,9 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
       for (int i = 0; i < 4 && flat; ++i) {
         if (!tied[i]) continue;
         const Sys::Local L = y.local(i);
-        const double scale = std::fabs(L.det.get_d()) * (std::fabs(f.det[i][1 + j].get_d()) + 1e-300) +
-                             std::fabs(L.Q.get_d()) * 1e-300;
         double big = 0;
         for (int c = 1; c < 5; ++c) big = std::max(big, std::fabs(f.det[i][c].get_d()) * std::fabs(L.det.get_d()));
-        flat = std::fabs(L.dF[j].get_d()) <= 1e-7 * big;
-        (void)scale;
+        flat = std::fabs(L.dF[j].get_d()) <= kKktFlatRelative * big;
       }
       if (flat) {
         fixed[j] = 1;
@@ -508,7 +519,7 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
         if (!fixed[j]) pt = y.s[j] > mk(lo[j], prec) && y.s[j] < mk(hi[j], prec);
       for (int i = 0; i < 4; ++i) L[i] = y.local(i, false);
       for (int i = 0; i < 4 && pt; ++i)
-        pt = sgn(L[i].det) > 0 && L[i].F.get_d() >= -1e-20 * L[i].det.get_d() * L[i].det.get_d();
+        pt = sgn(L[i].det) > 0 && L[i].F.get_d() >= -kPlausibleSlack * L[i].det.get_d() * L[i].det.get_d();
       if (!pt) continue;
       // multipliers: support T of tied facets, E fixed fingers whose gradient is 0
       // (the previous tier's support first: it is almost always this tier's)

@@ -129,7 +129,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
   Assignment tied_a = best_a;
   {
     const Problem p = make_problem(F, best_a, best_sigma);
-    for (int i = 0; i < 4; ++i) ties += facet_value(p, i, best_s) <= best * (1 + 1e-9);
+    for (int i = 0; i < 4; ++i) ties += facet_value(p, i, best_s) <= best * (1 + kMwTieRelative);
     ties = most_tied_candidate(F, near, best, o.rel_accuracy, ties, &tied_s, &tied_a);
   }
   const Grasp plain = rational_grasp(poly, best_a, best_s, o.precision);
