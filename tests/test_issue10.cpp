@@ -89,10 +89,11 @@ TEST(Issue10Similarity, ShapesScaledAndTranslated) {
 }
 
 // Slivers of aspect 1e12, 1e16 and 1e20 (axis-aligned, so that their doubles resolve
-// them): a force-closure optimum, certified; at 1e20 the M_f certificate is not done
-// (issue 10, open). Before the component-wise hull tolerances, the solver's rescaling and
-// the M_f leaf's rescaling, 1e16 and 1e20 found no grasp, and the 1e-12 rectangle none
-// under M_f.
+// them): a force-closure optimum, certified. Before the component-wise hull tolerances,
+// the solver's rescaling and the M_f leaf's rescaling, 1e16 and 1e20 found no grasp, and
+// the 1e-12 rectangle none under M_f; the 1e20 M_f certificate failed until a direction
+// record could take another adversary vertex than the float one (its 1e-20 components
+// round away). The certified=false branch is kept for cases a later change cannot certify.
 TEST(Issue10Similarity, SliversHaveAnOptimum) {
   struct Case {
     long aspect;
@@ -103,7 +104,7 @@ TEST(Issue10Similarity, SliversHaveAnOptimum) {
   const std::vector<Case> cases = {
       {12, 0, Metric::W, true}, {12, 0, Metric::F, true}, {12, 1, Metric::W, true}, {12, 1, Metric::F, true},
       {12, 2, Metric::W, true}, {12, 2, Metric::F, true}, {16, 1, Metric::W, true}, {16, 1, Metric::F, true},
-      {20, 1, Metric::W, true}, {20, 1, Metric::F, false}};
+      {20, 1, Metric::W, true}, {20, 1, Metric::F, true}};
   for (const Case& c : cases) {
     const Rational h = pow10(-c.aspect);
     const std::vector<Point> v =
@@ -158,7 +159,6 @@ TEST(Issue10Similarity, RotatedSliversHaveTheSameOptimum) {
       gen.push_back({p.x - 2 * p.y, 2 * p.x + p.y});
     }
     for (Metric m : {Metric::W, Metric::F}) {
-      if (k == 20 && m == Metric::F) continue;  // its certificate is not done (SliversHaveAnOptimum)
       const std::string what = "aspect 1e" + std::to_string(k) + " metric " + grasp::metric_name(m);
       const Certified base = optimize_certified(Polygon::from_vertices(v), m);
       for (const auto& w : {rot, gen}) {

@@ -163,15 +163,20 @@ HullDirection hull_direction(const ArcGeometry& G, const std::array<std::size_t,
   const int m = gather_points(G, edges, p);
   HullDirection out;
   double best = 0;  // the largest relative violation
-  hull_facets(p, m, [&](const W3& N, double h, bool) {
+  auto facet = [&](const W3& N, double h) {
     if (G.adversary.empty()) {
       if (k - h > best * k) best = (k - h) / k, out = {true, N, -1};
-      return true;
+      return;
     }
     for (std::size_t v = 0; v < G.adversary.size(); ++v) {
       const double t = k * dot(N, G.adversary[v]);
       if (t - h > best * std::fabs(t)) best = (t - h) / std::fabs(t), out = {true, N, long(v)};
     }
+  };
+  hull_facets(p, m, [&](const W3& N, double h, bool flat) {
+    facet(N, h);
+    // a flat set (no interior: quality 0) is supported from both sides; either may refute
+    if (flat) facet(W3{-N[0], -N[1], -N[2]}, -h);
     return true;
   });
   return out;

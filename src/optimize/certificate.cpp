@@ -116,9 +116,14 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
     if (h.found)
       for (int digits : {9, 16}) {
         auto [d, dj] = rounded(h.d, digits, mw ? 1 + kGrowHullDirection : 1);
-        if (!fr.refutes(e, d, h.vertex)) continue;
+        long vertex = h.vertex;
+        // M_f: the float choice of the adversary vertex may not survive the rounding of d (a
+        // sliver's 1e-20 components round away): then any vertex that refutes with the
+        // rounded d (issue 10)
+        for (long v = 0; !mw && !fr.refutes(e, d, vertex) && v < long(2 * P.size()); ++v) vertex = v;
+        if (!fr.refutes(e, d, vertex)) continue;
         json r{{"edges", e}, {"direction", dj}};
-        if (!mw) r["vertex"] = h.vertex;
+        if (!mw) r["vertex"] = vertex;
         *direction = true;
         return r.dump();
       }
