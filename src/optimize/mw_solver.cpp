@@ -51,6 +51,14 @@ constexpr double kAtBoundFloor = 1e-9;
 // The least offset of the barrier's z below the constraints, relative to their size (a
 // few units in the last place: the barrier's logarithms stay finite).
 constexpr double kZUlps = 0x1p-50;
+// The solver's barrier starts at mu = 0.25 and stops at kStopMu, and its KKT polish stops
+// at kKktResidual: absolute figures, right for qualities of order 1 (a polygon's
+// rho-normalised wrenches). A sliver's qualities can be 1e-20 of that (issue 10): below
+// kRescaleBelow the problem is rescaled (solve()), and where it cannot be (a facet far
+// beyond the level) the mu thresholds and the polish residual are taken relative to the
+// level (quality_unit). May decide: only the float search's scale.
+constexpr double kRescaleBelow = 0x1p-30;
+inline double quality_unit(double k) { return k > 0 && k < kRescaleBelow ? k : 1.0; }
 // Keeps the relative stopping test defined when the lower bound is 0 or negative.
 constexpr double kTinyLower = 1e-300;
 
@@ -324,7 +332,7 @@ bool polish(const Problem& p, const Box& box, Vec4& s, Dual& dual, double& k, st
         M[n - 1][n] = -F;
         res = std::max(res, std::fabs(F));
       }
-      if (res < kKktResidual) {
+      if (res < kKktResidual * quality_unit(k)) {
         ok = true;
         break;
       }
@@ -493,7 +501,7 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
       return res;
     }
     if (!centred) continue;
-    if (bar.mu <= kEndGameMu && res.lower > 0) {
+    if (bar.mu <= kEndGameMu * quality_unit(bar.k) && res.lower > 0) {
       // End game: the best multipliers for the normals at the best point (or, when
       // refuting, at the barrier point), at the level to be certified. This closes
       // problems whose KKT multipliers are not unique, where the polish fails.
@@ -520,7 +528,7 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
         }
       }
     }
-    if (!fixed && bar.mu <= kPolishMu) {
+    if (!fixed && bar.mu <= kPolishMu * quality_unit(bar.k)) {
       // Active-set guess from the barrier point, then Newton on the KKT system.
       Dual d = bar.dual();
       std::array<bool, 4> act;
@@ -529,7 +537,7 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
       for (int i = 0; i < 4; ++i)
         act[i] = d.lambda[i] > kActiveMultiplier || facet_value(p, i, bar.x.s) <= qs * (1 + kActiveRelative);
       for (int j = 0; j < 4; ++j) {
-        const double wdt = box.hi[j] - box.lo[j], tol = std::max(kAtBoundFloor, 30 * bar.mu) * wdt;
+        const double wdt = box.hi[j] - box.lo[j], tol = std::max(kAtBoundFloor, 30 * bar.mu / quality_unit(bar.k)) * wdt;
         bnd[j] = bar.x.s[j] - box.lo[j] < tol ? -1 : (box.hi[j] - bar.x.s[j] < tol ? 1 : 0);
       }
       Vec4 s = bar.x.s;
@@ -555,11 +563,11 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
       restart_at_best();
     } else {
       bar.mu *= 0.1;
-      if (fixed && !o.refute_only && bar.mu < kUndecidedMu) {  // undecided near the level: optimise instead
+      if (fixed && !o.refute_only && bar.mu < kUndecidedMu * quality_unit(bar.k)) {  // undecided near the level: optimise instead
         fixed = false;
         restart_at_best();
       }
-      if (bar.mu < kStopMu) break;
+      if (bar.mu < kStopMu * quality_unit(bar.k)) break;
     }
   }
   return res;
@@ -569,15 +577,11 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
 
 namespace {
 
-// The solver's barrier starts at mu = 0.25 and stops at kStopMu, and its KKT polish
-// stops at kKktResidual: absolute figures, right for qualities of order 1 (a polygon's
-// rho-normalised wrenches). A sliver's qualities can be 1e-20 of that (issue 10). Below
-// this scale the problem's numerators and levels are scaled by a power of two (exact), the
-// results scaled back; the dual (lambda, v) is invariant. May decide: only the float
-// search's scale: the largest of the prune level and the box centre's facet values and
-// their changes across the box (a facet whose value is or becomes far larger than the
-// level keeps the problem unscaled: its barrier and the box's stay balanced).
-constexpr double kRescaleBelow = 0x1p-30;
+// The problem's numerators and levels are scaled by a power of two (exact) below
+// kRescaleBelow, the results scaled back; the dual (lambda, v) is invariant. The scale:
+// the largest of the prune level and the box centre's facet values and their changes
+// across the box (a facet whose value is or becomes far larger than the level keeps the
+// problem unscaled: its barrier and the box's stay balanced).
 
 int scale_exponent(const Problem& p, const Box& box, const SolveOptions& o) {
   Vec4 mid;
