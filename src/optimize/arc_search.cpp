@@ -261,18 +261,19 @@ std::array<std::size_t, 4> edges_of(const ArcNode& a) {
 __attribute__((target_clones("popcnt", "default"))) int classify_masks(const std::array<Mask, 4>& q, int k_,
                                                                        const ArcNode& a) {
   constexpr int kRefuted = ArcMasks::kRefuted, kSingle = ArcMasks::kSingle;
-  // pre[j]: OR of q[0..j-1]; suf[j]: OR of q[j+1..k-1]
+  // pre[j]: OR of q[0..j-1]; suf[j]: OR of q[j+1..k-1] (only for a node that survives:
+  // most are refuted by pre[k] alone)
   std::array<Mask, 5> pre, suf;
   for (int j = 0; j < k_; ++j) {
     pre[j + 1] = pre[j];
     pre[j + 1] |= q[j];
   }
+  if (!pre[k_].full()) return kRefuted;
+  if (is_single(a, k_)) return kSingle;
   for (int j = k_ - 1; j >= 0; --j) {
     suf[j] = suf[j + 1];
     suf[j] |= q[j];
   }
-  if (!pre[k_].full()) return kRefuted;
-  if (is_single(a, k_)) return kSingle;
   int best = -1;
   long best_score = -1;
   for (int j = 0; j < k_; ++j) {
