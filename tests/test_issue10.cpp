@@ -188,6 +188,51 @@ TEST(Issue10Similarity, NoGraspIsAnInternalError) {
   }
 }
 
+// Issue 10's sweep of random thin polygons (aspect 1e5..1e20, scales 1e-300..1e300):
+// (1) this thin hexagon made `optimize --certificate` die of SIGFPE (a float quality of
+// +inf where two fingers of one edge meet went to GMP's mpf_set_d); now every outcome is
+// an exit status, 0 or 3, never a signal.
+TEST(Issue10Sweep, ThinHexagonCertificateDoesNotCrash) {
+  const std::string p = write_temp("sweep_fpe.txt",
+      "-999998937999999999999996680000/1 999998584000000000000002490000/1\n"
+      "-999998742999999999999986480000/1 999998324000000000000010140000/1\n"
+      "-1000000021000000000000029120000/1 1000000027999999999999978160000/1\n"
+      "-999999172000000000000036040000/1 999998895999999999999972970000/1\n"
+      "-999998974000000000000016600000/1 999998631999999999999987550000/1\n"
+      "-999997321000000000000012640000/1 999996427999999999999990520000/1\n");
+  const std::string c = temp_path("sweep_fpe.jsonl");
+  const CliResult r = run_cli("optimize " + shell_quote(p) + " --metric w --certificate " + shell_quote(c));
+  EXPECT_TRUE(r.status == 0 || r.status == 3) << r.status << " " << r.err;
+  std::remove(c.c_str());
+}
+
+// (2) This thin 7-gon's float M_w optimum (a ridge: two tied facets, the per-assignment
+// solver ends above its accuracy) is 1e-11 short of the true one, so a proof at the
+// default gap met a better grasp and the certificate failed with "found a grasp above the
+// optimum". The better grasp (its exact M_w above the level) is now adopted and the
+// certificate written for it, at a wider gap where the tight one cannot hold.
+TEST(Issue10Sweep, CertificateAdoptsABetterGrasp) {
+  const Polygon P = Polygon::from_vertices(grasp::read_vertices(write_temp("sweep_ridge.txt",
+      "0 0\n"
+      "-49050011/500000000000000 -16349967/500000000000000\n"
+      "-262500397/1000000000000000 -87498809/1000000000000000\n"
+      "-116249523/500000000000000 -38751431/500000000000000\n"
+      "-83249629/500000000000000 -27751113/500000000000000\n"
+      "-4499349/500000000000000 -1501953/500000000000000\n"
+      "155401/2000000000000 51797/2000000000000\n")));
+  grasp::OptimizeOptions o;
+  const grasp::OptimizeResult plain = grasp::optimize(P, o);
+  const Certified c = optimize_certified(P, Metric::W);
+  ASSERT_TRUE(c.c.certified) << c.c.summary();
+  EXPECT_GE(c.r.quality.mw.lower_rational(), plain.quality.mw.lower_rational());
+  // the certified interval holds both reported grasps' exact values
+  EXPECT_LE(c.c.lo, c.r.quality.mw.upper_rational());
+  EXPECT_LT(plain.quality.mw.lower_rational(), c.c.hi + c.c.epsilon);
+  bool adopted = false;
+  for (const std::string& n : c.r.notes) adopted = adopted || n.find("adopted") != std::string::npos;
+  EXPECT_TRUE(adopted);
+}
+
 // eval on a triangle with coordinates 1e10000 and 1e-10000: finite enclosures, and the
 // exact M_f = M_f of its similar copy.
 TEST(Issue10Similarity, EvalOfHugeTriangleIsFinite) {

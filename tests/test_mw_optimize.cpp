@@ -352,3 +352,23 @@ TEST(MwOptimize, DiscreteEqualsBruteForceFastEval) {
       EXPECT_NEAR(r.value, best, 1e-12 * best);
     }
 }
+
+// Issue 10 (the sweep of thin polygons): where two fingers of one edge meet, the facets
+// through both have no plane (N = 0 and det = 0). Their value is 0, not 0/0 or +-inf: an
+// infinite quality there made the certificate's proof search report a "better grasp" and
+// then hand the non-finite point to the high-precision polish (GMP's mpf_set_d raised
+// SIGFPE).
+TEST(MwOptimize, Issue10CoincidentFingersHaveQualityZero) {
+  const Polygon P = Polygon::from_vertices({gt::pt(0, 0), gt::pt(4, 0), gt::pt(4, 3), gt::pt(0, 3)});
+  const optimizer::FastPolygon F(P);
+  const Assignment a{{0, 0, 2, 2}};
+  const optimizer::mw::Vec4 s{0.5, 0.5, 0.5, 0.5};
+  for (int sigma : {1, -1}) {
+    const optimizer::mw::Problem p = optimizer::mw::make_problem(F, a, sigma);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_EQ(optimizer::mw::facet_norm(p, i, s), 0.0) << i;
+      EXPECT_EQ(optimizer::mw::facet_value(p, i, s), 0.0) << i;
+    }
+    EXPECT_EQ(optimizer::mw::quality(p, s), 0.0);
+  }
+}

@@ -1,6 +1,7 @@
 #include "optimize/mw_certificate.hpp"
 
 #include <atomic>
+#include <mutex>
 #include <type_traits>
 #include <sstream>
 
@@ -687,7 +688,7 @@ Rational choose_epsilon(double value, double relative) {
 }  // namespace
 
 void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const FastPolygon& F, const MwFinish& fin,
-                        OptimizeResult& r) {
+                        OptimizeResult& r, bool adopt_better) {
   // The gap starts at the requested relative value; where a proof at that level
   // needs more precision than the multipliers carry (float ones fail within
   // ~1e-12 of an assignment's optimum, polished ones only on degenerate boxes),
@@ -712,6 +713,8 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
     const unsigned long prec = tight ? std::max<unsigned long>(o.precision, 448) : o.precision;
     const double margin = std::min(0x1p-44, relative * 0x1p-24);
     std::atomic<std::size_t> leaves{0}, precise{0}, splits{0};
+    std::mutex better_mu;
+    BetterGrasp found;  // the first better grasp a proof met (sigma 0: none)
     const PatternProver prover = [&](const Assignment& a, std::array<std::shared_ptr<ProofNode>, 2>& out,
                                      bool* better) {
       for (int pi = 0; pi < 2; ++pi) {
@@ -725,6 +728,10 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
         splits += st.splits;
         if (!out[pi]) {
           *better = b[0] >= 0;
+          if (*better) {
+            const std::lock_guard<std::mutex> lock(better_mu);
+            if (!found.sigma) found = {a, sigma, b, quality(make_problem(F, a, sigma), b), ""};
+          }
           return false;
         }
       }
@@ -734,8 +741,14 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
         write_certificate_file(o.certificate_path, poly, Metric::W, r.fingers, lo, hi, r.cert_epsilon, G, prover,
                                o.threads, r.has_algebraic ? algebraic_json(r.algebraic_coeffs, r.iso_lo, r.iso_hi)
                                                           : nlohmann::ordered_json());
-    if (c.better)
-      throw std::runtime_error("certificate: the proof search found a grasp above the optimum on " + c.failure);
+    if (c.better) {
+      if (fin.exact || !found.sigma)  // above a proven exact optimum: a bug
+        throw std::runtime_error("certificate: the proof search found a grasp above the optimum on " + c.failure);
+      found.where = c.failure;
+      if (adopt_better) throw found;
+      failure = "a grasp above the level on " + c.failure;  // the next, wider level may hold
+      continue;
+    }
     if (c.ok) {
       r.cert_gap = Interval(Rational((K - lo) / lo), 64).upper();
       r.certificate = {true, c.bytes, c.survivors, c.directions, c.proofs, c.nodes};

@@ -135,7 +135,21 @@ struct MwFinish;
 // of the value, raised x100 up to 1e-6 when a proof fails (a note says so); fills
 // r.cert_epsilon, r.cert_gap, r.certificate. Throws if a proof meets a grasp above
 // the level (the search would have missed it).
+// adopt_better: a proof that meets a grasp above the level throws BetterGrasp; otherwise
+// (the caller's last attempt) that level counts as failed and the next, wider one is tried.
 void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const FastPolygon& F, const MwFinish& fin,
-                        OptimizeResult& r);
+                        OptimizeResult& r, bool adopt_better = true);
+// Thrown by mw_certificate_gap when a proof meets a grasp whose exact M_w enclosure lies
+// above the level (the kernel decides): the float optimum was short of the true one by
+// more than the gap (a float optimum is good to ~1e-12 relative, the default gap is
+// 1e-15). The caller adopts the grasp and writes the certificate again (issue 10's sweep:
+// thin polygons whose optimum is a ridge of two tied facets).
+struct BetterGrasp {
+  Assignment a;
+  int sigma = 0;
+  Vec4 s{};
+  double value = 0;
+  std::string where;
+};
 
 }  // namespace grasp::optimizer::mw

@@ -371,6 +371,12 @@ KktPoint polish_kkt(const Polygon& P, const Problem& p, const Vec4& s0, const st
   out.prec = prec;
   const FacetAlgebra<Big> f = facet_algebra_big(P, p.as, p.sigma, prec);
   const double q = quality(p, s0);
+  // A float start that is not finite (a degenerate sliver's solve, issue 10's sweep) would
+  // make GMP's mpf_set_d raise SIGFPE: no derivation from it.
+  if (!std::isfinite(q) || !std::all_of(s0.begin(), s0.end(), [](double x) { return std::isfinite(x); })) {
+    out.note = "the float start is not finite";
+    return out;
+  }
   if (!(q > 0)) {
     out.note = "not force closure";
     return out;

@@ -31,6 +31,9 @@ namespace {
 
 using namespace mw;
 
+// How often a better grasp met by the certificate's proofs is adopted before giving up.
+constexpr int kCertificateRetries = 3;
+
 bool has_repeated_edge(const Assignment& a) {
   return a.edges[0] == a.edges[1] || a.edges[1] == a.edges[2] || a.edges[2] == a.edges[3];
 }
@@ -144,12 +147,32 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
     r.notes.push_back(std::to_string(unresolved.load()) + " problem(s) ended with a gap above the requested accuracy");
 
   // ==== finishing block (issue 13): exact optimum, reported grasp, certificate ====
-  const MwFinish fin = finish_mw_exact(poly, o, F, near, best, float_grasp);
+  MwFinish fin = finish_mw_exact(poly, o, F, near, best, float_grasp);
   r.fingers = fin.fingers;
+  const std::vector<std::string> search_notes = r.notes;
   finish_result(poly, o, r);
   r.type = std::max(r.type, ties);
   set_mw_algebraic(poly, fin, r);
-  if (!o.certificate_path.empty() && r.found) mw_certificate_gap(poly, o, F, fin, r);
+  // A proof that meets a better grasp (exactly above the level) hands it back: it is
+  // finished like the search's optimum and the certificate written for it, at most
+  // kCertificateRetries times; the last attempt then widens the gap instead.
+  for (int retry = 0; !o.certificate_path.empty() && r.found; ++retry) {
+    try {
+      mw_certificate_gap(poly, o, F, fin, r, retry < kCertificateRetries);
+      break;
+    } catch (const BetterGrasp& b) {
+      const Grasp g = rational_grasp(poly, b.a, b.s, o.precision);
+      fin = finish_mw_exact(poly, o, F, {NearOptimum{b.value, b.a, b.sigma, b.s}}, b.value,
+                            better_grasp(poly, g, r.fingers, o.precision));
+      r.fingers = fin.fingers;
+      r.notes = search_notes;
+      finish_result(poly, o, r);
+      r.type = std::max(r.type, ties);
+      set_mw_algebraic(poly, fin, r);
+      r.notes.push_back("the certificate's proof search met a grasp above the float optimum (by its exact M_w) on " +
+                        b.where + ": adopted, and the certificate written for it");
+    }
+  }
   // ==== end of the finishing block ====
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -106,7 +106,12 @@ inline double facet_norm(const Problem& p, int i, const Vec4& s) {
   const double x = p.Nx[i](s), y = p.Ny[i](s);
   return std::sqrt(x * x + y * y + p.Nz[i] * p.Nz[i]);
 }
-inline double facet_value(const Problem& p, int i, const Vec4& s) { return p.num[i](s) / facet_norm(p, i, s); }
+// A facet whose normal vanishes (its three wrenches on one line: two fingers of one edge
+// meeting) has no plane; its value is 0 (the hull is flat there), not 0 / 0 or +-inf.
+inline double facet_value(const Problem& p, int i, const Vec4& s) {
+  const double nn = facet_norm(p, i, s);
+  return nn > 0 ? p.num[i](s) / nn : 0.0;
+}
 // min_i num_i / ||N_i||: the M_w of s when positive (closure with this pattern).
 inline double quality(const Problem& p, const Vec4& s) {
   double m = kInf;
