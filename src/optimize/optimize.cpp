@@ -67,20 +67,47 @@ Rational dyadic_round(const Rational& q, long e) {  // q rounded down to a multi
   return times_pow2(Rational(f), e);
 }
 
+// Rewrites the certificate at `path` line by line (its header through `header`, every
+// further line through `line`) into a temporary file that is then renamed over it: the
+// file is never held whole in memory. Returns the bytes written.
+template <class Header, class Line>
+std::size_t restate_lines(const std::string& path, Header&& header, Line&& line) {
+  std::ifstream in(path, std::ios::binary);
+  std::string s;
+  if (!in || !std::getline(in, s)) throw std::logic_error("certificate: cannot reread '" + path + "'");
+  const std::string tmp = path + ".restate~";
+  std::size_t bytes = 0;
+  bool ok = true;
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    auto put = [&](const std::string& t) {
+      out << t << "\n";
+      bytes += t.size() + 1;
+    };
+    put(header(s));
+    while (out && std::getline(in, s)) put(line(s));
+    out.flush();
+    ok = bool(out);
+  }
+  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError(ErrorCode::FileNotFound, "cannot write '" + path + "'");
+  }
+  return bytes;
+}
+
 // The certificate was written for the similar copy: every record is in wrench space
 // or in finger parameters (invariant), and the checker's numbers are homogeneous in
 // the polygon's size; only the header's vertices change, to the original's.
 std::size_t restate_certificate(const std::string& path, const Polygon& original) {
-  std::ifstream in(path, std::ios::binary);
-  std::string first;
-  if (!in || !std::getline(in, first)) throw std::logic_error("certificate: cannot reread '" + path + "'");
-  nlohmann::ordered_json h = nlohmann::ordered_json::parse(first);
-  h["vertices"] = polygon_json(original);
-  std::ostringstream os;
-  os << h.dump() << "\n" << in.rdbuf();
-  const std::string text = os.str();
-  write_file_atomic(path, text);
-  return text.size();
+  return restate_lines(
+      path,
+      [&](const std::string& first) {
+        nlohmann::ordered_json h = nlohmann::ordered_json::parse(first);
+        h["vertices"] = polygon_json(original);
+        return h.dump();
+      },
+      [](const std::string& l) { return l; });
 }
 
 // ---- the rotated search frame of a sliver (issue 10) -------------------------------------
@@ -167,24 +194,21 @@ void unrotate_proof(nlohmann::ordered_json& node, const Rotation& R) {
 // rotated back exactly (M_f leaves are weights: invariant). The checker then decides
 // the same exact predicates on the same geometric vectors.
 std::size_t restate_rotated_certificate(const std::string& path, const Polygon& original, const Rotation& R) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (!in || !std::getline(in, line)) throw std::logic_error("certificate: cannot reread '" + path + "'");
-  nlohmann::ordered_json h = nlohmann::ordered_json::parse(line);
-  h["vertices"] = polygon_json(original);
-  for (auto& d : h["directions"]) d = unrotate_vector(d, R);
-  std::ostringstream os;
-  os << h.dump() << "\n";
-  while (std::getline(in, line)) {
-    nlohmann::ordered_json j = nlohmann::ordered_json::parse(line);
-    if (j.contains("direction")) j["direction"] = unrotate_vector(j["direction"], R);
-    if (j.contains("proofs"))
-      for (auto& [k, node] : j["proofs"].items()) unrotate_proof(node, R);
-    os << j.dump() << "\n";
-  }
-  const std::string text = os.str();
-  write_file_atomic(path, text);
-  return text.size();
+  return restate_lines(
+      path,
+      [&](const std::string& first) {
+        nlohmann::ordered_json h = nlohmann::ordered_json::parse(first);
+        h["vertices"] = polygon_json(original);
+        for (auto& d : h["directions"]) d = unrotate_vector(d, R);
+        return h.dump();
+      },
+      [&](const std::string& l) {
+        nlohmann::ordered_json j = nlohmann::ordered_json::parse(l);
+        if (j.contains("direction")) j["direction"] = unrotate_vector(j["direction"], R);
+        if (j.contains("proofs"))
+          for (auto& [k, node] : j["proofs"].items()) unrotate_proof(node, R);
+        return j.dump();
+      });
 }
 
 }  // namespace
