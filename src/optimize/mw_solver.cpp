@@ -573,16 +573,11 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
   return res;
 }
 
-}  // namespace
-
-namespace {
-
 // The problem's numerators and levels are scaled by a power of two (exact) below
 // kRescaleBelow, the results scaled back; the dual (lambda, v) is invariant. The scale:
 // the largest of the prune level and the box centre's facet values and their changes
 // across the box (a facet whose value is or becomes far larger than the level keeps the
 // problem unscaled: its barrier and the box's stay balanced).
-
 int scale_exponent(const Problem& p, const Box& box, const SolveOptions& o) {
   Vec4 mid;
   for (int j = 0; j < 4; ++j) mid[j] = 0.5 * (box.lo[j] + box.hi[j]);
