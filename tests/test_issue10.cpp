@@ -233,6 +233,23 @@ TEST(Issue10Sweep, CertificateAdoptsABetterGrasp) {
   EXPECT_TRUE(adopted);
 }
 
+// (3) This thin triangle (thinness 1e-11, a flat pair at its optimum) certifies only at a
+// relative gap near 1e-5; the gap limit was 1e-6, and the certificate failed (exit 3). It
+// is now 1e-3: a weaker claim, certified, and the output says the requested gap could not
+// be proved.
+TEST(Issue10Sweep, ThinTriangleCertifiesAtAWiderGap) {
+  const Polygon P = Polygon::from_vertices(grasp::read_vertices(write_temp("sweep_thin_triangle.txt",
+      "49999999999999999999999999999967449999999934/5 -100000000000000000000000000000260399999999967/10\n"
+      "49999999999999999999999999999982850000000066/5 -100000000000000000000000000000137200000000033/10\n"
+      "9999999999999999999999999999991820000000102/1 -20000000000000000000000000000065440000000051/2\n")));
+  const Certified c = optimize_certified(P, Metric::W);
+  ASSERT_TRUE(c.c.certified) << c.c.summary();
+  EXPECT_LE(c.r.cert_gap, 1.01e-3);
+  bool noted = false;
+  for (const std::string& n : c.r.notes) noted = noted || n.find("could not be proved") != std::string::npos;
+  EXPECT_EQ(noted, c.r.cert_gap > 1e-14);
+}
+
 // eval on a triangle with coordinates 1e10000 and 1e-10000: finite enclosures, and the
 // exact M_f = M_f of its similar copy.
 TEST(Issue10Similarity, EvalOfHugeTriangleIsFinite) {

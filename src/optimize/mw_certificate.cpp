@@ -664,8 +664,10 @@ namespace {
 constexpr double kTinyValue = 1e-300;
 constexpr double kRoundUp = 1e-12;
 // The relative gap is raised x100 per failed level up to this (a documented limit;
-// the error message names it).
-constexpr double kMaxGap = 1e-6;
+// the error message names it). A wider certified gap is a weaker claim, but a true one,
+// and the output says which gap holds; 1e-6 until issue 10's sweep, where thin polygons'
+// flat-pair proofs close only at 1e-5 .. 1e-3.
+constexpr double kMaxGap = 1e-3;
 // Below this relative gap, leaf checks run in more precision and polished multipliers
 // are used (a cost switch, never a claim: every leaf is verified).
 constexpr double kTightGap = 1e-11;
@@ -692,8 +694,9 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
   // The gap starts at the requested relative value; where a proof at that level
   // needs more precision than the multipliers carry (float ones fail within
   // ~1e-12 of an assignment's optimum, polished ones only on degenerate boxes),
-  // the level is raised x100 up to a relative 1e-6. A proof attempt that finds a
-  // grasp above the level would mean the search missed it: an error, never retried.
+  // the level is raised x100 up to kMaxGap. A proof attempt that finds a grasp above
+  // the level (the kernel decides) means the search's float optimum was short: it is
+  // handed back as BetterGrasp (adopt_better), else the next level is tried.
   mpf_set_default_prec(std::max<mp_bitcnt_t>(mpf_get_default_prec(), 1024));  // polished multipliers
   const double requested = o.gap > 0 ? o.gap : (fin.exact ? std::ldexp(1.0, -100) : kDefaultGap);
   const Rational hi = r.quality.mw.upper_rational(), lo = r.quality.mw.lower_rational();
@@ -763,7 +766,9 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
     }
     failure = c.failure;
   }
-  throw std::runtime_error("certificate: could not refute the level optimum * (1 + 1e-6) on " + failure);
+  std::ostringstream os;
+  os << "certificate: could not refute the level optimum * (1 + " << levels.back() << ") on " << failure;
+  throw std::runtime_error(os.str());
 }
 
 }  // namespace grasp::optimizer::mw

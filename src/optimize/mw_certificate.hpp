@@ -132,9 +132,9 @@ struct MwFinish;
 // The certificate of --method global (issues 11, 13), written to
 // OptimizeOptions::certificate_path: epsilon = the requested relative gap
 // (OptimizeOptions::gap; default 1e-15, or 2^-100 when fin holds the exact optimum)
-// of the value, raised x100 up to 1e-6 when a proof fails (a note says so); fills
-// r.cert_epsilon, r.cert_gap, r.certificate. Throws if a proof meets a grasp above
-// the level (the search would have missed it).
+// of the value, raised x100 up to 1e-3 when a proof fails (a note says so); fills
+// r.cert_epsilon, r.cert_gap, r.certificate. Throws std::runtime_error if a proof meets
+// a grasp above a proven exact optimum (a bug), or when no level up to 1e-3 holds.
 // adopt_better: a proof that meets a grasp above the level throws BetterGrasp; otherwise
 // (the caller's last attempt) that level counts as failed and the next, wider one is tried.
 void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const FastPolygon& F, const MwFinish& fin,
