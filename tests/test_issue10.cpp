@@ -93,18 +93,16 @@ TEST(Issue10Similarity, ShapesScaledAndTranslated) {
 // the solver's rescaling and the M_f leaf's rescaling, 1e16 and 1e20 found no grasp, and
 // the 1e-12 rectangle none under M_f; the 1e20 M_f certificate failed until a direction
 // record could take another adversary vertex than the float one (its 1e-20 components
-// round away). The certified=false branch is kept for cases a later change cannot certify.
+// round away).
 TEST(Issue10Similarity, SliversHaveAnOptimum) {
   struct Case {
     long aspect;
     int shape;  // 0 rectangle, 1 quadrilateral, 2 triangle
     Metric m;
-    bool certified;
   };
-  const std::vector<Case> cases = {
-      {12, 0, Metric::W, true}, {12, 0, Metric::F, true}, {12, 1, Metric::W, true}, {12, 1, Metric::F, true},
-      {12, 2, Metric::W, true}, {12, 2, Metric::F, true}, {16, 1, Metric::W, true}, {16, 1, Metric::F, true},
-      {20, 1, Metric::W, true}, {20, 1, Metric::F, true}};
+  const std::vector<Case> cases = {{12, 0, Metric::W}, {12, 0, Metric::F}, {12, 1, Metric::W}, {12, 1, Metric::F},
+                                   {12, 2, Metric::W}, {12, 2, Metric::F}, {16, 1, Metric::W}, {16, 1, Metric::F},
+                                   {20, 1, Metric::W}, {20, 1, Metric::F}};
   for (const Case& c : cases) {
     const Rational h = pow10(-c.aspect);
     const std::vector<Point> v =
@@ -113,16 +111,7 @@ TEST(Issue10Similarity, SliversHaveAnOptimum) {
                        : std::vector<Point>{pt(0, 0), pt(Rational(1), h), pt(Rational(1, 2), Rational(3) * h)};
     const std::string what = "aspect 1e" + std::to_string(c.aspect) + " shape " + std::to_string(c.shape) + " metric " +
                              grasp::metric_name(c.m);
-    const Polygon P = Polygon::from_vertices(v);
-    if (!c.certified) {
-      grasp::OptimizeOptions o;
-      o.metric = c.m;
-      const grasp::OptimizeResult r = grasp::optimize(P, o);
-      EXPECT_TRUE(r.found && r.quality.closure.force_closure) << what;
-      EXPECT_GT(r.value, 0) << what;
-      continue;
-    }
-    const Certified k = optimize_certified(P, c.m);
+    const Certified k = optimize_certified(Polygon::from_vertices(v), c.m);
     EXPECT_TRUE(k.r.found && k.r.quality.closure.force_closure) << what;
     EXPECT_TRUE(k.c.certified) << what << ": " << k.c.summary();
     EXPECT_GT(k.r.value, 0) << what;
