@@ -117,11 +117,13 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
       for (int digits : {9, 16}) {
         auto [d, dj] = rounded(h.d, digits, mw ? 1 + kGrowHullDirection : 1);
         long vertex = h.vertex;
+        bool refuted = fr.refutes(e, d, vertex);
         // M_f: the float choice of the adversary vertex may not survive the rounding of d (a
         // sliver's 1e-20 components round away): then any vertex that refutes with the
         // rounded d (issue 10)
-        for (long v = 0; !mw && !fr.refutes(e, d, vertex) && v < long(2 * P.size()); ++v) vertex = v;
-        if (!fr.refutes(e, d, vertex)) continue;
+        for (long v = 0; !mw && !refuted && v < long(2 * P.size()); ++v)
+          if (v != h.vertex && fr.refutes(e, d, v)) vertex = v, refuted = true;
+        if (!refuted) continue;
         json r{{"edges", e}, {"direction", dj}};
         if (!mw) r["vertex"] = vertex;
         *direction = true;

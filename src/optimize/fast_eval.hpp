@@ -13,6 +13,11 @@ namespace grasp::optimizer {
 
 using W3 = std::array<double, 3>;
 
+// Qualities and levels below this are a sliver's (issue 10): the float searches scale
+// such problems by a power of two (exact) so that their absolute tolerances, set for
+// qualities of order 1, still apply. May decide: only the float search's scale.
+inline constexpr double kRescaleBelow = 0x1p-30;
+
 inline double dot(const W3& a, const W3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 inline W3 crossw(const W3& a, const W3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};

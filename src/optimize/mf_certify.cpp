@@ -26,10 +26,6 @@ namespace {
 
 using Box = std::array<Rational, 4>;
 
-// May decide (floats, certificate writing only): the float LP's value up to which its
-// weights are tried as a leaf (every leaf is verified exactly or in MPFI).
-constexpr double kLpCandidateSlack = 0;
-
 struct Prover {
   const Polygon& P;
   const complex::MfPolygon& M;
@@ -102,10 +98,10 @@ struct Prover {
     complex::level_rows(D, sigma, kd, sc, rows);
     const int m = static_cast<int>(rows.size());
     auto lp = complex::SmallLp<double>::solve(rows, lod, hid, complex::corner_near(mid));
-    // z <= kLpCandidateSlack: a candidate only (its weights are verified exactly below). A
-    // sliver's box on a degenerate diagonal (two fingers of one edge meeting: their facets
-    // vanish) can have z = 0 in floats with weights that refute it exactly (issue 10).
-    const bool float_ok = lp.status == complex::LpStatus::Optimal && lp.z <= kLpCandidateSlack;
+    // z <= 0: a candidate only (its weights are verified exactly below). A sliver's box on
+    // a degenerate diagonal (two fingers of one edge meeting: their facets vanish) can
+    // have z = 0 in floats with weights that refute it exactly (issue 10).
+    const bool float_ok = lp.status == complex::LpStatus::Optimal && lp.z <= 0;
     if (float_ok) {
       std::vector<ProofNode::Weight> wts;
       for (int c = 0; c < 5; ++c) {

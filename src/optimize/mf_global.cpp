@@ -21,11 +21,6 @@
 
 namespace grasp::optimizer {
 
-namespace {
-// May decide: only the float search's scale (see the leaf step).
-constexpr double kMfRescaleBelow = 0x1p-30;
-}  // namespace
-
 MfExact mf_exact_optimum(const complex::MfPolygon& M, const MfCandidate& c) {
   MfExact e;
   e.A = c.A;
@@ -110,13 +105,17 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
   const LeafFn leaf = [&](const Assignment& A, double level, std::vector<Finding>& out, LeafCounts& c) {
     const complex::AssignData<double> D = complex::build_double(M, A);
     // A sliver's optimum can be 1e-20 of the LP's absolute tolerances (issue 10): below
-    // kMfRescaleBelow the numerators and the level are scaled by a power of two (exact),
-    // the values scaled back; a basis and finger parameters do not change.
-    const int e = level > 0 && level < kMfRescaleBelow ? std::ilogb(level) : 0;
-    complex::AssignData<double> Ds = D;
-    if (e)
-      for (auto& a : Ds.det)
+    // kRescaleBelow the numerators and the level are scaled by a power of two (exact),
+    // the values scaled back; a basis and finger parameters do not change. The copy is
+    // made only then (this is the search's hot path).
+    const int e = level > 0 && level < kRescaleBelow ? std::ilogb(level) : 0;
+    complex::AssignData<double> scaled;
+    if (e) {
+      scaled = D;
+      for (auto& a : scaled.det)
         for (double& x : a.c) x = std::ldexp(x, -e);
+    }
+    const complex::AssignData<double>& Ds = e ? scaled : D;
     const double slevel = std::ldexp(level, -e);
     for (int sigma : complex::search_patterns(A)) {
       // a hint for the next level: the box corners (optima often have fingers at vertices)

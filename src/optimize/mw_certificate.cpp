@@ -480,15 +480,12 @@ struct Prover {
   const Polygon* poly;
   double margin;
   Rational Klevel;  // K exactly (the polished leaves' level)
-  const Polygon* judge;
   bool found_better = false;
 
-  // Whether a float value above the level is a grasp above it (the kernel decides when
-  // there is a judge).
+  // Whether a float value above the level is a grasp above it (the kernel decides).
   bool above_level(const Vec4& s) const {
-    if (!judge) return true;
-    const Grasp g = rational_grasp(*judge, p.as, s, 128);
-    const GraspQuality q = evaluate_grasp(*judge, g, 128);
+    const Grasp g = rational_grasp(chk.polygon(), p.as, s, 128);
+    const GraspQuality q = evaluate_grasp(chk.polygon(), g, 128);
     return q.closure.force_closure && q.mw.lower_rational() > Klevel;
   }
 
@@ -646,9 +643,8 @@ struct Prover {
 }  // namespace
 
 std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, double Kd, int max_depth,
-                                 ProveStats& st, Vec4* better, const Polygon* poly, double margin,
-                                 const Polygon* judge) {
-  Prover pr{p, chk, Interval(K, std::max<unsigned long>(256, chk.precision())), Kd, st, better, poly, margin, K, judge};
+                                 ProveStats& st, Vec4* better, const Polygon* poly, double margin) {
+  Prover pr{p, chk, Interval(K, std::max<unsigned long>(256, chk.precision())), Kd, st, better, poly, margin, K};
   std::array<Rational, 4> lo, hi;
   for (int j = 0; j < 4; ++j) {
     lo[j] = 0;
@@ -725,7 +721,7 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
         ProveStats st;
         Vec4 b{-1, -1, -1, -1};
         out[pi] = prove(make_problem(F, a, sigma), LeafChecker(poly, E, a, sigma, prec), K, Kd,
-                        tight ? kTightDepth : 10, st, &b, tight ? &poly : nullptr, margin, &poly);
+                        tight ? kTightDepth : 10, st, &b, tight ? &poly : nullptr, margin);
         leaves += st.leaves;
         precise += st.precise;
         splits += st.splits;

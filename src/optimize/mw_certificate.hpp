@@ -82,6 +82,7 @@ class LeafChecker {
                          const std::array<Rational, 4>& hi, const Interval& k, double margin, double kd,
                          ProofNode* out) const;
   unsigned long precision() const { return prec_; }
+  const Polygon& polygon() const { return P_; }
 
  private:
   struct Mp;  // the MPFI facet algebra
@@ -121,12 +122,12 @@ constexpr std::size_t kProofNodeBudget = 6000;
 // (mw_exact.hpp) where the float ones fail: needed for levels within ~1e-12 of
 // the assignment's optimum. A leaf is accepted when its verified box maximum is
 // below -margin * (the scale of its terms).
-// judge (optional): a float value above K counts as a better grasp only when the kernel's
-// enclosure of that grasp's M_w lies above K (near a degenerate diagonal a float quality
-// can be off by more than its rounding: issue 10's slivers); otherwise the box goes on.
+// A float value above K counts as a better grasp only when the kernel's enclosure of that
+// grasp's M_w (on chk's polygon) lies above K: near a degenerate diagonal a float quality
+// can be off by more than its rounding (issue 10's slivers); otherwise the box goes on.
 std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, double Kd,
                                  int max_depth, ProveStats& st, Vec4* better = nullptr, const Polygon* poly = nullptr,
-                                 double margin = 0x1p-44, const Polygon* judge = nullptr);
+                                 double margin = 0x1p-44);
 
 struct MwFinish;
 // The certificate of --method global (issues 11, 13), written to

@@ -54,10 +54,9 @@ constexpr double kZUlps = 0x1p-50;
 // The solver's barrier starts at mu = 0.25 and stops at kStopMu, and its KKT polish stops
 // at kKktResidual: absolute figures, right for qualities of order 1 (a polygon's
 // rho-normalised wrenches). A sliver's qualities can be 1e-20 of that (issue 10): below
-// kRescaleBelow the problem is rescaled (solve()), and where it cannot be (a facet far
-// beyond the level) the mu thresholds and the polish residual are taken relative to the
-// level (quality_unit). May decide: only the float search's scale.
-constexpr double kRescaleBelow = 0x1p-30;
+// kRescaleBelow (fast_eval.hpp) the problem is rescaled (solve()), and where it cannot be
+// (a facet far beyond the level) the mu thresholds and the polish residual are taken
+// relative to the level (quality_unit). May decide: only the float search's scale.
 inline double quality_unit(double k) { return k > 0 && k < kRescaleBelow ? k : 1.0; }
 // Keeps the relative stopping test defined when the lower bound is 0 or negative.
 constexpr double kTinyLower = 1e-300;
