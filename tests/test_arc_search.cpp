@@ -11,6 +11,7 @@
 #include "grasp/certify.hpp"
 #include "grasp/optimize.hpp"
 #include "grasp/result_json.hpp"
+#include "complex/mf_data.hpp"
 #include "optimize/arc_search.hpp"
 #include "polygons.hpp"
 
@@ -174,6 +175,155 @@ TEST(Issue11Determinism, ThreadsDoNotChangeResultsOrCertificates) {
         EXPECT_EQ(j, first_json);
         EXPECT_EQ(c, first_cert);
       }
+    }
+  }
+}
+
+namespace {
+
+// Random canonical assignments of an n-gon: non-decreasing edges, none three times.
+std::vector<std::array<std::size_t, 4>> random_assignments(std::mt19937& rng, std::size_t n, int count) {
+  std::uniform_int_distribution<std::size_t> edge(0, n - 1);
+  std::vector<std::array<std::size_t, 4>> out;
+  while (static_cast<int>(out.size()) < count) {
+    std::array<std::size_t, 4> e;
+    for (auto& x : e) x = edge(rng);
+    std::sort(e.begin(), e.end());
+    if (e[0] != e[2] && e[1] != e[3]) out.push_back(e);
+  }
+  return out;
+}
+
+// A synthetic leaf for the search's own tests: the value of an assignment is half its
+// hull bound (so every bound of the search holds for it), reported as a finding only
+// when it lies strictly above the level (as the M_f leaf's LP does) or also at it.
+LeafFn half_bound_leaf(const ArcGeometry& G, bool strict) {
+  return [&G, strict](const Assignment& a, double level, std::vector<Finding>& out, LeafCounts& c) {
+    const double v = 0.5 * single_bound(G, a.edges);
+    ++c.solves;
+    c.primal = std::max(c.primal, v);
+    if (strict ? v > level : v >= level) out.push_back(Finding{v, a, 1, {}});
+  };
+}
+
+}  // namespace
+
+// The adversary scan of single_refutes (by columns of an edge's two end wrenches,
+// blocks of 16) decides as the hull bound, which scans every adversary point.
+TEST(Issue11ArcBounds, SingleRefutesAgreesWithTheHullBound) {
+  std::mt19937 rng(1103);
+  std::array<int, 2> decided{};  // M_w, M_f
+  for (std::size_t n : {7u, 13u, 40u, 61u}) {
+    const FastPolygon F(grasp::testing::star_polygon(n, 5));
+    const std::array<ArcGeometry, 2> geometries{mw_geometry(F), mf_geometry(F)};
+    for (int g = 0; g < 2; ++g)
+      for (const auto& e : random_assignments(rng, n, 150)) {
+        const ArcGeometry& G = geometries[g];
+        const double b = single_bound(G, e);
+        if (!(b > 0) || !std::isfinite(b)) continue;
+        ++decided[g];
+        EXPECT_TRUE(single_refutes(G, e, b * (1 + 1e-6))) << "n " << n;
+        EXPECT_FALSE(single_refutes(G, e, b * (1 - 1e-6))) << "n " << n;
+      }
+  }
+  EXPECT_GT(decided[0], 100);
+  EXPECT_GT(decided[1], 100);
+}
+
+// mf_corner_best is the largest of mf_value at the 16 corners, to the last bit.
+TEST(Issue11Search, CornerHintIsTheBestCornerValue) {
+  std::mt19937 rng(1104);
+  int positive = 0;
+  for (std::size_t n : {6u, 17u, 50u}) {
+    const Polygon P = grasp::testing::star_polygon(n, 3);
+    const complex::MfPolygon M = complex::make_mf_polygon(P, nullptr);
+    for (const auto& e : random_assignments(rng, n, 80)) {
+      const Assignment A{e};
+      const complex::AssignData<double> D = complex::build_double(M, A);
+      for (int sigma : {1, -1}) {
+        double best = 0;
+        for (int m = 0; m < 16; ++m)
+          best = std::max(best, complex::mf_value(D, sigma, {double(m & 1), double(m >> 1 & 1), double(m >> 2 & 1),
+                                                            double(m >> 3 & 1)}));
+        EXPECT_EQ(complex::mf_corner_best(D, sigma), best) << "n " << n << " sigma " << sigma;
+        positive += best > 0;
+      }
+    }
+  }
+  EXPECT_GT(positive, 20);
+}
+
+// A jump to the best value seen must leave the leaves a slack: a leaf that confirms
+// only values strictly above its level (the M_f LP) finishes in as many rounds as one
+// that confirms the level itself (without the margin it was refuted at the optimum's
+// own level and the search stepped on, far below it). Both find the brute-force optimum.
+TEST(Issue11Search, AJumpToTheOptimumFinishesWithAStrictLeaf) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const FastPolygon F(grasp::testing::star_polygon(24, seed));
+    const ArcGeometry G = mw_geometry(F);
+    double brute = 0;
+    for (std::size_t a = 0; a < 24; ++a)
+      for (std::size_t b = a; b < 24; ++b)
+        for (std::size_t c = b; c < 24; ++c)
+          for (std::size_t d = c; d < 24; ++d)
+            if (a != c && b != d) brute = std::max(brute, 0.5 * single_bound(G, {a, b, c, d}));
+    ArcSearchOptions o;
+    o.tie = 0;
+    const ArcSearchResult strict = arc_search(G, half_bound_leaf(G, true), o);
+    const ArcSearchResult weak = arc_search(G, half_bound_leaf(G, false), o);
+    EXPECT_EQ(strict.best, brute) << "seed " << seed;
+    EXPECT_EQ(weak.best, brute) << "seed " << seed;
+    EXPECT_EQ(strict.rounds, weak.rounds) << "seed " << seed;
+  }
+}
+
+// The local search between rounds ends at a local optimum of its moves: no assignment
+// one finger move (up to 3 edges) away has a larger leaf value, and it never loses value.
+TEST(Issue11Search, PolishEndsAtALocalOptimum) {
+  std::mt19937 rng(1105);
+  for (unsigned seed : {4u, 5u}) {
+    const std::size_t n = 30;
+    const FastPolygon F(grasp::testing::star_polygon(n, seed));
+    const ArcGeometry G = mw_geometry(F);
+    const LeafFn leaf = half_bound_leaf(G, false);
+    int climbed = 0;
+    for (const auto& e : random_assignments(rng, n, 20)) {
+      const double v0 = 0.5 * single_bound(G, e);
+      LeafCounts c;
+      const PolishResult r = polish_hint(G, leaf, e, v0, c);
+      EXPECT_GE(r.value, v0);
+      EXPECT_EQ(r.value, 0.5 * single_bound(G, r.at));
+      climbed += r.value > v0;
+      ASSERT_LT(r.calls, 512);  // ended by the local optimum, not the budget
+      for (int j = 0; j < 4; ++j)
+        for (int d = -3; d <= 3; ++d) {
+          std::array<std::size_t, 4> x = r.at;
+          x[j] = (x[j] + n + d) % n;
+          std::sort(x.begin(), x.end());
+          if (x[0] == x[2] || x[1] == x[3]) continue;
+          EXPECT_LE(0.5 * single_bound(G, x), r.value) << "seed " << seed;
+        }
+    }
+    EXPECT_GT(climbed, 5);
+  }
+}
+
+// At n = 100 the last rounds have hundreds of subtrees: later ones prune with masks at
+// their inherited incumbent's level, and the polish runs between rounds; the result
+// must still not depend on the number of threads.
+TEST(Issue11Determinism, RemaskedRoundsDoNotDependOnThreads) {
+  const Polygon P = grasp::testing::star_polygon(100, 1);
+  for (Metric m : {Metric::W, Metric::F}) {
+    std::string first;
+    for (unsigned threads : {1u, 2u, 4u}) {
+      OptimizeOptions o;
+      o.metric = m;
+      o.threads = threads;
+      const std::string j = without_seconds(P, optimize(P, o));
+      if (threads == 1)
+        first = j;
+      else
+        EXPECT_EQ(j, first) << "threads " << threads;
     }
   }
 }

@@ -202,6 +202,51 @@ double mf_value(const AssignData<double>& D, int sigma, const std::array<double,
   return m;
 }
 
+namespace {
+
+// f's values at the 16 corners: corner m has s_j = bit j of m. Aff's value is
+// c4 + c0 s0 + c1 s1 + c2 s2 + c3 s3 in that order; at a corner the products are the
+// coefficients or zeros, so adding the set bits' coefficients in ascending order gives
+// the same doubles.
+inline void corner_values(const Aff<double>& f, double* t) {
+  t[0] = f.c[4] + 0.0;
+  for (int m = 1; m < 16; ++m) {
+    const int j = 31 - __builtin_clz(unsigned(m));
+    t[m] = t[m & ~(1 << j)] + f.c[j];
+  }
+}
+
+}  // namespace
+
+double mf_corner_best(const AssignData<double>& D, int sigma) {
+  std::array<double, 16> val;
+  val.fill(std::numeric_limits<double>::infinity());
+  for (int i = 0; i < 4; ++i) {
+    const double sg = facet_sign(sigma, i);
+    double a[16], t[16], ext[16];
+    corner_values(D.det[i], a);
+    // g_i = max_v -sg kw_v: -min_v kw_v for sg = +1, max_v kw_v for sg = -1
+    for (int m = 0; m < 16; ++m) ext[m] = sg > 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    for (const auto& kw : D.Kw[i]) {
+      corner_values(kw, t);
+      if (sg > 0)
+        for (int m = 0; m < 16; ++m) ext[m] = std::min(ext[m], t[m]);
+      else
+        for (int m = 0; m < 16; ++m) ext[m] = std::max(ext[m], t[m]);
+    }
+    for (int m = 0; m < 16; ++m) {
+      const double am = sg * a[m], g = sg > 0 ? -ext[m] : ext[m];
+      if (!(am > 0) || !(g > 0))
+        val[m] = 0;
+      else
+        val[m] = std::min(val[m], am / g);
+    }
+  }
+  double best = 0;
+  for (double v : val) best = std::max(best, v);
+  return best;
+}
+
 CheapBound cheap_bound(const MfPolygon& M, const Assignment& A) {
   CheapBound b;
   // torque projection

@@ -54,6 +54,11 @@ std::vector<int> search_patterns(const Assignment& A);
 double mf_value(const AssignData<double>& D, int sigma, const std::array<double, 4>& s,
                 std::array<double, 4>* G = nullptr, std::array<double, 4>* Anum = nullptr);
 
+// The largest mf_value over the 16 corners of the box (s_j in {0, 1}): the same doubles
+// as 16 calls of mf_value (at a corner each affine value is a sum of coefficients, added
+// in mf_value's order), in one pass over the rows.
+double mf_corner_best(const AssignData<double>& D, int sigma);
+
 // The cheap upper bounds of docs/MF.md (floats; valid for both patterns).
 struct CheapBound {
   double force = 0;   // B_F: k (-n_j) in conv(n_e0..n_e3) for every edge j

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -40,16 +41,40 @@ constexpr double kGiveUpFraction = 1e-290;
 // The next level is the best value seen (minus the tie) instead of a step down when the
 // best value is at least this fraction of the step: a round there surely finishes.
 constexpr double kJumpRatio = 0.95;
+// Where the last two rounds visited at least kModelNodes nodes each, the jump rule uses
+// their growth instead: a round at level L costs about L^-alpha nodes (alpha from the two
+// rounds), and a jump to `lower` is taken when it costs at most twice a step down: a step
+// that does not finish costs at least one more round at or below the step's level.
+constexpr std::size_t kModelNodes = 1000;
+constexpr double kJumpCostRatio = 2;
 // At most this many jumps in a row: a float hint the leaves cannot confirm (a sliver's
 // corner value, say) would otherwise be jumped to for ever; the frictional leaves,
 // accurate to a relative 1e-7, need a few.
 constexpr int kMaxJumps = 3;
+// May decide (floats, search only): how far below the best value seen (relative) a jump
+// puts the next level, at least: the leaves confirm a value only with a positive slack
+// (an LP at exactly the optimum's level is infeasible), so a jump to the optimum itself
+// would be refuted and the search would step on, far below it.
+constexpr double kJumpMargin = 1e-9;
 // Subtrees of the parallel traversal: the nodes at this split depth (a fixed set, so
 // that the result does not depend on the number of threads).
 constexpr int kSubtreeDepth = 12;
 // A subtree prunes at the best value of the subtrees that precede it by this many (a
 // deterministic incumbent: every thread count sees the same).
 constexpr std::size_t kWave = 32;
+// A subtree whose inherited incumbent lies above the round's level prunes with masks at
+// a higher level: the round's level times (1 + kRemaskGain)^m, the largest such level
+// not above the incumbent's prune level, m <= kRemaskSteps (a fixed grid, so that the
+// masks a subtree uses do not depend on the number of threads; at most kRemaskSteps + 1
+// mask tables per round, each built once, on first use).
+constexpr double kRemaskGain = 0.005;
+constexpr int kRemaskSteps = 64;
+// Between rounds, the best grasp seen is improved by a local search over assignments
+// (one finger moved by up to kPolishReach edges, first improvement, at most kPolishCalls
+// leaf calls): a better hint makes the next round's level nearer the optimum, where a
+// round costs fewest nodes. Search only: the rounds alone prove the optimum.
+constexpr int kPolishReach = 3;
+constexpr int kPolishCalls = 512;
 
 }  // namespace
 
@@ -113,6 +138,23 @@ ArcGeometry mf_geometry(const FastPolygon& F) {
     G.tau[i] = t;
   }
   G.adversary = F.adversary;
+  auto& c = G.adversary_columns;
+  for (std::size_t v = 0; v < G.adversary.size(); ++v) {
+    const W3& q = G.adversary[v];
+    const bool pair = v + 1 < G.adversary.size() && G.adversary[v + 1][0] == q[0] && G.adversary[v + 1][1] == q[1];
+    const double z2 = pair ? G.adversary[v + 1][2] : q[2];
+    c.x.push_back(q[0]);
+    c.y.push_back(q[1]);
+    c.zmax.push_back(std::max(q[2], z2));
+    c.zmin.push_back(std::min(q[2], z2));
+    v += pair;
+  }
+  while (c.x.size() % ArcGeometry::Columns::kBlock) {
+    c.x.push_back(0);
+    c.y.push_back(0);
+    c.zmax.push_back(0);
+    c.zmin.push_back(0);
+  }
   return G;
 }
 
@@ -137,22 +179,43 @@ double single_bound(const ArcGeometry& G, const std::array<std::size_t, 4>& edge
   return any ? best : 0.0;
 }
 
+namespace {
+
+// Whether some adversary column has N . w > t (ArcGeometry::Columns, padded with zero
+// columns to whole blocks: t > 0 here, so a zero column is never above it), block by
+// block from block `hot` on (speed only: the block that refuted last is likeliest to
+// refute again); sets `hot` to the refuting block. AVX2 where the CPU has it.
+__attribute__((target_clones("avx2", "default"))) bool some_column_above(const ArcGeometry::Columns& c, const W3& N,
+                                                                          double t, std::size_t& hot) {
+  constexpr std::size_t B = ArcGeometry::Columns::kBlock;
+  const std::size_t nb = c.x.size() / B;
+  if (hot >= nb) hot = 0;  // from another polygon's geometry
+  const double* z = N[2] >= 0 ? c.zmax.data() : c.zmin.data();
+  const double* x = c.x.data();
+  const double* y = c.y.data();
+  const double n0 = N[0], n1 = N[1], n2 = N[2];
+  for (std::size_t b0 = 0; b0 < nb; ++b0) {
+    const std::size_t b = hot + b0 < nb ? hot + b0 : hot + b0 - nb, lo = b * B;
+    int above = 0;
+    for (std::size_t j = 0; j < B; ++j) above |= n0 * x[lo + j] + n1 * y[lo + j] + n2 * z[lo + j] > t;
+    if (above) return hot = b, true;
+  }
+  return false;
+}
+
+}  // namespace
+
 bool single_refutes(const ArcGeometry& G, const std::array<std::size_t, 4>& edges, double level) {
   W3 p[32];
   const int m = gather_points(G, edges, p);
   const double k = level * (1 - kHullMargin);
-  thread_local std::size_t hot = 0;  // the adversary that refuted last: tried first (speed only)
+  thread_local std::size_t hot = 0;  // the adversary block that refuted last: tried first (speed only)
   bool any = false, refuted = false;
   hull_facets(p, m, [&](const W3& N, double h, bool) {
     any = true;
     if (G.adversary.empty()) return !(refuted = h < k);
     if (!(h > 0)) return !(refuted = true);
-    const std::size_t na = G.adversary.size(), start = hot < na ? hot : 0;
-    const double hk = h / k;
-    for (std::size_t v = start; v < na; ++v)
-      if (dot(N, G.adversary[v]) > hk) return hot = v, !(refuted = true);
-    for (std::size_t v = 0; v < start; ++v)
-      if (dot(N, G.adversary[v]) > hk) return hot = v, !(refuted = true);
+    if (some_column_above(G.adversary_columns, N, h / k, hot)) return !(refuted = true);
     return true;
   });
   return refuted || !any;
@@ -255,32 +318,34 @@ std::array<std::size_t, 4> edges_of(const ArcNode& a) {
   return {a.lo[0], a.lo[1], a.lo[2], a.lo[3]};
 }
 
-// ArcMasks::classify on the arcs' masks q[0..k_-1]. popcnt where the CPU has it
-// (dispatched at load time), the generic code elsewhere. A file-local function: clang
-// cannot link a call from another translation unit to a target_clones member.
-__attribute__((target_clones("popcnt", "default"))) int classify_masks(const std::array<Mask, 4>& q, int k_,
-                                                                       const ArcNode& a) {
-  constexpr int kRefuted = ArcMasks::kRefuted, kSingle = ArcMasks::kSingle;
-  // pre[j]: OR of q[0..j-1]; suf[j]: OR of q[j+1..k-1] (only for a node that survives:
-  // most are refuted by pre[k] alone)
-  std::array<Mask, 5> pre, suf;
-  for (int j = 0; j < k_; ++j) {
-    pre[j + 1] = pre[j];
-    pre[j + 1] |= q[j];
-  }
-  if (!pre[k_].full()) return kRefuted;
-  if (is_single(a, k_)) return kSingle;
-  for (int j = k_ - 1; j >= 0; --j) {
-    suf[j] = suf[j + 1];
-    suf[j] |= q[j];
+// ArcMasks::classify on the arcs' masks: arc j's mask is the OR of *p[2j] and *p[2j+1]
+// (two sparse-table entries; an arc past k points twice at an empty mask). Word by
+// word, with no scratch masks: most nodes are refuted by the first pass alone (the OR of
+// every arc misses a bit), and only a survivor counts, per arc, the bits no other arc
+// covers. AVX2 and popcnt where the CPU has them (dispatched at load time), the generic
+// code elsewhere. A file-local function: clang cannot link a call from another translation
+// unit to a target_clones member.
+__attribute__((target_clones("arch=x86-64-v3", "popcnt", "default"))) int classify_masks(
+    const std::array<const Mask*, 8>& p, int k_, const ArcNode& a) {
+  std::uint64_t every = ~std::uint64_t(0);  // the bits every word of the arcs' OR has
+  for (int i = 0; i < kMaskWords; ++i)
+    every &= p[0]->w[i] | p[1]->w[i] | p[2]->w[i] | p[3]->w[i] | p[4]->w[i] | p[5]->w[i] | p[6]->w[i] | p[7]->w[i];
+  if (every != ~std::uint64_t(0)) return ArcMasks::kRefuted;
+  if (is_single(a, k_)) return ArcMasks::kSingle;
+  std::array<long, 4> unique{};
+  for (int i = 0; i < kMaskWords; ++i) {
+    const std::uint64_t q0 = p[0]->w[i] | p[1]->w[i], q1 = p[2]->w[i] | p[3]->w[i], q2 = p[4]->w[i] | p[5]->w[i],
+                        q3 = p[6]->w[i] | p[7]->w[i];
+    unique[0] += __builtin_popcountll(q0 & ~(q1 | q2 | q3));
+    unique[1] += __builtin_popcountll(q1 & ~(q0 | q2 | q3));
+    unique[2] += __builtin_popcountll(q2 & ~(q0 | q1 | q3));
+    unique[3] += __builtin_popcountll(q3 & ~(q0 | q1 | q2));
   }
   int best = -1;
   long best_score = -1;
   for (int j = 0; j < k_; ++j) {
     if (a.lo[j] == a.hi[j]) continue;
-    long unique = 0;
-    for (int i = 0; i < kMaskWords; ++i) unique += __builtin_popcountll(q[j].w[i] & ~(pre[j].w[i] | suf[j + 1].w[i]));
-    const long score = unique * (1L << 32) + (a.hi[j] - a.lo[j]);
+    const long score = unique[j] * (1L << 32) + (a.hi[j] - a.lo[j]);
     if (score > best_score) {
       best_score = score;
       best = j;
@@ -289,12 +354,23 @@ __attribute__((target_clones("popcnt", "default"))) int classify_masks(const std
   return best;
 }
 
+const Mask kEmptyMask{};
+
 }  // namespace
 
 int ArcMasks::classify(const ArcNode& a) const {
-  std::array<Mask, 4> q;
-  for (int j = 0; j < k_; ++j) q[j] = range(a.lo[j], a.hi[j]);
-  return classify_masks(q, k_, a);
+  std::array<const Mask*, 8> p;
+  for (int j = 0; j < 4; ++j) {
+    if (j >= k_) {
+      p[2 * j] = p[2 * j + 1] = &kEmptyMask;
+      continue;
+    }
+    const std::uint32_t lo = a.lo[j], hi = a.hi[j], len = hi - lo + 1;
+    const int l = 31 - __builtin_clz(len);
+    p[2 * j] = &table_[l][lo];
+    p[2 * j + 1] = &table_[l][hi + 1 - (1u << l)];
+  }
+  return classify_masks(p, k_, a);
 }
 
 namespace {
@@ -349,7 +425,49 @@ struct SubtreeResult {
   std::size_t nodes = 0, singles = 0, hull_pruned = 0;
   LeafCounts leaf;
   double best = 0;
+  std::array<std::size_t, 4> hint_at{};  // the assignment of leaf.primal (the best hint)
 };
+
+}  // namespace
+
+PolishResult polish_hint(const ArcGeometry& G, const LeafFn& leaf, const std::array<std::size_t, 4>& start, double value,
+                         LeafCounts& counts) {
+  const long n = static_cast<long>(G.points.size());
+  PolishResult r{value, start, 0};
+  for (bool improved = true; improved && r.calls < kPolishCalls;) {
+    improved = false;
+    for (int j = 0; j < G.k && !improved && r.calls < kPolishCalls; ++j)
+      for (int d = -kPolishReach; d <= kPolishReach && !improved && r.calls < kPolishCalls; ++d) {
+        if (d == 0) continue;
+        std::array<std::size_t, 4> e = r.at;
+        e[j] = static_cast<std::size_t>(((static_cast<long>(e[j]) + d) % n + n) % n);
+        for (int x = 1; x < G.k; ++x)  // insertion sort of at most four edges
+          for (int y = x; y > 0 && e[y] < e[y - 1]; --y) std::swap(e[y], e[y - 1]);
+        ArcNode a;
+        for (int q = 0; q < G.k; ++q) a.lo[q] = a.hi[q] = static_cast<std::uint32_t>(e[q]);
+        if (e == r.at || !normalize(a, G.k, G.max_per_edge) || single_refutes(G, e, r.value)) continue;
+        ++r.calls;
+        std::vector<Finding> found;
+        LeafCounts c;
+        leaf(Assignment{e}, r.value, found, c);
+        counts.solves += c.solves;
+        counts.refuted += c.refuted;
+        double v = c.primal;
+        for (const Finding& f : found) v = std::max(v, f.value);
+        if (v > r.value) {
+          r.value = v;
+          r.at = e;
+          improved = true;
+        }
+      }
+  }
+  if (std::getenv("GRASP_DEBUG_ROUNDS"))
+    std::fprintf(stderr, "polish: %zu %zu %zu %zu -> %.9g after %d calls\n", r.at[0], r.at[1], r.at[2], r.at[3], r.value,
+                 r.calls);
+  return r;
+}
+
+namespace {
 
 class Progress {
  public:
@@ -392,9 +510,23 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
   if (!(U > 0)) return out;
   double level = U, upper = U, lower = 0;  // lower: the best grasp value seen (a hint)
   int jumps = 0;                            // jumps to `lower` in a row, this round's included
+  double prev_level = 0;                    // the previous round's level and nodes (the cost model)
+  std::size_t prev_nodes = 0;
   for (;;) {
     ++out.rounds;
     const ArcMasks masks(G, level);
+    struct MaskSlot {
+      std::once_flag once;
+      std::unique_ptr<ArcMasks> masks;
+    };
+    std::vector<MaskSlot> slots(kRemaskSteps + 1);
+    auto masks_at = [&](double prune) -> const ArcMasks& {
+      if (!(prune > level)) return masks;
+      const int m = static_cast<int>(std::min<double>(kRemaskSteps, std::floor(std::log(prune / level) / std::log1p(kRemaskGain))));
+      if (m <= 0) return masks;
+      std::call_once(slots[m].once, [&] { slots[m].masks = std::make_unique<ArcMasks>(G, level * std::pow(1 + kRemaskGain, m)); });
+      return *slots[m].masks;
+    };
     const std::vector<ArcNode> tops = subtrees(masks, G);
     const std::size_t T = tops.size();
     std::vector<SubtreeResult> res(T);
@@ -416,7 +548,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
           inherited = prefix_best[t - kWave + 1];
         }
         SubtreeResult& r = res[t];
-        if (!stop()) r.nodes = traverse(masks, G, tops[t], [&](const ArcNode& a) {
+        if (!stop()) r.nodes = traverse(masks_at(inherited * (1 - o.tie)), G, tops[t], [&](const ArcNode& a) {
           if (stop()) return;
           ++r.singles;
           const std::array<std::size_t, 4> e = edges_of(a);
@@ -426,8 +558,10 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
             return;
           }
           const std::size_t before = r.findings.size();
+          const double hint = r.leaf.primal;
           leaf(Assignment{e}, p, r.findings, r.leaf);
           for (std::size_t q = before; q < r.findings.size(); ++q) r.best = std::max(r.best, r.findings[q].value);
+          if (r.leaf.primal > hint) r.hint_at = e;
         });
         nodes += r.nodes;
         std::lock_guard<std::mutex> lock(mu);
@@ -460,9 +594,12 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     for (auto& th : pool) th.join();
     if (stop()) throw Cancelled();
 
-    double q = 0;
+    double q = 0, hint = 0;
+    std::array<std::size_t, 4> hint_at{};
+    const std::size_t nodes_before = out.nodes;
     out.last_singles = out.last_hull_pruned = 0;
     for (const SubtreeResult& r : res) {
+      if (r.leaf.primal > hint) hint = r.leaf.primal, hint_at = r.hint_at;
       out.nodes += r.nodes;
       out.singles += r.singles;
       out.hull_pruned += r.hull_pruned;
@@ -473,6 +610,9 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
       out.leaf.primal = std::max(out.leaf.primal, r.leaf.primal);
       q = std::max(q, r.best);
     }
+    const bool done = q >= level && level <= q * (1 - o.tie);
+    // a better hint from the round's best grasp (when the round does not finish)
+    if (!done && hint > 0 && hint >= lower) out.leaf.primal = std::max(out.leaf.primal, polish_hint(G, leaf, hint_at, hint, out.leaf).value);
     lower = std::max({lower, q, out.leaf.primal});
     progress.show(out.rounds, level, upper, T, T, out.nodes, lower);
     if (std::getenv("GRASP_DEBUG_ROUNDS"))
@@ -483,7 +623,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     // the leaf at a prune level no higher than its quality: so q >= level means q is
     // the optimum (with its near ties when level <= q (1 - tie)), and q < level means no
     // tuple reaches level.
-    if (q >= level && level <= q * (1 - o.tie)) {
+    if (done) {
       out.best = q;
       for (SubtreeResult& r : res)
         for (Finding& f : r.findings)
@@ -494,11 +634,19 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     // Next: just below the best value seen when that is not far below a step down (one
     // more round then finishes), else one step down.
     const double step = level * (lower > 0 || level > U * kEmptyFastBelow ? kLevelStep : kEmptyLevelStep);
-    const double jump = std::min(lower, level) * (1 - o.tie);
+    const double jump = std::min(lower, level) * (1 - std::max(o.tie, kJumpMargin));
     // The jump must make progress: a float hint the leaves cannot confirm (a sliver's
     // corner value, say) would otherwise repeat the same level for ever (with tie 0).
     // Jumps that did not finish the search are repeated at most kMaxJumps times in a row.
-    const bool take = lower >= step * kJumpRatio && jump < level && jumps < kMaxJumps;
+    const std::size_t round_nodes = out.nodes - nodes_before;
+    double ratio = kJumpRatio;
+    if (prev_nodes >= kModelNodes && round_nodes > prev_nodes && prev_level > level) {
+      const double alpha = std::log(double(round_nodes) / double(prev_nodes)) / std::log(prev_level / level);
+      ratio = std::pow(kJumpCostRatio, -1 / alpha);
+    }
+    prev_level = level;
+    prev_nodes = round_nodes;
+    const bool take = lower >= step * ratio && jump < level && jumps < kMaxJumps;
     jumps = take ? jumps + 1 : 0;
     level = take ? jump : step;
     if (!(level > U * kGiveUpFraction)) return out;  // nothing anywhere: no grasp at all

@@ -128,6 +128,15 @@ struct ArcGeometry {
   std::vector<W3> dirs;
   std::vector<double> tau;
   std::vector<W3> adversary;  // M_f: the scaled adversaries -w_v (v = 2j + e); empty for M_w
+  // The adversaries by columns (set by mf_geometry from `adversary`): points that share
+  // x and y (an edge's two end wrenches) are one column with the larger and the smaller
+  // z, so that max_v N . w_v is a max over columns of N0 x + N1 y + N2 z, z the larger or
+  // the smaller as N2 >= 0 or < 0 (rounding is monotone: the same doubles as over every
+  // point). Padded with zero columns to a multiple of kBlock.
+  struct Columns {
+    static constexpr std::size_t kBlock = 16;
+    std::vector<double> x, y, zmax, zmin;
+  } adversary_columns;
 };
 ArcGeometry mw_geometry(const FastPolygon& F);
 ArcGeometry mf_geometry(const FastPolygon& F);
@@ -226,6 +235,19 @@ struct ArcSearchResult {
 // grasp at or above its level; each round is a parallel traversal of a fixed set of
 // subtrees, each with its own incumbent, so the result does not depend on `threads`.
 ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSearchOptions& o);
+
+// The local search that improves a round's best hint before the next level is chosen
+// (speed only; the rounds alone prove the optimum): from `start`, of value `value`, one
+// finger moved by up to 3 edges at a time, the first move whose leaf step finds a larger
+// value taken, until no move improves or 512 leaf calls were made. Moves whose hull
+// bound is below the current value are not tried. Deterministic.
+struct PolishResult {
+  double value = 0;
+  std::array<std::size_t, 4> at{};
+  int calls = 0;  // leaf calls made
+};
+PolishResult polish_hint(const ArcGeometry& G, const LeafFn& leaf, const std::array<std::size_t, 4>& start, double value,
+                         LeafCounts& counts);
 
 // Visits the single assignments the masks do not refute, depth first in the split
 // rule's order (for certificates and tests).

@@ -75,9 +75,7 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
   const LeafFn leaf = [&](const Assignment& A, double level, std::vector<Finding>& out, LeafCounts& c) {
     const complex::AssignData<double> D = complex::build_double(M, A);
     for (int sigma : complex::search_patterns(A)) {
-      for (int m = 0; m < 16 && want_hint(c, level); ++m)
-        c.primal = std::max(c.primal, complex::mf_value(D, sigma, {double(m & 1), double(m >> 1 & 1),
-                                                                    double(m >> 2 & 1), double(m >> 3 & 1)}));
+      if (want_hint(c, level)) c.primal = std::max(c.primal, complex::mf_corner_best(D, sigma));
       ++c.solves;
       if (!complex::level_feasible(D, sigma, level, center).feasible) {
         ++c.refuted;

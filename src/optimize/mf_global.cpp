@@ -119,9 +119,7 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
     const double slevel = std::ldexp(level, -e);
     for (int sigma : complex::search_patterns(A)) {
       // a hint for the next level: the box corners (optima often have fingers at vertices)
-      for (int m = 0; m < 16 && want_hint(c, level); ++m)
-        c.primal = std::max(c.primal, complex::mf_value(D, sigma, {double(m & 1), double(m >> 1 & 1),
-                                                                    double(m >> 2 & 1), double(m >> 3 & 1)}));
+      if (want_hint(c, level)) c.primal = std::max(c.primal, complex::mf_corner_best(D, sigma));
       complex::LevelTest t = complex::level_feasible(Ds, sigma, slevel, center);
       ++c.solves;
       if (!t.feasible) {
