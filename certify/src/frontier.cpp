@@ -8,16 +8,15 @@
 namespace grasp::certify {
 namespace {
 
-// Bits of arc j's mask (m holds 4 masks of `words` words) that no other arc has;
-// popcnt where the CPU has it (dispatched at load time), generic code elsewhere.
-__attribute__((target_clones("popcnt", "default"))) std::size_t unique_bits(const std::uint64_t* m,
-                                                                            std::size_t words, int j) {
-  std::size_t unique = 0;
+// Per arc, the bits of its mask (the OR of rows p[2j], p[2j + 1], of `words` words)
+// that no other arc has; popcnt where the CPU has it (dispatched at load time).
+__attribute__((target_clones("popcnt", "default"))) std::array<std::size_t, 4> unique_bits(
+    const std::uint64_t* const* p, std::size_t words) {
+  std::array<std::size_t, 4> unique{};
   for (std::size_t w = 0; w < words; ++w) {
-    std::uint64_t others = 0;
-    for (int t = 0; t < 4; ++t)
-      if (t != j) others |= m[t * words + w];
-    unique += std::size_t(__builtin_popcountll(m[j * words + w] & ~others));
+    const std::uint64_t q[4] = {p[0][w] | p[1][w], p[2][w] | p[3][w], p[4][w] | p[5][w], p[6][w] | p[7][w]};
+    for (int j = 0; j < 4; ++j)
+      unique[j] += std::size_t(__builtin_popcountll(q[j] & ~(q[(j + 1) % 4] | q[(j + 2) % 4] | q[(j + 3) % 4])));
   }
   return unique;
 }
@@ -75,11 +74,10 @@ Frontier::Frontier(const Polygon& P, char metric, const Rational& k, const std::
   }
 }
 
-void Frontier::range(std::size_t lo, std::size_t hi, std::uint64_t* out) const {
-  std::size_t l = 0;
-  while (std::size_t(2) << l <= hi - lo + 1) ++l;
-  const auto& t = table_[l];
-  for (std::size_t w = 0; w < words_; ++w) out[w] = t[lo * words_ + w] | t[(hi + 1 - (std::size_t(1) << l)) * words_ + w];
+void Frontier::range(std::size_t lo, std::size_t hi, const std::uint64_t** rows) const {
+  const int l = 63 - __builtin_clzll(hi - lo + 1);
+  rows[0] = &table_[l][lo * words_];
+  rows[1] = &table_[l][(hi + 1 - (std::size_t(1) << l)) * words_];
 }
 
 std::size_t Frontier::for_each_survivor(const std::function<bool(const Edges&)>& f) const {
@@ -88,7 +86,6 @@ std::size_t Frontier::for_each_survivor(const std::function<bool(const Edges&)>&
   };
   std::size_t nodes = 0;
   std::vector<Node> stack{{{0, 0, 0, 0}, {n_ - 1, n_ - 1, n_ - 1, n_ - 1}}};
-  std::vector<std::uint64_t> m(4 * words_);
   while (!stack.empty()) {
     Node a = stack.back();
     stack.pop_back();
@@ -100,9 +97,10 @@ std::size_t Frontier::for_each_survivor(const std::function<bool(const Edges&)>&
     if (empty || (single && (a.lo[0] == a.lo[2] || a.lo[1] == a.lo[3]))) continue;
     ++nodes;
     bool refuted = false;
-    for (int j = 0; j < 4; ++j) range(a.lo[j], a.hi[j], &m[j * words_]);
-    for (std::size_t w = 0; w < words_; ++w)
-      refuted = refuted || (m[w] | m[words_ + w] | m[2 * words_ + w] | m[3 * words_ + w]) != full_[w];
+    const std::uint64_t* p[8];
+    for (int j = 0; j < 4; ++j) range(a.lo[j], a.hi[j], &p[2 * j]);
+    for (std::size_t w = 0; w < words_ && !refuted; ++w)
+      refuted = (p[0][w] | p[1][w] | p[2][w] | p[3][w] | p[4][w] | p[5][w] | p[6][w] | p[7][w]) != full_[w];
     if (refuted) continue;
     if (single) {
       if (!f(a.lo)) break;
@@ -112,9 +110,10 @@ std::size_t Frontier::for_each_survivor(const std::function<bool(const Edges&)>&
     // widest, then the lowest index; at the middle, the lower half first
     int best = -1;
     std::size_t best_unique = 0, best_width = 0;
+    const std::array<std::size_t, 4> uniques = unique_bits(p, words_);
     for (int j = 0; j < 4; ++j) {
       if (a.lo[j] == a.hi[j]) continue;
-      const std::size_t unique = unique_bits(m.data(), words_, j);
+      const std::size_t unique = uniques[j];
       const std::size_t width = a.hi[j] - a.lo[j];
       if (best < 0 || unique > best_unique || (unique == best_unique && width > best_width))
         best = j, best_unique = unique, best_width = width;

@@ -81,7 +81,7 @@ class Frontier {
   bool refutes(const std::array<std::size_t, 4>& edges, const Direction& d, long vertex) const;
 
  private:
-  void range(std::size_t lo, std::size_t hi, std::uint64_t* out) const;
+  void range(std::size_t lo, std::size_t hi, const std::uint64_t** rows) const;  // two rows whose OR is the mask
   bool mw_;
   Rational k_;
   std::size_t n_, words_;

@@ -20,33 +20,61 @@ using json = nlohmann::ordered_json;
 constexpr std::size_t kChunk = 1024;
 
 // A rational as "Me-9" when 10^9 q is an integer (the short leaves) and that is shorter,
-// else "p/q".
-json compact_json(const Rational& q) {
-  static const Rational billion(1000000000);
-  json pq = exact_json(q);
-  if (q.get_den() == 1) return pq;
-  const Rational t = q * billion;
-  if (t.get_den() != 1) return pq;
-  std::string m = t.get_num().get_str() + "e-9";
-  return m.size() < pq.get<std::string>().size() ? json(m) : pq;
+// else "p/q"; quoted, as JSON. 10^9 q is an integer when q's denominator divides 10^9.
+void append_compact(std::string& out, const Rational& q) {
+  static const Integer billion(1000000000);
+  const std::string pq = to_string(q);
+  std::string m;
+  if (q.get_den() != 1 && mpz_divisible_p(billion.get_mpz_t(), q.get_den_mpz_t())) {
+    Integer t = billion;
+    mpz_divexact(t.get_mpz_t(), t.get_mpz_t(), q.get_den_mpz_t());
+    t *= q.get_num();
+    m = t.get_str() + "e-9";
+  }
+  out += '"';
+  out += !m.empty() && m.size() < pq.size() ? m : pq;
+  out += '"';
 }
 
-json proof_json(const ProofNode& n, bool mw) {
-  if (n.split_finger >= 0)
-    return json{{"split", {{"finger", n.split_finger}, {"at", exact_json(n.split_at)}}},
-                {"low", proof_json(*n.low, mw)},
-                {"high", proof_json(*n.high, mw)}};
-  if (mw) {
-    json mu = json::array(), v = json::array();
-    for (int i = 0; i < 4; ++i) {
-      mu.push_back(compact_json(n.mu[i]));
-      v.push_back(json::array({compact_json(n.v[i][0]), compact_json(n.v[i][1]), compact_json(n.v[i][2])}));
-    }
-    return json{{"mu", mu}, {"v", v}};
+// A proof tree as compact JSON, written directly (the same bytes as nlohmann's ordered
+// dump of the objects {"split":{"finger","at"},"low","high"}, {"mu","v"}, {"lambda"}:
+// the strings hold digits, '-', '/' and 'e' only, nothing to escape).
+void append_proof(std::string& out, const ProofNode& n, bool mw) {
+  if (n.split_finger >= 0) {
+    out += "{\"split\":{\"finger\":" + std::to_string(n.split_finger) + ",\"at\":\"" + to_string(n.split_at) + "\"},\"low\":";
+    append_proof(out, *n.low, mw);
+    out += ",\"high\":";
+    append_proof(out, *n.high, mw);
+    out += '}';
+    return;
   }
-  json lam = json::array();
-  for (const auto& w : n.lambda) lam.push_back(json{{"facet", w.facet}, {"vertex", w.vertex}, {"weight", compact_json(w.weight)}});
-  return json{{"lambda", lam}};
+  if (mw) {
+    out += "{\"mu\":[";
+    for (int i = 0; i < 4; ++i) {
+      if (i) out += ',';
+      append_compact(out, n.mu[i]);
+    }
+    out += "],\"v\":[";
+    for (int i = 0; i < 4; ++i) {
+      out += i ? ",[" : "[";
+      for (int x = 0; x < 3; ++x) {
+        if (x) out += ',';
+        append_compact(out, n.v[i][x]);
+      }
+      out += ']';
+    }
+    out += "]}";
+    return;
+  }
+  out += "{\"lambda\":[";
+  for (std::size_t t = 0; t < n.lambda.size(); ++t) {
+    const auto& w = n.lambda[t];
+    out += (t ? ",{\"facet\":" : "{\"facet\":") + std::to_string(w.facet) + ",\"vertex\":" + std::to_string(w.vertex) +
+           ",\"weight\":";
+    append_compact(out, w.weight);
+    out += '}';
+  }
+  out += "]}";
 }
 
 // x rounded to `digits` decimals, as an exact rational and its decimal string.
@@ -136,7 +164,13 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
       return std::string();
     }
     *direction = false;
-    return json{{"edges", e}, {"proofs", {{"+", proof_json(*proofs[0], mw)}, {"-", proof_json(*proofs[1], mw)}}}}.dump();
+    std::string line = "{\"edges\":[" + std::to_string(e[0]) + "," + std::to_string(e[1]) + "," + std::to_string(e[2]) + "," +
+                       std::to_string(e[3]) + "],\"proofs\":{\"+\":";
+    append_proof(line, *proofs[0], mw);
+    line += ",\"-\":";
+    append_proof(line, *proofs[1], mw);
+    line += "}}";
+    return line;
   };
 
   std::vector<std::array<std::size_t, 4>> chunk;
