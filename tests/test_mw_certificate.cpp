@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "cert2_testutil.hpp"
+#include "optimize/mw_certificate.hpp"
 #include "cli_util.hpp"
 #include "grasp/result_json.hpp"
 #include "mw_test_util.hpp"
@@ -231,4 +232,26 @@ TEST(MwCertificate, IndependentVerifierRejectsTampering) {
     t.header["quality"]["lo"] = "0";
     EXPECT_NE(verify(t), "");
   }
+}
+
+// The flat pairs of a leaf check come from LeafEdges::direction (a canonical integer
+// vector per normal): two edges share a class exactly when their normals are parallel
+// and point the same way, as the rational cross and dot products say (issue 11: the
+// classes replaced those products in every LeafChecker).
+TEST(MwCertificate, Issue11DirectionClassesAreParallelSameWayNormals) {
+  int pairs = 0;
+  for (const char* name : {"comb_parallel", "hexagon_parallel", "rectangle_5x2", "rectangle_rotated_345", "U", "T",
+                           "octagon_345", "star5", "sliver_quad"}) {
+    const Polygon P = load_polygon(gt::source_path(std::string("datasets/shapes/") + name + ".txt"));
+    const optimizer::mw::LeafEdges E(P);
+    ASSERT_EQ(E.direction.size(), P.size());
+    for (std::size_t i = 0; i < P.size(); ++i)
+      for (std::size_t j = i + 1; j < P.size(); ++j) {
+        const Edge &a = P.edge(i), &b = P.edge(j);
+        const bool same_way = a.nx * b.ny == a.ny * b.nx && a.nx * b.nx + a.ny * b.ny > 0;
+        EXPECT_EQ(E.direction[i] == E.direction[j], same_way) << name << " edges " << i << ", " << j;
+        pairs += same_way;
+      }
+  }
+  EXPECT_GT(pairs, 10);
 }

@@ -23,7 +23,6 @@ constexpr std::size_t kChunk = 1024;
 // else "p/q"; quoted, as JSON. 10^9 q is an integer when q's denominator divides 10^9.
 void append_compact(std::string& out, const Rational& q) {
   static const Integer billion(1000000000);
-  const std::string pq = to_string(q);
   std::string m;
   if (q.get_den() != 1 && mpz_divisible_p(billion.get_mpz_t(), q.get_den_mpz_t())) {
     Integer t = billion;
@@ -32,7 +31,15 @@ void append_compact(std::string& out, const Rational& q) {
     m = t.get_str() + "e-9";
   }
   out += '"';
-  out += !m.empty() && m.size() < pq.size() ? m : pq;
+  // "p/q" has at least this many characters (mpz_sizeinbase is exact or one too many)
+  const std::size_t pq_least = (mpz_sizeinbase(q.get_num_mpz_t(), 10) - 1) + (q < 0) +
+                               (q.get_den() == 1 ? 0 : mpz_sizeinbase(q.get_den_mpz_t(), 10));
+  if (!m.empty() && m.size() < pq_least) {
+    out += m;
+  } else {
+    const std::string pq = to_string(q);
+    out += !m.empty() && m.size() < pq.size() ? m : pq;
+  }
   out += '"';
 }
 
@@ -77,14 +84,29 @@ void append_proof(std::string& out, const ProofNode& n, bool mw) {
   out += "]}";
 }
 
-// x rounded to `digits` decimals, as an exact rational and its decimal string.
+// x rounded to `digits` decimals, as an exact rational and its decimal string. The
+// rational m / 10^digits is put in lowest terms by removing common factors 2 and 5 (the
+// only primes of 10^digits), in 64-bit integers while 10^digits fits (digits <= 18).
 std::pair<Rational, std::string> decimal(double x, int digits) {
   const long long m = std::llround(x * std::pow(10.0, digits));
-  Integer den;
-  mpz_ui_pow_ui(den.get_mpz_t(), 10, static_cast<unsigned long>(digits));
-  Rational q{Integer(std::to_string(m)), den};
-  q.canonicalize();
-  return {q, std::to_string(m) + "e-" + std::to_string(digits)};
+  const std::string text = std::to_string(m) + "e-" + std::to_string(digits);
+  if (digits > 18) {
+    Integer den;
+    mpz_ui_pow_ui(den.get_mpz_t(), 10, static_cast<unsigned long>(digits));
+    Rational q{Integer(std::to_string(m)), den};
+    q.canonicalize();
+    return {q, text};
+  }
+  long long num = m, twos = digits, fives = digits;
+  while (twos > 0 && num % 2 == 0 && num != 0) num /= 2, --twos;
+  while (fives > 0 && num % 5 == 0 && num != 0) num /= 5, --fives;
+  if (num == 0) return {Rational(0), text};
+  long long den = 1;
+  for (long long t = 0; t < twos; ++t) den *= 2;
+  for (long long t = 0; t < fives; ++t) den *= 5;
+  Rational q;
+  mpq_set_si(q.get_mpq_t(), num, static_cast<unsigned long>(den));
+  return {q, text};
 }
 
 // A direction rounded to decimals; for M_w first lengthened by `grow` so that it stays

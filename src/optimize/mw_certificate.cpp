@@ -1,6 +1,7 @@
 #include "optimize/mw_certificate.hpp"
 
 #include <atomic>
+#include <map>
 #include <mutex>
 #include <type_traits>
 #include <sstream>
@@ -149,6 +150,15 @@ const Grasp& better_grasp(const Polygon& P, const Grasp& a, const Grasp& b, unsi
   return mw_better(mw_value(P, b, prec), mw_value(P, a, prec)) ? b : a;
 }
 
+namespace {
+struct DirectionLess {
+  bool operator()(const std::pair<Integer, Integer>& a, const std::pair<Integer, Integer>& b) const {
+    const int c = mpz_cmp(a.first.get_mpz_t(), b.first.get_mpz_t());
+    return c < 0 || (c == 0 && mpz_cmp(a.second.get_mpz_t(), b.second.get_mpz_t()) < 0);
+  }
+};
+}  // namespace
+
 LeafEdges::LeafEdges(const Polygon& P) {
   e.reserve(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) {
@@ -158,6 +168,17 @@ LeafEdges::LeafEdges(const Polygon& P) {
   }
   const Interval r = P.rho(64);
   rho = {r.lower(), r.upper()};
+  // (nx, ny) = (a/b, c/d) is parallel to (a d, c b); divided by the gcd of its entries'
+  // absolute values it is the same integer vector for every normal of that direction.
+  std::map<std::pair<Integer, Integer>, std::size_t, DirectionLess> ids;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Edge& d = P.edge(i);
+    Integer x = d.nx.get_num() * d.ny.get_den(), y = d.ny.get_num() * d.nx.get_den(), g;
+    mpz_gcd(g.get_mpz_t(), x.get_mpz_t(), y.get_mpz_t());
+    mpz_divexact(x.get_mpz_t(), x.get_mpz_t(), g.get_mpz_t());
+    mpz_divexact(y.get_mpz_t(), y.get_mpz_t(), g.get_mpz_t());
+    direction.push_back(ids.emplace(std::make_pair(x, y), ids.size()).first->second);
+  }
 }
 
 // The MPFI facet algebra: the same formulas as the DI one, from exact rationals.
@@ -245,10 +266,8 @@ LeafChecker::LeafChecker(const Polygon& P, const LeafEdges& E, const Assignment&
     tauL_[j] = e.L;
   }
   for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      const Edge &ei = P.edge(a.edges[i]), &ej = P.edge(a.edges[j]);
-      if (ei.nx * ej.ny == ei.ny * ej.nx && ei.nx * ej.nx + ei.ny * ej.ny > 0) pairs_.push_back({i, j});
-    }
+    for (int j = i + 1; j < 4; ++j)  // parallel normals pointing the same way
+      if (E.direction[a.edges[i]] == E.direction[a.edges[j]]) pairs_.push_back({i, j});
 }
 
 std::array<double, 2> LeafChecker::pair_delta(const Pair& q, const std::array<Rational, 4>& lo,
@@ -431,13 +450,33 @@ ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
   // else multiples of 2^-60. v_i is rounded toward zero after scaling it to length
   // <= 1, then shrunk until v_i . v_i <= 1 holds exactly.
   const double unit = coarse ? 1e9 : 0x1p60;
-  auto round = [&](double x, bool toward_zero) {
-    const double y = x * unit;
-    const Integer m(toward_zero ? std::trunc(y) : std::nearbyint(y));
-    Rational q(m, coarse ? Integer(1000000000) : Integer(Integer(1) << 60));
-    q.canonicalize();
-    return q;
+  // m / unit in lowest terms: unit = 2^60 or 2^9 5^9, so only common factors 2 (and 5)
+  // are removed, without a gcd.
+  auto exact = [&](const Integer& m) {
+    if (sgn(m) == 0) return Rational(0);
+    Integer num = m;
+    long twos = coarse ? 9 : 60, fives = coarse ? 9 : 0;
+    const long z = std::min<long>(twos, static_cast<long>(mpz_scan1(num.get_mpz_t(), 0)));
+    mpz_tdiv_q_2exp(num.get_mpz_t(), num.get_mpz_t(), static_cast<unsigned long>(z));
+    twos -= z;
+    while (fives > 0 && mpz_divisible_ui_p(num.get_mpz_t(), 5)) {
+      mpz_divexact_ui(num.get_mpz_t(), num.get_mpz_t(), 5);
+      --fives;
+    }
+    Integer den;
+    mpz_ui_pow_ui(den.get_mpz_t(), 5, static_cast<unsigned long>(fives));
+    mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), static_cast<unsigned long>(twos));
+    Rational q;
+    mpq_set_num(q.get_mpq_t(), num.get_mpz_t());
+    mpq_set_den(q.get_mpq_t(), den.get_mpz_t());
+    return q;  // canonical: num has no factor of den
   };
+  auto numerator = [&](double x, bool toward_zero) {
+    const double y = x * unit;
+    return Integer(toward_zero ? std::trunc(y) : std::nearbyint(y));
+  };
+  auto round = [&](double x, bool toward_zero) { return exact(numerator(x, toward_zero)); };
+  const Integer unit2 = coarse ? Integer(1000000000) * Integer(1000000000) : Integer(Integer(1) << 120);
   ProofNode n;
   double mu[4], mx = 0;
   for (int i = 0; i < 4; ++i) {
@@ -449,13 +488,15 @@ ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
     if (n.mu[i] < 0) n.mu[i] = 0;
     const double len = std::sqrt(d.v[i][0] * d.v[i][0] + d.v[i][1] * d.v[i][1] + d.v[i][2] * d.v[i][2]);
     double f = len > 1 ? 1 / len : 1.0;
-    std::array<Rational, 3> v;
-    for (int it = 0; it < 8; ++it, f *= 1 - 4 / unit) {
-      for (int c = 0; c < 3; ++c) v[c] = round(d.v[i][c] * f, true);
-      if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] <= 1) break;
+    // v = m / unit: v . v <= 1 exactly iff m . m <= unit^2 (integers)
+    std::array<Integer, 3> m;
+    bool inside = false;
+    for (int it = 0; it < 8 && !inside; ++it, f *= 1 - 4 / unit) {
+      for (int c = 0; c < 3; ++c) m[c] = numerator(d.v[i][c] * f, true);
+      inside = m[0] * m[0] + m[1] * m[1] + m[2] * m[2] <= unit2;
     }
-    if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 1) v = {Rational(0), Rational(0), Rational(0)};  // still valid
-    n.v[i] = v;
+    n.v[i] = inside ? std::array<Rational, 3>{exact(m[0]), exact(m[1]), exact(m[2])}
+                    : std::array<Rational, 3>{Rational(0), Rational(0), Rational(0)};  // still valid
   }
   return n;
 }
