@@ -9,6 +9,9 @@
 //   M_f is computed in q-coordinates directly (rho cancels, MATH.md §4) with the
 //   adversary set Q = { -q_v } over the 2n vertex rows q_v.
 #include <cmath>
+#include <cstdint>
+#include <mpfr.h>
+#include <random>
 
 #include "test_util.hpp"
 
@@ -496,3 +499,32 @@ TEST(HandValues, IrrationalQuad) {
 }
 
 }  // namespace
+
+// to_double's fast path (numerator and denominator of at most 53 bits: one IEEE
+// division) gives MPFR's correctly rounded double, to the last bit (issue 11).
+TEST(Issue11Number, ToDoubleIsCorrectlyRounded) {
+  std::mt19937_64 rng(1106);
+  auto mpfr_double = [](const grasp::Rational& q) {
+    mpfr_t f;
+    mpfr_init2(f, 53);
+    mpfr_set_q(f, q.get_mpq_t(), MPFR_RNDN);
+    const double d = mpfr_get_d(f, MPFR_RNDN);
+    mpfr_clear(f);
+    return d;
+  };
+  int checked = 0;
+  for (int bits : {1, 10, 30, 52, 53, 54, 60}) {
+    for (int t = 0; t < 400; ++t) {
+      const std::uint64_t mask = bits >= 64 ? ~0ull : (1ull << bits) - 1;
+      grasp::Integer num(std::to_string(rng() & mask)), den(std::to_string((rng() & mask) | 1));
+      if (t % 2) num = -num;
+      grasp::Rational q(num, den);
+      q.canonicalize();
+      EXPECT_EQ(grasp::to_double(q), mpfr_double(q)) << q.get_str();
+      ++checked;
+    }
+  }
+  EXPECT_EQ(grasp::to_double(grasp::Rational(0)), 0.0);
+  EXPECT_EQ(grasp::to_double(grasp::Rational(grasp::Integer(1), grasp::Integer("9007199254740993"))), mpfr_double(grasp::Rational(grasp::Integer(1), grasp::Integer("9007199254740993"))));
+  EXPECT_EQ(checked, 2800);
+}

@@ -83,7 +83,11 @@ Rational parse_rational(const std::string& raw, const std::string& what) {
 std::string to_string(const Rational& q) { return q.get_str(10); }
 
 double to_double(const Rational& q) {
-  // Correctly rounded (to nearest) through MPFR.
+  // Correctly rounded (to nearest). When numerator and denominator have at most 53 bits
+  // both are doubles exactly, and IEEE division rounds their quotient correctly: the
+  // same double as MPFR's, without its set-up.
+  if (mpz_sizeinbase(q.get_num_mpz_t(), 2) <= 53 && mpz_sizeinbase(q.get_den_mpz_t(), 2) <= 53)
+    return mpz_get_d(q.get_num_mpz_t()) / mpz_get_d(q.get_den_mpz_t());
   mpfr_t f;
   mpfr_init2(f, 53);
   mpfr_set_q(f, q.get_mpq_t(), MPFR_RNDN);
