@@ -3,6 +3,7 @@
 // search found before it; its results do not depend on the number of threads.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -326,4 +327,26 @@ TEST(Issue11Determinism, RemaskedRoundsDoNotDependOnThreads) {
         EXPECT_EQ(j, first) << "threads " << threads;
     }
   }
+}
+
+// With progress on (a terminal), the calling thread watches each round and refreshes
+// the line every 250 ms. It used to sleep those 250 ms after every round, however short:
+// an interactive run of a 100-gon took 1.8 s instead of 40 ms. It now wakes when the
+// round ends: a search of a 30-gon (about ten rounds of a few milliseconds; 2 s with
+// the old sleeps) with progress on must take less than two ticks, and give the same result.
+TEST(Issue11Progress, WatchingDoesNotDelayRounds) {
+  const FastPolygon F(grasp::testing::star_polygon(30, 3));
+  const ArcGeometry G = mw_geometry(F);
+  ArcSearchOptions o;
+  o.tie = 0;
+  o.threads = 2;
+  const ArcSearchResult plain = arc_search(G, half_bound_leaf(G, false), o);
+  o.progress = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  const ArcSearchResult watched = arc_search(G, half_bound_leaf(G, false), o);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(watched.best, plain.best);
+  EXPECT_EQ(watched.nodes, plain.nodes);
+  ASSERT_GE(watched.rounds, 4u);
+  EXPECT_LT(seconds, 0.5) << watched.rounds << " rounds";
 }

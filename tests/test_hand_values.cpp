@@ -13,6 +13,7 @@
 #include <mpfr.h>
 #include <random>
 
+#include "polygons.hpp"
 #include "test_util.hpp"
 
 namespace {
@@ -527,4 +528,33 @@ TEST(Issue11Number, ToDoubleIsCorrectlyRounded) {
   EXPECT_EQ(grasp::to_double(grasp::Rational(0)), 0.0);
   EXPECT_EQ(grasp::to_double(grasp::Rational(grasp::Integer(1), grasp::Integer("9007199254740993"))), mpfr_double(grasp::Rational(grasp::Integer(1), grasp::Integer("9007199254740993"))));
   EXPECT_EQ(checked, 2800);
+}
+
+// evaluate_grasp skips, from 64 bits on, the vertices whose double value (with a
+// certified error bound) lies below another's: the M_f maximum and its vertex must be
+// those of the full loop, which runs below 64 bits. Both enclosures of each facet's
+// M_f must overlap, and the maximising vertex must be the same (issue 11).
+TEST(Issue11Number, FilteredMfMaximumIsTheFullOne) {
+  std::mt19937 rng(1107);
+  int closures = 0;
+  for (std::size_t n : {12u, 40u, 90u}) {
+    const grasp::Polygon P = grasp::testing::star_polygon(n, 2);
+    ASSERT_FALSE(P.rational_normal());
+    std::uniform_int_distribution<std::size_t> edge(0, n - 1);
+    std::uniform_int_distribution<int> num(0, 64);
+    const int target = closures + 120;
+    for (int t = 0; t < 3000 && closures < target; ++t) {
+      grasp::Grasp g;
+      for (auto& f : g) f = grasp::Finger{edge(rng), grasp::Rational(num(rng), 64)};
+      const grasp::GraspQuality filtered = grasp::evaluate_grasp(P, g, 128), full = grasp::evaluate_grasp(P, g, 63);
+      if (!filtered.closure.force_closure) continue;
+      ++closures;
+      for (int i = 0; i < 4; ++i) {
+        EXPECT_LE(filtered.mf_facet[i].lower(), full.mf_facet[i].upper()) << "n " << n << " facet " << i;
+        EXPECT_GE(filtered.mf_facet[i].upper(), full.mf_facet[i].lower()) << "n " << n << " facet " << i;
+        EXPECT_EQ(filtered.mf_vertex[i], full.mf_vertex[i]) << "n " << n << " facet " << i;
+      }
+    }
+  }
+  EXPECT_GT(closures, 300);
 }

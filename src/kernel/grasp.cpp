@@ -1,7 +1,11 @@
 #include "grasp/grasp.hpp"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "grasp/error.hpp"
 
@@ -91,6 +95,18 @@ Row cross(const Row& a, const Row& b) {
 
 }  // namespace
 
+// The M_f vertex filter of evaluate_grasp. May decide: which vertices cannot hold the
+// maximum (never the enclosure: it is that of every vertex). kFilterPrecision: the
+// least precision whose enclosures are far narrower than the filter's error bound
+// (kFilterRounding, relative to the terms' size, covers the doubles' rounding and the
+// enclosure's width; kFilterWidthFactor covers K's width with the doubles' rounding);
+// kFilterRange: the doubles' safe range.
+constexpr unsigned long kFilterPrecision = 64;
+constexpr double kFilterRounding = 1e-13;
+constexpr double kFilterWidthFactor = 1.01;
+constexpr double kFilterRange = 1e280;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 GraspQuality evaluate_grasp(const Polygon& poly, const Grasp& g, unsigned long prec) {
   GraspQuality q;
   q.fingers = g;
@@ -134,6 +150,20 @@ GraspQuality evaluate_grasp(const Polygon& poly, const Grasp& g, unsigned long p
   }
   const Interval rho2(poly.rho2(), prec);
   q.exact = poly.rational_normal();
+  // A double filter for the M_f maximum over vertices (not rational-normal): vertex v
+  // is skipped when its double value plus a certified error bound lies below another's
+  // value minus its bound, so its enclosure can neither raise the maximum's bounds nor
+  // be the argmax; the enclosure and argmax are those of the full loop. Off where the
+  // doubles leave their normal range or the precision is low (kFilterPrecision).
+  std::vector<std::array<double, 4>> vd(nv);  // x, y, z of the row; the length's lower bound
+  bool filter = !q.exact && prec >= kFilterPrecision;
+  for (std::size_t v = 0; v < nv && filter; ++v) {
+    for (int k = 0; k < 3; ++k) vd[v][k] = to_double(vrow[v][k]);
+    vd[v][3] = vlen[v].lower();
+    for (int k = 0; k < 4; ++k)
+      filter = filter && std::isfinite(vd[v][k]) && std::fabs(vd[v][k]) < kFilterRange &&
+               (vd[v][k] == 0 ? (k < 3 && sgn(vrow[v][k]) == 0) : std::fabs(vd[v][k]) > 1 / kFilterRange);
+  }
   for (int i = 0; i < 4; ++i) {
     const int a = others[i][0], b = others[i][1], c = others[i][2];
     const Row ab = cross(q.rows[a], q.rows[b]), bc = cross(q.rows[b], q.rows[c]), ca = cross(q.rows[c], q.rows[a]);
@@ -166,17 +196,47 @@ GraspQuality evaluate_grasp(const Polygon& poly, const Grasp& g, unsigned long p
         K[k] = Lc * Interval(ab[k], prec) + La * Interval(bc[k], prec) + Lb * Interval(ca[k], prec);
       const Interval D(absdet, prec);
       q.mw_facet[i] = D / sqrt(K[0] * K[0] + K[1] * K[1] + rho2 * K[2] * K[2]);
+      std::vector<char> skip(nv, 0);
+      if (filter) {
+        std::array<double, 3> kd, kr;  // K's midpoint and width
+        bool ok = true;
+        for (int k = 0; k < 3; ++k) {
+          kd[k] = 0.5 * (K[k].lower() + K[k].upper());
+          kr[k] = K[k].upper() - K[k].lower();
+          ok = ok && std::isfinite(kd[k]) && std::isfinite(kr[k]);
+        }
+        std::vector<double> val(nv), err(nv);
+        double floor = -kInf;  // the largest certified lower bound
+        for (std::size_t v = 0; v < nv && ok; ++v) {
+          double a = 0, size = 0, width = 0;
+          for (int k = 0; k < 3; ++k) {
+            a += kd[k] * vd[v][k];
+            size += (std::fabs(kd[k]) + kr[k]) * std::fabs(vd[v][k]);
+            width += kr[k] * std::fabs(vd[v][k]);
+          }
+          ok = std::isfinite(size) && (size == 0 || size > 1 / kFilterRange);
+          val[v] = (sd > 0 ? -a : a) / vd[v][3];
+          // K's width, the doubles' rounding and the enclosure's own width (prec >= 64 bits)
+          err[v] = (kFilterWidthFactor * width + kFilterRounding * size) / vd[v][3];
+          floor = std::max(floor, val[v] - err[v]);
+        }
+        for (std::size_t v = 0; v < nv && ok; ++v) skip[v] = val[v] + err[v] < floor;
+        if (!ok) std::fill(skip.begin(), skip.end(), 0);
+      }
       Interval best(prec);
       double best_mid = 0;
+      bool first = true;
       for (std::size_t v = 0; v < nv; ++v) {
+        if (skip[v]) continue;
         Interval val = (K[0] * Interval(vrow[v][0], prec) + K[1] * Interval(vrow[v][1], prec) +
                         K[2] * Interval(vrow[v][2], prec)) /
                        vlen[v];
         if (sd > 0) val = -val;
-        if (v == 0) {
+        if (first) {
+          first = false;
           best = val;
           best_mid = val.mid();
-          q.mf_vertex[i] = 0;
+          q.mf_vertex[i] = v;
         } else {
           best = max(best, val);
           if (val.mid() > best_mid) {

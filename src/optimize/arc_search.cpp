@@ -257,18 +257,24 @@ double union_bound(const ArcGeometry& G) {
   return u;
 }
 
-ArcMasks::ArcMasks(const ArcGeometry& G, double level) : k_(G.k) {
+ArcMasks::ArcMasks(const ArcGeometry& G, double level, const ParallelFor& parallel) : k_(G.k) {
   const std::size_t n = G.points.size();
   Mask unused;  // bits past the table: never a refutation
   for (std::size_t i = G.dirs.size(); i < std::size_t(kMaskBits); ++i) unused.w[i / 64] |= std::uint64_t(1) << (i % 64);
   std::vector<Mask> base(n, unused);
-  for (std::size_t e = 0; e < n; ++e)
-    for (std::size_t i = 0; i < G.dirs.size(); ++i) {
-      bool reach = !(G.tau[i] > 0);
-      const double thr = level * G.tau[i] * (1 - kMaskMargin);
-      for (const W3& w : G.points[e]) reach = reach || dot(G.dirs[i], w) >= thr;
-      if (reach) base[e].w[i / 64] |= std::uint64_t(1) << (i % 64);
-    }
+  const auto edges = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t e = begin; e < end; ++e)
+      for (std::size_t i = 0; i < G.dirs.size(); ++i) {
+        bool reach = !(G.tau[i] > 0);
+        const double thr = level * G.tau[i] * (1 - kMaskMargin);
+        for (const W3& w : G.points[e]) reach = reach || dot(G.dirs[i], w) >= thr;
+        if (reach) base[e].w[i / 64] |= std::uint64_t(1) << (i % 64);
+      }
+  };
+  if (parallel)
+    parallel(n, edges);
+  else
+    edges(0, n);
   table_.push_back(std::move(base));
   for (std::size_t len = 2; len <= n; len *= 2) {
     const std::vector<Mask>& prev = table_.back();
@@ -469,6 +475,72 @@ PolishResult polish_hint(const ArcGeometry& G, const LeafFn& leaf, const std::ar
 
 namespace {
 
+// The search's threads, started once per search: run(f) starts f on every helper,
+// wait() returns when all of them have returned from it. The calling thread takes part
+// or watches between the two.
+class Pool {
+ public:
+  explicit Pool(unsigned helpers) {
+    for (unsigned i = 0; i < helpers; ++i) threads_.emplace_back([this] { loop(); });
+  }
+  ~Pool() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      quit_ = true;
+    }
+    cv_.notify_all();
+    for (auto& t : threads_) t.join();
+  }
+  std::size_t helpers() const { return threads_.size(); }
+  void run(const std::function<void()>& f) {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      job_ = &f;
+      busy_ = threads_.size();
+      ++generation_;
+    }
+    cv_.notify_all();
+  }
+  // Waits for the helpers; with a watcher, calls it at least every `period` meanwhile.
+  void wait(const std::function<void()>& watch = {}, std::chrono::milliseconds period = std::chrono::milliseconds(250)) {
+    std::unique_lock<std::mutex> lock(mu_);
+    while (busy_) {
+      if (!watch) {
+        done_.wait(lock, [&] { return busy_ == 0; });
+        break;
+      }
+      if (done_.wait_for(lock, period, [&] { return busy_ == 0; })) break;
+      lock.unlock();
+      watch();
+      lock.lock();
+    }
+  }
+
+ private:
+  void loop() {
+    std::size_t seen = 0;
+    for (;;) {
+      const std::function<void()>* job;
+      {
+        std::unique_lock<std::mutex> lock(mu_);
+        cv_.wait(lock, [&] { return quit_ || generation_ != seen; });
+        if (quit_) return;
+        seen = generation_;
+        job = job_;
+      }
+      (*job)();
+      std::lock_guard<std::mutex> lock(mu_);
+      if (--busy_ == 0) done_.notify_all();
+    }
+  }
+  std::vector<std::thread> threads_;
+  std::mutex mu_;
+  std::condition_variable cv_, done_;
+  const std::function<void()>* job_ = nullptr;
+  std::size_t generation_ = 0, busy_ = 0;
+  bool quit_ = false;
+};
+
 class Progress {
  public:
   Progress(bool on, std::string label) : on_(on && isatty(2)), label_(std::move(label)) {}
@@ -512,9 +584,21 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
   int jumps = 0;                            // jumps to `lower` in a row, this round's included
   double prev_level = 0;                    // the previous round's level and nodes (the cost model)
   std::size_t prev_nodes = 0;
+  Pool pool(o.progress ? threads : threads - 1);  // with progress the calling thread only watches
+  // The round's masks: the edges' bits in parallel (chunks of edges, disjoint writes).
+  const ArcMasks::ParallelFor parallel = [&](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body) {
+    constexpr std::size_t kEdgeChunk = 16;
+    std::atomic<std::size_t> next{0};
+    const std::function<void()> part = [&] {
+      for (std::size_t b; (b = next.fetch_add(kEdgeChunk)) < count;) body(b, std::min(count, b + kEdgeChunk));
+    };
+    pool.run(part);
+    if (!o.progress) part();
+    pool.wait();
+  };
   for (;;) {
     ++out.rounds;
-    const ArcMasks masks(G, level);
+    const ArcMasks masks(G, level, pool.helpers() ? parallel : ArcMasks::ParallelFor{});
     struct MaskSlot {
       std::once_flag once;
       std::unique_ptr<ArcMasks> masks;
@@ -573,25 +657,23 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
         cv.notify_all();
       }
     };
-    std::vector<std::thread> pool;
-    const unsigned helpers = o.progress ? threads : threads - 1;  // with progress this thread only watches
-    for (unsigned i = 0; i < helpers && i < T; ++i) pool.emplace_back(work);
+    const std::function<void()> job = work;
+    pool.run(job);
     if (o.progress) {
-      for (;;) {
-        std::size_t done, best;
+      const auto watch = [&] {
+        std::size_t done;
         {
           std::lock_guard<std::mutex> lock(mu);
           done = prefix;
         }
-        (void)best;
-        if (done >= T) break;
         progress.show(out.rounds, level, upper, done, T, out.nodes + nodes.load(), std::max(lower, prefix_best[done]));
-        std::this_thread::sleep_for(std::chrono::milliseconds(250));
-      }
+      };
+      watch();
+      pool.wait(watch);  // wakes when the round ends, not on the next tick
     } else {
       work();
+      pool.wait();
     }
-    for (auto& th : pool) th.join();
     if (stop()) throw Cancelled();
 
     double q = 0, hint = 0;

@@ -166,7 +166,10 @@ double union_bound(const ArcGeometry& G);
 // The masks at a level, with range ORs in O(1) (a sparse table over edge indices).
 class ArcMasks {
  public:
-  ArcMasks(const ArcGeometry& G, double level);
+  // parallel(count, body): body(begin, end) over [0, count) in parts, possibly at once
+  // on several threads (the edges' bits are built so; empty: one thread).
+  using ParallelFor = std::function<void(std::size_t, const std::function<void(std::size_t, std::size_t)>&)>;
+  ArcMasks(const ArcGeometry& G, double level, const ParallelFor& parallel = {});
   bool refutes(const ArcNode& a) const;
   // refutes() and the split in one pass over the arcs' masks: kRefuted, kSingle (a
   // surviving single assignment), else the finger to split: the one whose arc covers the
