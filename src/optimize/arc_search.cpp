@@ -475,9 +475,12 @@ PolishResult polish_hint(const ArcGeometry& G, const LeafFn& leaf, const std::ar
 
 namespace {
 
-// The search's threads, started once per search: run(f) starts f on every helper,
-// wait() returns when all of them have returned from it. The calling thread takes part
-// or watches between the two.
+// The search's threads, started once per search. run(f) offers f to every helper;
+// close() then withdraws the offer from helpers that have not picked it up yet (the
+// calling thread has done all the work: a helper woken late has nothing to do, and
+// waking one can take half a millisecond here) and waits for those that did;
+// wait_all() waits until every helper has run f (the progress mode, where the calling
+// thread only watches, calling watch() every `period` meanwhile).
 class Pool {
  public:
   explicit Pool(unsigned helpers) {
@@ -496,24 +499,25 @@ class Pool {
     {
       std::lock_guard<std::mutex> lock(mu_);
       job_ = &f;
-      busy_ = threads_.size();
+      open_ = true;
+      ran_ = 0;
       ++generation_;
     }
     cv_.notify_all();
   }
-  // Waits for the helpers; with a watcher, calls it at least every `period` meanwhile.
-  void wait(const std::function<void()>& watch = {}, std::chrono::milliseconds period = std::chrono::milliseconds(250)) {
+  void close() {
     std::unique_lock<std::mutex> lock(mu_);
-    while (busy_) {
-      if (!watch) {
-        done_.wait(lock, [&] { return busy_ == 0; });
-        break;
-      }
-      if (done_.wait_for(lock, period, [&] { return busy_ == 0; })) break;
+    open_ = false;
+    done_.wait(lock, [&] { return active_ == 0; });
+  }
+  void wait_all(const std::function<void()>& watch, std::chrono::milliseconds period) {
+    std::unique_lock<std::mutex> lock(mu_);
+    while (!done_.wait_for(lock, period, [&] { return ran_ == threads_.size(); })) {
       lock.unlock();
       watch();
       lock.lock();
     }
+    open_ = false;
   }
 
  private:
@@ -526,19 +530,23 @@ class Pool {
         cv_.wait(lock, [&] { return quit_ || generation_ != seen; });
         if (quit_) return;
         seen = generation_;
+        if (!open_) continue;
+        ++active_;
         job = job_;
       }
       (*job)();
       std::lock_guard<std::mutex> lock(mu_);
-      if (--busy_ == 0) done_.notify_all();
+      --active_;
+      ++ran_;
+      done_.notify_all();
     }
   }
   std::vector<std::thread> threads_;
   std::mutex mu_;
   std::condition_variable cv_, done_;
   const std::function<void()>* job_ = nullptr;
-  std::size_t generation_ = 0, busy_ = 0;
-  bool quit_ = false;
+  std::size_t generation_ = 0, active_ = 0, ran_ = 0;
+  bool open_ = false, quit_ = false;
 };
 
 class Progress {
@@ -593,8 +601,8 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
       for (std::size_t b; (b = next.fetch_add(kEdgeChunk)) < count;) body(b, std::min(count, b + kEdgeChunk));
     };
     pool.run(part);
-    if (!o.progress) part();
-    pool.wait();
+    part();
+    pool.close();
   };
   for (;;) {
     ++out.rounds;
@@ -631,7 +639,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
           cv.wait(lock, [&] { return prefix > t - kWave; });
           inherited = prefix_best[t - kWave + 1];
         }
-        SubtreeResult& r = res[t];
+        SubtreeResult r;  // filled here, stored when done (neighbours in res are other threads')
         if (!stop()) r.nodes = traverse(masks_at(inherited * (1 - o.tie)), G, tops[t], [&](const ArcNode& a) {
           if (stop()) return;
           ++r.singles;
@@ -649,6 +657,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
         });
         nodes += r.nodes;
         std::lock_guard<std::mutex> lock(mu);
+        res[t] = std::move(r);
         finished[t] = 1;
         while (prefix < T && finished[prefix]) {
           prefix_best[prefix + 1] = std::max(prefix_best[prefix], res[prefix].best);
@@ -669,10 +678,10 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
         progress.show(out.rounds, level, upper, done, T, out.nodes + nodes.load(), std::max(lower, prefix_best[done]));
       };
       watch();
-      pool.wait(watch);  // wakes when the round ends, not on the next tick
+      pool.wait_all(watch, std::chrono::milliseconds(250));  // wakes when the round ends, not on the next tick
     } else {
       work();
-      pool.wait();
+      pool.close();
     }
     if (stop()) throw Cancelled();
 
