@@ -210,14 +210,16 @@ LeafFn half_bound_leaf(const ArcGeometry& G, bool strict) {
 }  // namespace
 
 // The adversary scan of single_refutes (by columns of an edge's two end wrenches,
-// blocks of 16) decides as the hull bound, which scans every adversary point.
+// blocks of 16), and its first try of the last refuting normal (HotDirection), decide
+// as the hull bound, which scans every facet and every adversary point.
 TEST(Issue11ArcBounds, SingleRefutesAgreesWithTheHullBound) {
   std::mt19937 rng(1103);
-  std::array<int, 2> decided{};  // M_w, M_f
+  std::array<int, 2> decided{}, hot_used{};  // M_w, M_f
   for (std::size_t n : {7u, 13u, 40u, 61u}) {
     const FastPolygon F(grasp::testing::star_polygon(n, 5));
     const std::array<ArcGeometry, 2> geometries{mw_geometry(F), mf_geometry(F)};
-    for (int g = 0; g < 2; ++g)
+    for (int g = 0; g < 2; ++g) {
+      HotDirection hot;  // carried along, as a subtree does: the verdicts must not change
       for (const auto& e : random_assignments(rng, n, 150)) {
         const ArcGeometry& G = geometries[g];
         const double b = single_bound(G, e);
@@ -225,10 +227,16 @@ TEST(Issue11ArcBounds, SingleRefutesAgreesWithTheHullBound) {
         ++decided[g];
         EXPECT_TRUE(single_refutes(G, e, b * (1 + 1e-6))) << "n " << n;
         EXPECT_FALSE(single_refutes(G, e, b * (1 - 1e-6))) << "n " << n;
+        EXPECT_TRUE(single_refutes(G, e, b * (1 + 1e-6), &hot)) << "n " << n;
+        EXPECT_FALSE(single_refutes(G, e, b * (1 - 1e-6), &hot)) << "n " << n;
+        hot_used[g] += hot.set;
       }
+    }
   }
   EXPECT_GT(decided[0], 100);
   EXPECT_GT(decided[1], 100);
+  EXPECT_GT(hot_used[0], 50);  // the hot normal was there to be tried
+  EXPECT_GT(hot_used[1], 50);
 }
 
 // mf_corner_best is the largest of mf_value at the 16 corners, to the last bit.

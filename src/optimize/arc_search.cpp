@@ -28,6 +28,10 @@ constexpr double kMaskMargin = 1e-9;
 // May decide: whether a single assignment's hull bound refutes the prune level (the
 // bound must fall below the level by this relative margin).
 constexpr double kHullMargin = 1e-9;
+// May decide (floats, search only): whether single_refutes tries the last refuting normal
+// first (HotDirection): only where the level exceeds this fraction of the points' size, so
+// that the rounding of the support (1e-16 of that size) stays far below kHullMargin.
+constexpr double kHotLevel = 1e-4;
 // The levels of the rounds: each is this fraction of the previous one.
 constexpr double kLevelStep = 0.9;
 // While nothing has been seen at all and the level is below kEmptyFastBelow U, the levels
@@ -205,18 +209,32 @@ __attribute__((target_clones("avx2", "default"))) bool some_column_above(const A
 
 }  // namespace
 
-bool single_refutes(const ArcGeometry& G, const std::array<std::size_t, 4>& edges, double level) {
+bool single_refutes(const ArcGeometry& G, const std::array<std::size_t, 4>& edges, double level, HotDirection* hot) {
   W3 p[32];
   const int m = gather_points(G, edges, p);
   const double k = level * (1 - kHullMargin);
-  thread_local std::size_t hot = 0;  // the adversary block that refuted last: tried first (speed only)
+  thread_local std::size_t shared_block = 0;  // without `hot`: the adversary block that refuted last
+  std::size_t& block = hot ? hot->block : shared_block;
+  // N refutes: its support below k (M_w), or <= 0, or below k times an adversary's N . w_v
+  auto refutes = [&](const W3& N, double h) {
+    if (G.adversary.empty()) return h < k;
+    return !(h > 0) || some_column_above(G.adversary_columns, N, h / k, block);
+  };
+  if (hot && hot->set) {
+    double h = -std::numeric_limits<double>::infinity(), size = 0;
+    for (int q = 0; q < m; ++q) {
+      h = std::max(h, dot(hot->n, p[q]));
+      size = std::max(size, std::fabs(p[q][0]) + std::fabs(p[q][1]) + std::fabs(p[q][2]));
+    }
+    if (k > kHotLevel * size && refutes(hot->n, h)) return true;
+  }
   bool any = false, refuted = false;
   hull_facets(p, m, [&](const W3& N, double h, bool) {
     any = true;
-    if (G.adversary.empty()) return !(refuted = h < k);
-    if (!(h > 0)) return !(refuted = true);
-    if (some_column_above(G.adversary_columns, N, h / k, hot)) return !(refuted = true);
-    return true;
+    if (!refutes(N, h)) return true;
+    refuted = true;
+    if (hot) hot->n = N, hot->set = true;
+    return false;
   });
   return refuted || !any;
 }
@@ -640,12 +658,13 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
           inherited = prefix_best[t - kWave + 1];
         }
         SubtreeResult r;  // filled here, stored when done (neighbours in res are other threads')
+        HotDirection hot;  // per subtree: its singles come in a fixed order
         if (!stop()) r.nodes = traverse(masks_at(inherited * (1 - o.tie)), G, tops[t], [&](const ArcNode& a) {
           if (stop()) return;
           ++r.singles;
           const std::array<std::size_t, 4> e = edges_of(a);
           const double p = std::max(level, std::max(inherited, r.best) * (1 - o.tie));
-          if (single_refutes(G, e, p)) {
+          if (single_refutes(G, e, p, &hot)) {
             ++r.hull_pruned;
             return;
           }

@@ -147,7 +147,19 @@ ArcGeometry mf_geometry(const FastPolygon& F);
 // adversary -k w_v inside that hull). single_refutes(e, level): bound < level, with
 // the first facet (and adversary) that shows it.
 double single_bound(const ArcGeometry& G, const std::array<std::size_t, 4>& edges);
-bool single_refutes(const ArcGeometry& G, const std::array<std::size_t, 4>& edges, double level);
+// `hot` (optional): the normal that refuted last in this sequence of calls, tried first.
+// Any direction N refutes when the points' support max_q N . p_q falls below the level
+// (M_w; M_f: below level times an adversary's N . w_v, or <= 0), so the verdict is the
+// hull bound's, only sooner; it is tried only where the level is not tiny against the
+// points' size (kHotLevel), so that rounding stays far inside kHullMargin. A caller keeps
+// one per deterministic sequence (a subtree), so verdicts do not depend on threads.
+struct HotDirection {
+  W3 n{};
+  bool set = false;
+  std::size_t block = 0;  // M_f: the adversary block that refuted last
+};
+bool single_refutes(const ArcGeometry& G, const std::array<std::size_t, 4>& edges, double level,
+                    HotDirection* hot = nullptr);
 
 // The hull direction of a single assignment at level k (floats): the outward normal d
 // of a facet of the hull of its wrench points that refutes k (M_w: the facet nearest
