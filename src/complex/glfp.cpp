@@ -71,7 +71,7 @@ static S4 clamp01(S4 s) {
 // the remaining gap) is below a tenth of the requested accuracy.
 template <class RowsAt, class Value>
 static void dinkelbach(GlfpResult& r, double rel_acc, int max_iter, RowsAt rows_at, Value value) {
-  std::vector<Aff<double>> rows;
+  thread_local std::vector<Aff<double>> rows;  // reused (see level_feasible)
   for (int it = 0; it < max_iter; ++it) {
     rows_at(r.value, r.s, rows);
     LpResult<double> lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(r.s));
@@ -92,15 +92,17 @@ static void dinkelbach(GlfpResult& r, double rel_acc, int max_iter, RowsAt rows_
 
 LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const S4& hint) {
   LevelTest t;
-  std::vector<Aff<double>> rows;
+  thread_local std::vector<Aff<double>> rows;  // reused: 8n rows per call (page faults when fresh)
   level_rows(D, sigma, k, facet_scales(D, sigma, hint), rows);
   const std::size_t nv = D.Kw[0].size();
   if (nv > 16) {
     // Row generation: an LP on a subset of the rows is a relaxation, so its
     // infeasibility refutes the level; a point feasible for the subset is checked
     // against every row, and each facet's most violated row joins the subset.
-    std::vector<char> in(rows.size(), 0);
-    std::vector<Aff<double>> sub;
+    thread_local std::vector<char> in;
+    thread_local std::vector<Aff<double>> sub;
+    in.assign(rows.size(), 0);
+    sub.clear();
     auto add_min_rows = [&](const S4& s) {
       bool added = false;
       for (int i = 0; i < 4; ++i) {

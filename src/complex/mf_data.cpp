@@ -79,9 +79,10 @@ MfPolygon make_mf_polygon(const Polygon& P, const Point* origin) {
 
 namespace {
 
+// Into D, reusing its vectors' storage (a leaf of the search calls this for every
+// assignment; fresh vectors of 8n affine functions each time cost page faults).
 template <class T, class Get>
-AssignData<T> build(const MfPolygon& M, const Assignment& A, Get get) {
-  AssignData<T> D;
+void build(const MfPolygon& M, const Assignment& A, Get get, AssignData<T>& D) {
   D.A = A;
   std::array<AffVec<T>, 4> r;
   std::array<T, 4> L;
@@ -100,19 +101,27 @@ AssignData<T> build(const MfPolygon& M, const Assignment& A, Get get) {
     for (int k = 0; k < 3; ++k) D.K[i][k] = ab[k] * L[c] + bc[k] * L[a] + ca[k] * L[b];
     D.Kw[i].resize(nv);
   }
-  return D;
 }
 
 }  // namespace
 
 AssignData<double> build_double(const MfPolygon& M, const Assignment& A) {
-  AssignData<double> D = build<double>(M, A, [&](std::size_t e, double& nx, double& ny, double& m0, double& l2, double& len) {
-    nx = M.Rd[e][0];
-    ny = M.Rd[e][1];
-    m0 = M.Rd[e][2];
-    l2 = M.len2d[e];
-    len = M.Ld[e];
-  });
+  AssignData<double> D;
+  build_double(M, A, D);
+  return D;
+}
+
+void build_double(const MfPolygon& M, const Assignment& A, AssignData<double>& D) {
+  build<double>(
+      M, A,
+      [&](std::size_t e, double& nx, double& ny, double& m0, double& l2, double& len) {
+        nx = M.Rd[e][0];
+        ny = M.Rd[e][1];
+        m0 = M.Rd[e][2];
+        l2 = M.len2d[e];
+        len = M.Ld[e];
+      },
+      D);
   const std::size_t nv = 2 * M.n;
   for (int i = 0; i < 4; ++i) {
     const AffVec<double>& K = D.K[i];
@@ -122,18 +131,20 @@ AssignData<double> build_double(const MfPolygon& M, const Assignment& A) {
       for (int k = 0; k < 5; ++k) o.c[k] = K[0].c[k] * w[0] + K[1].c[k] * w[1] + K[2].c[k] * w[2];
     }
   }
-  return D;
 }
 
 AssignData<Rational> build_exact(const MfPolygon& M, const Assignment& A, bool with_kw) {
-  AssignData<Rational> D =
-      build<Rational>(M, A, [&](std::size_t e, Rational& nx, Rational& ny, Rational& m0, Rational& l2, Rational& len) {
+  AssignData<Rational> D;
+  build<Rational>(
+      M, A,
+      [&](std::size_t e, Rational& nx, Rational& ny, Rational& m0, Rational& l2, Rational& len) {
         nx = M.R[e][0];
         ny = M.R[e][1];
         m0 = M.R[e][2];
         l2 = M.len2[e];
         len = M.L[e];
-      });
+      },
+      D);
   const std::size_t nv = 2 * M.n;
   for (int i = 0; i < 4; ++i) {
     if (!with_kw) {

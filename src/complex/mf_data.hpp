@@ -30,6 +30,8 @@ struct AssignData {
 };
 
 AssignData<double> build_double(const MfPolygon& M, const Assignment& A);
+// The same into D, reusing its storage (for callers that build many in a row).
+void build_double(const MfPolygon& M, const Assignment& A, AssignData<double>& D);
 // with_kw = false leaves Kw empty (det and K only).
 AssignData<Rational> build_exact(const MfPolygon& M, const Assignment& A, bool with_kw = true);
 

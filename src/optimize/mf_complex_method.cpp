@@ -73,7 +73,8 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
   // The leaf step: an LP at the prune level skips a pattern with no cell above it;
   // otherwise its complex is built and every cell's program is solved.
   const LeafFn leaf = [&](const Assignment& A, double level, std::vector<Finding>& out, LeafCounts& c) {
-    const complex::AssignData<double> D = complex::build_double(M, A);
+    thread_local complex::AssignData<double> D;  // reused per thread (see mf_global.cpp)
+    complex::build_double(M, A, D);
     for (int sigma : complex::search_patterns(A)) {
       if (want_hint(c, level)) c.primal = std::max(c.primal, complex::mf_corner_best(D, sigma));
       ++c.solves;

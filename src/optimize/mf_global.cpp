@@ -103,13 +103,14 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
   // The leaf step per sign pattern: an LP at the prune level (is there s with
   // M_f(s) > level?) refutes it, or the generalized linear-fractional program is solved.
   const LeafFn leaf = [&](const Assignment& A, double level, std::vector<Finding>& out, LeafCounts& c) {
-    const complex::AssignData<double> D = complex::build_double(M, A);
+    // per thread, reused: fresh vectors of 8n affine functions per leaf cost page faults
+    thread_local complex::AssignData<double> D, scaled;
+    complex::build_double(M, A, D);
     // A sliver's optimum can be 1e-20 of the LP's absolute tolerances (issue 10): below
     // kRescaleBelow the numerators and the level are scaled by a power of two (exact),
     // the values scaled back; a basis and finger parameters do not change. The copy is
     // made only then (this is the search's hot path).
     const int e = level > 0 && level < kRescaleBelow ? std::ilogb(level) : 0;
-    complex::AssignData<double> scaled;
     if (e) {
       scaled = D;
       for (auto& a : scaled.det)
