@@ -358,3 +358,45 @@ TEST(Issue11Progress, WatchingDoesNotDelayRounds) {
   ASSERT_GE(watched.rounds, 4u);
   EXPECT_LT(seconds, 0.5) << watched.rounds << " rounds";
 }
+
+// hull_direction's M_f record (issue 11: where the facet's h > 0 it takes the adversary
+// of the largest N . w_v, by columns, instead of scanning every adversary): the same
+// largest relative violation as the scan of every (facet, adversary) pair.
+TEST(Issue11ArcBounds, HullDirectionFindsTheLargestViolation) {
+  std::mt19937 rng(1108);
+  int found = 0;
+  for (std::size_t n : {9u, 31u, 64u}) {
+    const FastPolygon F(grasp::testing::star_polygon(n, 6));
+    const ArcGeometry G = mf_geometry(F);
+    for (const auto& e : random_assignments(rng, n, 120)) {
+      const double b = single_bound(G, e);
+      if (!(b > 0) || !std::isfinite(b)) continue;
+      const double k = b * 1.01;  // refuted: some facet and adversary violate
+      double best = 0, chosen = -1;
+      W3 p[32];
+      int m = 0;
+      for (int j = 0; j < 4; ++j) {
+        if (j > 0 && e[j] == e[j - 1]) continue;
+        for (const W3& w : G.points[e[j]]) p[m++] = w;
+      }
+      const HullDirection h = hull_direction(G, e, k);
+      hull_facets(p, m, [&](const W3& N, double hh, bool flat) {
+        for (int side = 0; side < (flat ? 2 : 1); ++side) {
+          const W3 M = side ? W3{-N[0], -N[1], -N[2]} : N;
+          const double hs = side ? -hh : hh;
+          for (std::size_t v = 0; v < G.adversary.size(); ++v) {
+            const double t = k * dot(M, G.adversary[v]);
+            if (t - hs > best * std::fabs(t)) best = (t - hs) / std::fabs(t);
+            if (h.found && M == h.d && long(v) == h.vertex) chosen = (t - hs) / std::fabs(t);
+          }
+        }
+        return true;
+      });
+      ASSERT_EQ(h.found, best > 0) << "n " << n;
+      if (!h.found) continue;
+      ++found;
+      EXPECT_NEAR(chosen, best, 1e-14 * best) << "n " << n;
+    }
+  }
+  EXPECT_GT(found, 100);
+}

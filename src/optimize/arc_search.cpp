@@ -151,8 +151,11 @@ ArcGeometry mf_geometry(const FastPolygon& F) {
     c.y.push_back(q[1]);
     c.zmax.push_back(std::max(q[2], z2));
     c.zmin.push_back(std::min(q[2], z2));
+    c.vmax.push_back(q[2] >= z2 ? v : v + 1);
+    c.vmin.push_back(q[2] <= z2 ? v : v + 1);
     v += pair;
   }
+  c.count = c.x.size();
   while (c.x.size() % ArcGeometry::Columns::kBlock) {
     c.x.push_back(0);
     c.y.push_back(0);
@@ -247,6 +250,22 @@ HullDirection hull_direction(const ArcGeometry& G, const std::array<std::size_t,
   auto facet = [&](const W3& N, double h) {
     if (G.adversary.empty()) {
       if (k - h > best * k) best = (k - h) / k, out = {true, N, -1};
+      return;
+    }
+    if (h > 0) {
+      // a violation needs t > h > 0, and (t - h) / t grows with t: the adversary of the
+      // largest N . w_v (the first of its value, as the loop below finds it) decides
+      const ArcGeometry::Columns& c = G.adversary_columns;
+      const double* z = N[2] >= 0 ? c.zmax.data() : c.zmin.data();
+      double top = -kInf;
+      std::size_t at = 0;
+      for (std::size_t j = 0; j < c.count; ++j) {
+        const double d = N[0] * c.x[j] + N[1] * c.y[j] + N[2] * z[j];
+        if (d > top) top = d, at = j;
+      }
+      const std::size_t v = N[2] > 0 ? c.vmax[at] : N[2] < 0 ? c.vmin[at] : std::min(c.vmax[at], c.vmin[at]);
+      const double t = k * top;
+      if (t - h > best * std::fabs(t)) best = (t - h) / std::fabs(t), out = {true, N, long(v)};
       return;
     }
     for (std::size_t v = 0; v < G.adversary.size(); ++v) {

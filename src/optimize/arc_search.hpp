@@ -136,6 +136,8 @@ struct ArcGeometry {
   struct Columns {
     static constexpr std::size_t kBlock = 16;
     std::vector<double> x, y, zmax, zmin;
+    std::vector<std::size_t> vmax, vmin;  // the adversary index of zmax, zmin (the first on ties)
+    std::size_t count = 0;                 // columns before the padding
   } adversary_columns;
 };
 ArcGeometry mw_geometry(const FastPolygon& F);
