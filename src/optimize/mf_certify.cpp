@@ -6,7 +6,8 @@
 // is infeasible, and its optimal dual is a Farkas combination g(s) =
 // sum lambda_{i,v} sgn_i (det'_i(s) + k K_i(s) . r_v / L_v) with max over the box < 0.
 // Each leaf is verified before it is emitted: exactly on rational-normal polygons,
-// in MPFI (outward rounding, the polygon's true lengths) otherwise. A leaf that
+// otherwise in double intervals first (outward rounding, the lengths as outward square
+// roots) and in MPFI (the polygon's true lengths) where doubles cannot tell. A leaf that
 // fails is replaced by a split of the box (halving the widest finger range).
 #include <atomic>
 #include <cmath>
@@ -14,6 +15,7 @@
 
 #include "complex/glfp.hpp"
 #include "complex/small_lp.hpp"
+#include "grasp/double_interval.hpp"
 #include "grasp/output.hpp"
 #include "optimize/certificate.hpp"
 #include "optimize/fast_eval.hpp"
@@ -25,6 +27,32 @@ namespace grasp::optimizer {
 namespace {
 
 using Box = std::array<Rational, 4>;
+
+// The facet data of the interval check in double intervals (outward bounds of the
+// rationals of complex::FacetCross and facet_dets), for the filter before MPFI.
+struct FacetsDI {
+  std::array<std::array<std::array<DI, 5>, 3>, 4> ab, bc, ca;  // [facet][component][coefficient]
+  std::array<std::array<DI, 5>, 4> det;
+};
+
+FacetsDI facets_di(const std::array<complex::FacetCross, 4>& X, const std::array<complex::Aff<Rational>, 4>& det) {
+  FacetsDI f;
+  for (int i = 0; i < 4; ++i)
+    for (int c = 0; c < 5; ++c) {
+      f.det[i][c] = make_di(det[i].c[c]);
+      for (int q = 0; q < 3; ++q) {
+        f.ab[i][q][c] = make_di(X[i].ab[q].c[c]);
+        f.bc[i][q][c] = make_di(X[i].bc[q].c[c]);
+        f.ca[i][q][c] = make_di(X[i].ca[q].c[c]);
+      }
+    }
+  return f;
+}
+
+DI length_di(const Polygon& P, std::size_t e) {
+  const DI l2 = make_di(P.edge(e).len2);
+  return sqrt(l2);
+}
 
 struct Prover {
   const Polygon& P;
@@ -39,6 +67,7 @@ struct Prover {
   std::array<complex::FacetCross, 4> X;              // for the interval check
   std::array<complex::Aff<Rational>, 4> det;
   bool have_cross = false;
+  const FacetsDI* xd = nullptr;                      // the same in double intervals (not rational-normal)
   std::size_t leaves = 0, splits = 0;
 
   std::size_t nv() const { return 2 * M.n; }
@@ -53,6 +82,7 @@ struct Prover {
       }
       return g.max_over_box(lo, hi) < 0;
     }
+    if (xd && verify_di(wts, lo, hi)) return true;
     if (!have_cross) {
       X = complex::facet_crosses(M, A);
       det = complex::facet_dets(M, A);
@@ -84,6 +114,31 @@ struct Prover {
     Interval m = g[4];
     for (int j = 0; j < 4; ++j) m += max(g[j] * Interval(lo[j], prec), g[j] * Interval(hi[j], prec));
     return m.negative();
+  }
+
+  // verify's check in double intervals: true when they show max < 0 (else MPFI decides).
+  bool verify_di(const std::vector<ProofNode::Weight>& wts, const Box& lo, const Box& hi) const {
+    std::array<DI, 4> Lf;
+    for (int j = 0; j < 4; ++j) Lf[j] = length_di(P, A.edges[j]);
+    std::array<DI, 5> g{};
+    const DI kk = make_di(k);
+    for (const auto& w : wts) {
+      const int i = static_cast<int>(w.facet);
+      const complex::FacetCross& f = X[i];
+      const Row& rv = M.vrow[w.vertex];
+      const std::array<DI, 3> r{make_di(rv[0]), make_di(rv[1]), make_di(rv[2])};
+      const DI Lv = length_di(P, w.vertex / 2);
+      const DI coef = make_di(Rational(complex::facet_sign(sigma, i)) * w.weight);
+      for (int c = 0; c < 5; ++c) {
+        DI kw{};
+        for (int q = 0; q < 3; ++q)
+          kw = kw + (xd->ab[i][q][c] * Lf[f.c] + xd->bc[i][q][c] * Lf[f.a] + xd->ca[i][q][c] * Lf[f.b]) * r[q];
+        g[c] = g[c] + coef * (xd->det[i][c] + kk * (kw / Lv));
+      }
+    }
+    DI m = g[4];
+    for (int j = 0; j < 4; ++j) m = m + max(g[j] * make_di(lo[j]), g[j] * make_di(hi[j]));
+    return m.hi < 0;
   }
 
   std::shared_ptr<ProofNode> leaf_from_lp(const Box& lo, const Box& hi) {
@@ -185,12 +240,15 @@ void mf_certificates(const Polygon& P, const complex::MfPolygon& M, const Optimi
     // the interval check's facet data, shared by both patterns
     std::array<complex::FacetCross, 4> X;
     std::array<complex::Aff<Rational>, 4> det;
+    FacetsDI xd;
     if (!M.rational_normal) {
       X = complex::facet_crosses(M, A);
       det = complex::facet_dets(M, A);
+      xd = facets_di(X, det);
     }
     for (int pi = 0; pi < 2; ++pi) {
-      Prover pr{P, M, A, pi ? -1 : 1, k, kd, o.precision, D, E.get(), X, det, !M.rational_normal, 0, 0};
+      Prover pr{P, M, A, pi ? -1 : 1, k, kd, o.precision, D, E.get(), X, det, !M.rational_normal,
+                M.rational_normal ? nullptr : &xd, 0, 0};
       out[pi] = pr.prove({0, 0, 0, 0}, {1, 1, 1, 1}, 0);
       leaves += pr.leaves;
       splits += pr.splits;
