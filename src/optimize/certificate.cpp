@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <thread>
 
 #include "grasp/certify.hpp"
@@ -16,8 +17,24 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-// Survivors handed to the threads at a time (records are written in order after each).
+// Survivors handed to the threads at a time (records are written in order after each),
+// in runs of kRun that one thread makes in order.
 constexpr std::size_t kChunk = 1024;
+constexpr std::size_t kRun = 64;
+
+// The last direction record of a run: its rounded direction (exact), its text, its
+// adversary vertex (M_f).
+struct HotRecord {
+  bool set = false;
+  certify::Direction d;
+  std::string dj;
+  long vertex = -1;
+  W3 df{};  // d in doubles
+};
+// May decide (floats, certificate shape only): how clearly the last record's direction
+// must refute a survivor in floats before the checker's test is asked (a miss costs that
+// test, which may go on in MPFI).
+constexpr double kHotMargin = 1e-6;
 
 // A rational as "Me-9" when 10^9 q is an integer (the short leaves) and that is shorter,
 // else "p/q"; quoted, as JSON. 10^9 q is an integer when q's denominator divides 10^9.
@@ -160,8 +177,34 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
   if (!f) throw InputError(ErrorCode::FileNotFound, "cannot write '" + path + "'");
   f << header.dump() << "\n";
 
-  // One survivor's record; "" when it cannot be proved (why in *fail).
-  auto record = [&](const std::array<std::size_t, 4>& e, std::string* fail, bool* better, bool* direction) {
+  // Whether direction d (floats) refutes the survivor's tuple with a clear margin: every
+  // finger's wrench ends below k |d| (M_w) or below -k d . w_v (M_f). A filter before the
+  // checker's own test (which, where double intervals cannot tell, goes on in MPFI).
+  auto float_refutes = [&](const std::array<std::size_t, 4>& e, const W3& d, long vertex) {
+    const double thr = mw ? kd * std::sqrt(dot(d, d)) : (vertex >= 0 && std::size_t(vertex) < G.adversary.size()
+                                                                  ? kd * dot(d, G.adversary[std::size_t(vertex)])
+                                                                  : -std::numeric_limits<double>::infinity());
+    for (int j = 0; j < G.k; ++j)
+      for (const W3& w : G.points[e[j]])
+        if (!(dot(d, w) < thr - kHotMargin * std::fabs(thr))) return false;
+    return true;
+  };
+  // A direction record's line (the bytes of the ordered JSON dump).
+  auto direction_line = [&](const std::array<std::size_t, 4>& e, const std::string& dj, long vertex) {
+    std::string r = "{\"edges\":[" + std::to_string(e[0]) + "," + std::to_string(e[1]) + "," + std::to_string(e[2]) + "," +
+                    std::to_string(e[3]) + "],\"direction\":" + dj;
+    if (!mw) r += ",\"vertex\":" + std::to_string(vertex);
+    return r + "}";
+  };
+  // One survivor's record; "" when it cannot be proved (why in *fail). `hot`: the
+  // direction of the last direction record of this run of survivors (kRun, in order, on
+  // one thread), tried first: neighbouring survivors are often refuted by one direction.
+  auto record = [&](const std::array<std::size_t, 4>& e, std::string* fail, bool* better, bool* direction,
+                    HotRecord& hot) {
+    if (hot.set && float_refutes(e, hot.df, hot.vertex) && fr.refutes(e, hot.d, hot.vertex)) {
+      *direction = true;
+      return direction_line(e, hot.dj, hot.vertex);
+    }
     const HullDirection h = hull_direction(G, e, kd);
     if (h.found)
       for (int digits : {9, 16}) {
@@ -174,10 +217,9 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
         for (long v = 0; !mw && !refuted && v < long(2 * P.size()); ++v)
           if (v != h.vertex && fr.refutes(e, d, v)) vertex = v, refuted = true;
         if (!refuted) continue;
-        json r{{"edges", e}, {"direction", dj}};
-        if (!mw) r["vertex"] = vertex;
         *direction = true;
-        return r.dump();
+        hot = {true, d, dj.dump(), vertex, {to_double(d[0]), to_double(d[1]), to_double(d[2])}};
+        return direction_line(e, hot.dj, vertex);
       }
     std::array<std::shared_ptr<ProofNode>, 2> proofs;
     if (!prover(Assignment{e}, proofs, better)) {
@@ -202,15 +244,20 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
     // A record that cannot be proved ends the level: the records after the first such
     // are skipped (it only decreases, so every record before it is still done, and the
     // failure reported is the one a single thread reports).
+    // Runs of kRun survivors, each on one thread in order (its hot direction starts
+    // empty): the records do not depend on the number of threads.
     std::atomic<std::size_t> next{0}, first_fail{chunk.size()};
     auto work = [&] {
-      for (std::size_t i; (i = next.fetch_add(1)) < chunk.size();) {
-        if (i > first_fail.load()) continue;
-        bool b = false, d = false;
-        lines[i] = record(chunk[i], &fails[i], &b, &d);
-        betters[i] = b;
-        dirs_used[i] = d;
-        for (std::size_t f0 = first_fail.load(); lines[i].empty() && i < f0 && !first_fail.compare_exchange_weak(f0, i);) {
+      for (std::size_t run; (run = next.fetch_add(1)) * kRun < chunk.size();) {
+        HotRecord hot;
+        for (std::size_t i = run * kRun; i < std::min(chunk.size(), (run + 1) * kRun); ++i) {
+          if (i > first_fail.load()) break;
+          bool b = false, d = false;
+          lines[i] = record(chunk[i], &fails[i], &b, &d, hot);
+          betters[i] = b;
+          dirs_used[i] = d;
+          for (std::size_t f0 = first_fail.load(); lines[i].empty() && i < f0 && !first_fail.compare_exchange_weak(f0, i);) {
+          }
         }
       }
     };
