@@ -400,3 +400,23 @@ TEST(Issue11ArcBounds, HullDirectionFindsTheLargestViolation) {
   }
   EXPECT_GT(found, 100);
 }
+
+// A leaf that throws (out of memory under --max-memory, say) ends the search with its
+// error on the calling thread, whichever thread it ran on: no std::terminate from a helper,
+// no wait for a subtree that never finishes, no helper left on a round's freed data.
+TEST(Issue11Search, ALeafThatThrowsEndsTheSearchWithItsError) {
+  const FastPolygon F(grasp::testing::star_polygon(40, 4));
+  const ArcGeometry G = mw_geometry(F);
+  const LeafFn good = half_bound_leaf(G, false);
+  for (unsigned threads : {1u, 2u, 4u})
+    for (int when : {1, 7, 40}) {
+      std::atomic<int> calls{0};
+      const LeafFn leaf = [&](const Assignment& a, double level, std::vector<Finding>& out, LeafCounts& c) {
+        if (++calls == when) throw std::runtime_error("leaf failed");
+        good(a, level, out, c);
+      };
+      ArcSearchOptions o;
+      o.threads = threads;
+      EXPECT_THROW(arc_search(G, leaf, o), std::runtime_error) << "threads " << threads << " call " << when;
+    }
+}

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -521,16 +522,14 @@ namespace {
 class Pool {
  public:
   explicit Pool(unsigned helpers) {
-    for (unsigned i = 0; i < helpers; ++i) threads_.emplace_back([this] { loop(); });
-  }
-  ~Pool() {
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      quit_ = true;
+    try {
+      for (unsigned i = 0; i < helpers; ++i) threads_.emplace_back([this] { loop(); });
+    } catch (...) {  // no thread left (--max-memory): stop those started, report it
+      stop();
+      throw;
     }
-    cv_.notify_all();
-    for (auto& t : threads_) t.join();
   }
+  ~Pool() { stop(); }
   std::size_t helpers() const { return threads_.size(); }
   void run(const std::function<void()>& f) {
     {
@@ -542,10 +541,12 @@ class Pool {
     }
     cv_.notify_all();
   }
+  // Both rethrow, on the calling thread, the first exception a helper's job threw.
   void close() {
     std::unique_lock<std::mutex> lock(mu_);
     open_ = false;
     done_.wait(lock, [&] { return active_ == 0; });
+    rethrow(lock);
   }
   void wait_all(const std::function<void()>& watch, std::chrono::milliseconds period) {
     std::unique_lock<std::mutex> lock(mu_);
@@ -555,6 +556,7 @@ class Pool {
       lock.lock();
     }
     open_ = false;
+    rethrow(lock);
   }
 
  private:
@@ -571,12 +573,33 @@ class Pool {
         ++active_;
         job = job_;
       }
-      (*job)();
+      std::exception_ptr error;
+      try {
+        (*job)();
+      } catch (...) {  // out of memory, say: reported by close() on the calling thread
+        error = std::current_exception();
+      }
       std::lock_guard<std::mutex> lock(mu_);
+      if (error && !error_) error_ = error;
       --active_;
       ++ran_;
       done_.notify_all();
     }
+  }
+  void rethrow(std::unique_lock<std::mutex>&) {
+    if (!error_) return;
+    std::exception_ptr e = error_;
+    error_ = nullptr;
+    std::rethrow_exception(e);
+  }
+  void stop() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      quit_ = true;
+    }
+    cv_.notify_all();
+    for (auto& t : threads_) t.join();
+    threads_.clear();
   }
   std::vector<std::thread> threads_;
   std::mutex mu_;
@@ -584,6 +607,7 @@ class Pool {
   const std::function<void()>* job_ = nullptr;
   std::size_t generation_ = 0, active_ = 0, ran_ = 0;
   bool open_ = false, quit_ = false;
+  std::exception_ptr error_;
 };
 
 class Progress {
@@ -638,7 +662,16 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
       for (std::size_t b; (b = next.fetch_add(kEdgeChunk)) < count;) body(b, std::min(count, b + kEdgeChunk));
     };
     pool.run(part);
-    part();
+    try {
+      part();
+    } catch (...) {
+      next.store(count);
+      try {
+        pool.close();
+      } catch (...) {
+      }
+      throw;
+    }
     pool.close();
   };
   for (;;) {
@@ -667,13 +700,18 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     std::vector<double> prefix_best(T + 1, 0);  // prefix_best[m]: best of subtrees < m
     std::size_t prefix = 0;                     // subtrees < prefix are finished
     std::atomic<std::size_t> next{0}, nodes{0};
-    auto stop = [&] { return o.cancel && o.cancel->load(std::memory_order_relaxed); };
+    // aborted: a subtree threw (out of memory, say): the others stop, and nobody waits
+    // for the subtree that will never finish
+    std::atomic<bool> aborted{false};
+    auto stop = [&] {
+      return aborted.load(std::memory_order_relaxed) || (o.cancel && o.cancel->load(std::memory_order_relaxed));
+    };
     auto work = [&] {
-      for (std::size_t t; (t = next.fetch_add(1)) < T;) {
+      for (std::size_t t; (t = next.fetch_add(1)) < T;) try {
         double inherited = 0;
         if (t >= kWave && !stop()) {
           std::unique_lock<std::mutex> lock(mu);
-          cv.wait(lock, [&] { return prefix > t - kWave; });
+          cv.wait(lock, [&] { return prefix > t - kWave || aborted.load(); });
           inherited = prefix_best[t - kWave + 1];
         }
         SubtreeResult r;  // filled here, stored when done (neighbours in res are other threads')
@@ -702,6 +740,13 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
           ++prefix;
         }
         cv.notify_all();
+      } catch (...) {
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          aborted = true;
+        }
+        cv.notify_all();
+        throw;
       }
     };
     const std::function<void()> job = work;
@@ -718,7 +763,16 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
       watch();
       pool.wait_all(watch, std::chrono::milliseconds(250));  // wakes when the round ends, not on the next tick
     } else {
-      work();
+      try {
+        work();
+      } catch (...) {  // the helpers must be done with this round's data before it goes
+        next.store(T);
+        try {
+          pool.close();
+        } catch (...) {
+        }
+        throw;
+      }
       pool.close();
     }
     if (stop()) throw Cancelled();
