@@ -149,7 +149,7 @@ struct Prover {
       mid[j] = 0.5 * (lod[j] + hid[j]);
     }
     const std::array<double, 4> sc = complex::facet_scales(D, sigma, mid);
-    std::vector<complex::Aff<double>> rows;
+    thread_local std::vector<complex::Aff<double>> rows;  // reused (8n rows per leaf)
     complex::level_rows(D, sigma, kd, sc, rows);
     const int m = static_cast<int>(rows.size());
     auto lp = complex::SmallLp<double>::solve(rows, lod, hid, complex::corner_near(mid));
@@ -234,7 +234,8 @@ void mf_certificates(const Polygon& P, const complex::MfPolygon& M, const Optimi
   const double kd = to_double(k);
   std::atomic<std::size_t> leaves{0}, splits{0};
   const PatternProver prover = [&](const Assignment& A, std::array<std::shared_ptr<ProofNode>, 2>& out, bool*) {
-    const complex::AssignData<double> D = complex::build_double(M, A);
+    thread_local complex::AssignData<double> D;  // reused per thread (fresh ones cost page faults at large n)
+    complex::build_double(M, A, D);
     std::unique_ptr<complex::AssignData<Rational>> E;
     if (M.rational_normal) E = std::make_unique<complex::AssignData<Rational>>(complex::build_exact(M, A));
     // the interval check's facet data, shared by both patterns
