@@ -81,6 +81,12 @@ class Polygon {
   bool rational_normal_ = false;
 };
 
+// Per edge its normal's direction class, exact: edges i and j share a class iff their
+// normals are parallel and point the same way. Classes are numbered 0, 1, ... in the order
+// of their first edge. O(n log n): each normal (a/b, c/d) is reduced to the primitive
+// integer vector of (a d, c b).
+std::vector<int> normal_direction_classes(const Polygon& P);
+
 // Reader limits (README, "Limits"): past them a file is refused with
 // InputError(TooLarge), exit 2, before any work proportional to it.
 constexpr std::size_t kMaxPolygonVertices = 1000000;

@@ -45,18 +45,7 @@ MfPolygon make_mf_polygon(const Polygon& P, const Point* origin) {
     const double Lj = M.Ld[j];
     M.wd.push_back({M.ux[j], M.uy[j], to_double(r[2]) / Lj});
   }
-  // direction classes: same unit normal iff N_a, N_b are positive multiples
-  M.dir_class.assign(M.n, -1);
-  int cls = 0;
-  for (std::size_t a = 0; a < M.n; ++a) {
-    if (M.dir_class[a] >= 0) continue;
-    M.dir_class[a] = cls;
-    for (std::size_t b = a + 1; b < M.n; ++b)
-      if (M.dir_class[b] < 0 && grasp::cross(M.R[a][0], M.R[a][1], M.R[b][0], M.R[b][1]) == 0 &&
-          M.R[a][0] * M.R[b][0] + M.R[a][1] * M.R[b][1] > 0)
-        M.dir_class[b] = cls;
-    ++cls;
-  }
+  M.dir_class = normal_direction_classes(P);  // same unit normal iff N_a, N_b are positive multiples
   M.tau_plus = -std::numeric_limits<double>::infinity();
   M.tau_minus = -std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < M.n; ++j) {
@@ -80,18 +69,19 @@ MfPolygon make_mf_polygon(const Polygon& P, const Point* origin) {
 namespace {
 
 // Into D, reusing its vectors' storage (a leaf of the search calls this for every
-// assignment; fresh vectors of 8n affine functions each time cost page faults).
-template <class T, class Get>
-void build(const MfPolygon& M, const Assignment& A, Get get, AssignData<T>& D) {
+// assignment; fresh vectors of 8n affine functions each time cost page faults). R, len2,
+// L: the polygon's per-edge rows, squared lengths and lengths in T (MfPolygon's exact
+// ones or their doubles).
+template <class T, class Rows>
+void build(const MfPolygon& M, const Assignment& A, const Rows& R, const std::vector<T>& len2, const std::vector<T>& length,
+           AssignData<T>& D) {
   D.A = A;
   std::array<AffVec<T>, 4> r;
   std::array<T, 4> L;
   for (int j = 0; j < 4; ++j) {
     const std::size_t e = A.edges[j];
-    T nx, ny, m0, l2, len;
-    get(e, nx, ny, m0, l2, len);
-    r[j] = {Aff<T>::constant(nx), Aff<T>::constant(ny), Aff<T>::variable(j, l2, m0)};
-    L[j] = len;
+    r[j] = {Aff<T>::constant(R[e][0]), Aff<T>::constant(R[e][1]), Aff<T>::variable(j, len2[e], R[e][2])};
+    L[j] = length[e];
   }
   const std::size_t nv = 2 * M.n;
   for (int i = 0; i < 4; ++i) {
@@ -112,16 +102,7 @@ AssignData<double> build_double(const MfPolygon& M, const Assignment& A) {
 }
 
 void build_double(const MfPolygon& M, const Assignment& A, AssignData<double>& D) {
-  build<double>(
-      M, A,
-      [&](std::size_t e, double& nx, double& ny, double& m0, double& l2, double& len) {
-        nx = M.Rd[e][0];
-        ny = M.Rd[e][1];
-        m0 = M.Rd[e][2];
-        l2 = M.len2d[e];
-        len = M.Ld[e];
-      },
-      D);
+  build<double>(M, A, M.Rd, M.len2d, M.Ld, D);
   const std::size_t nv = 2 * M.n;
   for (int i = 0; i < 4; ++i) {
     const AffVec<double>& K = D.K[i];
@@ -135,16 +116,7 @@ void build_double(const MfPolygon& M, const Assignment& A, AssignData<double>& D
 
 AssignData<Rational> build_exact(const MfPolygon& M, const Assignment& A, bool with_kw) {
   AssignData<Rational> D;
-  build<Rational>(
-      M, A,
-      [&](std::size_t e, Rational& nx, Rational& ny, Rational& m0, Rational& l2, Rational& len) {
-        nx = M.R[e][0];
-        ny = M.R[e][1];
-        m0 = M.R[e][2];
-        l2 = M.len2[e];
-        len = M.L[e];
-      },
-      D);
+  build<Rational>(M, A, M.R, M.len2, M.L, D);
   const std::size_t nv = 2 * M.n;
   for (int i = 0; i < 4; ++i) {
     if (!with_kw) {

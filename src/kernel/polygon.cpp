@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
 
 #include "grasp/error.hpp"
 
@@ -229,6 +230,27 @@ Interval Polygon::length(std::size_t i, unsigned long prec) const {
 Point Polygon::point(std::size_t i, const Rational& s) const {
   const Edge& e = e_.at(i);
   return Point{e.a.x + s * e.dx, e.a.y + s * e.dy};
+}
+
+std::vector<int> normal_direction_classes(const Polygon& P) {
+  struct Less {
+    bool operator()(const std::pair<Integer, Integer>& a, const std::pair<Integer, Integer>& b) const {
+      const int c = mpz_cmp(a.first.get_mpz_t(), b.first.get_mpz_t());
+      return c < 0 || (c == 0 && mpz_cmp(a.second.get_mpz_t(), b.second.get_mpz_t()) < 0);
+    }
+  };
+  std::map<std::pair<Integer, Integer>, int, Less> ids;
+  std::vector<int> out;
+  out.reserve(P.size());
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Edge& d = P.edge(i);
+    Integer x = d.nx.get_num() * d.ny.get_den(), y = d.ny.get_num() * d.nx.get_den(), g;
+    mpz_gcd(g.get_mpz_t(), x.get_mpz_t(), y.get_mpz_t());  // > 0: a normal is never zero
+    mpz_divexact(x.get_mpz_t(), x.get_mpz_t(), g.get_mpz_t());
+    mpz_divexact(y.get_mpz_t(), y.get_mpz_t(), g.get_mpz_t());
+    out.push_back(ids.emplace(std::make_pair(x, y), static_cast<int>(ids.size())).first->second);
+  }
+  return out;
 }
 
 }  // namespace grasp

@@ -541,6 +541,23 @@ class Pool {
     }
     cv_.notify_all();
   }
+  // run(f), f on the calling thread too, then close(). If the calling thread's f throws,
+  // abandon() first stops the work being handed out (so that helpers finish soon), the
+  // helpers are waited for (their own errors dropped), and the error goes on.
+  void share(const std::function<void()>& f, const std::function<void()>& abandon) {
+    run(f);
+    try {
+      f();
+    } catch (...) {
+      abandon();
+      try {
+        close();
+      } catch (...) {
+      }
+      throw;
+    }
+    close();
+  }
   // Both rethrow, on the calling thread, the first exception a helper's job threw.
   void close() {
     std::unique_lock<std::mutex> lock(mu_);
@@ -661,18 +678,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     const std::function<void()> part = [&] {
       for (std::size_t b; (b = next.fetch_add(kEdgeChunk)) < count;) body(b, std::min(count, b + kEdgeChunk));
     };
-    pool.run(part);
-    try {
-      part();
-    } catch (...) {
-      next.store(count);
-      try {
-        pool.close();
-      } catch (...) {
-      }
-      throw;
-    }
-    pool.close();
+    pool.share(part, [&] { next.store(count); });
   };
   for (;;) {
     ++out.rounds;
@@ -750,8 +756,8 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
       }
     };
     const std::function<void()> job = work;
-    pool.run(job);
     if (o.progress) {
+      pool.run(job);
       const auto watch = [&] {
         std::size_t done;
         {
@@ -763,17 +769,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
       watch();
       pool.wait_all(watch, std::chrono::milliseconds(250));  // wakes when the round ends, not on the next tick
     } else {
-      try {
-        work();
-      } catch (...) {  // the helpers must be done with this round's data before it goes
-        next.store(T);
-        try {
-          pool.close();
-        } catch (...) {
-        }
-        throw;
-      }
-      pool.close();
+      pool.share(job, [&] { next.store(T); });  // helpers are done with the round's data before it goes
     }
     if (stop()) throw Cancelled();
 

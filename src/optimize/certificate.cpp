@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <stdexcept>
 #include <thread>
 
 #include "grasp/certify.hpp"
@@ -101,23 +102,17 @@ void append_proof(std::string& out, const ProofNode& n, bool mw) {
   out += "]}";
 }
 
-// x rounded to `digits` decimals, as an exact rational and its decimal string. The
-// rational m / 10^digits is put in lowest terms by removing common factors 2 and 5 (the
-// only primes of 10^digits), in 64-bit integers while 10^digits fits (digits <= 18).
+// x rounded to `digits` decimals (at most 18: 10^digits and the mantissa fit in 64
+// bits), as an exact rational and its decimal string. m / 10^digits is put in lowest
+// terms by removing common factors 2 and 5 (the only primes of 10^digits), no gcd.
 std::pair<Rational, std::string> decimal(double x, int digits) {
+  if (digits < 0 || digits > 18) throw std::logic_error("certificate: decimal() needs 0..18 digits");
   const long long m = std::llround(x * std::pow(10.0, digits));
   const std::string text = std::to_string(m) + "e-" + std::to_string(digits);
-  if (digits > 18) {
-    Integer den;
-    mpz_ui_pow_ui(den.get_mpz_t(), 10, static_cast<unsigned long>(digits));
-    Rational q{Integer(std::to_string(m)), den};
-    q.canonicalize();
-    return {q, text};
-  }
+  if (m == 0) return {Rational(0), text};
   long long num = m, twos = digits, fives = digits;
-  while (twos > 0 && num % 2 == 0 && num != 0) num /= 2, --twos;
-  while (fives > 0 && num % 5 == 0 && num != 0) num /= 5, --fives;
-  if (num == 0) return {Rational(0), text};
+  while (twos > 0 && num % 2 == 0) num /= 2, --twos;
+  while (fives > 0 && num % 5 == 0) num /= 5, --fives;
   long long den = 1;
   for (long long t = 0; t < twos; ++t) den *= 2;
   for (long long t = 0; t < fives; ++t) den *= 5;

@@ -1,7 +1,6 @@
 #include "optimize/mw_certificate.hpp"
 
 #include <atomic>
-#include <map>
 #include <mutex>
 #include <type_traits>
 #include <sstream>
@@ -150,15 +149,6 @@ const Grasp& better_grasp(const Polygon& P, const Grasp& a, const Grasp& b, unsi
   return mw_better(mw_value(P, b, prec), mw_value(P, a, prec)) ? b : a;
 }
 
-namespace {
-struct DirectionLess {
-  bool operator()(const std::pair<Integer, Integer>& a, const std::pair<Integer, Integer>& b) const {
-    const int c = mpz_cmp(a.first.get_mpz_t(), b.first.get_mpz_t());
-    return c < 0 || (c == 0 && mpz_cmp(a.second.get_mpz_t(), b.second.get_mpz_t()) < 0);
-  }
-};
-}  // namespace
-
 LeafEdges::LeafEdges(const Polygon& P) {
   e.reserve(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) {
@@ -168,17 +158,7 @@ LeafEdges::LeafEdges(const Polygon& P) {
   }
   const Interval r = P.rho(64);
   rho = {r.lower(), r.upper()};
-  // (nx, ny) = (a/b, c/d) is parallel to (a d, c b); divided by the gcd of its entries'
-  // absolute values it is the same integer vector for every normal of that direction.
-  std::map<std::pair<Integer, Integer>, std::size_t, DirectionLess> ids;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const Edge& d = P.edge(i);
-    Integer x = d.nx.get_num() * d.ny.get_den(), y = d.ny.get_num() * d.nx.get_den(), g;
-    mpz_gcd(g.get_mpz_t(), x.get_mpz_t(), y.get_mpz_t());
-    mpz_divexact(x.get_mpz_t(), x.get_mpz_t(), g.get_mpz_t());
-    mpz_divexact(y.get_mpz_t(), y.get_mpz_t(), g.get_mpz_t());
-    direction.push_back(ids.emplace(std::make_pair(x, y), ids.size()).first->second);
-  }
+  direction = normal_direction_classes(P);
 }
 
 // The MPFI facet algebra: the same formulas as the DI one, from exact rationals.

@@ -33,9 +33,7 @@ struct LeafEdges {
   };
   explicit LeafEdges(const Polygon& P);
   std::vector<E> e;
-  // Per edge its direction class, exact: two edges share it iff their normals are
-  // parallel and point the same way (the canonical primitive integer vector of the normal).
-  std::vector<std::size_t> direction;
+  std::vector<int> direction;  // per edge: normal_direction_classes (grasp/polygon.hpp)
   DI rho;
 };
 
