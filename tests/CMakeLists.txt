@@ -22,13 +22,20 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/no_sanitizer_labels.cmake
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/no_sanitizer_labels.cmake)
 
 # Issue 9: install into a temporary prefix and build examples/consumer/ against it.
+# ccache speeds the consumer's build where it is installed; without it the build runs plain
+# (a not-found program must not reach CMAKE_CXX_COMPILER_LAUNCHER: issue 9's test failed on a
+# machine without ccache, "GRASP_CCACHE-NOTFOUND: No such file or directory").
 find_program(GRASP_CCACHE ccache)
+set(GRASP_INSTALL_TEST_LAUNCHER "")
+if(GRASP_CCACHE)
+  set(GRASP_INSTALL_TEST_LAUNCHER -DLAUNCHER=${GRASP_CCACHE})
+endif()
 set(GRASP_INSTALL_TEST_PYTHON "")
 if(GRASP_BUILD_PYTHON)  # the installed Python package is checked too
   set(GRASP_INSTALL_TEST_PYTHON -DPYTHON=${Python_EXECUTABLE} -DPYTHON_DIR=${GRASP_PYTHON_INSTALL_DIR})
 endif()
 add_test(NAME Issue9Install.Consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test_tmp -DLAUNCHER=${GRASP_CCACHE}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test_tmp ${GRASP_INSTALL_TEST_LAUNCHER}
                  ${GRASP_INSTALL_TEST_PYTHON} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(Issue9Install.Consumer PROPERTIES LABELS no_sanitizer)

@@ -36,7 +36,7 @@ foreach(f include/grasp/polygon.hpp include/grasp/optimize.hpp lib/cmake/grasp/g
   endif()
 endforeach()
 set(launcher "")
-if(DEFINED LAUNCHER AND NOT LAUNCHER STREQUAL "")
+if(LAUNCHER)  # false for "" and for a find_program result ending in -NOTFOUND
   set(launcher "-DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER}")
 endif()
 run_step("configuring examples/consumer" ${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples/consumer" -B "${cbuild}"
