@@ -420,3 +420,58 @@ TEST(Issue11Search, ALeafThatThrowsEndsTheSearchWithItsError) {
       EXPECT_THROW(arc_search(G, leaf, o), std::runtime_error) << "threads " << threads << " call " << when;
     }
 }
+
+// ArcMasks::narrow (issue 11, sixth session) keeps every tuple of the node that passes the
+// masks: a direction only one arc covers must be covered by that finger's own edge. On
+// random nodes of short arcs it narrows some and refutes some (the test is not vacuous).
+TEST(Issue11ArcBounds, NarrowKeepsEveryTupleThatPassesTheMasks) {
+  std::mt19937 rng(1109);
+  int narrowed = 0, refuted = 0, kept = 0;
+  for (std::size_t n : {20u, 45u}) {
+    const FastPolygon F(grasp::testing::star_polygon(n, 4));
+    for (const ArcGeometry& G : {mw_geometry(F), mf_geometry(F)}) {
+      for (double fraction : {0.5, 0.7}) {
+        const ArcMasks masks(G, union_bound(G) * fraction);
+        std::uniform_int_distribution<std::uint32_t> start(0, static_cast<std::uint32_t>(n - 1)), width(0, 5);
+        for (int t = 0; t < 400; ++t) {
+          ArcNode a;
+          for (int j = 0; j < 4; ++j) {
+            a.lo[j] = start(rng);
+            a.hi[j] = std::min<std::uint32_t>(static_cast<std::uint32_t>(n - 1), a.lo[j] + width(rng));
+          }
+          std::sort(a.lo.begin(), a.lo.end());
+          std::sort(a.hi.begin(), a.hi.end());
+          if (!normalize(a, G.k, G.max_per_edge)) continue;
+          ArcMasks::Unique u;
+          if (masks.classify(a, &u) < 0) continue;  // refuted or single: narrow is not asked
+          std::vector<std::array<std::uint32_t, 4>> pass;  // the node's tuples that pass the masks
+          for (std::uint32_t e0 = a.lo[0]; e0 <= a.hi[0]; ++e0)
+            for (std::uint32_t e1 = std::max(e0, a.lo[1]); e1 <= a.hi[1]; ++e1)
+              for (std::uint32_t e2 = std::max(e1, a.lo[2]); e2 <= a.hi[2]; ++e2)
+                for (std::uint32_t e3 = std::max(e2, a.lo[3]); e3 <= a.hi[3]; ++e3) {
+                  ArcNode s;
+                  s.lo = s.hi = {e0, e1, e2, e3};
+                  if (normalize(s, G.k, G.max_per_edge) && masks.classify(s) == ArcMasks::kSingle)
+                    pass.push_back({e0, e1, e2, e3});
+                }
+          ArcNode b = a;
+          if (!masks.narrow(b, u)) {
+            ++refuted;
+            EXPECT_TRUE(pass.empty()) << "n " << n << ": a node with " << pass.size() << " passing tuples refuted";
+            continue;
+          }
+          if (b.lo != a.lo || b.hi != a.hi) ++narrowed;
+          for (const auto& e : pass) {
+            ++kept;
+            for (int j = 0; j < 4; ++j)
+              EXPECT_TRUE(b.lo[j] <= e[j] && e[j] <= b.hi[j]) << "n " << n << " finger " << j << " edge " << e[j];
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(narrowed, 50);
+  EXPECT_GT(refuted, 20);
+  EXPECT_GT(kept, 100);
+  std::printf("narrowed %d, refuted %d, tuples kept %d\n", narrowed, refuted, kept);
+}

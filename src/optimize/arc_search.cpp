@@ -370,7 +370,7 @@ std::array<std::size_t, 4> edges_of(const ArcNode& a) {
 // code elsewhere. A file-local function: clang cannot link a call from another translation
 // unit to a target_clones member.
 __attribute__((target_clones("arch=x86-64-v3", "popcnt", "default"))) int classify_masks(
-    const std::array<const Mask*, 8>& p, int k_, const ArcNode& a) {
+    const std::array<const Mask*, 8>& p, int k_, const ArcNode& a, ArcMasks::Unique* u) {
   std::uint64_t every = ~std::uint64_t(0);  // the bits every word of the arcs' OR has
   for (int i = 0; i < kMaskWords; ++i)
     every &= p[0]->w[i] | p[1]->w[i] | p[2]->w[i] | p[3]->w[i] | p[4]->w[i] | p[5]->w[i] | p[6]->w[i] | p[7]->w[i];
@@ -380,10 +380,13 @@ __attribute__((target_clones("arch=x86-64-v3", "popcnt", "default"))) int classi
   for (int i = 0; i < kMaskWords; ++i) {
     const std::uint64_t q0 = p[0]->w[i] | p[1]->w[i], q1 = p[2]->w[i] | p[3]->w[i], q2 = p[4]->w[i] | p[5]->w[i],
                         q3 = p[6]->w[i] | p[7]->w[i];
-    unique[0] += __builtin_popcountll(q0 & ~(q1 | q2 | q3));
-    unique[1] += __builtin_popcountll(q1 & ~(q0 | q2 | q3));
-    unique[2] += __builtin_popcountll(q2 & ~(q0 | q1 | q3));
-    unique[3] += __builtin_popcountll(q3 & ~(q0 | q1 | q2));
+    const std::uint64_t u0 = q0 & ~(q1 | q2 | q3), u1 = q1 & ~(q0 | q2 | q3), u2 = q2 & ~(q0 | q1 | q3),
+                        u3 = q3 & ~(q0 | q1 | q2);
+    unique[0] += __builtin_popcountll(u0);
+    unique[1] += __builtin_popcountll(u1);
+    unique[2] += __builtin_popcountll(u2);
+    unique[3] += __builtin_popcountll(u3);
+    if (u) u->w[0][i] = u0, u->w[1][i] = u1, u->w[2][i] = u2, u->w[3][i] = u3;
   }
   int best = -1;
   long best_score = -1;
@@ -402,7 +405,7 @@ const Mask kEmptyMask{};
 
 }  // namespace
 
-int ArcMasks::classify(const ArcNode& a) const {
+int ArcMasks::classify(const ArcNode& a, Unique* unique) const {
   std::array<const Mask*, 8> p;
   for (int j = 0; j < 4; ++j) {
     if (j >= k_) {
@@ -414,7 +417,31 @@ int ArcMasks::classify(const ArcNode& a) const {
     p[2 * j] = &table_[l][lo];
     p[2 * j + 1] = &table_[l][hi + 1 - (1u << l)];
   }
-  return classify_masks(p, k_, a);
+  return classify_masks(p, k_, a, unique);
+}
+
+bool ArcMasks::narrow(ArcNode& a, const Unique& u) const {
+  for (int j = 0; j < k_; ++j) {
+    if (a.lo[j] == a.hi[j] || a.hi[j] - a.lo[j] >= kNarrowMaxArc) continue;
+    std::array<int, kMaskWords> at;  // the words where arc j has bits of its own
+    int words = 0;
+    for (int i = 0; i < kMaskWords; ++i)
+      if (u.w[j][i]) at[words++] = i;
+    if (!words) continue;
+    const std::vector<Mask>& edge = table_[0];
+    auto holds = [&](std::uint32_t e) {
+      for (int x = 0; x < words; ++x)
+        if (u.w[j][at[x]] & ~edge[e].w[at[x]]) return false;
+      return true;
+    };
+    std::uint32_t lo = a.lo[j], hi = a.hi[j];
+    while (lo <= hi && !holds(lo)) ++lo;
+    if (lo > hi) return false;
+    while (!holds(hi)) --hi;
+    a.lo[j] = lo;
+    a.hi[j] = hi;
+  }
+  return true;
 }
 
 namespace {
@@ -429,7 +456,16 @@ std::size_t traverse(const ArcMasks& masks, const ArcGeometry& G, const ArcNode&
     stack.pop_back();
     if (!normalize(a, G.k, G.max_per_edge)) continue;
     ++nodes;
-    const int c = masks.classify(a);
+    ArcMasks::Unique u;
+    int c = masks.classify(a, &u);
+    for (;;) {  // narrowed nodes are normalized and classified again, until narrowing stops
+      if (c < 0) break;
+      const ArcNode before = a;
+      if (!masks.narrow(a, u)) c = ArcMasks::kRefuted;
+      else if (a.lo == before.lo && a.hi == before.hi) break;
+      else if (!normalize(a, G.k, G.max_per_edge)) c = ArcMasks::kRefuted;
+      else c = masks.classify(a, &u);
+    }
     if (c == ArcMasks::kRefuted) continue;
     if (c == ArcMasks::kSingle) {
       f(a);
@@ -733,6 +769,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
           }
           const std::size_t before = r.findings.size();
           const double hint = r.leaf.primal;
+          r.leaf.known = std::max({lower, inherited, r.best});  // hints below it are not needed
           leaf(Assignment{e}, p, r.findings, r.leaf);
           for (std::size_t q = before; q < r.findings.size(); ++q) r.best = std::max(r.best, r.findings[q].value);
           if (r.leaf.primal > hint) r.hint_at = e;

@@ -177,6 +177,10 @@ HullDirection hull_direction(const ArcGeometry& G, const std::array<std::size_t,
 // An upper bound of the optimum over every tuple (min_d max_e h_e(d) / tau_d).
 double union_bound(const ArcGeometry& G);
 
+// ArcMasks::narrow scans arcs of fewer edges than this (a node's cost stays bounded; a
+// longer arc is left as it is, which only weakens pruning).
+constexpr std::uint32_t kNarrowMaxArc = 16;
+
 // The masks at a level, with range ORs in O(1) (a sparse table over edge indices).
 class ArcMasks {
  public:
@@ -190,7 +194,18 @@ class ArcMasks {
   // most bits no other arc covers (splitting it is the likeliest to lose one), then the
   // widest, then the lowest index.
   static constexpr int kRefuted = -1, kSingle = -2;
-  int classify(const ArcNode& a) const;
+  // unique (optional): for a node to split, each arc's bits that no other arc covers.
+  struct Unique {
+    std::array<std::array<std::uint64_t, kMaskWords>, 4> w;
+  };
+  int classify(const ArcNode& a, Unique* unique = nullptr) const;
+  // Narrows a node to split (`u` from classify): a direction that only arc j's mask
+  // covers must be covered by finger j's own edge, so arc j shrinks to the span from its
+  // first to its last edge whose mask holds every such direction (arcs of at most
+  // kNarrowMaxArc edges are scanned). Returns false when some arc has no such edge (the
+  // node holds no tuple that passes the masks), else true, `a` possibly narrowed (then
+  // not normalized: the caller normalizes and classifies it again).
+  bool narrow(ArcNode& a, const Unique& u) const;
 
  private:
   Mask range(std::uint32_t lo, std::uint32_t hi) const;
@@ -214,10 +229,13 @@ struct LeafCounts {
   std::size_t solves = 0;   // per-pattern problems the leaf solved or refuted
   std::size_t refuted = 0;  // of which refuted at the prune level
   double primal = 0;        // the best quality of any grasp the leaf evaluated (a hint for the next level)
+  double known = 0;         // a grasp value known before the round (the search's best hint); not summed
 };
 // Whether a leaf should still look for hints (grasp values near the level, for the next
-// round's level): not once its subtree has seen one within 1% of the level.
-inline bool want_hint(const LeafCounts& c, double level) { return c.primal < 0.99 * level; }
+// round's level): not once its subtree has seen one within 1% of the level, nor when the
+// round's level is itself within 1% of a known value (a jump: the hints would not be used
+// if the round finishes, and the next level after one that does not is the known value).
+inline bool want_hint(const LeafCounts& c, double level) { return std::max(c.primal, c.known) < 0.99 * level; }
 
 // leaf(a, level, out, counts): append every pattern of `a` whose optimum is >= level
 // (optimised), refuting the others. Must be deterministic and thread-safe.
