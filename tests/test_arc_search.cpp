@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "grasp/certify.hpp"
 #include "grasp/optimize.hpp"
 #include "grasp/result_json.hpp"
+#include "complex/glfp.hpp"
 #include "complex/mf_data.hpp"
 #include "optimize/arc_search.hpp"
 #include "polygons.hpp"
@@ -474,4 +476,103 @@ TEST(Issue11ArcBounds, NarrowKeepsEveryTupleThatPassesTheMasks) {
   EXPECT_GT(refuted, 20);
   EXPECT_GT(kept, 100);
   std::printf("narrowed %d, refuted %d, tuples kept %d\n", narrowed, refuted, kept);
+}
+
+// level_feasible builds the rows it needs on demand and finds each facet's most violated
+// row through K_i(s) . w_v, with a rounding slack (sixth session). It must decide, stop
+// at and report exactly what the scan of every prebuilt row did: the old algorithm,
+// written out here over level_rows and facet_scales (which read build_double's Kw).
+namespace {
+complex::LevelTest level_feasible_full_scan(const complex::AssignData<double>& D, int sigma, double k,
+                                            const complex::S4& hint) {
+  using complex::LpResult;
+  using complex::LpStatus;
+  using complex::SmallLp;
+  const std::array<double, 4> lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
+  auto near = [](const complex::S4& s) { return std::array<int, 4>{s[0] >= 0.5, s[1] >= 0.5, s[2] >= 0.5, s[3] >= 0.5}; };
+  auto clamp = [](complex::S4 s) {
+    for (auto& v : s) v = std::min(1.0, std::max(0.0, v));
+    return s;
+  };
+  const double margin = 1e-12;  // glfp.cpp's kLevelMargin
+  complex::LevelTest t;
+  std::vector<complex::Aff<double>> rows, sub;
+  complex::level_rows(D, sigma, k, complex::facet_scales(D, sigma, hint), rows);
+  const std::size_t nv = D.Kw[0].size();
+  if (nv > 16) {
+    std::vector<char> in(rows.size(), 0);
+    auto add_min_rows = [&](const complex::S4& s) {
+      bool added = false;
+      for (int i = 0; i < 4; ++i) {
+        std::size_t arg = 0;
+        double mn = std::numeric_limits<double>::infinity();
+        for (std::size_t v = 0; v < nv; ++v)
+          if (const double f = rows[i * nv + v](s); f < mn) mn = f, arg = i * nv + v;
+        if (!in[arg] && mn <= margin) in[arg] = 1, sub.push_back(rows[arg]), added = true;
+      }
+      return added;
+    };
+    add_min_rows(hint);
+    for (int i = 0; i < 4; ++i) {
+      bool any = false;
+      for (std::size_t v = 0; v < nv; ++v) any = any || in[i * nv + v];
+      if (!any) in[i * nv] = 1, sub.push_back(rows[i * nv]);
+    }
+    complex::S4 corner = hint;
+    for (int round = 0; round < 40; ++round) {
+      LpResult<double> lp = SmallLp<double>::solve(sub, lo, hi, near(corner), nullptr, true, margin);
+      if (lp.status == LpStatus::Optimal && lp.z <= margin) {
+        t.z = lp.z, t.s = lp.s, t.feasible = false;
+        return t;
+      }
+      if (lp.status != LpStatus::Optimal && lp.status != LpStatus::StoppedAbove) break;
+      const complex::S4 s = clamp(lp.s);
+      if (!add_min_rows(s)) {
+        double mn = std::numeric_limits<double>::infinity();
+        for (const auto& r : rows) mn = std::min(mn, r(s));
+        if (mn > margin) {
+          t.z = mn, t.s = s, t.feasible = true;
+          return t;
+        }
+        break;
+      }
+      corner = s;
+    }
+  }
+  const LpResult<double> lp = SmallLp<double>::solve(rows, lo, hi, near(hint), nullptr, true, margin);
+  t.z = lp.z;
+  t.s = clamp(lp.s);
+  t.feasible = (lp.status == LpStatus::StoppedAbove || lp.status == LpStatus::Optimal) && lp.z > margin;
+  return t;
+}
+}  // namespace
+
+TEST(Issue11Search, LevelTestWithRowsOnDemandIsTheFullScan) {
+  std::mt19937 rng(1110);
+  std::array<int, 2> verdicts{};  // refuted, feasible
+  for (std::size_t n : {6u, 9u, 30u, 77u}) {  // 2n <= 16 rows per facet and more
+    const Polygon P = grasp::testing::star_polygon(n, 8);
+    const complex::MfPolygon M = complex::make_mf_polygon(P, nullptr);
+    for (const auto& e : random_assignments(rng, n, 60)) {
+      const Assignment A{e};
+      const complex::AssignData<double> D = complex::build_double(M, A);
+      complex::AssignData<double> lean;
+      complex::build_double(M, A, lean, false);  // no Kw: level_feasible must not read it
+      for (auto& f : lean.Kw) std::fill(f.begin(), f.end(), complex::Aff<double>::constant(std::nan("")));
+      for (int sigma : {1, -1})
+        for (double k : {0.0, 0.05, 0.2, 0.3, 0.45}) {
+          const complex::S4 hint{0.5, 0.5, 0.5, 0.5};
+          const complex::LevelTest a = complex::level_feasible(lean, M.wd, sigma, k, hint);
+          const complex::LevelTest b = level_feasible_full_scan(D, sigma, k, hint);
+          ASSERT_EQ(a.feasible, b.feasible) << "n " << n << " k " << k;
+          if (n > 8) {  // the row-generation path: the same point and value to the bit
+            EXPECT_EQ(a.s, b.s) << "n " << n << " k " << k;
+            EXPECT_EQ(a.z, b.z) << "n " << n << " k " << k;
+          }
+          ++verdicts[a.feasible];
+        }
+    }
+  }
+  EXPECT_GT(verdicts[0], 200);
+  EXPECT_GT(verdicts[1], 200);
 }

@@ -1,5 +1,6 @@
 #include "complex/glfp.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -90,47 +91,149 @@ static void dinkelbach(GlfpResult& r, double rel_acc, int max_iter, RowsAt rows_
   }
 }
 
-LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const S4& hint) {
+namespace {
+
+// May decide (floats, search only): which rows of a facet are candidates for its
+// smallest (or largest) value at a point, from a cheap value K_i(s) . w_v that differs
+// from the row's own evaluation by rounding only (a few ulps of the terms' sizes, far
+// below this fraction of them). Every row that could be the extremum in the row's own
+// doubles is a candidate, so the extremum, and the first row attaining it, are those of
+// a scan of every row.
+constexpr double kCandidateSlack = 1e-12;
+
+// The rows f_iv(s; k) / c_i of one assignment and pattern, built on demand from det_i,
+// K_i and the adversary wrenches w_v (the same doubles as build_double's Kw and
+// level_rows), with the extrema over v of a facet found through K_i(s) . w_v.
+class LazyRows {
+ public:
+  LazyRows(const AssignData<double>& D, const std::vector<std::array<double, 3>>& w, int sigma, double k)
+      : D_(D), w_(w), sigma_(sigma), k_(k) {
+    for (const auto& x : w)
+      for (int m = 0; m < 3; ++m) wmax_[m] = std::max(wmax_[m], std::fabs(x[m]));
+  }
+  std::size_t nv() const { return w_.size(); }
+  Aff<double> kw(int i, std::size_t v) const {  // build_double's Kw_iv
+    const AffVec<double>& K = D_.K[i];
+    const auto& x = w_[v];
+    Aff<double> o;
+    for (int c = 0; c < 5; ++c) o.c[c] = K[0].c[c] * x[0] + K[1].c[c] * x[1] + K[2].c[c] * x[2];
+    return o;
+  }
+  Aff<double> row(int i, std::size_t v) const {  // level_rows' row i * nv + v
+    const double f = facet_sign(sigma_, i) / scale_[i];
+    const Aff<double>& d = D_.det[i];
+    const Aff<double> q = kw(i, v);
+    Aff<double> o;
+    for (int c = 0; c < 5; ++c) o.c[c] = f * (d.c[c] + k_ * q.c[c]);
+    return o;
+  }
+  // facet_scales(D, sigma, s) without D.Kw
+  void set_scales(const S4& s) {
+    for (int i = 0; i < 4; ++i) {
+      const double sg = facet_sign(sigma_, i);
+      double g = -std::numeric_limits<double>::infinity();
+      scan(i, s, -sg, [&](std::size_t v) { g = std::max(g, -sg * kw(i, v)(s)); });
+      double mx = 0;
+      for (int c = 0; c < 5; ++c) mx = std::max(mx, std::fabs(D_.det[i].c[c]));
+      scale_[i] = g > kScaleFloorRelative * mx ? g : (mx > 0 ? mx : 1.0);
+    }
+  }
+  // The first row of facet i with the smallest value at s, and that value.
+  std::pair<std::size_t, double> min_row(int i, const S4& s) const {
+    std::size_t arg = 0;
+    double mn = std::numeric_limits<double>::infinity();
+    const double sign = facet_sign(sigma_, i) * k_;  // the row's value grows with sign K_i(s) . w_v
+    scan(i, s, -sign, [&](std::size_t v) {
+      const double f = row(i, v)(s);
+      if (f < mn) mn = f, arg = v;
+    });
+    return {arg, mn};
+  }
+  const std::array<double, 4>& scales() const { return scale_; }
+
+ private:
+  // visit(v), in increasing v, for every v whose value of dir * K_i(s) . w_v is within
+  // the rounding slack of the largest (every v when the values are not all finite).
+  template <class F>
+  void scan(int i, const S4& s, double dir, F&& visit) const {
+    const AffVec<double>& K = D_.K[i];
+    std::array<double, 3> u, a;
+    for (int m = 0; m < 3; ++m) {
+      u[m] = dir * K[m](s);
+      a[m] = std::fabs(K[m].c[4]);
+      for (int j = 0; j < 4; ++j) a[m] += std::fabs(K[m].c[j] * s[j]);
+    }
+    const Aff<double>& d = D_.det[i];
+    double size = std::fabs(d.c[4]) + std::fabs(k_) * (a[0] * wmax_[0] + a[1] * wmax_[1] + a[2] * wmax_[2]);
+    for (int j = 0; j < 4; ++j) size += std::fabs(d.c[j] * s[j]);
+    size += a[0] * wmax_[0] + a[1] * wmax_[1] + a[2] * wmax_[2];  // the scales' term (k = 1)
+    double best = -std::numeric_limits<double>::infinity();
+    thread_local std::vector<double> val;
+    val.resize(w_.size());
+    for (std::size_t v = 0; v < w_.size(); ++v) {
+      const auto& x = w_[v];
+      val[v] = u[0] * x[0] + u[1] * x[1] + u[2] * x[2];
+      best = std::max(best, val[v]);
+    }
+    const double cut = best - 2 * kCandidateSlack * size;
+    const bool all = !std::isfinite(best) || !std::isfinite(cut) || dir == 0;
+    for (std::size_t v = 0; v < w_.size(); ++v)
+      if (all || !(val[v] < cut)) visit(v);
+  }
+  const AssignData<double>& D_;
+  const std::vector<std::array<double, 3>>& w_;
+  int sigma_;
+  double k_;
+  std::array<double, 3> wmax_{};
+  std::array<double, 4> scale_{};
+};
+
+}  // namespace
+
+LevelTest level_feasible(const AssignData<double>& D, const std::vector<std::array<double, 3>>& w, int sigma, double k,
+                         const S4& hint) {
   LevelTest t;
-  thread_local std::vector<Aff<double>> rows;  // reused: 8n rows per call (page faults when fresh)
-  level_rows(D, sigma, k, facet_scales(D, sigma, hint), rows);
-  const std::size_t nv = D.Kw[0].size();
+  LazyRows L(D, w, sigma, k);
+  L.set_scales(hint);
+  const std::size_t nv = L.nv();
+  thread_local std::vector<Aff<double>> rows;  // every row: small polygons, and the fallback
+  auto all_rows = [&] {
+    rows.resize(4 * nv);
+    for (int i = 0; i < 4; ++i)
+      for (std::size_t v = 0; v < nv; ++v) rows[i * nv + v] = L.row(i, v);
+  };
   if (nv > 16) {
     // Row generation: an LP on a subset of the rows is a relaxation, so its
     // infeasibility refutes the level; a point feasible for the subset is checked
     // against every row, and each facet's most violated row joins the subset.
-    thread_local std::vector<char> in;
+    thread_local std::vector<std::size_t> in;  // the subset's row indices i * nv + v
     thread_local std::vector<Aff<double>> sub;
-    in.assign(rows.size(), 0);
+    in.clear();
     sub.clear();
-    auto add_min_rows = [&](const S4& s) {
+    auto add = [&](int i, std::size_t v) {
+      in.push_back(i * nv + v);
+      sub.push_back(L.row(i, v));
+    };
+    auto has = [&](std::size_t r) { return std::find(in.begin(), in.end(), r) != in.end(); };
+    auto add_min_rows = [&](const S4& s, double* smallest) {
       bool added = false;
+      double all_min = std::numeric_limits<double>::infinity();
       for (int i = 0; i < 4; ++i) {
-        std::size_t arg = 0;
-        double mn = std::numeric_limits<double>::infinity();
-        for (std::size_t v = 0; v < nv; ++v) {
-          const double f = rows[i * nv + v](s);
-          if (f < mn) {
-            mn = f;
-            arg = i * nv + v;
-          }
-        }
-        if (!in[arg] && mn <= kLevelMargin) {
-          in[arg] = 1;
-          sub.push_back(rows[arg]);
+        const auto [v, mn] = L.min_row(i, s);
+        all_min = std::min(all_min, mn);
+        if (!has(i * nv + v) && mn <= kLevelMargin) {
+          add(i, v);
           added = true;
         }
       }
+      if (smallest) *smallest = all_min;
       return added;
     };
-    add_min_rows(hint);
+    add_min_rows(hint, nullptr);
     for (int i = 0; i < 4; ++i) {  // make sure every facet is represented
       bool any = false;
-      for (std::size_t v = 0; v < nv; ++v) any = any || in[i * nv + v];
-      if (!any) {
-        in[i * nv] = 1;
-        sub.push_back(rows[i * nv]);
-      }
+      for (std::size_t r : in) any = any || r / nv == std::size_t(i);
+      if (!any) add(i, 0);
     }
     S4 corner_hint = hint;
     for (int round = 0; round < 40; ++round) {
@@ -144,10 +247,9 @@ LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const
       }
       if (lp.status != LpStatus::Optimal && lp.status != LpStatus::StoppedAbove) break;
       const S4 s = clamp01(lp.s);
-      if (!add_min_rows(s)) {
+      double mn;
+      if (!add_min_rows(s, &mn)) {
         // every row holds at s with a margin: feasible
-        double mn = std::numeric_limits<double>::infinity();
-        for (const auto& r : rows) mn = std::min(mn, r(s));
         if (mn > kLevelMargin) {
           t.lp = lp;
           t.z = mn;
@@ -160,6 +262,7 @@ LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const
       corner_hint = s;
     }
   }
+  all_rows();
   t.lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(hint), nullptr, true, kLevelMargin);
   t.z = t.lp.z;
   t.s = clamp01(t.lp.s);

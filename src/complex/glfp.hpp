@@ -28,8 +28,12 @@ struct LevelTest {
   LpResult<double> lp;
 };
 // Is there s with M_f(s) > k on this assignment and pattern? (Stops at the first
-// strictly feasible vertex.)
-LevelTest level_feasible(const AssignData<double>& D, int sigma, double k, const S4& hint);
+// strictly feasible vertex.) Uses D.det and D.K with the adversary wrenches w (MfPolygon's
+// wd), never D.Kw: the rows it needs are built on demand, the same doubles as
+// level_rows(D, ...) with facet_scales(D, sigma, hint), so D may come from
+// build_double(..., false).
+LevelTest level_feasible(const AssignData<double>& D, const std::vector<std::array<double, 3>>& w, int sigma, double k,
+                         const S4& hint);
 
 struct GlfpResult {
   bool found = false;

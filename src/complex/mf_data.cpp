@@ -101,8 +101,12 @@ AssignData<double> build_double(const MfPolygon& M, const Assignment& A) {
   return D;
 }
 
-void build_double(const MfPolygon& M, const Assignment& A, AssignData<double>& D) {
+void build_double(const MfPolygon& M, const Assignment& A, AssignData<double>& D, bool with_kw) {
   build<double>(M, A, M.Rd, M.len2d, M.Ld, D);
+  if (with_kw) fill_kw(M, D);
+}
+
+void fill_kw(const MfPolygon& M, AssignData<double>& D) {
   const std::size_t nv = 2 * M.n;
   for (int i = 0; i < 4; ++i) {
     const AffVec<double>& K = D.K[i];

@@ -30,8 +30,10 @@ struct AssignData {
 };
 
 AssignData<double> build_double(const MfPolygon& M, const Assignment& A);
-// The same into D, reusing its storage (for callers that build many in a row).
-void build_double(const MfPolygon& M, const Assignment& A, AssignData<double>& D);
+// The same into D, reusing its storage (for callers that build many in a row);
+// with_kw = false leaves D.Kw unfilled (sized, stale) until fill_kw(M, D).
+void build_double(const MfPolygon& M, const Assignment& A, AssignData<double>& D, bool with_kw = true);
+void fill_kw(const MfPolygon& M, AssignData<double>& D);
 // with_kw = false leaves Kw empty (det and K only).
 AssignData<Rational> build_exact(const MfPolygon& M, const Assignment& A, bool with_kw = true);
 

@@ -177,7 +177,7 @@ HullDirection hull_direction(const ArcGeometry& G, const std::array<std::size_t,
 // An upper bound of the optimum over every tuple (min_d max_e h_e(d) / tau_d).
 double union_bound(const ArcGeometry& G);
 
-// ArcMasks::narrow scans arcs of fewer edges than this (a node's cost stays bounded; a
+// ArcMasks::narrow scans arcs of at most this many edges (a node's cost stays bounded; a
 // longer arc is left as it is, which only weakens pruning).
 constexpr std::uint32_t kNarrowMaxArc = 16;
 

@@ -105,7 +105,9 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
   const LeafFn leaf = [&](const Assignment& A, double level, std::vector<Finding>& out, LeafCounts& c) {
     // per thread, reused: fresh vectors of 8n affine functions per leaf cost page faults
     thread_local complex::AssignData<double> D, scaled;
-    complex::build_double(M, A, D);
+    // Kw (8n affine functions) is filled only where a step needs it: the level test
+    // builds the few rows it uses itself, and most leaves end there, refuted.
+    complex::build_double(M, A, D, false);
     // A sliver's optimum can be 1e-20 of the LP's absolute tolerances (issue 10): below
     // kRescaleBelow the numerators and the level are scaled by a power of two (exact),
     // the values scaled back; a basis and finger parameters do not change. The copy is
@@ -118,15 +120,26 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
     }
     const complex::AssignData<double>& Ds = e ? scaled : D;
     const double slevel = std::ldexp(level, -e);
+    bool kw = false;
+    auto need_kw = [&] {
+      if (kw) return;
+      complex::fill_kw(M, D);
+      if (e) scaled.Kw = D.Kw;  // Kw does not scale (only the numerators det do)
+      kw = true;
+    };
     for (int sigma : complex::search_patterns(A)) {
       // a hint for the next level: the box corners (optima often have fingers at vertices)
-      if (want_hint(c, level)) c.primal = std::max(c.primal, complex::mf_corner_best(D, sigma));
-      complex::LevelTest t = complex::level_feasible(Ds, sigma, slevel, center);
+      if (want_hint(c, level)) {
+        need_kw();
+        c.primal = std::max(c.primal, complex::mf_corner_best(D, sigma));
+      }
+      complex::LevelTest t = complex::level_feasible(Ds, M.wd, sigma, slevel, center);
       ++c.solves;
       if (!t.feasible) {
         ++c.refuted;
         continue;
       }
+      need_kw();
       complex::GlfpResult g = complex::solve_glfp(Ds, sigma, t.s, rel);
       c.solves += g.lps;
       if (!g.found) continue;
