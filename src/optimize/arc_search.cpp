@@ -225,19 +225,26 @@ bool single_refutes(const ArcGeometry& G, const std::array<std::size_t, 4>& edge
     return !(h > 0) || some_column_above(G.adversary_columns, N, h / k, block);
   };
   if (hot && hot->set) {
-    double h = -std::numeric_limits<double>::infinity(), size = 0;
-    for (int q = 0; q < m; ++q) {
-      h = std::max(h, dot(hot->n, p[q]));
-      size = std::max(size, std::fabs(p[q][0]) + std::fabs(p[q][1]) + std::fabs(p[q][2]));
+    double size = 0;
+    for (int q = 0; q < m; ++q) size = std::max(size, std::fabs(p[q][0]) + std::fabs(p[q][1]) + std::fabs(p[q][2]));
+    if (k > kHotLevel * size) {
+      const int tries = G.adversary.empty() ? hot->count : 1;
+      for (int i = 0; i < tries; ++i) {
+        double h = -std::numeric_limits<double>::infinity();
+        for (int q = 0; q < m; ++q) h = std::max(h, dot(hot->n[i], p[q]));
+        if (refutes(hot->n[i], h)) {
+          hot->touch(i);
+          return true;
+        }
+      }
     }
-    if (k > kHotLevel * size && refutes(hot->n, h)) return true;
   }
   bool any = false, refuted = false;
   hull_facets(p, m, [&](const W3& N, double h, bool) {
     any = true;
     if (!refutes(N, h)) return true;
     refuted = true;
-    if (hot) hot->n = N, hot->set = true;
+    if (hot) hot->push(N);
     return false;
   });
   return refuted || !any;

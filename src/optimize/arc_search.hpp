@@ -155,10 +155,26 @@ double single_bound(const ArcGeometry& G, const std::array<std::size_t, 4>& edge
 // hull bound's, only sooner; it is tried only where the level is not tiny against the
 // points' size (kHotLevel), so that rounding stays far inside kHullMargin. A caller keeps
 // one per deterministic sequence (a subtree), so verdicts do not depend on threads.
+// The last kHotDirections refuting normals are kept, the newest tried first (M_w; M_f,
+// whose test of a normal scans every adversary, tries the newest alone).
+constexpr int kHotDirections = 4;
 struct HotDirection {
-  W3 n{};
-  bool set = false;
+  std::array<W3, kHotDirections> n{};
+  int count = 0;          // normals held (the newest at n[0])
+  bool set = false;       // count > 0
   std::size_t block = 0;  // M_f: the adversary block that refuted last
+  void push(const W3& d) {
+    for (int i = std::min(count, kHotDirections - 1); i > 0; --i) n[i] = n[i - 1];
+    n[0] = d;
+    count = std::min(count + 1, kHotDirections);
+    set = true;
+  }
+  // a held normal refuted again: it moves to the front
+  void touch(int i) {
+    const W3 d = n[i];
+    for (; i > 0; --i) n[i] = n[i - 1];
+    n[0] = d;
+  }
 };
 bool single_refutes(const ArcGeometry& G, const std::array<std::size_t, 4>& edges, double level,
                     HotDirection* hot = nullptr);
