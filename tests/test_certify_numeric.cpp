@@ -2,7 +2,10 @@
 // results: against GMP rationals for + - * /, against MPFI for sqrt.
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "../certify/src/numeric.hpp"
 
@@ -67,4 +70,44 @@ TEST(CertifyNumeric, OutwardStepsAndOverflow) {
   const DI z{0, 0};
   EXPECT_FALSE(grasp::certify::lt0(z * p));  // 0 * inf: the whole line
   EXPECT_FALSE(grasp::certify::ge0(z * p));
+}
+
+// Issue 11 (sixth session): DI multiplication picks the two extreme endpoint products by
+// the signs. It must give the same doubles as the minimum and maximum of all four, on
+// every sign pattern, zeros of either sign, tiny, huge and infinite endpoints.
+TEST(CertifyNumeric, Issue11ProductBySignsIsTheFourProductMinMax) {
+  using grasp::dn;
+  using grasp::kInf;
+  using grasp::up;
+  auto reference = [](DI a, DI b) {
+    const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+    double lo = p[0], hi = p[0];
+    for (double x : p) {
+      if (std::isnan(x)) return DI{-kInf, kInf};
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    return DI{dn(lo), up(hi)};
+  };
+  const double M = std::numeric_limits<double>::max(), t = std::numeric_limits<double>::denorm_min();
+  const std::vector<double> special{0.0, -0.0, t, -t, 1e-300, -1e-300, 0.5, -0.5, 1, -1, 3, -7, 1e300, -1e300, M, -M, kInf, -kInf};
+  std::mt19937 rng(1111);
+  std::uniform_int_distribution<std::size_t> pick(0, special.size() - 1);
+  std::uniform_real_distribution<double> u(-4, 4);
+  std::bernoulli_distribution use_special(0.5);
+  auto value = [&] { return use_special(rng) ? special[pick(rng)] : u(rng); };
+  std::array<int, 9> patterns{};  // sign pattern of (a, b): below, straddling, above zero
+  auto side = [](DI x) { return x.lo >= 0 ? 2 : x.hi <= 0 ? 0 : 1; };
+  for (int i = 0; i < 200000; ++i) {
+    double a0 = value(), a1 = value(), b0 = value(), b1 = value();
+    if (a0 > a1) std::swap(a0, a1);
+    if (b0 > b1) std::swap(b0, b1);
+    const DI a{a0, a1}, b{b0, b1};
+    if (a.lo == kInf || a.hi == -kInf || b.lo == kInf || b.hi == -kInf) continue;  // not a DI
+    const DI p = a * b, q = reference(a, b);
+    ASSERT_EQ(std::memcmp(&p, &q, sizeof p), 0) << "[" << a.lo << ", " << a.hi << "] * [" << b.lo << ", " << b.hi << "]: ["
+                                                << p.lo << ", " << p.hi << "] vs [" << q.lo << ", " << q.hi << "]";
+    ++patterns[3 * side(a) + side(b)];
+  }
+  for (int c : patterns) EXPECT_GT(c, 1000);
 }

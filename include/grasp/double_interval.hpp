@@ -52,7 +52,28 @@ inline DI make_di(const Rational& q) {  // outward bounds of q
 inline DI operator+(DI a, DI b) { return {dn(a.lo + b.lo), up(a.hi + b.hi)}; }
 inline DI operator-(DI a, DI b) { return {dn(a.lo - b.hi), up(a.hi - b.lo)}; }
 inline DI operator-(DI a) { return {-a.hi, -a.lo}; }
+// The product's bounds are the smallest and largest of the four endpoint products. With
+// finite endpoints (no 0 * inf) the signs say which those are, and rounding is monotone, so
+// the two products chosen are the same doubles as the minimum and maximum of all four.
 inline DI operator*(DI a, DI b) {
+  constexpr double kMax = std::numeric_limits<double>::max();
+  if (a.lo >= -kMax && a.hi <= kMax && b.lo >= -kMax && b.hi <= kMax) {
+    double lo, hi;
+    if (a.lo >= 0) {
+      if (b.lo >= 0) lo = a.lo * b.lo, hi = a.hi * b.hi;
+      else if (b.hi <= 0) lo = a.hi * b.lo, hi = a.lo * b.hi;
+      else lo = a.hi * b.lo, hi = a.hi * b.hi;
+    } else if (a.hi <= 0) {
+      if (b.lo >= 0) lo = a.lo * b.hi, hi = a.hi * b.lo;
+      else if (b.hi <= 0) lo = a.hi * b.hi, hi = a.lo * b.lo;
+      else lo = a.lo * b.hi, hi = a.lo * b.lo;
+    } else {
+      if (b.lo >= 0) lo = a.lo * b.hi, hi = a.hi * b.hi;
+      else if (b.hi <= 0) lo = a.hi * b.lo, hi = a.lo * b.lo;
+      else lo = std::min(a.lo * b.hi, a.hi * b.lo), hi = std::max(a.lo * b.lo, a.hi * b.hi);
+    }
+    return {dn(lo), up(hi)};
+  }
   const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
   double lo = p[0], hi = p[0];
   for (double x : p) {
