@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "cert2_testutil.hpp"
 #include "cli_util.hpp"
 #include "grasp/optimize.hpp"
 #include "mf_test_polygons.hpp"
+#include "optimize/mf_internal.hpp"
 
 using namespace grasp;
 
@@ -120,4 +122,47 @@ TEST(MfCertificate, StarPolygons) {
 
 TEST(MfCertificate, DatasetPolygons) {
   for (const auto& [name, P] : mftest::dataset_polygons(12)) check_certificate(name, P);
+}
+
+// Issue 11 (sixth session): the prover's double-interval facet data come from the rows'
+// enclosures, no longer from the exact rationals. Each interval must enclose the rational
+// that complex::facet_crosses / facet_dets compute, on polygons that are not rational-normal
+// and on rational-normal ones, including assignments with a repeated edge.
+TEST(MfCertificate, Issue11FacetIntervalsEncloseTheExactFacets) {
+  std::mt19937 rng(1112);
+  int checked = 0;
+  for (const grasp::Polygon& P : {grasp::testing::star_polygon(13, 2), grasp::testing::star_polygon(40, 7),
+                                  grasp::load_polygon(gt::source_path("datasets/shapes/octagon_345.txt"))}) {
+    const grasp::complex::MfPolygon M = grasp::complex::make_mf_polygon(P);
+    std::uniform_int_distribution<std::size_t> edge(0, P.size() - 1);
+    for (int t = 0; t < 40; ++t) {
+      std::array<std::size_t, 4> e;
+      for (auto& x : e) x = edge(rng);
+      std::sort(e.begin(), e.end());
+      const grasp::Assignment A{e};
+      const grasp::optimizer::FacetsDI f = grasp::optimizer::facets_di(M, A);
+      double size = 0;  // the largest row entry of the four edges
+      for (std::size_t x : e)
+        for (double v : {M.Rd[x][0], M.Rd[x][1], M.Rd[x][2], M.len2d[x]}) size = std::max(size, std::fabs(v));
+      const auto X = grasp::complex::facet_crosses(M, A);
+      const auto det = grasp::complex::facet_dets(M, A);
+      auto inside = [](const grasp::DI& x, const grasp::Rational& q) {
+        return grasp::Rational(x.lo) <= q && q <= grasp::Rational(x.hi);
+      };
+      for (int i = 0; i < 4; ++i)
+        for (int c = 0; c < 5; ++c) {
+          EXPECT_TRUE(inside(f.det[i][c], det[i].c[c])) << "facet " << i << " coefficient " << c;
+          for (int q = 0; q < 3; ++q) {
+            EXPECT_TRUE(inside(f.ab[i][q][c], X[i].ab[q].c[c]));
+            EXPECT_TRUE(inside(f.bc[i][q][c], X[i].bc[q].c[c]));
+            EXPECT_TRUE(inside(f.ca[i][q][c], X[i].ca[q].c[c]));
+            // tight: a few ulps of the products' size, not a loose bound that would send
+            // every leaf to MPFI
+            EXPECT_LE(f.ab[i][q][c].hi - f.ab[i][q][c].lo, 1e-14 * size * size);
+          }
+          ++checked;
+        }
+    }
+  }
+  EXPECT_GT(checked, 1000);
 }

@@ -28,31 +28,59 @@ namespace {
 
 using Box = std::array<Rational, 4>;
 
-// The facet data of the interval check in double intervals (outward bounds of the
-// rationals of complex::FacetCross and facet_dets), for the filter before MPFI.
-struct FacetsDI {
-  std::array<std::array<std::array<DI, 5>, 3>, 4> ab, bc, ca;  // [facet][component][coefficient]
-  std::array<std::array<DI, 5>, 4> det;
-};
-
-FacetsDI facets_di(const std::array<complex::FacetCross, 4>& X, const std::array<complex::Aff<Rational>, 4>& det) {
-  FacetsDI f;
-  for (int i = 0; i < 4; ++i)
-    for (int c = 0; c < 5; ++c) {
-      f.det[i][c] = make_di(det[i].c[c]);
-      for (int q = 0; q < 3; ++q) {
-        f.ab[i][q][c] = make_di(X[i].ab[q].c[c]);
-        f.bc[i][q][c] = make_di(X[i].bc[q].c[c]);
-        f.ca[i][q][c] = make_di(X[i].ca[q].c[c]);
-      }
-    }
-  return f;
-}
-
 DI length_di(const Polygon& P, std::size_t e) {
   const DI l2 = make_di(P.edge(e).len2);
   return sqrt(l2);
 }
+
+}  // namespace
+
+FacetsDI facets_di(const complex::MfPolygon& M, const Assignment& A) {
+  using Lin = std::array<DI, 5>;  // an affine function of s (coefficients of s_0..s_3, constant)
+  struct RowDI {
+    DI x, y;
+    Lin z;  // M_j = m0 + s_j L^2
+  };
+  std::array<RowDI, 4> r;
+  for (int j = 0; j < 4; ++j) {
+    const std::size_t e = A.edges[j];
+    r[j].x = make_di(M.R[e][0]);
+    r[j].y = make_di(M.R[e][1]);
+    r[j].z = Lin{};
+    r[j].z[j] = make_di(M.len2[e]);
+    r[j].z[4] = make_di(M.R[e][2]);
+  }
+  auto times = [](const Lin& a, DI t) {
+    Lin o;
+    for (int c = 0; c < 5; ++c) o[c] = a[c] * t;
+    return o;
+  };
+  auto minus = [](const Lin& a, const Lin& b) {
+    Lin o;
+    for (int c = 0; c < 5; ++c) o[c] = a[c] - b[c];
+    return o;
+  };
+  // complex::cross: (u_y v_z - u_z v_y, u_z v_x - u_x v_z, u_x v_y - u_y v_x)
+  auto cross = [&](const RowDI& u, const RowDI& v, std::array<Lin, 3>& out) {
+    out[0] = minus(times(v.z, u.y), times(u.z, v.y));
+    out[1] = minus(times(u.z, v.x), times(v.z, u.x));
+    out[2] = Lin{};
+    out[2][4] = u.x * v.y - u.y * v.x;
+  };
+  FacetsDI f;
+  for (int i = 0; i < 4; ++i) {
+    const RowDI &a = r[complex::kOthers[i][0]], &b = r[complex::kOthers[i][1]], &c = r[complex::kOthers[i][2]];
+    cross(a, b, f.ab[i]);
+    cross(b, c, f.bc[i]);
+    cross(c, a, f.ca[i]);
+    // det(r_a, r_b, r_c) = r_a . (r_b x r_c), as complex::dot
+    const Lin xy = times(f.bc[i][0], a.x), yy = times(f.bc[i][1], a.y), zz = times(a.z, f.bc[i][2][4]);
+    for (int q = 0; q < 5; ++q) f.det[i][q] = xy[q] + yy[q] + zz[q];
+  }
+  return f;
+}
+
+namespace {
 
 struct Prover {
   const Polygon& P;
@@ -239,16 +267,14 @@ void mf_certificates(const Polygon& P, const complex::MfPolygon& M, const Optimi
     std::unique_ptr<complex::AssignData<Rational>> E;
     if (M.rational_normal) E = std::make_unique<complex::AssignData<Rational>>(complex::build_exact(M, A));
     // the interval check's facet data, shared by both patterns
+    // (the exact X and det, for MPFI, only where a leaf needs them)
     std::array<complex::FacetCross, 4> X;
+    for (int i = 0; i < 4; ++i) X[i].a = complex::kOthers[i][0], X[i].b = complex::kOthers[i][1], X[i].c = complex::kOthers[i][2];
     std::array<complex::Aff<Rational>, 4> det;
     FacetsDI xd;
-    if (!M.rational_normal) {
-      X = complex::facet_crosses(M, A);
-      det = complex::facet_dets(M, A);
-      xd = facets_di(X, det);
-    }
+    if (!M.rational_normal) xd = facets_di(M, A);
     for (int pi = 0; pi < 2; ++pi) {
-      Prover pr{P, M, A, pi ? -1 : 1, k, kd, o.precision, D, E.get(), X, det, !M.rational_normal,
+      Prover pr{P, M, A, pi ? -1 : 1, k, kd, o.precision, D, E.get(), X, det, false,
                 M.rational_normal ? nullptr : &xd, 0, 0};
       out[pi] = pr.prove({0, 0, 0, 0}, {1, 1, 1, 1}, 0);
       leaves += pr.leaves;

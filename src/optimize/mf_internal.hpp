@@ -9,6 +9,7 @@
 #include "complex/glfp.hpp"
 #include "complex/mf_data.hpp"
 #include "complex/parametric.hpp"
+#include "grasp/double_interval.hpp"
 #include "grasp/optimize.hpp"
 
 namespace grasp::optimizer {
@@ -46,6 +47,16 @@ MfExact mf_exact_optimum(const complex::MfPolygon& M, const MfCandidate& c);
 
 // Fills result.has_algebraic / algebraic_coeffs / iso_lo / iso_hi from a root.
 void set_algebraic(OptimizeResult& r, const complex::Algebraic& root);
+
+// The facet data of an M_f proof leaf's interval check in double intervals: enclosures of
+// the rationals of complex::facet_crosses (ab, bc, ca) and facet_dets, computed in double
+// intervals from the rows' enclosures by the same expressions (no rationals: the exact
+// data are built only where a leaf needs MPFI).
+struct FacetsDI {
+  std::array<std::array<std::array<DI, 5>, 3>, 4> ab, bc, ca;  // [facet][component][coefficient]
+  std::array<std::array<DI, 5>, 4> det;
+};
+FacetsDI facets_di(const complex::MfPolygon& M, const Assignment& A);
 
 // Certificate data (docs/CERTIFICATE.md, docs/MF.md) for the result's fingers.
 void mf_certificates(const Polygon& P, const complex::MfPolygon& M, const OptimizeOptions& o, OptimizeResult& r);
