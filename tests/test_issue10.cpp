@@ -432,3 +432,35 @@ TEST(Issue10Limits, CertifyMemoryFollowsTheCertificate) {
 }
 
 }  // namespace
+
+// Issue 10, sixth session: a sliver along a general direction (seed 7 of
+// tools/sweep-thin.py, thinness ~1e-19) was rotated for the float search by --method global
+// only; --method paper and --method complex stopped with "no force-closure grasp found ...
+// (a bug)", exit 3. They now search the rotated copy and find the global optimum's value.
+// The discrete method (50 boundary points and the vertices) finds no force-closure grasp
+// of this sliver: that is its answer, exit 1 with a note, not an internal error.
+TEST(Issue10Methods, SliversAreSearchedOnTheRotatedCopyByEveryMethod) {
+  const std::string p = write_temp("sweep_sliver_methods.txt",
+      "16000072200000000000000921/2000000000000000000000000000000 -80001804999999999999999079/10000000000000000000000000000000\n"
+      "3999975350000000000000089/500000000000000000000000000000 -19999383749999999999999911/2500000000000000000000000000000\n"
+      "3999981300000000000000011/500000000000000000000000000000 -19999532499999999999999989/2500000000000000000000000000000\n");
+  const Polygon P = grasp::load_polygon(p);
+  for (const auto& [metric, method] : {std::pair<Metric, const char*>{Metric::W, "paper"}, {Metric::F, "complex"}}) {
+    grasp::OptimizeOptions g, o;
+    g.metric = o.metric = metric;
+    o.method = method;
+    const grasp::OptimizeResult a = grasp::optimize(P, g), b = grasp::optimize(P, o);
+    ASSERT_TRUE(a.found && b.found) << method;
+    EXPECT_GT(a.value, 0);
+    EXPECT_NEAR(b.value, a.value, 1e-6 * a.value) << method;
+    bool rotated = false;
+    for (const std::string& n : b.notes) rotated = rotated || n.find("rotated copy") != std::string::npos;
+    EXPECT_TRUE(rotated) << method;
+  }
+  for (const char* m : {"w", "f"}) {
+    const CliResult r = run_cli("optimize " + shell_quote(p) + " --metric " + m + " --method discrete");
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("the discrete method found no force-closure grasp"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("a bug"), std::string::npos) << r.err;
+  }
+}

@@ -303,6 +303,10 @@ int run(const std::vector<std::string>& args) {
     std::cout << to_json(P, r).dump(2) << "\n";
   else
     result_text(P, r, path);
+  if (!r.found) {  // only the discrete method answers so (optimize() throws otherwise)
+    std::cerr << "grasp optimize: " << (r.notes.empty() ? "no force-closure grasp found" : r.notes.back()) << "\n";
+    return 1;
+  }
   return 0;
 }
 

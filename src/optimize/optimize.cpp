@@ -225,7 +225,10 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
   const bool far = (sgn(c.x) != 0 && log2_floor_estimate(c.x) > e + kFloatSafeExponent) ||
                    (sgn(c.y) != 0 && log2_floor_estimate(c.y) > e + kFloatSafeExponent);
   OptimizeResult r;
-  const Rotation R = o.method == "global" ? sliver_rotation(poly) : Rotation{};
+  // A sliver is rotated for every method but the discrete one ((edge, s) and both metrics
+  // are rotation invariant). The discrete method found fewer grasps on the rotated copies
+  // of issue 10's sweep (M_f seed 1: 83 of 193 against 105), so it searches the original.
+  const Rotation R = o.method == "discrete" ? Rotation{} : sliver_rotation(poly);
   if (e >= -kFloatSafeExponent && e <= kFloatSafeExponent && !far && R.identity()) {
     r = dispatch(poly, o);
   } else {
@@ -267,7 +270,16 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
       r.notes.push_back("float search on an exactly rotated copy (a sliver: its longest edge along the x axis; "
                         "exact decisions unchanged)");
   }
-  // Every simple polygon has a force-closure grasp (four fingers, frictionless).
+  // Every simple polygon has a force-closure grasp (four fingers, frictionless). The
+  // discrete method searches its candidates only, and a sliver's force-closure grasps can
+  // all lie between them: that is the method's answer (found = false, with a note), not a bug.
+  if (!r.found && o.method == "discrete") {
+    r.method = "discrete";
+    r.notes.push_back("the discrete method found no force-closure grasp (" + std::to_string(o.resolution) +
+                      " boundary points and the vertices: a sliver's force-closure grasps can lie between them, and "
+                      "its float evaluation can miss them); --method global finds the optimum");
+    return r;
+  }
   if (!r.found) throw std::logic_error("no force-closure grasp found for a valid simple polygon (a bug: please report it)");
   return r;
 }
