@@ -34,6 +34,7 @@
 #include "grasp/friction_optimize.hpp"
 #include "grasp/output.hpp"
 #include "optimize/arc_search.hpp"
+#include "optimize/internal.hpp"
 
 namespace grasp {
 
@@ -349,7 +350,7 @@ FrictionCertificate write_friction_certificate(const std::string& path, const Po
 
 }  // namespace
 
-FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimizeOptions& o) {
+FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const FrictionOptimizeOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   if (o.fingers < 2 || o.fingers > 4)
     throw InputError(ErrorCode::BadOption, "--fingers must lie in 2..4, got " + std::to_string(o.fingers));

@@ -1,6 +1,7 @@
 // Private interface between the optimizer dispatcher and the method files.
 #pragma once
 
+#include "grasp/friction_optimize.hpp"
 #include "grasp/optimize.hpp"
 
 namespace grasp::optimizer {
@@ -14,6 +15,10 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
 OptimizeResult optimize_mf_discrete(const Polygon& poly, const OptimizeOptions& o);
 OptimizeResult optimize_mf_global(const Polygon& poly, const OptimizeOptions& o);
 OptimizeResult optimize_mf_complex(const Polygon& poly, const OptimizeOptions& o);
+
+// Frictional grasps (issue 12): src/optimize/friction_opt.cpp. optimize_friction (in
+// optimize.cpp) runs this on the float search's similar frame.
+FrictionOptimizeResult optimize_friction_on(const Polygon& P, const FrictionOptimizeOptions& o);
 
 // Fills the fields every method shares, from result.fingers: quality (exact
 // evaluation), value, assignment (canonical order: the fingers are sorted by edge,

@@ -7,6 +7,7 @@
 
 #include "grasp/certify.hpp"
 #include "grasp/error.hpp"
+#include "grasp/friction.hpp"
 #include "grasp/output.hpp"
 #include "complex/glfp.hpp"
 #include "complex/mf_data.hpp"
@@ -219,30 +220,91 @@ std::size_t restate_rotated_certificate(const std::string& path, const Polygon& 
 // translation keep every exact sign and every rational value (M_w^2, M_f, s) the same
 // and rational-normal polygons rational-normal, so the exact decisions made on the copy
 // are those of the original; the reported quality is re-evaluated on the original.
-OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
-  const long e = certify::size_exponent(poly.rho2());
+namespace {
+
+// The frame of a float search (see optimize()): a translation by a dyadic rounding of the
+// centroid and a scaling by 2^-e where the polygon's size or position is past the doubles'
+// safe range, and a rotation where it is a sliver (rotate = true). `needed` = false: the
+// original is searched as it is.
+struct SearchFrame {
+  bool needed = false, scale = false;
+  long e = 0;
+  Rotation R;
+  std::vector<Point> vertices;  // the copy's (when needed)
+};
+
+SearchFrame search_frame(const Polygon& poly, bool rotate) {
+  SearchFrame F;
+  F.e = certify::size_exponent(poly.rho2());
   const Point& c = poly.centroid();
-  const bool far = (sgn(c.x) != 0 && log2_floor_estimate(c.x) > e + kFloatSafeExponent) ||
-                   (sgn(c.y) != 0 && log2_floor_estimate(c.y) > e + kFloatSafeExponent);
+  const bool far = (sgn(c.x) != 0 && log2_floor_estimate(c.x) > F.e + kFloatSafeExponent) ||
+                   (sgn(c.y) != 0 && log2_floor_estimate(c.y) > F.e + kFloatSafeExponent);
+  if (rotate) F.R = sliver_rotation(poly);
+  F.scale = !(F.e >= -kFloatSafeExponent && F.e <= kFloatSafeExponent && !far);
+  F.needed = F.scale || !F.R.identity();
+  if (!F.needed) return F;
+  const Point t = F.scale ? Point{dyadic_round(c.x, F.e - kTranslationBits), dyadic_round(c.y, F.e - kTranslationBits)}
+                          : Point{Rational(0), Rational(0)};
+  const long f = F.scale ? F.e : 0;
+  for (const Point& p : poly.vertices()) {
+    const Rational x = times_pow2(p.x - t.x, -f), y = times_pow2(p.y - t.y, -f);
+    F.vertices.push_back({F.R.c * x - F.R.s * y, F.R.s * x + F.R.c * y});
+  }
+  return F;
+}
+
+Polygon frame_copy(const Polygon& poly, const SearchFrame& F) {
+  const Polygon copy = Polygon::from_vertices(F.vertices);
+  if (copy.size() != poly.size() || copy.reversed()) throw std::logic_error("normalised copy changed the polygon");
+  return copy;
+}
+
+void frame_notes(const SearchFrame& F, std::vector<std::string>& notes) {
+  if (F.scale)
+    notes.push_back("float search on a similar copy: translated by a dyadic centroid, scaled by 2^" + std::to_string(-F.e) +
+                    " (exact decisions unchanged)");
+  if (!F.R.identity())
+    notes.push_back("float search on an exactly rotated copy (a sliver: its longest edge along the x axis; "
+                    "exact decisions unchanged)");
+}
+
+}  // namespace
+
+FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimizeOptions& o) {
+  // The float search runs on the similar frame of optimize() (eps_mu and (edge, s) are
+  // similarity invariant), the fingers are evaluated exactly on the original. A certificate
+  // is written for the polygon searched, so with one the original is searched as it is.
+  const SearchFrame F = search_frame(P, true);
+  FrictionOptimizeResult r;
+  if (!F.needed || !o.certificate_path.empty()) {
+    r = optimizer::optimize_friction_on(P, o);
+  } else {
+    r = optimizer::optimize_friction_on(frame_copy(P, F), o);
+    if (r.found) {
+      r.quality = evaluate_friction(P, r.fingers, o.mu, o.precision, true);
+      r.found = r.quality.force_closure;
+    }
+    frame_notes(F, r.notes);
+  }
+  // Four fingers hold every simple polygon in force closure without friction, so with any
+  // mu >= 0 too: "no grasp" there is a failure of the search, never an answer (issue 10).
+  if (!r.found && o.fingers == 4)
+    throw std::logic_error("no force-closure grasp found with 4 fingers for a valid simple polygon (the float search "
+                           "failed on it; a bug: please report it)");
+  return r;
+}
+
+OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
   OptimizeResult r;
   // A sliver is rotated for every method but the discrete one ((edge, s) and both metrics
   // are rotation invariant). The discrete method found fewer grasps on the rotated copies
   // of issue 10's sweep (M_f seed 1: 83 of 193 against 105), so it searches the original.
-  const Rotation R = o.method == "discrete" ? Rotation{} : sliver_rotation(poly);
-  if (e >= -kFloatSafeExponent && e <= kFloatSafeExponent && !far && R.identity()) {
+  const SearchFrame F = search_frame(poly, o.method != "discrete");
+  const Rotation& R = F.R;
+  if (!F.needed) {
     r = dispatch(poly, o);
   } else {
-    const bool scale = !(e >= -kFloatSafeExponent && e <= kFloatSafeExponent && !far);
-    const Point t = scale ? Point{dyadic_round(c.x, e - kTranslationBits), dyadic_round(c.y, e - kTranslationBits)}
-                          : Point{Rational(0), Rational(0)};
-    const long f = scale ? e : 0;
-    std::vector<Point> v;
-    for (const Point& p : poly.vertices()) {
-      const Rational x = times_pow2(p.x - t.x, -f), y = times_pow2(p.y - t.y, -f);
-      v.push_back({R.c * x - R.s * y, R.s * x + R.c * y});
-    }
-    const Polygon copy = Polygon::from_vertices(v);
-    if (copy.size() != poly.size() || copy.reversed()) throw std::logic_error("normalised copy changed the polygon");
+    const Polygon copy = frame_copy(poly, F);
     r = dispatch(copy, o);
     if (r.found) {
       const int type = r.type;
@@ -263,12 +325,7 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
         }
       }
     }
-    if (scale)
-      r.notes.push_back("float search on a similar copy: translated by a dyadic centroid, scaled by 2^" +
-                        std::to_string(-e) + " (exact decisions unchanged)");
-    if (!R.identity())
-      r.notes.push_back("float search on an exactly rotated copy (a sliver: its longest edge along the x axis; "
-                        "exact decisions unchanged)");
+    frame_notes(F, r.notes);
   }
   // Every simple polygon has a force-closure grasp (four fingers, frictionless). The
   // discrete method searches its candidates only, and a sliver's force-closure grasps can
