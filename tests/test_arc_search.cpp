@@ -231,7 +231,7 @@ TEST(Issue11ArcBounds, SingleRefutesAgreesWithTheHullBound) {
         EXPECT_FALSE(single_refutes(G, e, b * (1 - 1e-6))) << "n " << n;
         EXPECT_TRUE(single_refutes(G, e, b * (1 + 1e-6), &hot)) << "n " << n;
         EXPECT_FALSE(single_refutes(G, e, b * (1 - 1e-6), &hot)) << "n " << n;
-        hot_used[g] += hot.set;
+        hot_used[g] += hot.count > 0;
       }
     }
   }
@@ -475,7 +475,6 @@ TEST(Issue11ArcBounds, NarrowKeepsEveryTupleThatPassesTheMasks) {
   EXPECT_GT(narrowed, 50);
   EXPECT_GT(refuted, 20);
   EXPECT_GT(kept, 100);
-  std::printf("narrowed %d, refuted %d, tuples kept %d\n", narrowed, refuted, kept);
 }
 
 // level_feasible builds the rows it needs on demand and finds each facet's most violated

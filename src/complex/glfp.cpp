@@ -24,6 +24,20 @@ constexpr double kLevelMargin = 1e-12;
 // decision changes a float objective value, which is re-evaluated exactly.
 constexpr double kParamDenominatorNegative = 1e-14;
 constexpr double kParamRowFails = 1e-12;
+// Row f_iv(s; k) / c_i from det_i and Kw_iv, f = sgn_i / c_i.
+Aff<double> level_row(const Aff<double>& d, const Aff<double>& kw, double f, double k) {
+  Aff<double> o;
+  for (int c = 0; c < 5; ++c) o.c[c] = f * (d.c[c] + k * kw.c[c]);
+  return o;
+}
+
+// A facet's scale c_i: its denominator G_i at the point, or the size of det_i where G_i
+// is not clearly positive.
+double facet_scale(const Aff<double>& det, double G) {
+  double mx = 0;
+  for (int c = 0; c < 5; ++c) mx = std::max(mx, std::fabs(det.c[c]));
+  return G > kScaleFloorRelative * mx ? G : (mx > 0 ? mx : 1.0);
+}
 }  // namespace
 
 void level_rows(const AssignData<double>& D, int sigma, double k, const std::array<double, 4>& scale,
@@ -32,12 +46,7 @@ void level_rows(const AssignData<double>& D, int sigma, double k, const std::arr
   rows.resize(4 * nv);
   for (int i = 0; i < 4; ++i) {
     const double f = facet_sign(sigma, i) / scale[i];
-    const Aff<double>& d = D.det[i];
-    for (std::size_t v = 0; v < nv; ++v) {
-      const Aff<double>& kw = D.Kw[i][v];
-      Aff<double>& o = rows[i * nv + v];
-      for (int c = 0; c < 5; ++c) o.c[c] = f * (d.c[c] + k * kw.c[c]);
-    }
+    for (std::size_t v = 0; v < nv; ++v) rows[i * nv + v] = level_row(D.det[i], D.Kw[i][v], f, k);
   }
 }
 
@@ -45,11 +54,7 @@ std::array<double, 4> facet_scales(const AssignData<double>& D, int sigma, const
   std::array<double, 4> G, A;
   mf_value(D, sigma, s, &G, &A);
   std::array<double, 4> sc;
-  for (int i = 0; i < 4; ++i) {
-    double mx = 0;
-    for (int c = 0; c < 5; ++c) mx = std::max(mx, std::fabs(D.det[i].c[c]));
-    sc[i] = G[i] > kScaleFloorRelative * mx ? G[i] : (mx > 0 ? mx : 1.0);
-  }
+  for (int i = 0; i < 4; ++i) sc[i] = facet_scale(D.det[i], G[i]);
   return sc;
 }
 
@@ -112,20 +117,9 @@ class LazyRows {
       for (int m = 0; m < 3; ++m) wmax_[m] = std::max(wmax_[m], std::fabs(x[m]));
   }
   std::size_t nv() const { return w_.size(); }
-  Aff<double> kw(int i, std::size_t v) const {  // build_double's Kw_iv
-    const AffVec<double>& K = D_.K[i];
-    const auto& x = w_[v];
-    Aff<double> o;
-    for (int c = 0; c < 5; ++c) o.c[c] = K[0].c[c] * x[0] + K[1].c[c] * x[1] + K[2].c[c] * x[2];
-    return o;
-  }
+  Aff<double> kw(int i, std::size_t v) const { return kw_of(D_.K[i], w_[v]); }
   Aff<double> row(int i, std::size_t v) const {  // level_rows' row i * nv + v
-    const double f = facet_sign(sigma_, i) / scale_[i];
-    const Aff<double>& d = D_.det[i];
-    const Aff<double> q = kw(i, v);
-    Aff<double> o;
-    for (int c = 0; c < 5; ++c) o.c[c] = f * (d.c[c] + k_ * q.c[c]);
-    return o;
+    return level_row(D_.det[i], kw(i, v), facet_sign(sigma_, i) / scale_[i], k_);
   }
   // facet_scales(D, sigma, s) without D.Kw
   void set_scales(const S4& s) {
@@ -133,9 +127,7 @@ class LazyRows {
       const double sg = facet_sign(sigma_, i);
       double g = -std::numeric_limits<double>::infinity();
       scan(i, s, -sg, [&](std::size_t v) { g = std::max(g, -sg * kw(i, v)(s)); });
-      double mx = 0;
-      for (int c = 0; c < 5; ++c) mx = std::max(mx, std::fabs(D_.det[i].c[c]));
-      scale_[i] = g > kScaleFloorRelative * mx ? g : (mx > 0 ? mx : 1.0);
+      scale_[i] = facet_scale(D_.det[i], g);
     }
   }
   // The first row of facet i with the smallest value at s, and that value.
@@ -149,8 +141,6 @@ class LazyRows {
     });
     return {arg, mn};
   }
-  const std::array<double, 4>& scales() const { return scale_; }
-
  private:
   // visit(v), in increasing v, for every v whose value of dir * K_i(s) . w_v is within
   // the rounding slack of the largest (every v when the values are not all finite).
@@ -164,9 +154,9 @@ class LazyRows {
       for (int j = 0; j < 4; ++j) a[m] += std::fabs(K[m].c[j] * s[j]);
     }
     const Aff<double>& d = D_.det[i];
-    double size = std::fabs(d.c[4]) + std::fabs(k_) * (a[0] * wmax_[0] + a[1] * wmax_[1] + a[2] * wmax_[2]);
+    // the terms' size: det_i's, and K_i . w's times k (the rows) or times 1 (the scales)
+    double size = std::fabs(d.c[4]) + (1 + std::fabs(k_)) * (a[0] * wmax_[0] + a[1] * wmax_[1] + a[2] * wmax_[2]);
     for (int j = 0; j < 4; ++j) size += std::fabs(d.c[j] * s[j]);
-    size += a[0] * wmax_[0] + a[1] * wmax_[1] + a[2] * wmax_[2];  // the scales' term (k = 1)
     double best = -std::numeric_limits<double>::infinity();
     thread_local std::vector<double> val;
     val.resize(w_.size());
@@ -196,12 +186,6 @@ LevelTest level_feasible(const AssignData<double>& D, const std::vector<std::arr
   LazyRows L(D, w, sigma, k);
   L.set_scales(hint);
   const std::size_t nv = L.nv();
-  thread_local std::vector<Aff<double>> rows;  // every row: small polygons, and the fallback
-  auto all_rows = [&] {
-    rows.resize(4 * nv);
-    for (int i = 0; i < 4; ++i)
-      for (std::size_t v = 0; v < nv; ++v) rows[i * nv + v] = L.row(i, v);
-  };
   if (nv > 16) {
     // Row generation: an LP on a subset of the rows is a relaxation, so its
     // infeasibility refutes the level; a point feasible for the subset is checked
@@ -262,7 +246,10 @@ LevelTest level_feasible(const AssignData<double>& D, const std::vector<std::arr
       corner_hint = s;
     }
   }
-  all_rows();
+  thread_local std::vector<Aff<double>> rows;  // every row: small polygons, and the fallback
+  rows.resize(4 * nv);
+  for (int i = 0; i < 4; ++i)
+    for (std::size_t v = 0; v < nv; ++v) rows[i * nv + v] = L.row(i, v);
   t.lp = SmallLp<double>::solve(rows, kLo, kHi, corner_near(hint), nullptr, true, kLevelMargin);
   t.z = t.lp.z;
   t.s = clamp01(t.lp.s);

@@ -108,14 +108,8 @@ void build_double(const MfPolygon& M, const Assignment& A, AssignData<double>& D
 
 void fill_kw(const MfPolygon& M, AssignData<double>& D) {
   const std::size_t nv = 2 * M.n;
-  for (int i = 0; i < 4; ++i) {
-    const AffVec<double>& K = D.K[i];
-    for (std::size_t v = 0; v < nv; ++v) {
-      const auto& w = M.wd[v];
-      Aff<double>& o = D.Kw[i][v];
-      for (int k = 0; k < 5; ++k) o.c[k] = K[0].c[k] * w[0] + K[1].c[k] * w[1] + K[2].c[k] * w[2];
-    }
-  }
+  for (int i = 0; i < 4; ++i)
+    for (std::size_t v = 0; v < nv; ++v) D.Kw[i][v] = kw_of(D.K[i], M.wd[v]);
 }
 
 AssignData<Rational> build_exact(const MfPolygon& M, const Assignment& A, bool with_kw) {

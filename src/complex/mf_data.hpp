@@ -34,6 +34,12 @@ AssignData<double> build_double(const MfPolygon& M, const Assignment& A);
 // with_kw = false leaves D.Kw unfilled (sized, stale) until fill_kw(M, D).
 void build_double(const MfPolygon& M, const Assignment& A, AssignData<double>& D, bool with_kw = true);
 void fill_kw(const MfPolygon& M, AssignData<double>& D);
+// One Kw_iv = K_i . w_v (fill_kw's doubles, also what the level test builds on demand).
+inline Aff<double> kw_of(const AffVec<double>& K, const std::array<double, 3>& w) {
+  Aff<double> o;
+  for (int c = 0; c < 5; ++c) o.c[c] = K[0].c[c] * w[0] + K[1].c[c] * w[1] + K[2].c[c] * w[2];
+  return o;
+}
 // with_kw = false leaves Kw empty (det and K only).
 AssignData<Rational> build_exact(const MfPolygon& M, const Assignment& A, bool with_kw = true);
 

@@ -224,7 +224,7 @@ bool single_refutes(const ArcGeometry& G, const std::array<std::size_t, 4>& edge
     if (G.adversary.empty()) return h < k;
     return !(h > 0) || some_column_above(G.adversary_columns, N, h / k, block);
   };
-  if (hot && hot->set) {
+  if (hot && hot->count > 0) {
     double size = 0;
     for (int q = 0; q < m; ++q) size = std::max(size, std::fabs(p[q][0]) + std::fabs(p[q][1]) + std::fabs(p[q][2]));
     if (k > kHotLevel * size) {

@@ -161,13 +161,11 @@ constexpr int kHotDirections = 4;
 struct HotDirection {
   std::array<W3, kHotDirections> n{};
   int count = 0;          // normals held (the newest at n[0])
-  bool set = false;       // count > 0
   std::size_t block = 0;  // M_f: the adversary block that refuted last
   void push(const W3& d) {
     for (int i = std::min(count, kHotDirections - 1); i > 0; --i) n[i] = n[i - 1];
     n[0] = d;
     count = std::min(count + 1, kHotDirections);
-    set = true;
   }
   // a held normal refuted again: it moves to the front
   void touch(int i) {

@@ -152,7 +152,7 @@ struct Prover {
     const DI kk = make_di(k);
     for (const auto& w : wts) {
       const int i = static_cast<int>(w.facet);
-      const complex::FacetCross& f = X[i];
+      const int fa = complex::kOthers[i][0], fb = complex::kOthers[i][1], fc = complex::kOthers[i][2];
       const Row& rv = M.vrow[w.vertex];
       const std::array<DI, 3> r{make_di(rv[0]), make_di(rv[1]), make_di(rv[2])};
       const DI Lv = length_di(P, w.vertex / 2);
@@ -160,7 +160,7 @@ struct Prover {
       for (int c = 0; c < 5; ++c) {
         DI kw{};
         for (int q = 0; q < 3; ++q)
-          kw = kw + (xd->ab[i][q][c] * Lf[f.c] + xd->bc[i][q][c] * Lf[f.a] + xd->ca[i][q][c] * Lf[f.b]) * r[q];
+          kw = kw + (xd->ab[i][q][c] * Lf[fc] + xd->bc[i][q][c] * Lf[fa] + xd->ca[i][q][c] * Lf[fb]) * r[q];
         g[c] = g[c] + coef * (xd->det[i][c] + kk * (kw / Lv));
       }
     }
@@ -266,10 +266,9 @@ void mf_certificates(const Polygon& P, const complex::MfPolygon& M, const Optimi
     complex::build_double(M, A, D);
     std::unique_ptr<complex::AssignData<Rational>> E;
     if (M.rational_normal) E = std::make_unique<complex::AssignData<Rational>>(complex::build_exact(M, A));
-    // the interval check's facet data, shared by both patterns
-    // (the exact X and det, for MPFI, only where a leaf needs them)
+    // the interval check's facet data, shared by both patterns (the exact X and det, for
+    // MPFI, are built by a Prover only where a leaf needs them)
     std::array<complex::FacetCross, 4> X;
-    for (int i = 0; i < 4; ++i) X[i].a = complex::kOthers[i][0], X[i].b = complex::kOthers[i][1], X[i].c = complex::kOthers[i][2];
     std::array<complex::Aff<Rational>, 4> det;
     FacetsDI xd;
     if (!M.rational_normal) xd = facets_di(M, A);

@@ -146,9 +146,10 @@ OptimizeResult optimize_mw_discrete(const Polygon& poly, const OptimizeOptions& 
   if (found) {
     r.fingers = bestg;
     finish_result(poly, o, r);
-  } else {
+  } else {  // optimize() says why in a note
     r.found = false;
-    r.notes.push_back("no force-closure placement among the candidates");
+    r.metric = o.metric;
+    r.method = o.method;
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

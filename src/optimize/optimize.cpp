@@ -331,7 +331,6 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
   // discrete method searches its candidates only, and a sliver's force-closure grasps can
   // all lie between them: that is the method's answer (found = false, with a note), not a bug.
   if (!r.found && o.method == "discrete") {
-    r.method = "discrete";
     r.notes.push_back("the discrete method found no force-closure grasp (" + std::to_string(o.resolution) +
                       " boundary points and the vertices: a sliver's force-closure grasps can lie between them, and "
                       "its float evaluation can miss them); --method global finds the optimum");
