@@ -1,6 +1,9 @@
 #include "optimize/certificate.hpp"
 
 #include <atomic>
+#include <charconv>
+#include <climits>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -39,7 +42,36 @@ constexpr double kHotMargin = 1e-6;
 
 // A rational as "Me-9" when 10^9 q is an integer (the short leaves) and that is shorter,
 // else "p/q"; quoted, as JSON. 10^9 q is an integer when q's denominator divides 10^9.
+// Proof data are mostly 64-bit numerators over 2^k or 2^a 5^b: those take a path
+// without GMP's strings (the same characters).
 void append_compact(std::string& out, const Rational& q) {
+  out += '"';
+  if (mpz_fits_slong_p(q.get_num_mpz_t()) && mpz_fits_ulong_p(q.get_den_mpz_t())) {
+    const long num = mpz_get_si(q.get_num_mpz_t());
+    const unsigned long den = mpz_get_ui(q.get_den_mpz_t());
+    char pq[48], m[48];
+    char* e = std::to_chars(pq, pq + sizeof pq, num).ptr;
+    if (den != 1) {
+      *e++ = '/';
+      e = std::to_chars(e, pq + sizeof pq, den).ptr;
+    }
+    const std::size_t pq_len = static_cast<std::size_t>(e - pq);
+    std::size_t m_len = 0;
+    if (den != 1 && 1000000000UL % den == 0) {
+      const __int128 t = static_cast<__int128>(num) * static_cast<__int128>(1000000000UL / den);
+      if (t >= LLONG_MIN && t <= LLONG_MAX) {
+        char* f = std::to_chars(m, m + sizeof m, static_cast<long long>(t)).ptr;
+        std::memcpy(f, "e-9", 3);
+        m_len = static_cast<std::size_t>(f + 3 - m);
+      }
+    }
+    if (m_len && m_len < pq_len)
+      out.append(m, m_len);
+    else
+      out.append(pq, pq_len);
+    out += '"';
+    return;
+  }
   static const Integer billion(1000000000);
   std::string m;
   if (q.get_den() != 1 && mpz_divisible_p(billion.get_mpz_t(), q.get_den_mpz_t())) {
@@ -48,7 +80,6 @@ void append_compact(std::string& out, const Rational& q) {
     t *= q.get_num();
     m = t.get_str() + "e-9";
   }
-  out += '"';
   // "p/q" has at least this many characters (mpz_sizeinbase is exact or one too many)
   const std::size_t pq_least = (mpz_sizeinbase(q.get_num_mpz_t(), 10) - 1) + (q < 0) +
                                (q.get_den() == 1 ? 0 : mpz_sizeinbase(q.get_den_mpz_t(), 10));

@@ -260,6 +260,14 @@ std::array<double, 2> LeafChecker::pair_delta(const Pair& q, const std::array<Ra
           tau0_[q.a] + to_double(hi[q.a]) * tauL_[q.a] - tau0_[q.b] - to_double(lo[q.b]) * tauL_[q.b]};
 }
 
+LeafChecker::LeafChecker(const LeafChecker& o, int sigma)
+    : P_(o.P_), a_(o.a_), sigma_(sigma), prec_(o.prec_), rho_(o.rho_), det_(o.det_), K_(o.K_),
+      facet_scale_(o.facet_scale_), tau0_(o.tau0_), tauL_(o.tauL_), pairs_(o.pairs_) {
+  if (sigma != o.sigma_)
+    for (auto& d : det_)
+      for (DI& x : d) x = -x;
+}
+
 LeafChecker::~LeafChecker() = default;
 
 const LeafChecker::Mp& LeafChecker::mp() const {
@@ -428,35 +436,32 @@ ProofNode LeafChecker::with_flat_pair(const ProofNode& leaf, const Pair& q, cons
 ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
   // coarse: 9 decimals (short certificate lines; enough away from the optimum);
   // else multiples of 2^-60. v_i is rounded toward zero after scaling it to length
-  // <= 1, then shrunk until v_i . v_i <= 1 holds exactly.
-  const double unit = coarse ? 1e9 : 0x1p60;
+  // <= 1, then shrunk until v_i . v_i <= 1 holds exactly. Every numerator is at most
+  // unit <= 2^60 in size: 64-bit integers hold them, and 128-bit ones their squares.
+  const long long unit = coarse ? 1000000000LL : 1LL << 60;
   // m / unit in lowest terms: unit = 2^60 or 2^9 5^9, so only common factors 2 (and 5)
   // are removed, without a gcd.
-  auto exact = [&](const Integer& m) {
-    if (sgn(m) == 0) return Rational(0);
-    Integer num = m;
-    long twos = coarse ? 9 : 60, fives = coarse ? 9 : 0;
-    const long z = std::min<long>(twos, static_cast<long>(mpz_scan1(num.get_mpz_t(), 0)));
-    mpz_tdiv_q_2exp(num.get_mpz_t(), num.get_mpz_t(), static_cast<unsigned long>(z));
-    twos -= z;
-    while (fives > 0 && mpz_divisible_ui_p(num.get_mpz_t(), 5)) {
-      mpz_divexact_ui(num.get_mpz_t(), num.get_mpz_t(), 5);
-      --fives;
-    }
-    Integer den;
-    mpz_ui_pow_ui(den.get_mpz_t(), 5, static_cast<unsigned long>(fives));
-    mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), static_cast<unsigned long>(twos));
+  auto exact = [&](long long m) {
     Rational q;
-    mpq_set_num(q.get_mpq_t(), num.get_mpz_t());
-    mpq_set_den(q.get_mpq_t(), den.get_mpz_t());
-    return q;  // canonical: num has no factor of den
+    if (m == 0) return q;
+    int twos = coarse ? 9 : 60, fives = coarse ? 9 : 0;
+    const int z = std::min(twos, __builtin_ctzll(static_cast<unsigned long long>(m)));
+    m /= 1LL << z;
+    twos -= z;
+    while (fives > 0 && m % 5 == 0) m /= 5, --fives;
+    unsigned long den = 1UL << twos;
+    for (int i = 0; i < fives; ++i) den *= 5;
+    mpq_set_si(q.get_mpq_t(), m, den);  // canonical: m has no factor of den
+    return q;
   };
-  auto numerator = [&](double x, bool toward_zero) {
-    const double y = x * unit;
-    return Integer(toward_zero ? std::trunc(y) : std::nearbyint(y));
+  // x * unit rounded (|x| <= 1 + rounding here; anything else, NaN included, is 0: a
+  // weight of 0 and the zero vector are valid leaf data)
+  auto numerator = [&](double x, bool toward_zero) -> long long {
+    const double y = x * static_cast<double>(unit);
+    if (!(std::fabs(y) <= 0x1p62)) return 0;
+    return static_cast<long long>(toward_zero ? std::trunc(y) : std::nearbyint(y));
   };
-  auto round = [&](double x, bool toward_zero) { return exact(numerator(x, toward_zero)); };
-  const Integer unit2 = coarse ? Integer(1000000000) * Integer(1000000000) : Integer(Integer(1) << 120);
+  const unsigned __int128 unit2 = static_cast<unsigned __int128>(unit) * static_cast<unsigned __int128>(unit);
   ProofNode n;
   double mu[4], mx = 0;
   for (int i = 0; i < 4; ++i) {
@@ -464,18 +469,23 @@ ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
     mx = std::max(mx, mu[i]);
   }
   for (int i = 0; i < 4; ++i) {
-    n.mu[i] = mx > 0 ? round(mu[i] / mx, false) : Rational(0);
-    if (n.mu[i] < 0) n.mu[i] = 0;
+    const long long m = mx > 0 ? numerator(mu[i] / mx, false) : 0;
+    n.mu[i] = m > 0 ? exact(m) : Rational(0);
     const double len = std::sqrt(d.v[i][0] * d.v[i][0] + d.v[i][1] * d.v[i][1] + d.v[i][2] * d.v[i][2]);
     double f = len > 1 ? 1 / len : 1.0;
     // v = m / unit: v . v <= 1 exactly iff m . m <= unit^2 (integers)
-    std::array<Integer, 3> m;
+    std::array<long long, 3> v{};
     bool inside = false;
-    for (int it = 0; it < 8 && !inside; ++it, f *= 1 - 4 / unit) {
-      for (int c = 0; c < 3; ++c) m[c] = numerator(d.v[i][c] * f, true);
-      inside = m[0] * m[0] + m[1] * m[1] + m[2] * m[2] <= unit2;
+    for (int it = 0; it < 8 && !inside; ++it, f *= 1 - 4 / static_cast<double>(unit)) {
+      unsigned __int128 sq = 0;
+      for (int c = 0; c < 3; ++c) {
+        v[c] = numerator(d.v[i][c] * f, true);
+        const unsigned long long a = static_cast<unsigned long long>(v[c] < 0 ? -v[c] : v[c]);
+        sq += static_cast<unsigned __int128>(a) * a;
+      }
+      inside = sq <= unit2;
     }
-    n.v[i] = inside ? std::array<Rational, 3>{exact(m[0]), exact(m[1]), exact(m[2])}
+    n.v[i] = inside ? std::array<Rational, 3>{exact(v[0]), exact(v[1]), exact(v[2])}
                     : std::array<Rational, 3>{Rational(0), Rational(0), Rational(0)};  // still valid
   }
   return n;
@@ -737,11 +747,12 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
     BetterGrasp found;  // the first better grasp a proof met (sigma 0: none)
     const PatternProver prover = [&](const Assignment& a, std::array<std::shared_ptr<ProofNode>, 2>& out,
                                      bool* better) {
+      const LeafChecker plus(poly, E, a, 1, prec);
       for (int pi = 0; pi < 2; ++pi) {
         const int sigma = pi ? -1 : 1;
         ProveStats st;
         Vec4 b{-1, -1, -1, -1};
-        out[pi] = prove(make_problem(F, a, sigma), LeafChecker(poly, E, a, sigma, prec), K, Kd,
+        out[pi] = prove(make_problem(F, a, sigma), pi ? LeafChecker(plus, -1) : LeafChecker(plus, 1), K, Kd,
                         tight ? kTightDepth : 10, st, &b, tight ? &poly : nullptr, margin);
         leaves += st.leaves;
         precise += st.precise;

@@ -43,6 +43,9 @@ struct LeafEdges {
 class LeafChecker {
  public:
   LeafChecker(const Polygon& P, const LeafEdges& E, const Assignment& a, int sigma, unsigned long prec);
+  // The same assignment's checker for pattern sigma: the facet algebra of `other` with
+  // its determinants negated where the pattern differs (the same doubles as a fresh one).
+  LeafChecker(const LeafChecker& other, int sigma);
   ~LeafChecker();
   // Is the maximum over the box of the leaf function g(s) at level k below
   // -threshold? Decided in double intervals when they can, else in MPFI at

@@ -461,6 +461,12 @@ SolveResult solve_core(const Problem& p, const Box& box, const SolveOptions& o) 
     return false;
   };
   auto done = [&]() { return res.upper - res.lower <= o.rel_tol * std::max(res.lower, kTinyLower); };
+  // The start's own multipliers first: far below the level (most problems a certificate or
+  // a round's leaves meet) they refute it before any Newton step.
+  if (refuting && record_dual(bar.dual())) {
+    res.pruned = true;
+    return res;
+  }
 
   for (int step = 0; step < o.max_steps; ++step) {
     const double dec = bar.newton(false);
