@@ -502,3 +502,85 @@ TEST(Issue10Methods, FrictionalGraspsOfExtremePolygonsAreFound) {
     EXPECT_GT(f3.quality.eps_double(), 0) << p;
   }
 }
+
+// Issue 10, seventh session: `optimize --objective mustar` crashed (SIGFPE inside GMP) on
+// polygons scaled by 10^+-200: the two-finger method placed its fingers along a direction
+// built from double square roots of the squared edge lengths, which overflow or vanish
+// there, and the three-finger branch and bound ran in doubles on the polygon as given. The
+// two-finger value is exact and must not move under a similarity; the three-finger search
+// runs on optimize()'s similar frame and must find the same value (within its gap) and
+// lower bound, with mu* evaluated exactly on the original.
+TEST(Issue10Mustar, ScaledPolygonsGetTheSameLeastFriction) {
+  for (const auto& v : {triangle_345(), hexagon_345(), l_shape(), quad_irrational()}) {
+    const Polygon P = Polygon::from_vertices(v);
+    const grasp::LeastFriction two = grasp::least_friction_two_fingers(P);
+    grasp::LeastFrictionOptions o;
+    o.exact_zero_test = false;  // the branch and bound itself, on one triple
+    o.two_finger_start = false;
+    o.triples = {{0, 1, 2}};
+    const grasp::LeastFrictionThree three = grasp::optimize_least_friction_three(P, o);
+    ASSERT_TRUE(two.found && three.found);
+    EXPECT_TRUE(three.notes.empty());  // the original is in the doubles' range
+    for (const long k : {200L, -200L}) {
+      const Polygon S = Polygon::from_vertices(scaled(v, pow10(k), k > 0 ? pow10(k + 30) : Rational(0)));
+      const grasp::LeastFriction t = grasp::least_friction_two_fingers(S);
+      ASSERT_TRUE(t.found) << k;
+      EXPECT_EQ(t.value.is_rational, two.value.is_rational) << k;
+      if (two.value.is_rational) EXPECT_EQ(t.value.value, two.value.value) << k;
+      else EXPECT_EQ(t.value.polynomial, two.value.polynomial) << k;
+      const grasp::MuStar own = grasp::minimal_friction(S, t.fingers);  // the fingers close at mu* + 1e-9
+      EXPECT_NEAR(own.approx, two.value.approx, 1e-9) << k;
+      EXPECT_TRUE(grasp::friction_force_closure(S, t.fingers, grasp::Rational(grasp::to_double(own.hi) + 1e-9)));
+      const grasp::LeastFrictionThree r = grasp::optimize_least_friction_three(S, o);
+      ASSERT_TRUE(r.found) << k;
+      ASSERT_FALSE(r.notes.empty()) << k;
+      EXPECT_NE(r.notes[0].find("similar copy"), std::string::npos) << r.notes[0];
+      const double gap = std::max(o.abs_tol, o.rel_tol * three.value.approx);
+      EXPECT_NEAR(r.value.approx, three.value.approx, 2 * gap) << k;
+      EXPECT_NEAR(r.lower_bound, three.lower_bound, 2 * gap) << k;
+      EXPECT_EQ(grasp::minimal_friction(S, r.fingers).approx, r.value.approx) << k;  // evaluated on S
+    }
+  }
+  const std::string p = write_temp("mustar_scaled.txt", "0 0\n7" + std::string(200, '0') + " 0\n2" +
+                                                            std::string(200, '0') + " 5" + std::string(200, '0') + "\n");
+  for (const char* k : {"2", "3"}) {
+    const CliResult r = run_cli("optimize " + shell_quote(p) + " --objective mustar --fingers " + k + " --json");
+    EXPECT_EQ(r.status, 0) << k << ": " << r.err;
+  }
+}
+
+// Issue 10, seventh session: with --certificate the frictional optimizer searched the
+// polygon as given, so a polygon scaled by 10^+-200 got "no force-closure grasp found" with
+// exit 0 (a wrong answer; without a certificate it was found). The copy is now searched,
+// its certificate restated for the original (vertices; a rotated sliver's leaf directions
+// rotated back) and checked again: it certifies, with the unscaled polygon's value.
+TEST(Issue10Methods, FrictionalCertificatesOfScaledPolygonsCertify) {
+  const Polygon P = Polygon::from_vertices(triangle_345());
+  grasp::FrictionOptimizeOptions o;
+  o.mu = grasp::Rational(0);
+  o.fingers = 4;
+  const grasp::FrictionOptimizeResult base = grasp::optimize_friction(P, o);
+  ASSERT_TRUE(base.found);
+  o.certificate_path = temp_path("issue10_friction_cert.jsonl");
+  for (const long k : {200L, -200L}) {
+    const Polygon S = Polygon::from_vertices(scaled(triangle_345(), pow10(k), k > 0 ? pow10(k + 30) : Rational(0)));
+    const grasp::FrictionOptimizeResult r = grasp::optimize_friction(S, o);
+    ASSERT_TRUE(r.found) << k;
+    ASSERT_TRUE(r.certificate.written) << k;
+    const grasp::certify::Result c = grasp::certify::certify_file(o.certificate_path);
+    EXPECT_TRUE(c.certified) << k << ": " << c.summary();
+    EXPECT_NEAR(r.quality.eps_double(), base.quality.eps_double(), 1e-6 * base.quality.eps_double()) << k;
+  }
+  // a sliver along a general direction (aspect 6e7, a rotated copy): its leaves' directions
+  // are rotated back
+  o.mu = grasp::Rational(1, 2);
+  const Polygon T = Polygon::from_vertices(pts({{0, 0}, {30000000, 40000000}, {1, 0}}));
+  const grasp::FrictionOptimizeResult t = grasp::optimize_friction(T, o);
+  ASSERT_TRUE(t.found);
+  bool rotated = false;
+  for (const std::string& n : t.notes) rotated = rotated || n.find("rotated copy") != std::string::npos;
+  EXPECT_TRUE(rotated);
+  EXPECT_TRUE(grasp::certify::certify_file(o.certificate_path).certified);
+  std::remove(o.certificate_path.c_str());
+}
+

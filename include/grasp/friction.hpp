@@ -156,6 +156,7 @@ struct LeastFrictionThree {
   std::size_t triples = 0, triples_pruned = 0, boxes = 0;
   bool capped = false;            // stopped at max_boxes (lower_bound is then the queue's least)
   double seconds = 0;
+  std::vector<std::string> notes;  // the search frame (optimize_least_friction_three)
 };
 LeastFrictionThree least_friction_three_fingers(const Polygon& poly, const LeastFrictionOptions& options = {});
 

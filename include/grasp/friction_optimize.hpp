@@ -54,6 +54,14 @@ struct FrictionOptimizeResult {
 // Throws InputError(BadOption) for fingers outside 2..4 or mu < 0.
 FrictionOptimizeResult optimize_friction(const Polygon& poly, const FrictionOptimizeOptions& options);
 
+// `grasp optimize --objective mustar --fingers 3` (src/optimize/optimize.cpp): the kernel's
+// least_friction_three_fingers (grasp/friction.hpp) run on the similar frame of
+// optimize(): its float branch and bound needs coordinates in the doubles' safe range (a
+// polygon scaled by 1e-200 crashed it, issue 10), and mu* and the fingers (edge, s) are
+// invariant under similarities. The best grasp's mu* is then evaluated exactly on the
+// original; `notes` says which frame was searched.
+LeastFrictionThree optimize_least_friction_three(const Polygon& poly, const LeastFrictionOptions& options = {});
+
 // The result as `grasp optimize --friction --json` prints it (src/optimize/friction_json.cpp):
 // exact numbers as "p/q", enclosures as {lo, hi}, floats; an `exactness` key says which is which.
 nlohmann::ordered_json friction_optimum_json(const Polygon& poly, const FrictionOptimizeOptions& options,

@@ -133,7 +133,7 @@ json mu_star_polynomial_json(const MuStar& m) {
 int run_mustar3(const po::variables_map& vm) {
   const std::string path = vm["polygon"].as<std::string>();
   Polygon P = load(path, vm.count("json") > 0);
-  const LeastFrictionThree r = least_friction_three_fingers(P);
+  const LeastFrictionThree r = optimize_least_friction_three(P);
   const MuStar& m = r.value;
   if (vm.count("json")) {
     json fingers = json::array();
@@ -157,6 +157,7 @@ int run_mustar3(const po::variables_map& vm) {
              {"boxes", r.boxes},
              {"box_cap_reached", r.capped},
              {"seconds", r.seconds},
+             {"notes", r.notes},
              {"exactness",
               {{"exact", {"polygon", "found", "mu_star_exact", "mu_star_polynomial", "infimum_attained_by_a_grasp",
                           "closure_at_infimum", "fingers"}},
@@ -184,6 +185,7 @@ int run_mustar3(const po::variables_map& vm) {
               << "] (float search bound, not certified); no grasp closes at the infimum itself\n";
   std::cout << "  edge triples " << r.triples << " (pruned at the root " << r.triples_pruned << "), boxes " << r.boxes
             << (r.capped ? " (cap reached)" : "") << ", " << fmt_double(r.seconds, 4) << " s\n";
+  for (const auto& n : r.notes) std::cout << "  note: " << n << "\n";
   return 0;
 }
 

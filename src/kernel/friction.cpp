@@ -4,6 +4,8 @@
 
 #include <CGAL/Interval_nt.h>
 
+#include <mpfr.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -768,6 +770,24 @@ int lf_cmp(const LfCand& a, const LfCand& b) {  // sign(a - b), exact
 }
 Rational crs(const Rational& ax, const Rational& ay, const Rational& bx, const Rational& by) { return ax * by - ay * bx; }
 
+// A rational near sqrt(q), q > 0: the double square root where q is well inside the
+// doubles' range (the values of every earlier version), else MPFR's 53-bit one, whose
+// exponent range holds every valid polygon's (issue 10: a length of 1e-230 squared is 0
+// as a double, and a division by it crashed). Decides nothing exact: the fingers it
+// places are evaluated exactly.
+Rational approx_sqrt(const Rational& q) {
+  const double d = to_double(q);
+  if (d > 0x1p-1000 && d < 0x1p1000) return Rational(std::sqrt(d));
+  mpfr_t f;
+  mpfr_init2(f, 53);
+  mpfr_set_q(f, q.get_mpq_t(), MPFR_RNDN);
+  mpfr_sqrt(f, f, MPFR_RNDN);
+  Rational r;
+  mpfr_get_q(r.get_mpq_t(), f);
+  mpfr_clear(f);
+  return r;
+}
+
 }  // namespace
 
 LeastFriction least_friction_two_fingers(const Polygon& poly) {
@@ -840,8 +860,8 @@ LeastFriction least_friction_two_fingers(const Polygon& poly) {
         if (cand.fingers_exact) {
           Li = Ei.len, Lj = Ej.len;
         } else {
-          Li = Rational(std::sqrt(to_double(Ei.len2)));
-          Lj = Rational(std::sqrt(to_double(Ej.len2)));
+          Li = approx_sqrt(Ei.len2);
+          Lj = approx_sqrt(Ej.len2);
         }
         const Rational bx = si * (Ei.nx / Li - Ej.nx / Lj), by = si * (Ei.ny / Li - Ej.ny / Lj);
         const Rational Aq = crs(Ej.a.x - Ei.a.x, Ej.a.y - Ei.a.y, bx, by), Bj = crs(Ej.dx, Ej.dy, bx, by),

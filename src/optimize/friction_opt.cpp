@@ -526,9 +526,12 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
   if (capped.load()) r.notes.push_back(std::to_string(capped.load()) + " leaf searches reached the box limit");
   if (r.found && !o.certificate_path.empty()) {
     r.certificate = write_friction_certificate(o.certificate_path, P, o.mu, fingers, r.quality, r.upper_bound, E, G);
-    if (!r.certificate.written)
-      throw std::runtime_error("no certificate could be written: the split tree did not close at " +
-                               std::to_string(r.upper_bound) + " * (1 + 1e-3) within the box budget");
+    if (!r.certificate.written) {
+      std::ostringstream os;  // %g: a sliver's optimum is 1e-20 ("0.000000" in fixed point)
+      os << "no certificate could be written: the split tree did not close at " << r.upper_bound
+         << " * (1 + 1e-3) within the box budget";
+      throw std::runtime_error(os.str());
+    }
     // "certified" means the independent checker accepted the file (about a tenth of the
     // writing time); a rejection is a bug of the writer, and the file is not left behind.
     const certify::Result v = certify::certify_file(o.certificate_path, std::max(1u, o.threads));

@@ -268,15 +268,42 @@ void frame_notes(const SearchFrame& F, std::vector<std::string>& notes) {
                     "exact decisions unchanged)");
 }
 
+// A frictional certificate of the copy, restated for the original: its vertices in the
+// header, every leaf's direction rotated back (its wrenches' torques are about the centroid
+// over rho, so translation and scaling leave them as they are); then checked again, since
+// the claim now rests on the restated file.
+std::size_t restate_friction_certificate(const std::string& path, const Polygon& original, const Rotation& R) {
+  const std::size_t bytes = restate_lines(
+      path,
+      [&](const std::string& first) {
+        nlohmann::ordered_json h = nlohmann::ordered_json::parse(first);
+        h["vertices"] = polygon_json(original);
+        return h.dump();
+      },
+      [&](const std::string& l) {
+        if (R.identity()) return l;
+        nlohmann::ordered_json j = nlohmann::ordered_json::parse(l);
+        if (j.contains("direction")) j["direction"] = unrotate_vector(j["direction"], R);
+        return j.dump();
+      });
+  const certify::Result chk = certify::certify_file(path);
+  if (!chk.certified) {
+    std::remove(path.c_str());
+    throw std::logic_error("certificate: the restated frictional certificate of the similar copy is rejected: " +
+                           chk.summary());
+  }
+  return bytes;
+}
+
 }  // namespace
 
 FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimizeOptions& o) {
   // The float search runs on the similar frame of optimize() (eps_mu and (edge, s) are
   // similarity invariant), the fingers are evaluated exactly on the original. A certificate
-  // is written for the polygon searched, so with one the original is searched as it is.
+  // is written for the copy searched and restated for the original.
   const SearchFrame F = search_frame(P, true);
   FrictionOptimizeResult r;
-  if (!F.needed || !o.certificate_path.empty()) {
+  if (!F.needed) {
     r = optimizer::optimize_friction_on(P, o);
   } else {
     r = optimizer::optimize_friction_on(frame_copy(P, F), o);
@@ -284,6 +311,7 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
       r.quality = evaluate_friction(P, r.fingers, o.mu, o.precision, true);
       r.found = r.quality.force_closure;
     }
+    if (r.certificate.written) r.certificate.bytes = restate_friction_certificate(o.certificate_path, P, F.R);
     frame_notes(F, r.notes);
   }
   // Four fingers hold every simple polygon in force closure without friction, so with any
@@ -291,6 +319,15 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
   if (!r.found && o.fingers == 4)
     throw std::logic_error("no force-closure grasp found with 4 fingers for a valid simple polygon (the float search "
                            "failed on it; a bug: please report it)");
+  return r;
+}
+
+LeastFrictionThree optimize_least_friction_three(const Polygon& P, const LeastFrictionOptions& o) {
+  const SearchFrame F = search_frame(P, true);
+  if (!F.needed) return least_friction_three_fingers(P, o);
+  LeastFrictionThree r = least_friction_three_fingers(frame_copy(P, F), o);
+  if (r.found) r.value = minimal_friction(P, r.fingers);  // the same value, from the original
+  frame_notes(F, r.notes);
   return r;
 }
 
