@@ -584,3 +584,30 @@ TEST(Issue10Methods, FrictionalCertificatesOfScaledPolygonsCertify) {
   std::remove(o.certificate_path.c_str());
 }
 
+
+// Issue 10, seventh session: two frictional fingers close only where the contact line stays
+// inside both cones, a band of parameters as narrow as the polygon is thin; the leaves' box
+// search of [0,1]^2 never met it on slivers, so the rounds stepped down for minutes (this
+// sliver of aspect 6e7: 329 s, 300+ rounds). A capped leaf now tries its edge pair's exact
+// least-friction grasp; where that closes at mu, its exact eps_mu is an incumbent, and the
+// rounds go straight below that known value.
+TEST(Issue10Methods, TwoFrictionalFingersOnASliverAreFoundQuickly) {
+  const Polygon T = Polygon::from_vertices(pts({{0, 0}, {30000000, 40000000}, {1, 0}}));
+  grasp::FrictionOptimizeOptions o;
+  o.mu = grasp::Rational(3, 10);
+  o.fingers = 2;
+  const grasp::FrictionOptimizeResult r = grasp::optimize_friction(T, o);
+  ASSERT_TRUE(r.found);
+  EXPECT_TRUE(grasp::friction_force_closure(T, r.fingers, o.mu));
+  EXPECT_GT(r.quality.eps.lower(), 0);
+  EXPECT_LT(r.rounds, 80u);
+  bool seeded = false;
+  for (const std::string& n : r.notes) seeded = seeded || n.find("least-friction seeds") != std::string::npos;
+  EXPECT_TRUE(seeded);
+  // the seed is at least the pair's own least-friction grasp's quality
+  const grasp::LeastFriction lf = grasp::least_friction_two_fingers(T, r.fingers[0].edge, r.fingers[1].edge);
+  ASSERT_TRUE(lf.found);
+  const grasp::FrictionQuality q = grasp::evaluate_friction(T, lf.fingers, o.mu);
+  ASSERT_TRUE(q.force_closure);
+  EXPECT_GE(r.quality.eps.upper(), q.eps.lower());
+}

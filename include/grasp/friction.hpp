@@ -114,6 +114,10 @@ struct LeastFriction {
   bool squeeze = true;          // squeezing (true) or pushing apart (a non-convex polygon)
 };
 LeastFriction least_friction_two_fingers(const Polygon& poly);
+// The same over the grasps with one finger on edge i and one on edge j (i != j; i == j:
+// not found). The frictional optimizer's seed where its box search cannot find a thin
+// polygon's antipodal band (src/optimize/friction_opt.cpp).
+LeastFriction least_friction_two_fingers(const Polygon& poly, std::size_t i, std::size_t j);
 
 // The three-finger grasp needing the least friction (optimize --objective mustar --fingers 3,
 // src/kernel/friction_least.cpp): inf over all 3-finger grasps of mu*(G).

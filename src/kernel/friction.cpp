@@ -790,15 +790,14 @@ Rational approx_sqrt(const Rational& q) {
 
 }  // namespace
 
-LeastFriction least_friction_two_fingers(const Polygon& poly) {
-  LeastFriction out;
-  const std::size_t n = poly.size();
-  std::vector<LfCand> best;
-  auto consider = [&](LfCand c) {
-    if (best.empty() || lf_cmp(c, best[0]) < 0) best.assign(1, std::move(c));
-  };
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
+namespace {
+
+// The candidates of one pair of edges i < j (the corners of the arc and its bisector), each
+// handed to consider().
+template <class Consider>
+void pair_candidates(const Polygon& poly, std::size_t i, std::size_t j, Consider&& consider) {
+  {
+    {
       const Edge &Ei = poly.edge(i), &Ej = poly.edge(j);
       // Corners of D = edge_j - edge_i: w(s, u) = a_j + u E_j - a_i - s E_i.
       struct Corner {
@@ -883,6 +882,37 @@ LeastFriction least_friction_two_fingers(const Polygon& poly) {
         consider(cand);
       }
     }
+  }
+}
+
+LeastFriction least_friction_of(const std::vector<LfCand>& best);
+
+}  // namespace
+
+LeastFriction least_friction_two_fingers(const Polygon& poly) {
+  std::vector<LfCand> best;
+  auto consider = [&](LfCand c) {
+    if (best.empty() || lf_cmp(c, best[0]) < 0) best.assign(1, std::move(c));
+  };
+  for (std::size_t i = 0; i < poly.size(); ++i)
+    for (std::size_t j = i + 1; j < poly.size(); ++j) pair_candidates(poly, i, j, consider);
+  return least_friction_of(best);
+}
+
+LeastFriction least_friction_two_fingers(const Polygon& poly, std::size_t i, std::size_t j) {
+  if (i > j) std::swap(i, j);
+  if (i == j || j >= poly.size()) return least_friction_of({});  // one edge: never closure
+  std::vector<LfCand> best;
+  pair_candidates(poly, i, j, [&](LfCand c) {
+    if (best.empty() || lf_cmp(c, best[0]) < 0) best.assign(1, std::move(c));
+  });
+  return least_friction_of(best);
+}
+
+namespace {
+
+LeastFriction least_friction_of(const std::vector<LfCand>& best) {
+  LeastFriction out;
   if (best.empty()) {
     out.value.infinite = true;
     out.value.approx = std::numeric_limits<double>::infinity();
@@ -914,6 +944,8 @@ LeastFriction least_friction_two_fingers(const Polygon& poly) {
   }
   return out;
 }
+
+}  // namespace
 
 namespace {
 // Float path only: a point counts as on a candidate facet plane when its signed offset

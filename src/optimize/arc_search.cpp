@@ -872,6 +872,10 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     const bool take = lower >= step * ratio && jump < level && jumps < kMaxJumps;
     jumps = take ? jumps + 1 : 0;
     level = take ? jump : step;
+    // A value some grasp is known to reach exactly (the frictional two-finger seeds): the
+    // rounds above it cannot finish, so the next one goes straight below it.
+    const double known = o.known_value ? o.known_value() : 0;
+    if (known > 0 && known * (1 - std::max(o.tie, kJumpMargin)) < level) level = known * (1 - std::max(o.tie, kJumpMargin));
     if (!(level > U * kGiveUpFraction)) return out;  // nothing anywhere: no grasp at all
   }
 }

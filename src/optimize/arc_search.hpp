@@ -266,6 +266,9 @@ struct ArcSearchOptions {
   bool progress = false;    // a refreshing stderr line after ~2 s (never in stdout)
   std::string label;        // for the progress line
   const std::atomic<bool>* cancel = nullptr;  // true: stop, arc_search throws grasp::Cancelled
+  // A quality that some grasp reaches (proven exactly by the caller), or 0; asked after each
+  // round: a round above it cannot finish, so the next level goes straight below it.
+  std::function<double()> known_value;
 };
 
 struct ArcSearchResult {

@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <queue>
 #include <sstream>
@@ -380,7 +381,40 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
   G.dirs = optimizer::direction_table();
   G.tau.assign(G.dirs.size(), 1.0);  // the ball of radius level inside the hull
 
-  std::atomic<std::size_t> boxes{0}, capped{0};
+  // Two fingers on a thin polygon close only in a band of parameters as narrow as the
+  // polygon is thin (the contact line must stay inside both cones), which a box search of
+  // [0,1]^2 does not find (issue 10: 5 minutes and no grasp on a 1e-8 sliver). Where a leaf
+  // reaches its box cap without an incumbent at the level, its edge pair's least-friction
+  // grasp (exact, least_friction_two_fingers(P, i, j)) is tried: if it closes at mu, its exact
+  // eps_mu is the leaf's incumbent and a hint for the level, and its exact fingers are kept.
+  struct Seed {
+    bool closes = false;
+    std::vector<Finger> fingers;
+    double value = 0;  // the exact eps_mu, as a double
+  };
+  std::mutex seed_mu;
+  std::map<std::array<std::size_t, 2>, Seed> seeds;
+  double seed_best = 0;  // the largest closing seed's value (under seed_mu)
+  const auto seed_of = [&](const Assignment& a) {
+    const std::array<std::size_t, 2> key{a.edges[0], a.edges[1]};
+    {
+      const std::lock_guard<std::mutex> lock(seed_mu);
+      const auto it = seeds.find(key);
+      if (it != seeds.end()) return it->second;
+    }
+    Seed sd;
+    const LeastFriction lf = least_friction_two_fingers(P, key[0], key[1]);
+    if (lf.found && friction_force_closure(P, lf.fingers, o.mu)) {
+      const FrictionQuality q = evaluate_friction(P, lf.fingers, o.mu, o.precision, false);
+      sd.closes = q.force_closure;
+      sd.fingers = lf.fingers;
+      sd.value = q.force_closure ? q.eps_double() : 0;
+    }
+    const std::lock_guard<std::mutex> lock(seed_mu);
+    if (sd.closes) seed_best = std::max(seed_best, sd.value);
+    return seeds.emplace(key, sd).first->second;
+  };
+  std::atomic<std::size_t> boxes{0}, capped{0}, seeded{0};
   // Bounds of what a leaf left unrefined (a box too narrow to split, or the rest of its queue
   // at the box cap), with the prune level of the call: the final round's calls are those
   // with level <= the optimum found, and their leftovers bound the optimum from above.
@@ -447,6 +481,17 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
       }
     }
     boxes += n;
+    if (K == 2 && n > kMaxLeafBoxes && inc < level && sgn(o.mu) > 0) {
+      const Seed sd = seed_of(a);
+      if (sd.closes && sd.value > inc) {
+        c.primal = std::max(c.primal, sd.value);
+        if (sd.value >= level) {
+          inc = sd.value;
+          for (int j = 0; j < K; ++j) best_s[j] = to_double(sd.fingers[j].s);
+          ++seeded;
+        }
+      }
+    }
     if (leftover > 0) {
       std::lock_guard<std::mutex> lock(left_mu);
       leftovers.push_back({level, leftover});
@@ -467,6 +512,10 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
   ao.progress = o.progress;
   ao.label = "grasp optimize --friction";
   ao.cancel = o.cancel;
+  ao.known_value = [&] {
+    const std::lock_guard<std::mutex> lock(seed_mu);
+    return seed_best;
+  };
   const optimizer::ArcSearchResult S = optimizer::arc_search(G, leaf, ao);
   r.nodes = S.nodes;
   r.rounds = S.rounds;
@@ -523,6 +572,21 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
   r.fingers = fingers;
   r.quality = evaluate_friction(P, fingers, o.mu, o.precision, true);
   r.found = r.quality.force_closure;
+  if (K == 2) {  // the seed of the best assignment, exactly, where it is better
+    std::lock_guard<std::mutex> lock(seed_mu);
+    const auto it = seeds.find({best->a.edges[0], best->a.edges[1]});
+    if (it != seeds.end() && it->second.closes) {
+      FrictionQuality q = evaluate_friction(P, it->second.fingers, o.mu, o.precision, true);
+      if (!r.found || q.eps.lower() > r.quality.eps.upper()) {
+        r.fingers = fingers = it->second.fingers;
+        r.quality = std::move(q);
+        r.found = true;
+        r.notes.push_back("the grasp is its edge pair's least-friction grasp (exact), found where the box search "
+                          "of a thin polygon's antipodal band reached its cap; the float upper bound stands");
+      }
+    }
+  }
+  if (seeded.load()) r.notes.push_back(std::to_string(seeded.load()) + " leaf incumbents from least-friction seeds");
   if (capped.load()) r.notes.push_back(std::to_string(capped.load()) + " leaf searches reached the box limit");
   if (r.found && !o.certificate_path.empty()) {
     r.certificate = write_friction_certificate(o.certificate_path, P, o.mu, fingers, r.quality, r.upper_bound, E, G);
