@@ -610,4 +610,13 @@ TEST(Issue10Methods, TwoFrictionalFingersOnASliverAreFoundQuickly) {
   const grasp::FrictionQuality q = grasp::evaluate_friction(T, lf.fingers, o.mu);
   ASSERT_TRUE(q.force_closure);
   EXPECT_GE(r.quality.eps.upper(), q.eps.lower());
+  // the seeds and the known value do not depend on the number of threads
+  o.threads = 2;
+  const grasp::FrictionOptimizeResult r2 = grasp::optimize_friction(T, o);
+  ASSERT_TRUE(r2.found);
+  EXPECT_EQ(r2.rounds, r.rounds);
+  for (std::size_t j = 0; j < 2; ++j) {
+    EXPECT_EQ(r2.fingers[j].edge, r.fingers[j].edge);
+    EXPECT_EQ(r2.fingers[j].s, r.fingers[j].s);
+  }
 }
