@@ -788,129 +788,103 @@ Rational approx_sqrt(const Rational& q) {
   return r;
 }
 
-}  // namespace
-
-namespace {
-
 // The candidates of one pair of edges i < j (the corners of the arc and its bisector), each
 // handed to consider().
 template <class Consider>
 void pair_candidates(const Polygon& poly, std::size_t i, std::size_t j, Consider&& consider) {
-  {
-    {
-      const Edge &Ei = poly.edge(i), &Ej = poly.edge(j);
-      // Corners of D = edge_j - edge_i: w(s, u) = a_j + u E_j - a_i - s E_i.
-      struct Corner {
-        Rational x, y, s, u;
-      };
-      std::vector<Corner> W;
-      for (int s = 0; s < 2; ++s)
-        for (int u = 0; u < 2; ++u) {
-          Corner c{Ej.a.x + u * Ej.dx - Ei.a.x - s * Ei.dx, Ej.a.y + u * Ej.dy - Ei.a.y - s * Ei.dy, Rational(s), Rational(u)};
-          if (sgn(c.x) != 0 || sgn(c.y) != 0) W.push_back(c);
-        }
-      for (int mode = 0; mode < 2; ++mode) {
-        const int si = mode == 0 ? 1 : -1;  // required sign of N_i . d; N_j . d has the other
-        // Corners: the closed form of mu* at the grasp (i, s), (j, u).
-        for (const Corner& c : W) {
-          const Rational ni = Ei.nx * c.x + Ei.ny * c.y, nj = Ej.nx * c.x + Ej.ny * c.y;
-          if (sgn(ni) != si || sgn(nj) != -si) continue;
-          const Rational ti = abs(Rational(Ei.dx * c.x + Ei.dy * c.y)) / abs(ni);
-          const Rational tj = abs(Rational(Ej.dx * c.x + Ej.dy * c.y)) / abs(nj);
-          LfCand k{std::max(ti, tj), Rational(0), Rational(1), Rational(1), {Finger{i, c.s}, Finger{j, c.u}}, true, mode == 0};
-          consider(k);
-        }
-        // The bisector b = si (N_i / L_i - N_j / L_j) of the targets, when inside the arc of D.
-        if (W.empty()) continue;
-        std::size_t ua = 0, ub = 0;
-        for (std::size_t a = 0; a < W.size(); ++a) {
-          bool is_a = true, is_b = true;
-          for (const Corner& w : W) {
-            const int cr = sgn(crs(W[a].x, W[a].y, w.x, w.y));
-            is_a = is_a && cr >= 0;
-            is_b = is_b && cr <= 0;
-          }
-          if (is_a) ua = a;
-          if (is_b) ub = a;
-        }
-        // sign of cross(v, b) and dot(v, b) for a rational v, b = si (N_i / L_i - N_j / L_j):
-        auto sgn_b = [&](const Rational& ci, const Rational& cj) {  // sign of si (ci / L_i - cj / L_j)
-          return si * sqrt_sum_sign({{ci, Ej.len2}, {-cj, Ei.len2}});
-        };
-        const Corner &A = W[ua], &B = W[ub];
-        const int c1 = sgn_b(crs(A.x, A.y, Ei.nx, Ei.ny), crs(A.x, A.y, Ej.nx, Ej.ny));   // cross(u_a, b)
-        const int c2 = -sgn_b(crs(B.x, B.y, Ei.nx, Ei.ny), crs(B.x, B.y, Ej.nx, Ej.ny));  // cross(b, u_b)
-        const int d1 = sgn_b(A.x * Ei.nx + A.y * Ei.ny, A.x * Ej.nx + A.y * Ej.ny);         // dot(u_a, b)
-        if (c1 < 0 || c2 < 0 || d1 <= 0) continue;
-        const Rational e = Ei.nx * Ej.nx + Ei.ny * Ej.ny;
-        const Rational k = abs(crs(Ei.nx, Ei.ny, Ej.nx, Ej.ny));
-        if (sgn(k) == 0 && sgn(e) > 0) continue;  // parallel normals pointing the same way: never
-        LfCand cand;
-        cand.squeeze = mode == 0;
-        if (sgn(k) == 0) {  // antiparallel normals: the contact line along both: mu* = 0
-          cand.x = 0, cand.y = 0, cand.S = 1, cand.z = 1;
-        } else {
-          cand.x = e, cand.y = 1, cand.S = Ei.len2 * Ej.len2, cand.z = k;
-        }
-        // Fingers on a line of direction b: rational b when both lengths are, else a
-        // rational direction near it (then the grasp's own mu* is a little larger).
-        Rational Li, Lj;
-        cand.fingers_exact = Ei.rational_length && Ej.rational_length;
-        if (cand.fingers_exact) {
-          Li = Ei.len, Lj = Ej.len;
-        } else {
-          Li = approx_sqrt(Ei.len2);
-          Lj = approx_sqrt(Ej.len2);
-        }
-        const Rational bx = si * (Ei.nx / Li - Ej.nx / Lj), by = si * (Ei.ny / Li - Ej.ny / Lj);
-        const Rational Aq = crs(Ej.a.x - Ei.a.x, Ej.a.y - Ei.a.y, bx, by), Bj = crs(Ej.dx, Ej.dy, bx, by),
-                       Bi = crs(Ei.dx, Ei.dy, bx, by);
-        if (sgn(Bj) == 0) continue;  // b along edge j: N_j . b = 0, not a closing direction
-        // u(s) = (s Bi - Aq) / Bj in [0, 1] and s in [0, 1]: an interval of s; its midpoint.
-        Rational lo = 0, hi = 1;
-        if (sgn(Bi) != 0) {
-          Rational s0 = Aq / Bi, s1 = (Bj + Aq) / Bi;
-          if (s0 > s1) std::swap(s0, s1);
-          lo = std::max(lo, s0), hi = std::min(hi, s1);
-        } else {
-          const Rational u = -Aq / Bj;
-          if (u < 0 || u > 1) continue;
-        }
-        if (lo > hi) continue;
-        const Rational sm = (lo + hi) / 2, um = (sm * Bi - Aq) / Bj;
-        cand.fingers = {Finger{i, sm}, Finger{j, um}};
-        consider(cand);
-      }
+  const Edge &Ei = poly.edge(i), &Ej = poly.edge(j);
+  // Corners of D = edge_j - edge_i: w(s, u) = a_j + u E_j - a_i - s E_i.
+  struct Corner {
+    Rational x, y, s, u;
+  };
+  std::vector<Corner> W;
+  for (int s = 0; s < 2; ++s)
+    for (int u = 0; u < 2; ++u) {
+      Corner c{Ej.a.x + u * Ej.dx - Ei.a.x - s * Ei.dx, Ej.a.y + u * Ej.dy - Ei.a.y - s * Ei.dy, Rational(s), Rational(u)};
+      if (sgn(c.x) != 0 || sgn(c.y) != 0) W.push_back(c);
     }
+  for (int mode = 0; mode < 2; ++mode) {
+    const int si = mode == 0 ? 1 : -1;  // required sign of N_i . d; N_j . d has the other
+    // Corners: the closed form of mu* at the grasp (i, s), (j, u).
+    for (const Corner& c : W) {
+      const Rational ni = Ei.nx * c.x + Ei.ny * c.y, nj = Ej.nx * c.x + Ej.ny * c.y;
+      if (sgn(ni) != si || sgn(nj) != -si) continue;
+      const Rational ti = abs(Rational(Ei.dx * c.x + Ei.dy * c.y)) / abs(ni);
+      const Rational tj = abs(Rational(Ej.dx * c.x + Ej.dy * c.y)) / abs(nj);
+      LfCand k{std::max(ti, tj), Rational(0), Rational(1), Rational(1), {Finger{i, c.s}, Finger{j, c.u}}, true, mode == 0};
+      consider(k);
+    }
+    // The bisector b = si (N_i / L_i - N_j / L_j) of the targets, when inside the arc of D.
+    if (W.empty()) continue;
+    std::size_t ua = 0, ub = 0;
+    for (std::size_t a = 0; a < W.size(); ++a) {
+      bool is_a = true, is_b = true;
+      for (const Corner& w : W) {
+        const int cr = sgn(crs(W[a].x, W[a].y, w.x, w.y));
+        is_a = is_a && cr >= 0;
+        is_b = is_b && cr <= 0;
+      }
+      if (is_a) ua = a;
+      if (is_b) ub = a;
+    }
+    // sign of cross(v, b) and dot(v, b) for a rational v, b = si (N_i / L_i - N_j / L_j):
+    auto sgn_b = [&](const Rational& ci, const Rational& cj) {  // sign of si (ci / L_i - cj / L_j)
+      return si * sqrt_sum_sign({{ci, Ej.len2}, {-cj, Ei.len2}});
+    };
+    const Corner &A = W[ua], &B = W[ub];
+    const int c1 = sgn_b(crs(A.x, A.y, Ei.nx, Ei.ny), crs(A.x, A.y, Ej.nx, Ej.ny));   // cross(u_a, b)
+    const int c2 = -sgn_b(crs(B.x, B.y, Ei.nx, Ei.ny), crs(B.x, B.y, Ej.nx, Ej.ny));  // cross(b, u_b)
+    const int d1 = sgn_b(A.x * Ei.nx + A.y * Ei.ny, A.x * Ej.nx + A.y * Ej.ny);         // dot(u_a, b)
+    if (c1 < 0 || c2 < 0 || d1 <= 0) continue;
+    const Rational e = Ei.nx * Ej.nx + Ei.ny * Ej.ny;
+    const Rational k = abs(crs(Ei.nx, Ei.ny, Ej.nx, Ej.ny));
+    if (sgn(k) == 0 && sgn(e) > 0) continue;  // parallel normals pointing the same way: never
+    LfCand cand;
+    cand.squeeze = mode == 0;
+    if (sgn(k) == 0) {  // antiparallel normals: the contact line along both: mu* = 0
+      cand.x = 0, cand.y = 0, cand.S = 1, cand.z = 1;
+    } else {
+      cand.x = e, cand.y = 1, cand.S = Ei.len2 * Ej.len2, cand.z = k;
+    }
+    // Fingers on a line of direction b: rational b when both lengths are, else a
+    // rational direction near it (then the grasp's own mu* is a little larger).
+    Rational Li, Lj;
+    cand.fingers_exact = Ei.rational_length && Ej.rational_length;
+    if (cand.fingers_exact) {
+      Li = Ei.len, Lj = Ej.len;
+    } else {
+      Li = approx_sqrt(Ei.len2);
+      Lj = approx_sqrt(Ej.len2);
+    }
+    const Rational bx = si * (Ei.nx / Li - Ej.nx / Lj), by = si * (Ei.ny / Li - Ej.ny / Lj);
+    const Rational Aq = crs(Ej.a.x - Ei.a.x, Ej.a.y - Ei.a.y, bx, by), Bj = crs(Ej.dx, Ej.dy, bx, by),
+                   Bi = crs(Ei.dx, Ei.dy, bx, by);
+    if (sgn(Bj) == 0) continue;  // b along edge j: N_j . b = 0, not a closing direction
+    // u(s) = (s Bi - Aq) / Bj in [0, 1] and s in [0, 1]: an interval of s; its midpoint.
+    Rational lo = 0, hi = 1;
+    if (sgn(Bi) != 0) {
+      Rational s0 = Aq / Bi, s1 = (Bj + Aq) / Bi;
+      if (s0 > s1) std::swap(s0, s1);
+      lo = std::max(lo, s0), hi = std::min(hi, s1);
+    } else {
+      const Rational u = -Aq / Bj;
+      if (u < 0 || u > 1) continue;
+    }
+    if (lo > hi) continue;
+    const Rational sm = (lo + hi) / 2, um = (sm * Bi - Aq) / Bj;
+    cand.fingers = {Finger{i, sm}, Finger{j, um}};
+    consider(cand);
   }
 }
 
-LeastFriction least_friction_of(const std::vector<LfCand>& best);
-
-}  // namespace
-
-LeastFriction least_friction_two_fingers(const Polygon& poly) {
-  std::vector<LfCand> best;
-  auto consider = [&](LfCand c) {
+// The consider() that keeps the least candidate in `best` (exact comparisons).
+auto keep_least(std::vector<LfCand>& best) {
+  return [&best](LfCand c) {
     if (best.empty() || lf_cmp(c, best[0]) < 0) best.assign(1, std::move(c));
   };
-  for (std::size_t i = 0; i < poly.size(); ++i)
-    for (std::size_t j = i + 1; j < poly.size(); ++j) pair_candidates(poly, i, j, consider);
-  return least_friction_of(best);
 }
 
-LeastFriction least_friction_two_fingers(const Polygon& poly, std::size_t i, std::size_t j) {
-  if (i > j) std::swap(i, j);
-  if (i == j || j >= poly.size()) return least_friction_of({});  // one edge: never closure
-  std::vector<LfCand> best;
-  pair_candidates(poly, i, j, [&](LfCand c) {
-    if (best.empty() || lf_cmp(c, best[0]) < 0) best.assign(1, std::move(c));
-  });
-  return least_friction_of(best);
-}
-
-namespace {
-
+// The result from the least candidate (none: no pair closes for any mu).
 LeastFriction least_friction_of(const std::vector<LfCand>& best) {
   LeastFriction out;
   if (best.empty()) {
@@ -946,6 +920,21 @@ LeastFriction least_friction_of(const std::vector<LfCand>& best) {
 }
 
 }  // namespace
+
+LeastFriction least_friction_two_fingers(const Polygon& poly) {
+  std::vector<LfCand> best;
+  for (std::size_t i = 0; i < poly.size(); ++i)
+    for (std::size_t j = i + 1; j < poly.size(); ++j) pair_candidates(poly, i, j, keep_least(best));
+  return least_friction_of(best);
+}
+
+LeastFriction least_friction_two_fingers(const Polygon& poly, std::size_t i, std::size_t j) {
+  if (i > j) std::swap(i, j);
+  if (i == j || j >= poly.size()) return least_friction_of({});  // one edge: never closure
+  std::vector<LfCand> best;
+  pair_candidates(poly, i, j, keep_least(best));
+  return least_friction_of(best);
+}
 
 namespace {
 // Float path only: a point counts as on a candidate facet plane when its signed offset
