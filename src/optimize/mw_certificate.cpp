@@ -747,12 +747,12 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
     BetterGrasp found;  // the first better grasp a proof met (sigma 0: none)
     const PatternProver prover = [&](const Assignment& a, std::array<std::shared_ptr<ProofNode>, 2>& out,
                                      bool* better) {
-      const LeafChecker plus(poly, E, a, 1, prec);
+      const LeafChecker plus(poly, E, a, 1, prec), minus(plus, -1);
       for (int pi = 0; pi < 2; ++pi) {
         const int sigma = pi ? -1 : 1;
         ProveStats st;
         Vec4 b{-1, -1, -1, -1};
-        out[pi] = prove(make_problem(F, a, sigma), pi ? LeafChecker(plus, -1) : LeafChecker(plus, 1), K, Kd,
+        out[pi] = prove(make_problem(F, a, sigma), pi ? minus : plus, K, Kd,
                         tight ? kTightDepth : 10, st, &b, tight ? &poly : nullptr, margin);
         leaves += st.leaves;
         precise += st.precise;
