@@ -46,9 +46,12 @@ constexpr double kHotMargin = 1e-6;
 // without GMP's strings (the same characters).
 void append_compact(std::string& out, const Rational& q) {
   out += '"';
-  if (mpz_fits_slong_p(q.get_num_mpz_t()) && mpz_fits_ulong_p(q.get_den_mpz_t())) {
-    const long num = mpz_get_si(q.get_num_mpz_t());
-    const unsigned long den = mpz_get_ui(q.get_den_mpz_t());
+  const bool small = mpz_fits_slong_p(q.get_num_mpz_t()) && mpz_fits_ulong_p(q.get_den_mpz_t());
+  const long num = small ? mpz_get_si(q.get_num_mpz_t()) : 0;
+  const unsigned long den = small ? mpz_get_ui(q.get_den_mpz_t()) : 1;
+  const bool decimal = den != 1 && 1000000000UL % den == 0;
+  const __int128 t = static_cast<__int128>(num) * static_cast<__int128>(decimal ? 1000000000UL / den : 1);
+  if (small && (!decimal || (t >= LLONG_MIN && t <= LLONG_MAX))) {  // else GMP below
     char pq[48], m[48];
     char* e = std::to_chars(pq, pq + sizeof pq, num).ptr;
     if (den != 1) {
@@ -57,13 +60,10 @@ void append_compact(std::string& out, const Rational& q) {
     }
     const std::size_t pq_len = static_cast<std::size_t>(e - pq);
     std::size_t m_len = 0;
-    if (den != 1 && 1000000000UL % den == 0) {
-      const __int128 t = static_cast<__int128>(num) * static_cast<__int128>(1000000000UL / den);
-      if (t >= LLONG_MIN && t <= LLONG_MAX) {
-        char* f = std::to_chars(m, m + sizeof m, static_cast<long long>(t)).ptr;
-        std::memcpy(f, "e-9", 3);
-        m_len = static_cast<std::size_t>(f + 3 - m);
-      }
+    if (decimal) {
+      char* f = std::to_chars(m, m + sizeof m, static_cast<long long>(t)).ptr;
+      std::memcpy(f, "e-9", 3);
+      m_len = static_cast<std::size_t>(f + 3 - m);
     }
     if (m_len && m_len < pq_len)
       out.append(m, m_len);
