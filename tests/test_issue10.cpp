@@ -620,3 +620,27 @@ TEST(Issue10Methods, TwoFrictionalFingersOnASliverAreFoundQuickly) {
     EXPECT_EQ(r2.fingers[j].s, r.fingers[j].s);
   }
 }
+
+// Issue 10, seventh session: "no force-closure grasp found" with two frictional fingers was
+// the float search's word. It is now decided exactly where the search finds nothing: no
+// two-finger grasp closes iff mu <= the least friction over all of them (an infimum never
+// attained as closure). The isosceles triangle (0,0), (6,0), (3,4) needs more than exactly
+// 1/2 (least_friction_two_fingers): at mu = 1/2 none closes, just above it one does.
+TEST(Issue10Methods, TwoFingerNoGraspIsExact) {
+  const Polygon P = Polygon::from_vertices(pts({{0, 0}, {6, 0}, {3, 4}}));
+  const grasp::LeastFriction lf = grasp::least_friction_two_fingers(P);
+  ASSERT_TRUE(lf.found && lf.value.is_rational);
+  EXPECT_EQ(lf.value.value, grasp::Rational(1, 2));
+  grasp::FrictionOptimizeOptions o;
+  o.fingers = 2;
+  o.mu = grasp::Rational(1, 2);
+  const grasp::FrictionOptimizeResult none = grasp::optimize_friction(P, o);
+  EXPECT_FALSE(none.found);
+  bool exact = false;
+  for (const std::string& n : none.notes) exact = exact || n.rfind("exact: every two-finger grasp", 0) == 0;
+  EXPECT_TRUE(exact);
+  o.mu = grasp::Rational(51, 100);
+  const grasp::FrictionOptimizeResult some = grasp::optimize_friction(P, o);
+  ASSERT_TRUE(some.found);
+  EXPECT_TRUE(grasp::friction_force_closure(P, some.fingers, o.mu));
+}

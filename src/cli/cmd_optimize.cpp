@@ -97,6 +97,7 @@ int run_friction(const po::variables_map& vm) {
             << "): eps_mu-optimal " << fo.fingers << "-finger grasp at friction mu = " << to_string(fo.mu) << "\n";
   if (!r.found) {
     std::cout << "  no force-closure grasp found\n";
+    for (const auto& n : r.notes) std::cout << "  note: " << n << "\n";
     return 0;
   }
   std::cout << "  quality eps_mu = " << fmt_double(q.eps_double()) << "  enclosure " << fmt_enclosure(q.eps);

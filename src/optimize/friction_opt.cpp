@@ -529,6 +529,30 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
   const optimizer::Finding* best = nullptr;
   for (const auto& f : S.near)
     if (!best || f.value > best->value) best = &f;
+  if (!best && K == 2) {
+    // Two fingers: whether any grasp closes at mu is decided exactly by the least friction
+    // over all two-finger grasps (an infimum, never attained as closure): none closes when
+    // mu <= it. Otherwise its grasp closes where mu exceeds that grasp's own mu*.
+    const LeastFriction lf = least_friction_two_fingers(P);
+    const MuStar& m = lf.value;
+    if (!lf.found || (m.is_rational ? o.mu <= m.value : o.mu <= m.lo)) {
+      r.found = false;
+      r.notes.push_back("exact: every two-finger grasp needs friction above " +
+                        (lf.found ? (m.is_rational ? to_string(m.value) : std::to_string(m.approx)) : std::string("any mu")) +
+                        " (the least friction over all two-finger grasps), and mu = " + to_string(o.mu) + " is not above it");
+      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return r;
+    }
+    if (friction_force_closure(P, lf.fingers, o.mu)) {
+      r.fingers = lf.fingers;
+      r.quality = evaluate_friction(P, lf.fingers, o.mu, o.precision, true);
+      r.found = r.quality.force_closure;
+      r.notes.push_back("the float search found no grasp; the least-friction grasp (exact) closes at this mu and is "
+                        "reported, not proven optimal");
+      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return r;
+    }
+  }
   if (!best) {
     r.found = false;
     r.notes.push_back("no force-closure grasp found");
