@@ -873,7 +873,10 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     jumps = take ? jumps + 1 : 0;
     level = take ? jump : step;
     // A value some grasp is known to reach exactly (the frictional two-finger seeds): the
-    // rounds above it cannot finish, so the next one goes straight below it.
+    // next round goes straight below it. A round below the optimum still finds the optimum
+    // (every grasp above its level), so this costs at most that round's extra work, and it
+    // skips the rounds that step down through levels whose leaves cannot decide (a sliver's
+    // capped leaves).
     const double known = o.known_value ? o.known_value() : 0;
     if (known > 0 && known * (1 - std::max(o.tie, kJumpMargin)) < level) level = known * (1 - std::max(o.tie, kJumpMargin));
     if (!(level > U * kGiveUpFraction)) return out;  // nothing anywhere: no grasp at all

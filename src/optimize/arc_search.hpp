@@ -267,7 +267,7 @@ struct ArcSearchOptions {
   std::string label;        // for the progress line
   const std::atomic<bool>* cancel = nullptr;  // true: stop, arc_search throws grasp::Cancelled
   // A quality that some grasp reaches (proven exactly by the caller), or 0; asked after each
-  // round: a round above it cannot finish, so the next level goes straight below it.
+  // round: the next level goes straight below it (a round below the optimum still finds it).
   std::function<double()> known_value;
 };
 
