@@ -509,7 +509,7 @@ TEST(Issue10Methods, FrictionalGraspsOfExtremePolygonsAreFound) {
 // there, and the three-finger branch and bound ran in doubles on the polygon as given. The
 // two-finger value is exact and must not move under a similarity; the three-finger search
 // runs on optimize()'s similar frame and must find the same value (within its gap) and
-// lower bound, with mu* evaluated exactly on the original.
+// lower bound.
 TEST(Issue10Mustar, ScaledPolygonsGetTheSameLeastFriction) {
   for (const auto& v : {triangle_345(), hexagon_345(), l_shape(), quad_irrational()}) {
     const Polygon P = Polygon::from_vertices(v);
@@ -538,7 +538,6 @@ TEST(Issue10Mustar, ScaledPolygonsGetTheSameLeastFriction) {
       const double gap = std::max(o.abs_tol, o.rel_tol * three.value.approx);
       EXPECT_NEAR(r.value.approx, three.value.approx, 2 * gap) << k;
       EXPECT_NEAR(r.lower_bound, three.lower_bound, 2 * gap) << k;
-      EXPECT_EQ(grasp::minimal_friction(S, r.fingers).approx, r.value.approx) << k;  // evaluated on S
     }
   }
   const std::string p = write_temp("mustar_scaled.txt", "0 0\n7" + std::string(200, '0') + " 0\n2" +

@@ -4,8 +4,6 @@
 
 #include <CGAL/Interval_nt.h>
 
-#include <mpfr.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -770,22 +768,15 @@ int lf_cmp(const LfCand& a, const LfCand& b) {  // sign(a - b), exact
 }
 Rational crs(const Rational& ax, const Rational& ay, const Rational& bx, const Rational& by) { return ax * by - ay * bx; }
 
-// A rational near sqrt(q), q > 0: the double square root where q is well inside the
-// doubles' range (the values of every earlier version), else MPFR's 53-bit one, whose
-// exponent range holds every valid polygon's (issue 10: a length of 1e-230 squared is 0
-// as a double, and a division by it crashed). Decides nothing exact: the fingers it
-// places are evaluated exactly.
-Rational approx_sqrt(const Rational& q) {
-  const double d = to_double(q);
+// A rational near edge i's length: the double square root of L^2 where that is well inside
+// the doubles' range (the values of every earlier version), else a bound of the kernel's
+// enclosure of the length, whose exponent range holds every valid polygon's (issue 10: a
+// length of 1e-230 squared is 0 as a double, and a division by it crashed). Decides nothing
+// exact: the fingers it places are evaluated exactly.
+Rational approx_length(const Polygon& poly, std::size_t i) {
+  const double d = to_double(poly.edge(i).len2);
   if (d > 0x1p-1000 && d < 0x1p1000) return Rational(std::sqrt(d));
-  mpfr_t f;
-  mpfr_init2(f, 53);
-  mpfr_set_q(f, q.get_mpq_t(), MPFR_RNDN);
-  mpfr_sqrt(f, f, MPFR_RNDN);
-  Rational r;
-  mpfr_get_q(r.get_mpq_t(), f);
-  mpfr_clear(f);
-  return r;
+  return poly.length(i, 64).lower_rational();
 }
 
 // The candidates of one pair of edges i < j (the corners of the arc and its bisector), each
@@ -853,8 +844,8 @@ void pair_candidates(const Polygon& poly, std::size_t i, std::size_t j, Consider
     if (cand.fingers_exact) {
       Li = Ei.len, Lj = Ej.len;
     } else {
-      Li = approx_sqrt(Ei.len2);
-      Lj = approx_sqrt(Ej.len2);
+      Li = approx_length(poly, i);
+      Lj = approx_length(poly, j);
     }
     const Rational bx = si * (Ei.nx / Li - Ej.nx / Lj), by = si * (Ei.ny / Li - Ej.ny / Lj);
     const Rational Aq = crs(Ej.a.x - Ei.a.x, Ej.a.y - Ei.a.y, bx, by), Bj = crs(Ej.dx, Ej.dy, bx, by),

@@ -404,11 +404,11 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
     }
     Seed sd;
     const LeastFriction lf = least_friction_two_fingers(P, key[0], key[1]);
-    if (lf.found && friction_force_closure(P, lf.fingers, o.mu)) {
+    if (lf.found) {  // the kernel's exact verdict and eps_mu
       const FrictionQuality q = evaluate_friction(P, lf.fingers, o.mu, o.precision, false);
       sd.closes = q.force_closure;
       sd.fingers = lf.fingers;
-      sd.value = q.force_closure ? q.eps_double() : 0;
+      sd.value = q.eps_double();
     }
     const std::lock_guard<std::mutex> lock(seed_mu);
     if (sd.closes) seed_best = std::max(seed_best, sd.value);
@@ -543,10 +543,11 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
       r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return r;
     }
-    if (friction_force_closure(P, lf.fingers, o.mu)) {
+    FrictionQuality q = evaluate_friction(P, lf.fingers, o.mu, o.precision, true);
+    if (q.force_closure) {
       r.fingers = lf.fingers;
-      r.quality = evaluate_friction(P, lf.fingers, o.mu, o.precision, true);
-      r.found = r.quality.force_closure;
+      r.quality = std::move(q);
+      r.found = true;
       r.notes.push_back("the float search found no grasp; the least-friction grasp (exact) closes at this mu and is "
                         "reported, not proven optimal");
       r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

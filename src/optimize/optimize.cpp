@@ -97,20 +97,6 @@ std::size_t restate_lines(const std::string& path, Header&& header, Line&& line)
   return bytes;
 }
 
-// The certificate was written for the similar copy: every record is in wrench space
-// or in finger parameters (invariant), and the checker's numbers are homogeneous in
-// the polygon's size; only the header's vertices change, to the original's.
-std::size_t restate_certificate(const std::string& path, const Polygon& original) {
-  return restate_lines(
-      path,
-      [&](const std::string& first) {
-        nlohmann::ordered_json h = nlohmann::ordered_json::parse(first);
-        h["vertices"] = polygon_json(original);
-        return h.dump();
-      },
-      [](const std::string& l) { return l; });
-}
-
 // ---- the rotated search frame of a sliver (issue 10) -------------------------------------
 // A sliver's nearly antiparallel unit normals differ by about 1/aspect; along a general
 // direction that is below the rounding of their doubles, and the float search sees no
@@ -190,26 +176,40 @@ void unrotate_proof(nlohmann::ordered_json& node, const Rotation& R) {
     for (auto& v : node["v"]) v = unrotate_vector(v, R);
 }
 
-// The certificate of the rotated copy, restated for the original: its vertices in the
-// header, every direction (the table's and the records') and every M_w leaf's v_i
-// rotated back exactly (M_f leaves are weights: invariant). The checker then decides
-// the same exact predicates on the same geometric vectors.
-std::size_t restate_rotated_certificate(const std::string& path, const Polygon& original, const Rotation& R) {
-  return restate_lines(
+// A certificate written for the search's copy, restated for the original (every format:
+// M_w and M_f format 2, frictional). Its records are in wrench space (torques about the
+// centroid over rho) or in finger parameters, and the checker's numbers are homogeneous in
+// the polygon's size, so translation and scaling change only the header's vertices. A
+// rotation also turns every direction (the table's, the records', a frictional leaf's) and
+// every M_w leaf's v_i back, exactly (M_f leaves are weights: invariant); the checker then
+// decides the same exact predicates on the same geometric vectors, and decides the restated
+// file again, since the claim now rests on it.
+std::size_t restate_for_original(const std::string& path, const Polygon& original, const Rotation& R) {
+  const std::size_t bytes = restate_lines(
       path,
       [&](const std::string& first) {
         nlohmann::ordered_json h = nlohmann::ordered_json::parse(first);
         h["vertices"] = polygon_json(original);
-        for (auto& d : h["directions"]) d = unrotate_vector(d, R);
+        if (!R.identity() && h.contains("directions"))
+          for (auto& d : h["directions"]) d = unrotate_vector(d, R);
         return h.dump();
       },
       [&](const std::string& l) {
+        if (R.identity()) return l;
         nlohmann::ordered_json j = nlohmann::ordered_json::parse(l);
         if (j.contains("direction")) j["direction"] = unrotate_vector(j["direction"], R);
         if (j.contains("proofs"))
           for (auto& [k, node] : j["proofs"].items()) unrotate_proof(node, R);
         return j.dump();
       });
+  if (!R.identity()) {
+    const certify::Result chk = certify::certify_file(path);
+    if (!chk.certified) {
+      std::remove(path.c_str());
+      throw std::logic_error("certificate: the restated certificate of the rotated copy is rejected: " + chk.summary());
+    }
+  }
+  return bytes;
 }
 
 }  // namespace
@@ -268,33 +268,6 @@ void frame_notes(const SearchFrame& F, std::vector<std::string>& notes) {
                     "exact decisions unchanged)");
 }
 
-// A frictional certificate of the copy, restated for the original: its vertices in the
-// header, every leaf's direction rotated back (its wrenches' torques are about the centroid
-// over rho, so translation and scaling leave them as they are); then checked again, since
-// the claim now rests on the restated file.
-std::size_t restate_friction_certificate(const std::string& path, const Polygon& original, const Rotation& R) {
-  const std::size_t bytes = restate_lines(
-      path,
-      [&](const std::string& first) {
-        nlohmann::ordered_json h = nlohmann::ordered_json::parse(first);
-        h["vertices"] = polygon_json(original);
-        return h.dump();
-      },
-      [&](const std::string& l) {
-        if (R.identity()) return l;
-        nlohmann::ordered_json j = nlohmann::ordered_json::parse(l);
-        if (j.contains("direction")) j["direction"] = unrotate_vector(j["direction"], R);
-        return j.dump();
-      });
-  const certify::Result chk = certify::certify_file(path);
-  if (!chk.certified) {
-    std::remove(path.c_str());
-    throw std::logic_error("certificate: the restated frictional certificate of the similar copy is rejected: " +
-                           chk.summary());
-  }
-  return bytes;
-}
-
 }  // namespace
 
 FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimizeOptions& o) {
@@ -311,7 +284,7 @@ FrictionOptimizeResult optimize_friction(const Polygon& P, const FrictionOptimiz
       r.quality = evaluate_friction(P, r.fingers, o.mu, o.precision, true);
       r.found = r.quality.force_closure;
     }
-    if (r.certificate.written) r.certificate.bytes = restate_friction_certificate(o.certificate_path, P, F.R);
+    if (r.certificate.written) r.certificate.bytes = restate_for_original(o.certificate_path, P, F.R);
     frame_notes(F, r.notes);
   }
   // Four fingers hold every simple polygon in force closure without friction, so with any
@@ -347,20 +320,7 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
       const int type = r.type;
       optimizer::finish_result(poly, o, r);
       r.type = type;
-      if (r.certificate.written) {
-        if (R.identity()) {
-          r.certificate.bytes = restate_certificate(o.certificate_path, poly);
-        } else {
-          r.certificate.bytes = restate_rotated_certificate(o.certificate_path, poly, R);
-          // the restated file is what the claim rests on: the checker decides it again
-          const certify::Result chk = certify::certify_file(o.certificate_path);
-          if (!chk.certified) {
-            std::remove(o.certificate_path.c_str());
-            throw std::logic_error("certificate: the restated certificate of the rotated copy is rejected: " +
-                                   chk.summary());
-          }
-        }
-      }
+      if (r.certificate.written) r.certificate.bytes = restate_for_original(o.certificate_path, poly, R);
     }
     frame_notes(F, r.notes);
   }
