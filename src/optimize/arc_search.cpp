@@ -16,6 +16,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 namespace grasp::optimizer {
@@ -80,6 +81,10 @@ constexpr int kRemaskSteps = 64;
 // round costs fewest nodes. Search only: the rounds alone prove the optimum.
 constexpr int kPolishReach = 3;
 constexpr int kPolishCalls = 512;
+// How long a thread that waits for work (a helper between jobs, the calling thread for the
+// helpers' last subtrees, a subtree for its wave's incumbent) spins before it blocks
+// (speed only: every wait still ends on its own condition).
+constexpr int kSpinMicros = 200;
 
 }  // namespace
 
@@ -122,12 +127,24 @@ int gather_points(const ArcGeometry& G, const std::array<std::size_t, 4>& e, W3*
 
 }  // namespace
 
+void fill_support(ArcGeometry& G) {
+  const std::size_t D = G.dirs.size();
+  G.support.assign(G.points.size() * D, -kInf);
+  for (std::size_t e = 0; e < G.points.size(); ++e)
+    for (std::size_t i = 0; i < D; ++i) {
+      double h = -kInf;
+      for (const W3& w : G.points[e]) h = std::max(h, dot(G.dirs[i], w));
+      G.support[e * D + i] = h;
+    }
+}
+
 ArcGeometry mw_geometry(const FastPolygon& F) {
   ArcGeometry G;
   G.points.resize(F.n);
   for (std::size_t e = 0; e < F.n; ++e) G.points[e] = {F.wrench(e, 0), F.wrench(e, 1)};
   G.dirs = direction_table();
   G.tau.assign(G.dirs.size(), 1.0);  // unit directions: the ball of radius level
+  fill_support(G);
   return G;
 }
 
@@ -163,6 +180,7 @@ ArcGeometry mf_geometry(const FastPolygon& F) {
     c.zmax.push_back(0);
     c.zmin.push_back(0);
   }
+  fill_support(G);
   return G;
 }
 
@@ -291,35 +309,31 @@ HullDirection hull_direction(const ArcGeometry& G, const std::array<std::size_t,
 }
 
 double union_bound(const ArcGeometry& G) {
+  const std::size_t D = G.dirs.size();
+  if (G.support.size() != G.points.size() * D) throw std::logic_error("union_bound: the geometry has no support table (fill_support)");
   double u = kInf;
-  for (std::size_t i = 0; i < G.dirs.size(); ++i) {
+  for (std::size_t i = 0; i < D; ++i) {
     if (!(G.tau[i] > 0)) continue;
     double h = -kInf;
-    for (const auto& pts : G.points)
-      for (const W3& w : pts) h = std::max(h, dot(G.dirs[i], w));
+    for (std::size_t e = 0; e < G.points.size(); ++e) h = std::max(h, G.support[e * D + i]);
     u = std::min(u, std::max(h, 0.0) / G.tau[i]);
   }
   return u;
 }
 
-ArcMasks::ArcMasks(const ArcGeometry& G, double level, const ParallelFor& parallel) : k_(G.k) {
+ArcMasks::ArcMasks(const ArcGeometry& G, double level) : k_(G.k) {
   const std::size_t n = G.points.size();
   Mask unused;  // bits past the table: never a refutation
   for (std::size_t i = G.dirs.size(); i < std::size_t(kMaskBits); ++i) unused.w[i / 64] |= std::uint64_t(1) << (i % 64);
   std::vector<Mask> base(n, unused);
-  const auto edges = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t e = begin; e < end; ++e)
-      for (std::size_t i = 0; i < G.dirs.size(); ++i) {
-        bool reach = !(G.tau[i] > 0);
-        const double thr = level * G.tau[i] * (1 - kMaskMargin);
-        for (const W3& w : G.points[e]) reach = reach || dot(G.dirs[i], w) >= thr;
-        if (reach) base[e].w[i / 64] |= std::uint64_t(1) << (i % 64);
-      }
-  };
-  if (parallel)
-    parallel(n, edges);
-  else
-    edges(0, n);
+  const std::size_t D = G.dirs.size();
+  if (G.support.size() != n * D) throw std::logic_error("ArcMasks: the geometry has no support table (fill_support)");
+  std::vector<double> thr(D);  // bit i of edge e: support >= thr (every bit where tau <= 0)
+  for (std::size_t i = 0; i < D; ++i) thr[i] = G.tau[i] > 0 ? level * G.tau[i] * (1 - kMaskMargin) : -kInf;
+  for (std::size_t e = 0; e < n; ++e) {
+    const double* h = &G.support[e * D];
+    for (std::size_t i = 0; i < D; ++i) base[e].w[i / 64] |= std::uint64_t(!(h[i] < thr[i])) << (i % 64);
+  }
   table_.push_back(std::move(base));
   for (std::size_t len = 2; len <= n; len *= 2) {
     const std::vector<Mask>& prev = table_.back();
@@ -556,6 +570,26 @@ PolishResult polish_hint(const ArcGeometry& G, const LeafFn& leaf, const std::ar
 
 namespace {
 
+// Spins until pred() holds or kSpinMicros have passed; returns pred(). Waking a thread
+// blocked on a condition variable takes up to half a millisecond on the 2-core machine of
+// docs/PERFORMANCE.md, about a tenth of a round at n = 100: a helper offered the next job
+// (or a caller waiting for a helper's last subtree) within kSpinMicros picks it up at
+// once. Only then do the waits block.
+template <class Pred>
+bool spin_until(Pred pred) {
+  if (pred()) return true;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(kSpinMicros);
+  for (int i = 0;; ++i) {
+    for (int j = 0; j < 64; ++j) {
+      if (pred()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    }
+    if (std::chrono::steady_clock::now() > until) return pred();
+  }
+}
+
 // The search's threads, started once per search. run(f) offers f to every helper;
 // close() then withdraws the offer from helpers that have not picked it up yet (the
 // calling thread has done all the work: a helper woken late has nothing to do, and
@@ -603,8 +637,12 @@ class Pool {
   }
   // Both rethrow, on the calling thread, the first exception a helper's job threw.
   void close() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      open_ = false;
+    }
+    spin_until([&] { return active_.load(std::memory_order_acquire) == 0; });
     std::unique_lock<std::mutex> lock(mu_);
-    open_ = false;
     done_.wait(lock, [&] { return active_ == 0; });
     rethrow(lock);
   }
@@ -624,6 +662,7 @@ class Pool {
     std::size_t seen = 0;
     for (;;) {
       const std::function<void()>* job;
+      spin_until([&] { return quit_.load(std::memory_order_acquire) || generation_.load(std::memory_order_acquire) != seen; });
       {
         std::unique_lock<std::mutex> lock(mu_);
         cv_.wait(lock, [&] { return quit_ || generation_ != seen; });
@@ -665,8 +704,11 @@ class Pool {
   std::mutex mu_;
   std::condition_variable cv_, done_;
   const std::function<void()>* job_ = nullptr;
-  std::size_t generation_ = 0, active_ = 0, ran_ = 0;
-  bool open_ = false, quit_ = false;
+  // written under mu_; atomic so that spin_until may read them without it
+  std::atomic<std::size_t> generation_{0}, active_{0};
+  std::size_t ran_ = 0;
+  bool open_ = false;
+  std::atomic<bool> quit_{false};
   std::exception_ptr error_;
 };
 
@@ -714,18 +756,9 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
   double prev_level = 0;                    // the previous round's level and nodes (the cost model)
   std::size_t prev_nodes = 0;
   Pool pool(o.progress ? threads : threads - 1);  // with progress the calling thread only watches
-  // The round's masks: the edges' bits in parallel (chunks of edges, disjoint writes).
-  const ArcMasks::ParallelFor parallel = [&](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body) {
-    constexpr std::size_t kEdgeChunk = 16;
-    std::atomic<std::size_t> next{0};
-    const std::function<void()> part = [&] {
-      for (std::size_t b; (b = next.fetch_add(kEdgeChunk)) < count;) body(b, std::min(count, b + kEdgeChunk));
-    };
-    pool.share(part, [&] { next.store(count); });
-  };
   for (;;) {
     ++out.rounds;
-    const ArcMasks masks(G, level, pool.helpers() ? parallel : ArcMasks::ParallelFor{});
+    const ArcMasks masks(G, level);
     struct MaskSlot {
       std::once_flag once;
       std::unique_ptr<ArcMasks> masks;
@@ -747,7 +780,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     std::condition_variable cv;
     std::vector<char> finished(T, 0);
     std::vector<double> prefix_best(T + 1, 0);  // prefix_best[m]: best of subtrees < m
-    std::size_t prefix = 0;                     // subtrees < prefix are finished
+    std::atomic<std::size_t> prefix{0};         // subtrees < prefix are finished (written under mu)
     std::atomic<std::size_t> next{0}, nodes{0};
     // aborted: a subtree threw (out of memory, say): the others stop, and nobody waits
     // for the subtree that will never finish
@@ -759,6 +792,7 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
       for (std::size_t t; (t = next.fetch_add(1)) < T;) try {
         double inherited = 0;
         if (t >= kWave && !stop()) {
+          spin_until([&] { return prefix.load() > t - kWave || aborted.load(); });
           std::unique_lock<std::mutex> lock(mu);
           cv.wait(lock, [&] { return prefix > t - kWave || aborted.load(); });
           inherited = prefix_best[t - kWave + 1];

@@ -127,6 +127,10 @@ struct ArcGeometry {
   std::vector<std::vector<W3>> points;  // per edge
   std::vector<W3> dirs;
   std::vector<double> tau;
+  // support[e * dirs.size() + i]: the largest dirs[i] . w over edge e's points (set by
+  // fill_support; where it is missing, ArcMasks computes it): a round's mask bit is this
+  // against the level, the same doubles as over every point.
+  std::vector<double> support;
   std::vector<W3> adversary;  // M_f: the scaled adversaries -w_v (v = 2j + e); empty for M_w
   // The adversaries by columns (set by mf_geometry from `adversary`): points that share
   // x and y (an edge's two end wrenches) are one column with the larger and the smaller
@@ -140,6 +144,8 @@ struct ArcGeometry {
     std::size_t count = 0;                 // columns before the padding
   } adversary_columns;
 };
+// Fills G.support from G.points and G.dirs (every geometry builder calls it last).
+void fill_support(ArcGeometry& G);
 ArcGeometry mw_geometry(const FastPolygon& F);
 ArcGeometry mf_geometry(const FastPolygon& F);
 
@@ -198,10 +204,8 @@ constexpr std::uint32_t kNarrowMaxArc = 16;
 // The masks at a level, with range ORs in O(1) (a sparse table over edge indices).
 class ArcMasks {
  public:
-  // parallel(count, body): body(begin, end) over [0, count) in parts, possibly at once
-  // on several threads (the edges' bits are built so; empty: one thread).
-  using ParallelFor = std::function<void(std::size_t, const std::function<void(std::size_t, std::size_t)>&)>;
-  ArcMasks(const ArcGeometry& G, double level, const ParallelFor& parallel = {});
+  // The bits of a level: G.support against it (G from a geometry builder: fill_support).
+  ArcMasks(const ArcGeometry& G, double level);
   bool refutes(const ArcNode& a) const;
   // refutes() and the split in one pass over the arcs' masks: kRefuted, kSingle (a
   // surviving single assignment), else the finger to split: the one whose arc covers the

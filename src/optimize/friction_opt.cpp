@@ -380,6 +380,7 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
     }
   G.dirs = optimizer::direction_table();
   G.tau.assign(G.dirs.size(), 1.0);  // the ball of radius level inside the hull
+  optimizer::fill_support(G);
 
   // Two fingers on a thin polygon close only in a band of parameters as narrow as the
   // polygon is thin (the contact line must stay inside both cones), which a box search of
