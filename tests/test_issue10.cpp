@@ -240,6 +240,51 @@ TEST(Issue10Sweep, ThinTriangleCertifiesAtAWiderGap) {
   EXPECT_EQ(noted, c.r.cert_gap > 1e-14);
 }
 
+// (4) Eighth session: seed 7's sweep (thinness 1e-9 .. 1e-20) ended in exit 3 for 8 M_w and
+// 1 M_f certificates ("could not refute the level optimum * (1 + 0.001)"), and 20 of seed 1's
+// 38 frictional certificates at mu 0 with 4 fingers in "the split tree did not close".
+// Their rotated copies' directions have components of 1e-20 and less, which the writers'
+// decimals (9 and 16 digits for records, 12 for frictional leaves) rounded to 0, so no
+// direction refuted and the proofs could not close either. The writers now also try the
+// doubles themselves, exactly. This triangle (thinness ~1e-19, M_w 5.7e-20) and hexagon
+// were two of the failures.
+TEST(Issue10Sweep, SliverDirectionsKeepTheirTinyComponents) {
+  const Polygon T = Polygon::from_vertices(grasp::read_vertices(write_temp("sweep_sliver_triangle.txt",
+      "5000000000000000000000000000000000000000000002309999999999999999829/100000000000000 "
+      "-999999999999999999999999999999999999999999999722799999999999999943/20000000000000\n"
+      "50000000000000000000000000000000000000000000011299999999999999999067/1000000000000000 "
+      "-9999999999999999999999999999999999999999999998643999999999999999689/200000000000000\n"
+      "50000000000000000000000000000000000000000000002800000000000000001017/1000000000000000 "
+      "-9999999999999999999999999999999999999999999999664000000000000000339/200000000000000\n")));
+  const Certified w = optimize_certified(T, Metric::W);
+  ASSERT_TRUE(w.c.certified) << w.c.summary();
+  EXPECT_GT(w.c.direction_records, 0u);
+  EXPECT_LE(w.r.cert_gap, 1.01e-3);
+  grasp::FrictionOptimizeOptions o;
+  o.mu = grasp::Rational(0);
+  o.fingers = 4;
+  o.certificate_path = temp_path("issue10_sliver_friction.jsonl");
+  const grasp::FrictionOptimizeResult f = grasp::optimize_friction(T, o);
+  ASSERT_TRUE(f.found);
+  ASSERT_TRUE(f.certificate.written);
+  const grasp::certify::Result fc = grasp::certify::certify_file(o.certificate_path);
+  EXPECT_TRUE(fc.certified) << fc.summary();
+  std::remove(o.certificate_path.c_str());
+  // without friction four fingers' eps_0 is M_w (the same wrenches): both certified
+  // intervals hold the one optimum
+  EXPECT_LT(f.quality.eps_double(), w.r.value * (1 + 1.01e-3));
+  EXPECT_GT(f.quality.eps_double() * (1 + 1e-3), w.r.value);
+  const Polygon H = Polygon::from_vertices(grasp::read_vertices(write_temp("sweep_sliver_hexagon.txt",
+      "45000000000000000002919999999999999999989/50000000000000 -44999999999999999997079999999999999999989/50000000000000\n"
+      "90000000000000000002629999999999999999121/100000000000000 -89999999999999999997369999999999999999121/100000000000000\n"
+      "89999999999999999994469999999999999999713/100000000000000 -90000000000000000005529999999999999999713/100000000000000\n"
+      "8999999999999999999943000000000000000041/10000000000000 -9000000000000000000057000000000000000041/10000000000000\n"
+      "90000000000000000001330000000000000000281/100000000000000 -89999999999999999998670000000000000000281/100000000000000\n"
+      "45000000000000000002795000000000000000199/50000000000000 -44999999999999999997205000000000000000199/50000000000000\n")));
+  const Certified h = optimize_certified(H, Metric::F);
+  EXPECT_TRUE(h.c.certified) << h.c.summary();
+}
+
 // eval on a triangle with coordinates 1e10000 and 1e-10000: finite enclosures, and the
 // exact M_f = M_f of its similar copy.
 TEST(Issue10Similarity, EvalOfHugeTriangleIsFinite) {

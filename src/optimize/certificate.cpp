@@ -160,10 +160,17 @@ std::pair<Rational, std::string> decimal(double x, int digits) {
 constexpr double kGrowTableDirection = 1e-5;
 constexpr double kGrowHullDirection = 1e-8;
 
+// digits < 0: the doubles themselves, exactly (a sliver's direction has components of
+// 1e-20 and less, which decimals round away).
 std::pair<certify::Direction, json> rounded(const W3& d, int digits, double grow) {
   certify::Direction q;
   json j = json::array();
   for (int c = 0; c < 3; ++c) {
+    if (digits < 0) {
+      q[c] = Rational(d[c] * grow);
+      j.push_back(exact_json(q[c]));
+      continue;
+    }
     auto [r, s] = decimal(d[c] * grow, digits);
     q[c] = r;
     j.push_back(s);
@@ -233,7 +240,7 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
     }
     const HullDirection h = hull_direction(G, e, kd);
     if (h.found)
-      for (int digits : {9, 16}) {
+      for (int digits : {9, 16, -1}) {
         auto [d, dj] = rounded(h.d, digits, mw ? 1 + kGrowHullDirection : 1);
         long vertex = h.vertex;
         bool refuted = fr.refutes(e, d, vertex);

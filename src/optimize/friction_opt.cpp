@@ -197,16 +197,25 @@ struct CertWriter {
       for (std::size_t i = 0; i < dirs.size(); ++i)
         for (const W3& w : G.points[e]) reach[e][i] = std::max(reach[e][i], optimizer::dot(dirs[i], w));
   }
-  // u rounded to kCertDigits decimals, lengthened so that d . d >= 1 holds exactly.
-  static bool rounded(const W3& u, W3* d, std::string* text) {
+  // u lengthened so that d . d >= 1 holds exactly, rounded to kCertDigits decimals, or
+  // (exact) the doubles themselves: a sliver's direction has components of 1e-20 and less,
+  // which decimals round away (issue 10).
+  static bool rounded(const W3& u, W3* d, std::string* text, bool exact = false) {
     std::array<Rational, 3> q;
     *text = "{\"direction\":[";
     for (int c = 0; c < 3; ++c) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.*f", kCertDigits, u[c] * (1 + kCertDirectionGrow));
-      q[c] = parse_rational(buf);
+      std::string t;
+      if (exact) {
+        q[c] = Rational(u[c] * (1 + kCertDirectionGrow));
+        t = q[c].get_str();
+      } else {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.*f", kCertDigits, u[c] * (1 + kCertDirectionGrow));
+        q[c] = parse_rational(buf);
+        t = buf;
+      }
       (*d)[c] = to_double(q[c]);
-      *text += std::string(c ? ",\"" : "\"") + buf + "\"";
+      *text += (c ? ",\"" : "\"") + t + "\"";
     }
     *text += "]}";
     return q[0] * q[0] + q[1] * q[1] + q[2] * q[2] >= 1;
@@ -269,10 +278,11 @@ struct CertWriter {
   }
   bool box(const std::array<std::size_t, 4>& e, const Box& b, std::size_t& budget) {
     const auto [v, u] = box_bound(e, b);
-    if (v < thr) {
+    for (const bool exact : {false, true}) {
+      if (!(v < thr)) break;
       W3 d;
       std::string text;
-      if (rounded(u, &d, &text)) {
+      if (rounded(u, &d, &text, exact)) {
         double mx = -kInf;
         for (int j = 0; j < K; ++j)
           for (int k = 0; k < E[e[j]].sides; ++k)

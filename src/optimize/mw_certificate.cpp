@@ -1,17 +1,14 @@
 #include "optimize/mw_certificate.hpp"
 
 #include <atomic>
+#include <cmath>
 #include <mutex>
-#include <type_traits>
 #include <sstream>
+#include <stdexcept>
+#include <type_traits>
 
 #include "grasp/output.hpp"
 #include "optimize/certificate.hpp"
-
-#include <cmath>
-#include <sstream>
-#include <stdexcept>
-
 #include "optimize/mw_exact.hpp"
 
 namespace grasp::optimizer::mw {
