@@ -579,7 +579,7 @@ template <class Pred>
 bool spin_until(Pred pred) {
   if (pred()) return true;
   const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(kSpinMicros);
-  for (int i = 0;; ++i) {
+  for (;;) {
     for (int j = 0; j < 64; ++j) {
       if (pred()) return true;
 #if defined(__x86_64__) || defined(__i386__)

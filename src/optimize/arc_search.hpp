@@ -128,8 +128,8 @@ struct ArcGeometry {
   std::vector<W3> dirs;
   std::vector<double> tau;
   // support[e * dirs.size() + i]: the largest dirs[i] . w over edge e's points (set by
-  // fill_support; where it is missing, ArcMasks computes it): a round's mask bit is this
-  // against the level, the same doubles as over every point.
+  // fill_support; ArcMasks and union_bound need it): a round's mask bit is this against
+  // the level, the same doubles as over every point.
   std::vector<double> support;
   std::vector<W3> adversary;  // M_f: the scaled adversaries -w_v (v = 2j + e); empty for M_w
   // The adversaries by columns (set by mf_geometry from `adversary`): points that share
