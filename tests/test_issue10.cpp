@@ -285,6 +285,32 @@ TEST(Issue10Sweep, SliverDirectionsKeepTheirTinyComponents) {
   EXPECT_TRUE(h.c.certified) << h.c.summary();
 }
 
+// (5) Eighth session: on this sliver (seed 1's sweep, thinness ~1e-17, size 1e-41) the float
+// eps_mu of four frictionless fingers was 3.5e-17 for an optimum of 6.5e-18 (the hull's
+// near-degenerate planes are skipped), the rounds ended on that grasp, it did not close, and
+// optimize exited 3 ("no force-closure grasp found ... a bug"). A second pass now counts every
+// incumbent at the level by its exact value. Without friction four fingers' eps_0 is M_w.
+TEST(Issue10Sweep, FrictionlessFourFingersOnASliverClose) {
+  const Polygon T = Polygon::from_vertices(grasp::read_vertices(write_temp("sweep_sliver_frictionless.txt",
+      "2000000000000000966000000000000003/40000000000000000000000000000000000000000000000000000000000 "
+      "-400000000000000038639999999999997/8000000000000000000000000000000000000000000000000000000000\n"
+      "62499999999999964000000000000000023/1250000000000000000000000000000000000000000000000000000000000 "
+      "-12499999999999998559999999999999977/250000000000000000000000000000000000000000000000000000000000\n"
+      "99999999999999958999999999999999823/2000000000000000000000000000000000000000000000000000000000000 "
+      "-19999999999999998360000000000000177/400000000000000000000000000000000000000000000000000000000000\n")));
+  grasp::FrictionOptimizeOptions o;
+  o.mu = grasp::Rational(0);
+  o.fingers = 4;
+  const grasp::FrictionOptimizeResult f = grasp::optimize_friction(T, o);
+  ASSERT_TRUE(f.found);
+  EXPECT_TRUE(grasp::friction_force_closure(T, f.fingers, o.mu));
+  grasp::OptimizeOptions w;
+  w.metric = Metric::W;
+  const grasp::OptimizeResult m = grasp::optimize(T, w);
+  ASSERT_TRUE(m.found);
+  EXPECT_NEAR(f.quality.eps_double(), m.value, 1e-6 * m.value);
+}
+
 // eval on a triangle with coordinates 1e10000 and 1e-10000: finite enclosures, and the
 // exact M_f = M_f of its similar copy.
 TEST(Issue10Similarity, EvalOfHugeTriangleIsFinite) {

@@ -431,6 +431,16 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
   // with level <= the optimum found, and their leftovers bound the optimum from above.
   std::mutex left_mu;
   std::vector<std::pair<double, double>> leftovers;
+  // The second pass (below): a point's float eps_mu at or above the prune level counts only
+  // as its exact value (0 without closure). On a sliver's nearly flat wrench hulls the float
+  // value skips near-degenerate planes and can lie far above the exact one (issue 10: 3.5e-17
+  // for an optimum of 6.5e-18), so the rounds would end on a grasp that does not close.
+  bool exact_incumbents = false;
+  const auto exact_value = [&](const Assignment& a, const std::array<double, 4>& s) {
+    std::vector<Finger> f;
+    for (int j = 0; j < K; ++j) f.push_back(Finger{a.edges[j], Rational(std::min(1.0, std::max(0.0, s[j])))});
+    return evaluate_friction(P, f, o.mu, o.precision, false).eps_double();
+  };
   const optimizer::LeafFn leaf = [&](const Assignment& a, double level, std::vector<optimizer::Finding>& out,
                                      optimizer::LeafCounts& c) {
     ++c.solves;
@@ -440,18 +450,21 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
     root.ub = L.bound(e, root.lo.data(), root.hi.data());
     std::array<double, 4> best_s{};
     double inc = 0;
+    auto consider = [&](const std::array<double, 4>& s) {
+      double v = L.value(e, s.data());
+      if (exact_incumbents && v > inc && v >= level) v = exact_value(a, s);
+      if (v > inc) inc = v, best_s = s;
+    };
     auto try_point = [&](const Box& b) {
       std::array<double, 4> s{};
       for (int j = 0; j < K; ++j) s[j] = 0.5 * (b.lo[j] + b.hi[j]);
-      const double v = L.value(e, s.data());
-      if (v > inc) inc = v, best_s = s;
+      consider(s);
     };
     try_point(root);
     for (int m = 0; m < (1 << K); ++m) {  // the corners (optima often have fingers at vertices)
       std::array<double, 4> s{};
       for (int j = 0; j < K; ++j) s[j] = (m >> j) & 1;
-      const double v = L.value(e, s.data());
-      if (v > inc) inc = v, best_s = s;
+      consider(s);
     }
     c.primal = std::max(c.primal, inc);
     std::priority_queue<Box> q;
@@ -527,129 +540,138 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
     const std::lock_guard<std::mutex> lock(seed_mu);
     return seed_best;
   };
-  const optimizer::ArcSearchResult S = optimizer::arc_search(G, leaf, ao);
-  r.nodes = S.nodes;
-  r.rounds = S.rounds;
-  r.singles = S.singles;
-  r.leaf_boxes = boxes.load();
-  r.float_value = S.best;
-  r.upper_bound = S.best * (1 + kLeafRelTol);
-  for (const auto& [lv, ub] : leftovers)
-    if (lv <= S.best * (1 + kLeftoverRelative)) r.upper_bound = std::max(r.upper_bound, ub);
-  r.rel_tolerance = kLeafRelTol;
-  const optimizer::Finding* best = nullptr;
-  for (const auto& f : S.near)
-    if (!best || f.value > best->value) best = &f;
-  if (!best && K == 2) {
-    // Two fingers: whether any grasp closes at mu is decided exactly by the least friction
-    // over all two-finger grasps (an infimum, never attained as closure): none closes when
-    // mu <= it. Otherwise its grasp closes where mu exceeds that grasp's own mu*.
-    const LeastFriction lf = least_friction_two_fingers(P);
-    const MuStar& m = lf.value;
-    if (!lf.found || (m.is_rational ? o.mu <= m.value : o.mu <= m.lo)) {
+  for (int pass = 0;; ++pass) {
+    const optimizer::ArcSearchResult S = optimizer::arc_search(G, leaf, ao);
+    r.nodes = S.nodes;
+    r.rounds = S.rounds;
+    r.singles = S.singles;
+    r.leaf_boxes = boxes.load();
+    r.float_value = S.best;
+    r.upper_bound = S.best * (1 + kLeafRelTol);
+    for (const auto& [lv, ub] : leftovers)
+      if (lv <= S.best * (1 + kLeftoverRelative)) r.upper_bound = std::max(r.upper_bound, ub);
+    r.rel_tolerance = kLeafRelTol;
+    const optimizer::Finding* best = nullptr;
+    for (const auto& f : S.near)
+      if (!best || f.value > best->value) best = &f;
+    if (!best && K == 2) {
+      // Two fingers: whether any grasp closes at mu is decided exactly by the least friction
+      // over all two-finger grasps (an infimum, never attained as closure): none closes when
+      // mu <= it. Otherwise its grasp closes where mu exceeds that grasp's own mu*.
+      const LeastFriction lf = least_friction_two_fingers(P);
+      const MuStar& m = lf.value;
+      if (!lf.found || (m.is_rational ? o.mu <= m.value : o.mu <= m.lo)) {
+        r.found = false;
+        r.notes.push_back("exact: every two-finger grasp needs friction above " +
+                          (lf.found ? (m.is_rational ? to_string(m.value) : std::to_string(m.approx)) : std::string("any mu")) +
+                          " (the least friction over all two-finger grasps), and mu = " + to_string(o.mu) + " is not above it");
+        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return r;
+      }
+      FrictionQuality q = evaluate_friction(P, lf.fingers, o.mu, o.precision, true);
+      if (q.force_closure) {
+        r.fingers = lf.fingers;
+        r.quality = std::move(q);
+        r.found = true;
+        r.notes.push_back("the float search found no grasp; the least-friction grasp (exact) closes at this mu and is "
+                          "reported, not proven optimal");
+        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return r;
+      }
+    }
+    if (!best) {
       r.found = false;
-      r.notes.push_back("exact: every two-finger grasp needs friction above " +
-                        (lf.found ? (m.is_rational ? to_string(m.value) : std::to_string(m.approx)) : std::string("any mu")) +
-                        " (the least friction over all two-finger grasps), and mu = " + to_string(o.mu) + " is not above it");
+      r.notes.push_back("no force-closure grasp found");
       r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return r;
     }
-    FrictionQuality q = evaluate_friction(P, lf.fingers, o.mu, o.precision, true);
-    if (q.force_closure) {
-      r.fingers = lf.fingers;
-      r.quality = std::move(q);
-      r.found = true;
-      r.notes.push_back("the float search found no grasp; the least-friction grasp (exact) closes at this mu and is "
-                        "reported, not proven optimal");
-      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      return r;
+    // Polish: coordinate pattern search on the float eps_mu (steps 1e-3 down to 1e-12).
+    std::array<double, 4> s = best->s;
+    {
+      double v = L.value(best->a.edges.data(), s.data());
+      for (double step = kPolishFirstStep; step >= kPolishLastStep; step *= 0.5) {
+        bool improved = true;
+        while (improved) {
+          improved = false;
+          for (int j = 0; j < K; ++j)
+            for (double dir : {1.0, -1.0}) {
+              std::array<double, 4> t = s;
+              t[j] = std::min(1.0, std::max(0.0, t[j] + dir * step));
+              const double vt = L.value(best->a.edges.data(), t.data());
+              if (vt > v) v = vt, s = t, improved = true;
+            }
+        }
+      }
     }
-  }
-  if (!best) {
-    r.found = false;
-    r.notes.push_back("no force-closure grasp found");
+    // Rational fingers: the float parameters exactly, or a simpler rational nearby when
+    // that is no worse in floats.
+    const double v0 = L.value(best->a.edges.data(), s.data());
+    std::vector<Finger> fingers;
+    for (int j = 0; j < K; ++j) {
+      const double x = std::min(1.0, std::max(0.0, s[j]));
+      Rational exact(x);
+      const Rational simple = complex::simplest_rational(Rational(std::max(0.0, x - kSnap)), Rational(std::min(1.0, x + kSnap)));
+      std::array<double, 4> t = s;
+      t[j] = to_double(simple);
+      if (L.value(best->a.edges.data(), t.data()) >= v0) {
+        s = t;
+        exact = simple;
+      }
+      fingers.push_back(Finger{best->a.edges[j], exact});
+    }
+    r.fingers = fingers;
+    r.quality = evaluate_friction(P, fingers, o.mu, o.precision, true);
+    r.found = r.quality.force_closure;
+    if (!r.found && K > 2 && pass == 0) {  // the float values misled the rounds: search again
+      exact_incumbents = true;
+      leftovers.clear();
+      r.notes.push_back("the float search's grasp does not close (float eps_mu unreliable on this polygon): searched "
+                        "again with every incumbent at the level evaluated exactly");
+      continue;
+    }
+    if (K == 2) {  // the seed of the best assignment, exactly, where it is better
+      std::lock_guard<std::mutex> lock(seed_mu);
+      const auto it = seeds.find({best->a.edges[0], best->a.edges[1]});
+      if (it != seeds.end() && it->second.closes) {
+        FrictionQuality q = evaluate_friction(P, it->second.fingers, o.mu, o.precision, true);
+        if (!r.found || q.eps.lower() > r.quality.eps.upper()) {
+          r.fingers = fingers = it->second.fingers;
+          r.quality = std::move(q);
+          r.found = true;
+          r.notes.push_back("the grasp is its edge pair's least-friction grasp (exact), found where the box search "
+                            "of a thin polygon's antipodal band reached its cap; the float upper bound stands");
+        }
+      }
+    }
+    if (seeded.load()) r.notes.push_back(std::to_string(seeded.load()) + " leaf incumbents from least-friction seeds");
+    if (capped.load()) r.notes.push_back(std::to_string(capped.load()) + " leaf searches reached the box limit");
+    if (r.found && !o.certificate_path.empty()) {
+      r.certificate = write_friction_certificate(o.certificate_path, P, o.mu, fingers, r.quality, r.upper_bound, E, G);
+      if (!r.certificate.written) {
+        std::ostringstream os;  // %g: a sliver's optimum is 1e-20 ("0.000000" in fixed point)
+        os << "no certificate could be written: the split tree did not close at " << r.upper_bound
+           << " * (1 + 1e-3) within the box budget";
+        throw std::runtime_error(os.str());
+      }
+      // "certified" means the independent checker accepted the file (about a tenth of the
+      // writing time); a rejection is a bug of the writer, and the file is not left behind.
+      const certify::Result v = certify::certify_file(o.certificate_path, std::max(1u, o.threads));
+      if (!v.certified) {
+        std::remove(o.certificate_path.c_str());
+        throw std::runtime_error("the frictional certificate was rejected by the checker (a bug: please report it): " +
+                                 v.summary());
+      }
+    }
+    {
+      std::ostringstream os;
+      os << "float search: optimum in [" << S.best << ", " << r.upper_bound << "] (relative tolerance " << kLeafRelTol
+         << (capped.load() ? ", wider where a leaf hit its box cap" : "")
+         << "; not certified; the value reported is the exact evaluation of these fingers)";
+      r.notes.push_back(os.str());
+    }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   }
-  // Polish: coordinate pattern search on the float eps_mu (steps 1e-3 down to 1e-12).
-  std::array<double, 4> s = best->s;
-  {
-    double v = L.value(best->a.edges.data(), s.data());
-    for (double step = kPolishFirstStep; step >= kPolishLastStep; step *= 0.5) {
-      bool improved = true;
-      while (improved) {
-        improved = false;
-        for (int j = 0; j < K; ++j)
-          for (double dir : {1.0, -1.0}) {
-            std::array<double, 4> t = s;
-            t[j] = std::min(1.0, std::max(0.0, t[j] + dir * step));
-            const double vt = L.value(best->a.edges.data(), t.data());
-            if (vt > v) v = vt, s = t, improved = true;
-          }
-      }
-    }
-  }
-  // Rational fingers: the float parameters exactly, or a simpler rational nearby when
-  // that is no worse in floats.
-  const double v0 = L.value(best->a.edges.data(), s.data());
-  std::vector<Finger> fingers;
-  for (int j = 0; j < K; ++j) {
-    const double x = std::min(1.0, std::max(0.0, s[j]));
-    Rational exact(x);
-    const Rational simple = complex::simplest_rational(Rational(std::max(0.0, x - kSnap)), Rational(std::min(1.0, x + kSnap)));
-    std::array<double, 4> t = s;
-    t[j] = to_double(simple);
-    if (L.value(best->a.edges.data(), t.data()) >= v0) {
-      s = t;
-      exact = simple;
-    }
-    fingers.push_back(Finger{best->a.edges[j], exact});
-  }
-  r.fingers = fingers;
-  r.quality = evaluate_friction(P, fingers, o.mu, o.precision, true);
-  r.found = r.quality.force_closure;
-  if (K == 2) {  // the seed of the best assignment, exactly, where it is better
-    std::lock_guard<std::mutex> lock(seed_mu);
-    const auto it = seeds.find({best->a.edges[0], best->a.edges[1]});
-    if (it != seeds.end() && it->second.closes) {
-      FrictionQuality q = evaluate_friction(P, it->second.fingers, o.mu, o.precision, true);
-      if (!r.found || q.eps.lower() > r.quality.eps.upper()) {
-        r.fingers = fingers = it->second.fingers;
-        r.quality = std::move(q);
-        r.found = true;
-        r.notes.push_back("the grasp is its edge pair's least-friction grasp (exact), found where the box search "
-                          "of a thin polygon's antipodal band reached its cap; the float upper bound stands");
-      }
-    }
-  }
-  if (seeded.load()) r.notes.push_back(std::to_string(seeded.load()) + " leaf incumbents from least-friction seeds");
-  if (capped.load()) r.notes.push_back(std::to_string(capped.load()) + " leaf searches reached the box limit");
-  if (r.found && !o.certificate_path.empty()) {
-    r.certificate = write_friction_certificate(o.certificate_path, P, o.mu, fingers, r.quality, r.upper_bound, E, G);
-    if (!r.certificate.written) {
-      std::ostringstream os;  // %g: a sliver's optimum is 1e-20 ("0.000000" in fixed point)
-      os << "no certificate could be written: the split tree did not close at " << r.upper_bound
-         << " * (1 + 1e-3) within the box budget";
-      throw std::runtime_error(os.str());
-    }
-    // "certified" means the independent checker accepted the file (about a tenth of the
-    // writing time); a rejection is a bug of the writer, and the file is not left behind.
-    const certify::Result v = certify::certify_file(o.certificate_path, std::max(1u, o.threads));
-    if (!v.certified) {
-      std::remove(o.certificate_path.c_str());
-      throw std::runtime_error("the frictional certificate was rejected by the checker (a bug: please report it): " +
-                               v.summary());
-    }
-  }
-  {
-    std::ostringstream os;
-    os << "float search: optimum in [" << S.best << ", " << r.upper_bound << "] (relative tolerance " << kLeafRelTol
-       << (capped.load() ? ", wider where a leaf hit its box cap" : "")
-       << "; not certified; the value reported is the exact evaluation of these fingers)";
-    r.notes.push_back(os.str());
-  }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return r;
 }
 
 }  // namespace grasp
