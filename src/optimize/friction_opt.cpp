@@ -585,9 +585,10 @@ FrictionOptimizeResult optimizer::optimize_friction_on(const Polygon& P, const F
       r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return r;
     }
-    // Polish: coordinate pattern search on the float eps_mu (steps 1e-3 down to 1e-12).
+    // Polish: coordinate pattern search on the float eps_mu (steps 1e-3 down to 1e-12); not
+    // in the second pass, whose incumbents are exact because the float values are not.
     std::array<double, 4> s = best->s;
-    {
+    if (!exact_incumbents) {
       double v = L.value(best->a.edges.data(), s.data());
       for (double step = kPolishFirstStep; step >= kPolishLastStep; step *= 0.5) {
         bool improved = true;
