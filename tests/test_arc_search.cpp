@@ -575,3 +575,26 @@ TEST(Issue11Search, LevelTestWithRowsOnDemandIsTheFullScan) {
   EXPECT_GT(verdicts[0], 200);
   EXPECT_GT(verdicts[1], 200);
 }
+
+// Eighth session: a round's masks read each edge's support in every table direction from
+// a table built once per search (fill_support). The table holds exactly the largest
+// d . w over the edge's points; a geometry without it is refused, not searched with
+// missing bits.
+TEST(Issue11ArcBounds, SupportTableIsEachEdgesLargestDotProduct) {
+  const Polygon P = grasp::testing::star_polygon(17, 5);
+  const FastPolygon F(P);
+  for (const ArcGeometry& G : {mw_geometry(F), mf_geometry(F)}) {
+    const std::size_t D = G.dirs.size();
+    ASSERT_EQ(G.support.size(), G.points.size() * D);
+    for (std::size_t e = 0; e < G.points.size(); ++e)
+      for (std::size_t i = 0; i < D; i += 7) {
+        double h = -std::numeric_limits<double>::infinity();
+        for (const W3& w : G.points[e]) h = std::max(h, dot(G.dirs[i], w));
+        EXPECT_EQ(G.support[e * D + i], h) << "edge " << e << " direction " << i;
+      }
+    ArcGeometry bare = G;
+    bare.support.clear();
+    EXPECT_THROW(ArcMasks(bare, union_bound(G) / 2), std::logic_error);
+    EXPECT_THROW(union_bound(bare), std::logic_error);
+  }
+}
