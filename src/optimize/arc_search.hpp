@@ -114,7 +114,8 @@ struct Mask {
 // `count` directions spread evenly over the unit sphere (a Fibonacci lattice); the
 // searches use kMaskBits of them. certificate_direction_count(n): the table of an
 // n-gon's certificate: more directions refute more single assignments (fewer, shorter
-// records) but cost n * count to set up and count entries of the header.
+// records) but cost n * count to set up (in the writer and in the checker) and count
+// entries of the header: 256 up to 40 edges, 512 up to 64, 1024 up to 128, else 2048.
 std::vector<W3> direction_table(std::size_t count = kMaskBits);
 std::size_t certificate_direction_count(std::size_t n);
 
