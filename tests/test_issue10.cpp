@@ -248,6 +248,29 @@ TEST(Issue10Sweep, ThinTriangleCertifiesAtAWiderGap) {
 // direction refuted and the proofs could not close either. The writers now also try the
 // doubles themselves, exactly. This triangle (thinness ~1e-19, M_w 5.7e-20) and hexagon
 // were two of the failures.
+namespace {
+
+// Without friction four fingers' eps_0 is M_w (the same wrenches): T's frictional optimum
+// closes and equals its M_w optimum `mw` (two float optima, each evaluated exactly); with
+// `cert` non-empty its frictional certificate is written and certifies.
+void expect_frictionless_four_is_mw(const Polygon& T, double mw, const std::string& cert) {
+  grasp::FrictionOptimizeOptions o;
+  o.mu = grasp::Rational(0);
+  o.fingers = 4;
+  o.certificate_path = cert;
+  const grasp::FrictionOptimizeResult f = grasp::optimize_friction(T, o);
+  ASSERT_TRUE(f.found);
+  EXPECT_TRUE(grasp::friction_force_closure(T, f.fingers, o.mu));
+  EXPECT_NEAR(f.quality.eps_double(), mw, 1e-6 * mw);
+  if (cert.empty()) return;
+  ASSERT_TRUE(f.certificate.written);
+  const grasp::certify::Result c = grasp::certify::certify_file(cert);
+  EXPECT_TRUE(c.certified) << c.summary();
+  std::remove(cert.c_str());
+}
+
+}  // namespace
+
 TEST(Issue10Sweep, SliverDirectionsKeepTheirTinyComponents) {
   const Polygon T = Polygon::from_vertices(grasp::read_vertices(write_temp("sweep_sliver_triangle.txt",
       "5000000000000000000000000000000000000000000002309999999999999999829/100000000000000 "
@@ -259,21 +282,8 @@ TEST(Issue10Sweep, SliverDirectionsKeepTheirTinyComponents) {
   const Certified w = optimize_certified(T, Metric::W);
   ASSERT_TRUE(w.c.certified) << w.c.summary();
   EXPECT_GT(w.c.direction_records, 0u);
-  EXPECT_LE(w.r.cert_gap, 1.01e-3);
-  grasp::FrictionOptimizeOptions o;
-  o.mu = grasp::Rational(0);
-  o.fingers = 4;
-  o.certificate_path = temp_path("issue10_sliver_friction.jsonl");
-  const grasp::FrictionOptimizeResult f = grasp::optimize_friction(T, o);
-  ASSERT_TRUE(f.found);
-  ASSERT_TRUE(f.certificate.written);
-  const grasp::certify::Result fc = grasp::certify::certify_file(o.certificate_path);
-  EXPECT_TRUE(fc.certified) << fc.summary();
-  std::remove(o.certificate_path.c_str());
-  // without friction four fingers' eps_0 is M_w (the same wrenches): both certified
-  // intervals hold the one optimum
-  EXPECT_LT(f.quality.eps_double(), w.r.value * (1 + 1.01e-3));
-  EXPECT_GT(f.quality.eps_double() * (1 + 1e-3), w.r.value);
+  EXPECT_LE(w.r.cert_gap, 1e-7);  // docs/ROBUSTNESS.md: these slivers certify at 1e-7, not 1e-15
+  expect_frictionless_four_is_mw(T, w.r.value, temp_path("issue10_sliver_friction.jsonl"));
   const Polygon H = Polygon::from_vertices(grasp::read_vertices(write_temp("sweep_sliver_hexagon.txt",
       "45000000000000000002919999999999999999989/50000000000000 -44999999999999999997079999999999999999989/50000000000000\n"
       "90000000000000000002629999999999999999121/100000000000000 -89999999999999999997369999999999999999121/100000000000000\n"
@@ -298,17 +308,11 @@ TEST(Issue10Sweep, FrictionlessFourFingersOnASliverClose) {
       "-12499999999999998559999999999999977/250000000000000000000000000000000000000000000000000000000000\n"
       "99999999999999958999999999999999823/2000000000000000000000000000000000000000000000000000000000000 "
       "-19999999999999998360000000000000177/400000000000000000000000000000000000000000000000000000000000\n")));
-  grasp::FrictionOptimizeOptions o;
-  o.mu = grasp::Rational(0);
-  o.fingers = 4;
-  const grasp::FrictionOptimizeResult f = grasp::optimize_friction(T, o);
-  ASSERT_TRUE(f.found);
-  EXPECT_TRUE(grasp::friction_force_closure(T, f.fingers, o.mu));
   grasp::OptimizeOptions w;
   w.metric = Metric::W;
   const grasp::OptimizeResult m = grasp::optimize(T, w);
   ASSERT_TRUE(m.found);
-  EXPECT_NEAR(f.quality.eps_double(), m.value, 1e-6 * m.value);
+  expect_frictionless_four_is_mw(T, m.value, "");
 }
 
 // eval on a triangle with coordinates 1e10000 and 1e-10000: finite enclosures, and the
