@@ -15,19 +15,12 @@ __attribute__((target_clones("popcnt", "default"))) std::array<std::size_t, 4> u
   std::array<std::size_t, 4> unique{};
   for (std::size_t w = 0; w < words; ++w) {
     const std::uint64_t q[4] = {p[0][w] | p[1][w], p[2][w] | p[3][w], p[4][w] | p[5][w], p[6][w] | p[7][w]};
-    for (int j = 0; j < 4; ++j)
-      unique[j] += std::size_t(__builtin_popcountll(q[j] & ~(q[(j + 1) % 4] | q[(j + 2) % 4] | q[(j + 3) % 4])));
+    const std::uint64_t twice = (q[0] & (q[1] | q[2] | q[3])) | (q[1] & (q[2] | q[3])) | (q[2] & q[3]);
+    for (int j = 0; j < 4; ++j) unique[j] += std::size_t(__builtin_popcountll(q[j] & ~twice));
   }
   return unique;
 }
 
-// Edge j's wrench at its end t: w = (N / L, M / (L rho)), M = m0 + t L^2.
-template <class T>
-std::array<T, 3> wrench(const Field<T>& F, std::size_t j, int t) {
-  const EdgeNums<T>& E = F.e[j];
-  const T M = t ? T(E.m0 + E.len2) : E.m0;
-  return {E.nx / E.L, E.ny / E.L, M / (E.L * F.rho)};
-}
 // d . w(e, t) - k (M_w, v < 0) or d . w(e, t) + k d . w_v (M_f): a direction record or a
 // table bit refutes edge e's end t when this is < 0.
 template <class T>
@@ -48,18 +41,16 @@ Frontier::Frontier(const Polygon& P, char metric, const Rational& k, const std::
   if (!invalid_.empty()) return;
   const Field<DI>& F = fs_->di;
   std::vector<std::uint64_t> base(n_ * words_, 0);
-  std::vector<std::array<DI, 3>> w(2 * n_);  // the end wrenches, u = 2j + t
-  std::vector<DI> dw(2 * n_);                 // d . w_u for the direction d at hand
-  for (std::size_t u = 0; u < 2 * n_; ++u) w[u] = wrench(F, u / 2, int(u % 2));
+  const std::vector<std::array<DI, 3>>& w = fs_->ends;
+  std::vector<double> dw(2 * n_);  // the upper ends of d . w_u for the d at hand (all a bit needs)
   for (std::size_t i = 0; i < table.size(); ++i) {
     const std::array<DI, 3> d{F.of(table[i][0]), F.of(table[i][1]), F.of(table[i][2])};
-    DI thr = F.k;  // M_w: k; M_f: -k d . w_v for the v with the largest lower bound of -d . w_v
-    for (std::size_t u = 0; u < 2 * n_; ++u) dw[u] = dot3(d, w[u]);
-    double best = -kInf;
-    for (std::size_t u = 0; u < 2 * n_ && !mw_; ++u)
-      if (-dw[u].hi > best) best = -dw[u].hi, thr = -(F.k * dw[u]);
+    for (std::size_t u = 0; u < 2 * n_; ++u) dw[u] = (d[0] * w[u][0] + d[1] * w[u][1] + d[2] * w[u][2]).hi;
+    std::size_t v = 0;  // M_f: the (first) v with the largest lower bound of -d . w_v
+    for (std::size_t u = 1; u < 2 * n_ && !mw_; ++u) v = -dw[u] > -dw[v] ? u : v;
+    const DI thr = mw_ ? F.k : -(F.k * dot3(d, w[v]));  // M_w: k; M_f: -k d . w_v
     for (std::size_t e = 0; e < n_; ++e)
-      if (!(lt0(dw[2 * e] - thr) && lt0(dw[2 * e + 1] - thr)))
+      if (!(lt0(DI{dw[2 * e], dw[2 * e]} - thr) && lt0(DI{dw[2 * e + 1], dw[2 * e + 1]} - thr)))
         base[e * words_ + i / 64] |= std::uint64_t(1) << (i % 64);
   }
   full_.assign(words_, ~std::uint64_t(0));
@@ -128,13 +119,15 @@ std::size_t Frontier::for_each_survivor(const std::function<bool(const Edges&)>&
 }
 
 bool Frontier::refutes(const Edges& ed, const Direction& d, long vertex) const {
-  if (mw_ ? vertex != -1 || d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < 1 : vertex < 0 || vertex >= long(2 * n_))
-    return false;
   const Fields& fs = *fs_;
   const std::array<DI, 3> dd{fs.di.of(d[0]), fs.di.of(d[1]), fs.di.of(d[2])};
+  if (mw_ ? vertex != -1 || (!(dot3(dd, dd).lo >= 1) && d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < 1)
+          : vertex < 0 || vertex >= long(2 * n_))
+    return false;
+  const DI thr = mw_ ? fs.di.k : -(fs.di.k * dot3(dd, fs.ends[std::size_t(vertex)]));  // as in excess()
   for (int j = 0; j < 4; ++j)
     for (int t = 0; t < 2; ++t)
-      if (!lt0(excess(fs.di, dd, ed[j], t, vertex)) &&  // the double intervals first, then MPFI
+      if (!lt0(dot3(dd, fs.ends[2 * ed[j] + std::size_t(t)]) - thr) &&  // the double intervals first, then MPFI
           !surely_negative(fs, [&](const auto& F) {
             return excess(F, {F.of(d[0]), F.of(d[1]), F.of(d[2])}, ed[j], t, vertex);
           }))

@@ -92,15 +92,27 @@ T dot3(const std::array<T, 3>& d, const std::array<T, 3>& w) {
   return d[0] * w[0] + d[1] * w[1] + d[2] * w[2];
 }
 
-// The DI field and, built on demand, the MPFI fields at 128 << level bits.
+// Edge j's wrench at its end t: w = (N / L, M / (L rho)), M = m0 + t L^2.
+template <class T>
+std::array<T, 3> wrench(const Field<T>& F, std::size_t j, int t) {
+  const EdgeNums<T>& E = F.e[j];
+  const T M = t ? T(E.m0 + E.len2) : E.m0;
+  return {E.nx / E.L, E.ny / E.L, M / (E.L * F.rho)};
+}
+
+// The DI field (with the end wrenches, u = 2j + t) and, built on demand, the MPFI
+// fields at 128 << level bits.
 constexpr int kLevels = 6;  // 128 ... 4096 bits
 struct Fields {
   const Polygon& P;
   Rational k;
   Field<DI> di;
+  std::vector<std::array<DI, 3>> ends;
   mutable std::array<std::unique_ptr<Field<Interval>>, kLevels> mp;
   mutable std::array<std::once_flag, kLevels> once;  // built on first use, by one thread
-  Fields(const Polygon& poly, const Rational& level) : P(poly), k(level), di(poly, level) {}
+  Fields(const Polygon& poly, const Rational& level) : P(poly), k(level), di(poly, level) {
+    for (std::size_t u = 0; u < 2 * poly.size(); ++u) ends.push_back(wrench(di, u / 2, int(u % 2)));
+  }
   const Field<Interval>& mpfi(int level) const {
     std::call_once(once[level], [&] { mp[level] = std::make_unique<Field<Interval>>(P, k, 128ul << level); });
     return *mp[level];
