@@ -1,5 +1,6 @@
 #include "optimize/certificate.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <climits>
@@ -26,14 +27,28 @@ using json = nlohmann::ordered_json;
 constexpr std::size_t kChunk = 1024;
 constexpr std::size_t kRun = 64;
 
-// The last direction record of a run: its rounded direction (exact), its text, its
-// adversary vertex (M_f).
+// A direction record of a run: its rounded direction (exact), its text, its adversary
+// vertex (M_f).
 struct HotRecord {
-  bool set = false;
   certify::Direction d;
   std::string dj;
   long vertex = -1;
   W3 df{};  // d in doubles
+};
+// The run's last kHotRecords distinct direction records, the one that refuted last
+// first (neighbouring survivors share edges, so often a direction).
+constexpr int kHotRecords = 4;
+struct HotRecords {
+  std::array<HotRecord, kHotRecords> r;
+  int count = 0;
+  void touch(int i) {  // record i refuted again: it moves to the front
+    std::rotate(r.begin(), r.begin() + i, r.begin() + i + 1);
+  }
+  void push(HotRecord h) {
+    count = std::min(count + 1, kHotRecords);
+    r[std::size_t(count - 1)] = std::move(h);
+    touch(count - 1);
+  }
 };
 // May decide (floats, certificate shape only): how clearly the last record's direction
 // must refute a survivor in floats before the checker's test is asked (a miss costs that
@@ -230,14 +245,16 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
     return r + "}";
   };
   // One survivor's record; "" when it cannot be proved (why in *fail). `hot`: the
-  // direction of the last direction record of this run of survivors (kRun, in order, on
-  // one thread), tried first: neighbouring survivors are often refuted by one direction.
+  // directions of the last kHotRecords direction records of this run of survivors (kRun,
+  // in order, on one thread), tried first: neighbouring survivors are often refuted by one.
   auto record = [&](const std::array<std::size_t, 4>& e, std::string* fail, bool* better, bool* direction,
-                    HotRecord& hot) {
-    if (hot.set && float_refutes(e, hot.df, hot.vertex) && fr.refutes(e, hot.d, hot.vertex)) {
-      *direction = true;
-      return direction_line(e, hot.dj, hot.vertex);
-    }
+                    HotRecords& hot) {
+    for (int i = 0; i < hot.count; ++i)
+      if (float_refutes(e, hot.r[i].df, hot.r[i].vertex) && fr.refutes(e, hot.r[i].d, hot.r[i].vertex)) {
+        hot.touch(i);
+        *direction = true;
+        return direction_line(e, hot.r[0].dj, hot.r[0].vertex);
+      }
     const HullDirection h = hull_direction(G, e, kd);
     if (h.found)
       for (int digits : {9, 16, -1}) {
@@ -251,8 +268,8 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
           if (v != h.vertex && fr.refutes(e, d, v)) vertex = v, refuted = true;
         if (!refuted) continue;
         *direction = true;
-        hot = {true, d, dj.dump(), vertex, {to_double(d[0]), to_double(d[1]), to_double(d[2])}};
-        return direction_line(e, hot.dj, vertex);
+        hot.push({d, dj.dump(), vertex, {to_double(d[0]), to_double(d[1]), to_double(d[2])}});
+        return direction_line(e, hot.r[0].dj, vertex);
       }
     std::array<std::shared_ptr<ProofNode>, 2> proofs;
     if (!prover(Assignment{e}, proofs, better)) {
@@ -277,12 +294,12 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
     // A record that cannot be proved ends the level: the records after the first such
     // are skipped (it only decreases, so every record before it is still done, and the
     // failure reported is the one a single thread reports).
-    // Runs of kRun survivors, each on one thread in order (its hot direction starts
+    // Runs of kRun survivors, each on one thread in order (its hot directions start
     // empty): the records do not depend on the number of threads.
     std::atomic<std::size_t> next{0}, first_fail{chunk.size()};
     auto work = [&] {
       for (std::size_t run; (run = next.fetch_add(1)) * kRun < chunk.size();) {
-        HotRecord hot;
+        HotRecords hot;
         for (std::size_t i = run * kRun; i < std::min(chunk.size(), (run + 1) * kRun); ++i) {
           if (i > first_fail.load()) break;
           bool b = false, d = false;
