@@ -718,3 +718,24 @@ TEST(Issue10Methods, TwoFingerNoGraspIsExact) {
   ASSERT_TRUE(some.found);
   EXPECT_TRUE(grasp::friction_force_closure(P, some.fingers, o.mu));
 }
+
+// Issue 10, ninth session: a tiny irrational mu* was printed as the midpoint of its
+// isolating interval, refined to an absolute 2^-64 only. The 1e-50 thin triangle
+// (0,0), (1,0), (0,1e-50) needs least friction tan(atan(h) / 2) = h / (1 + sqrt(1 + h^2)),
+// about 5e-51, which `optimize --objective mustar` printed (and wrote to --json) as 1.45e-20;
+// a three-finger grasp's mu* (the root of x^2 + 2e50 x - 1, about 5e-51) came out as
+// 4.29e-51. The float now lies within an ulp of the root.
+TEST(Issue10Sweep, TinyIrrationalMuStarHasItsOwnDigits) {
+  const Rational h = Rational(1) / pow10(50);
+  const Polygon P = Polygon::from_vertices({pt(0, 0), pt(1, 0), pt(Rational(0), h)});
+  const grasp::LeastFriction lf = grasp::least_friction_two_fingers(P);
+  ASSERT_TRUE(lf.found);
+  ASSERT_FALSE(lf.value.is_rational);
+  EXPECT_NEAR(lf.value.approx * 2e50, 1.0, 1e-14);
+  EXPECT_LE(grasp::to_double(lf.value.lo), lf.value.approx);
+  EXPECT_LE(lf.value.approx, grasp::to_double(lf.value.hi));
+  const std::vector<grasp::Finger> three{{0, Rational(1, 5)}, {0, Rational(4, 5)}, {1, Rational(1, 2)}};
+  const grasp::MuStar m = grasp::minimal_friction(P, three);
+  ASSERT_FALSE(m.is_rational || m.infinite);
+  EXPECT_NEAR(m.approx * 2e50, 1.0, 1e-14);
+}

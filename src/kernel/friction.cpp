@@ -245,6 +245,23 @@ bool refine_root(const P& p, Rational& lo, Rational& hi, const Rational& width, 
   return false;
 }
 
+// A float near p's root in (lo, hi) (a sign change, p's only root there): the interval
+// bisected until its ends are the same or adjacent doubles, so within an ulp, whatever the
+// root's size. The isolation's 2^-64 is absolute: its midpoint is about 2^-65 however small
+// the root (a sliver's mu* of 1e-50 printed as 1.4e-20, issue 10). A root below the
+// doubles' range ends at 0 (both ends round to it), after about 1,100 bisections.
+double root_double(const P& p, Rational lo, Rational hi) {
+  const int slo = sgn(eval(p, lo));
+  for (;;) {
+    const double l = to_double(lo), h = to_double(hi);
+    if (l == h || std::nextafter(l, h) == h) return l;
+    const Rational m = (lo + hi) / 2;
+    const int sm = sgn(eval(p, m));
+    if (sm == 0) return to_double(m);
+    (sm == slo ? lo : hi) = m;
+  }
+}
+
 // Is the simple root of squarefree p in (lo, hi) (sign change) rational? Then *r.
 bool rational_root_in(const P& p, Rational lo, Rational hi, Rational* r) {
   if (deg(p) == 1) {
@@ -628,9 +645,10 @@ MuStar minimal_friction(const Polygon& poly, const std::vector<Finger>& fingers)
       r.polynomial.assign(z.rbegin(), z.rend());
       r.lo = a;
       r.hi = b;
+      r.approx = root_double(f, a, b);
     }
   }
-  r.approx = r.is_rational ? to_double(r.value) : to_double((r.lo + r.hi) / 2);
+  if (r.is_rational) r.approx = to_double(r.value);
   return r;
 }
 
@@ -905,7 +923,7 @@ LeastFriction least_friction_of(const std::vector<LfCand>& best) {
     const std::vector<Integer> z = primitive_integer(q);
     m.polynomial.assign(z.rbegin(), z.rend());
     m.lo = lo, m.hi = hi;
-    m.approx = to_double((lo + hi) / 2);
+    m.approx = root_double(q, lo, hi);
   }
   return out;
 }
