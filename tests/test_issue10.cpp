@@ -3,6 +3,7 @@
 #include <dirent.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -163,19 +164,32 @@ TEST(Issue10Similarity, RotatedSliversHaveTheSameOptimum) {
   }
 }
 
-// What the search cannot resolve is an internal error (exit 3), not "no grasp" (exit 0):
-// the 1e10000 x 1e-10000 triangle, whose similar copy of size 1 is 1e-20000 thin, past
-// the exponent range of doubles (issue 10, not done).
-TEST(Issue10Similarity, NoGraspIsAnInternalError) {
+// What the float search cannot resolve is never "no grasp" with exit 0 (issue 10). The
+// 1e10000 x 1e-10000 triangle, whose similar copy of size 1 is 1e-20000 thin (area / rho^2
+// about 2^-66436), past any double: every float search refuses it up front with one line
+// and exit 2 (ninth session; before, M_w and M_f ended in exit 3 and the frictional
+// searches did not end). The 1e-300 thin triangle (2^-994) is within the doubles but past
+// what the M_w search resolves: exit 3, saying so.
+TEST(Issue10Similarity, TooThinForDoublesIsRefused) {
   const std::string p = write_temp("tri10000.txt", "0 0\n1e10000 0\n0 1e-10000\n");
-  for (const char* m : {"w", "f"}) {
-    const CliResult r = run_cli("optimize " + shell_quote(p) + " --metric " + m);
+  for (const char* a : {"--metric w", "--metric f", "--friction 1/2 --fingers 3", "--friction 1/2 --fingers 2",
+                        "--objective mustar --fingers 3", "--metric w --method discrete"}) {
+    const CliResult r = run_cli("optimize " + shell_quote(p) + " " + a);
+    EXPECT_EQ(r.status, 2) << a << ": " << r.err;
+    EXPECT_NE(r.err.find("too thin for the float search"), std::string::npos) << a << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.out.find("no force-closure grasp found"), std::string::npos) << r.out;
-    EXPECT_TRUE(r.status == 0 || r.status == 3) << r.err;
-    if (r.status == 0) {
-      EXPECT_NE(r.out.find("quality"), std::string::npos) << r.out;
-    }
   }
+  try {
+    grasp::optimize(grasp::Polygon::from_vertices(grasp::read_vertices(p)), grasp::OptimizeOptions{});
+    ADD_FAILURE() << "optimize did not refuse";
+  } catch (const grasp::InputError& e) {
+    EXPECT_EQ(e.code(), grasp::ErrorCode::TooLarge);
+  }
+  const std::string q = write_temp("tri1e300.txt", "0 0\n1 0\n0 1e-300\n");
+  const CliResult w = run_cli("optimize " + shell_quote(q) + " --metric w");
+  EXPECT_EQ(w.status, 3) << w.err;
+  EXPECT_NE(w.err.find("thinner than the float search handles"), std::string::npos) << w.err;
 }
 
 // Issue 10's sweep of random thin polygons (aspect 1e5..1e20, scales 1e-300..1e300):

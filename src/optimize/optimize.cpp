@@ -61,6 +61,16 @@ long log2_floor_estimate(const Rational& q) {  // floor(log2 |q|) or one less, q
   return static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) - static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2));
 }
 
+// Thinness area / rho^2 (similarity invariant; about 4.5 h for the triangle (0,0), (1,0),
+// (0,h)), as a binary exponent. Decides (exactly, on the rational) which polygons the float
+// searches refuse: below 2^kLeastThinnessBits, the least positive double, the similar copy
+// of size 1 has no double resolution across (the 1e10000 x 1e-10000 triangle is 2^-66440),
+// and the frictional searches on it did not end (issue 10). Below 2^kThinNoteBits (about
+// 1e-250, where the M_w and M_f searches were last seen to work) a failed search says so.
+constexpr long kLeastThinnessBits = -1074;
+constexpr long kThinNoteBits = -830;
+long thinness_bits(const Polygon& poly) { return log2_floor_estimate(Rational(poly.area() / poly.rho2())); }
+
 Rational dyadic_round(const Rational& q, long e) {  // q rounded down to a multiple of 2^e
   const Rational t = times_pow2(q, -e);
   Integer f;
@@ -234,6 +244,11 @@ struct SearchFrame {
 };
 
 SearchFrame search_frame(const Polygon& poly, bool rotate) {
+  const long thin = thinness_bits(poly);
+  if (thin < kLeastThinnessBits)
+    throw InputError(ErrorCode::TooLarge, "polygon too thin for the float search: area / rho^2 is about 2^" +
+                                              std::to_string(thin) + ", below 2^-1074 (the least double); "
+                                              "info and eval (M_w, M_f) are exact and still work");
   SearchFrame F;
   F.e = certify::size_exponent(poly.rho2());
   const Point& c = poly.centroid();
@@ -333,6 +348,9 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
                       "its float evaluation can miss them); --method global finds the optimum");
     return r;
   }
+  if (!r.found && thinness_bits(poly) < kThinNoteBits)
+    throw std::logic_error("no force-closure grasp found: the polygon is thinner than the float search handles (area / rho^2 "
+                           "about 2^" + std::to_string(thinness_bits(poly)) + "; works to about 1e-250)");
   if (!r.found) throw std::logic_error("no force-closure grasp found for a valid simple polygon (a bug: please report it)");
   return r;
 }
