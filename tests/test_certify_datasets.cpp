@@ -68,3 +68,19 @@ TEST(CertifyDatasets, CheckerUsesOnlyKernelTypes) {
     }
   }
 }
+
+// Issue 11: the trusted base (certify/'s sources and its public header, comments
+// included: `wc -l`, docs/CERTIFICATE.md) stays within 1,500 lines.
+TEST(CertifyDatasets, Issue11TrustedBaseAtMost1500Lines) {
+  std::vector<fs::path> files = {fs::path(GRASP_SOURCE_DIR) / "include" / "grasp" / "certify.hpp"};
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(GRASP_SOURCE_DIR) / "certify"))
+    if (e.is_regular_file() && e.path().filename() != "CMakeLists.txt") files.push_back(e.path());
+  std::size_t lines = 0;
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    lines += static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+  }
+  EXPECT_GE(files.size(), 8u);
+  EXPECT_LE(lines, 1500u);
+}
