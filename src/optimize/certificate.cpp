@@ -35,8 +35,8 @@ struct HotRecord {
   long vertex = -1;
   W3 df{};  // d in doubles
 };
-// The run's last kHotRecords distinct direction records, the one that refuted last
-// first (neighbouring survivors share edges, so often a direction).
+// The run's last kHotRecords direction records, the one that refuted last first
+// (neighbouring survivors share edges, so often a direction); the oldest drops out.
 constexpr int kHotRecords = 4;
 struct HotRecords {
   std::array<HotRecord, kHotRecords> r;
@@ -50,7 +50,7 @@ struct HotRecords {
     touch(count - 1);
   }
 };
-// May decide (floats, certificate shape only): how clearly the last record's direction
+// May decide (floats, certificate shape only): how clearly a hot record's direction
 // must refute a survivor in floats before the checker's test is asked (a miss costs that
 // test, which may go on in MPFI).
 constexpr double kHotMargin = 1e-6;
