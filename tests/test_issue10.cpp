@@ -753,3 +753,34 @@ TEST(Issue10Sweep, TinyIrrationalMuStarHasItsOwnDigits) {
   ASSERT_FALSE(m.is_rational || m.infinite);
   EXPECT_NEAR(m.approx * 2e50, 1.0, 1e-14);
 }
+
+// Issue 10, ninth session: `grasp mf-theorems` searched the polygon as given, so at scale
+// 1e3000 (and on the thin sweep's slivers) it found no optimum and printed "optimum 0:
+// exact active set unavailable" with exit 0. It now searches the float frame's copy, like
+// optimize(): the scaled slivers get the M_f optimum and the theorems' check, as unscaled
+// (the rational-normal one the same exact optimum and assignment; the other's exact data
+// are its surrogate's, lengths rounded within 2^-50, which scaling changes), and a failed
+// search is an internal error, never "0".
+TEST(Issue10Sweep, MfTheoremsOnAScaledSliver) {
+  for (const char* f : {"sliver_triangle_rational.txt", "sliver_quad.txt"}) {
+    const std::vector<Point> v =
+        Polygon::from_vertices(grasp::read_vertices(source_path(std::string("datasets/shapes/") + f))).vertices();
+    const grasp::MfTheoremCheck base = grasp::check_mf_theorems(Polygon::from_vertices(v));
+    ASSERT_TRUE(base.checked) << f;
+    for (int k : {3000, -3000}) {
+      const Polygon S = Polygon::from_vertices(scaled(v, pow10(k)));
+      const grasp::MfTheoremCheck s = grasp::check_mf_theorems(S);
+      ASSERT_TRUE(s.checked) << f << " " << k;
+      EXPECT_NEAR(s.optimum / base.optimum, 1.0, 1e-12) << f << " " << k;
+      EXPECT_TRUE(s.theorem5 && s.theorem6) << f << " " << k;
+      if (S.rational_normal()) {
+        EXPECT_EQ(s.assignment.edges, base.assignment.edges) << f << " " << k;
+        EXPECT_EQ(s.polynomial, base.polynomial) << f << " " << k;
+      }
+    }
+  }
+  const std::string thin = write_temp("mft_1e300.txt", "0 0\n1 0\n0 1e-300\n");
+  const CliResult r = run_cli("mf-theorems " + shell_quote(thin));
+  EXPECT_EQ(r.status, 3) << r.out << r.err;
+  EXPECT_EQ(r.out.find("optimum 0"), std::string::npos) << r.out;
+}

@@ -15,6 +15,9 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
 OptimizeResult optimize_mf_discrete(const Polygon& poly, const OptimizeOptions& o);
 OptimizeResult optimize_mf_global(const Polygon& poly, const OptimizeOptions& o);
 OptimizeResult optimize_mf_complex(const Polygon& poly, const OptimizeOptions& o);
+// check_mf_theorems on the polygon as given (mf_global.cpp); check_mf_theorems (in
+// optimize.cpp) runs it on the float search's similar frame.
+MfTheoremCheck check_mf_theorems_on(const Polygon& poly);
 
 // Frictional grasps (issue 12): src/optimize/friction_opt.cpp. optimize_friction (in
 // optimize.cpp) runs this on the float search's similar frame.

@@ -231,21 +231,17 @@ OptimizeResult optimize_mf_global(const Polygon& P, const OptimizeOptions& o) {
   return mf_global_detail(P, o).result;
 }
 
-}  // namespace grasp::optimizer
-
-namespace grasp {
-
-MfTheoremCheck check_mf_theorems(const Polygon& P) {
+MfTheoremCheck check_mf_theorems_on(const Polygon& P) {
   OptimizeOptions o;
   o.metric = Metric::F;
-  optimizer::MfGlobalDetail g = optimizer::mf_global_detail(P, o);
+  MfGlobalDetail g = mf_global_detail(P, o);
   const complex::MfPolygon M = complex::make_mf_polygon(P);
-  optimizer::MfExact e = g.optimum;
-  if (!g.exact && !g.candidates.empty()) e = optimizer::mf_exact_optimum(M, g.candidates.front());
+  MfExact e = g.optimum;
+  if (!g.exact && !g.candidates.empty()) e = mf_exact_optimum(M, g.candidates.front());
   MfTheoremCheck c;
   c.optimum = g.result.value;
   if (!e.ok) return c;
-  const optimizer::MfTheoryCheck t = optimizer::mf_theory_check(M, e);
+  const MfTheoryCheck t = mf_theory_check(M, e);
   c.checked = true;
   c.exact_for_polygon = P.rational_normal();
   c.assignment = e.A;
@@ -263,4 +259,4 @@ MfTheoremCheck check_mf_theorems(const Polygon& P) {
   return c;
 }
 
-}  // namespace grasp
+}  // namespace grasp::optimizer

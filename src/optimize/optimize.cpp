@@ -355,6 +355,22 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
   return r;
 }
 
+// The theorems are checked on the search frame's copy, like optimize(). On a rational-normal
+// polygon the data are exact and similarity invariant (the assignment, pattern, exact
+// optimum and active set; a rational rotation keeps it rational-normal); otherwise they are
+// the surrogate's (lengths rounded within 2^-50), the copy's surrogate rather than the
+// original's. Searched as given, a sliver or a polygon at 1e3000 got "optimum 0" with exit
+// 0 (issue 10, ninth session). M_f > 0 for every simple polygon: no optimum is an error.
+MfTheoremCheck check_mf_theorems(const Polygon& poly) {
+  const SearchFrame F = search_frame(poly, true);
+  const MfTheoremCheck c = optimizer::check_mf_theorems_on(F.needed ? frame_copy(poly, F) : poly);
+  if (!(c.optimum > 0) && thinness_bits(poly) < kThinNoteBits)
+    throw std::logic_error("no M_f optimum found: the polygon is thinner than the float search handles (area / rho^2 "
+                           "about 2^" + std::to_string(thinness_bits(poly)) + "; works to about 1e-250)");
+  if (!(c.optimum > 0)) throw std::logic_error("no M_f optimum found for a valid simple polygon (a bug: please report it)");
+  return c;
+}
+
 AssignmentOptimum optimize_assignment(const Polygon& poly, Metric metric, const Assignment& a, int sigma) {
   AssignmentOptimum out;
   if (metric == Metric::W) {
