@@ -71,6 +71,17 @@ constexpr long kLeastThinnessBits = -1074;
 constexpr long kThinNoteBits = -830;
 long thinness_bits(const Polygon& poly) { return log2_floor_estimate(Rational(poly.area() / poly.rho2())); }
 
+// A float search that found nothing on a valid polygon (every simple polygon has a
+// frictionless four-finger force-closure grasp, so M_w, M_f > 0): an internal error, which
+// says why where the polygon is past the search's range.
+[[noreturn]] void no_optimum(const Polygon& poly, const std::string& what) {
+  const long thin = thinness_bits(poly);
+  if (thin < kThinNoteBits)
+    throw std::logic_error(what + ": the polygon is thinner than the float search handles (area / rho^2 about 2^" +
+                           std::to_string(thin) + "; works to about 1e-250)");
+  throw std::logic_error(what + " for a valid simple polygon (a bug: please report it)");
+}
+
 Rational dyadic_round(const Rational& q, long e) {  // q rounded down to a multiple of 2^e
   const Rational t = times_pow2(q, -e);
   Integer f;
@@ -247,8 +258,8 @@ SearchFrame search_frame(const Polygon& poly, bool rotate) {
   const long thin = thinness_bits(poly);
   if (thin < kLeastThinnessBits)
     throw InputError(ErrorCode::TooLarge, "polygon too thin for the float search: area / rho^2 is about 2^" +
-                                              std::to_string(thin) + ", below 2^-1074 (the least double); "
-                                              "info and eval (M_w, M_f) are exact and still work");
+                                              std::to_string(thin) + ", below 2^" + std::to_string(kLeastThinnessBits) +
+                                              " (the least double); info and eval (M_w, M_f) are exact and still work");
   SearchFrame F;
   F.e = certify::size_exponent(poly.rho2());
   const Point& c = poly.centroid();
@@ -348,10 +359,7 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
                       "its float evaluation can miss them); --method global finds the optimum");
     return r;
   }
-  if (!r.found && thinness_bits(poly) < kThinNoteBits)
-    throw std::logic_error("no force-closure grasp found: the polygon is thinner than the float search handles (area / rho^2 "
-                           "about 2^" + std::to_string(thinness_bits(poly)) + "; works to about 1e-250)");
-  if (!r.found) throw std::logic_error("no force-closure grasp found for a valid simple polygon (a bug: please report it)");
+  if (!r.found) no_optimum(poly, "no force-closure grasp found");
   return r;
 }
 
@@ -364,10 +372,7 @@ OptimizeResult optimize(const Polygon& poly, const OptimizeOptions& o) {
 MfTheoremCheck check_mf_theorems(const Polygon& poly) {
   const SearchFrame F = search_frame(poly, true);
   const MfTheoremCheck c = optimizer::check_mf_theorems_on(F.needed ? frame_copy(poly, F) : poly);
-  if (!(c.optimum > 0) && thinness_bits(poly) < kThinNoteBits)
-    throw std::logic_error("no M_f optimum found: the polygon is thinner than the float search handles (area / rho^2 "
-                           "about 2^" + std::to_string(thinness_bits(poly)) + "; works to about 1e-250)");
-  if (!(c.optimum > 0)) throw std::logic_error("no M_f optimum found for a valid simple polygon (a bug: please report it)");
+  if (!(c.optimum > 0)) no_optimum(poly, "no M_f optimum found");
   return c;
 }
 
