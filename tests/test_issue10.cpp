@@ -784,3 +784,78 @@ TEST(Issue10Sweep, MfTheoremsOnAScaledSliver) {
   EXPECT_EQ(r.status, 3) << r.out << r.err;
   EXPECT_EQ(r.out.find("optimum 0"), std::string::npos) << r.out;
 }
+
+namespace {
+
+// Exact: p (integer coefficients, highest degree first) at x.
+Rational eval_desc(const std::vector<grasp::Integer>& p, const Rational& x) {
+  Rational v = 0;
+  for (const auto& c : p) v = v * x + Rational(c);
+  return v;
+}
+
+// mu* agrees with the exact closure predicate on both sides: closure at (or just above) the
+// upper end, none at (or just below) the lower end; for a rational mu* the two points are
+// mu* (1 +- 2^-64) and mu* itself decides `attained`.
+void expect_mu_star_brackets_closure(const Polygon& P, const std::vector<grasp::Finger>& f, const grasp::MuStar& m,
+                                     const std::string& what) {
+  ASSERT_FALSE(m.infinite) << what;
+  const Rational eps = Rational(1) / Rational(grasp::Integer(1) << 64);
+  if (m.is_rational) {
+    EXPECT_EQ(grasp::friction_force_closure(P, f, m.value), m.attained) << what;
+    if (sgn(m.value) > 0) {
+      EXPECT_TRUE(grasp::friction_force_closure(P, f, m.value * (1 + eps))) << what;
+      EXPECT_FALSE(grasp::friction_force_closure(P, f, m.value * (1 - eps))) << what;
+    }
+  } else {
+    EXPECT_TRUE(sgn(m.lo) > 0 && m.lo < m.hi) << what;
+    EXPECT_LE(m.hi - m.lo, eps * m.lo) << what;  // the relative width of a root below 1
+    EXPECT_NE(sgn(eval_desc(m.polynomial, m.lo)), sgn(eval_desc(m.polynomial, m.hi))) << what;
+    EXPECT_FALSE(grasp::friction_force_closure(P, f, m.lo)) << what;
+    EXPECT_TRUE(grasp::friction_force_closure(P, f, m.hi)) << what;
+  }
+}
+
+}  // namespace
+
+// Issue 10, tenth session: the exact frictional commands did not end on coordinates of
+// 10^+-10000 (eval --friction and --objective mustar --fingers 2 past 60 s, eval of three
+// fingers past 100 s). minimal_friction halved its bracket from a Cauchy bound near 2^66440
+// one binary order per exact closure test, tested a root's rationality by halving to a
+// width of 1 / (2 a^2) (about 200,000 steps), and could not separate determinant roots a
+// relative 2^-2000 apart by halving. Now: exponent steps, integer Newton steps for the
+// rationality test, and exact root ordering (resolve_by_roots). Hand values: the
+// 10^+-1000 triangle's edges 0 and 1 meet at an angle of pi - delta, tan delta = 10^-2000,
+// so two fingers need tan(delta / 2), the root of x^2 + 2 10^2000 x - 1 (about 5e-2001);
+// fingers at the three edge midpoints have normals through the circumcentre (mu* = 0, not
+// attained); on the 10^+-10000 triangle fingers at the midpoints of edges 0 and 2 see each
+// other along a line at slope 10^-20000 to edge 0, so mu* = 10^20000 exactly.
+TEST(Issue10Sweep, ExactFrictionOnTenThousandDigitCoordinates) {
+  const Polygon T = Polygon::from_vertices({pt(0, 0), {pow10(1000), Rational(0)}, {Rational(0), pow10(-1000)}});
+  const grasp::LeastFriction lf = grasp::least_friction_two_fingers(T);
+  ASSERT_TRUE(lf.found);
+  ASSERT_FALSE(lf.value.is_rational);
+  const std::vector<grasp::Integer> poly{1, grasp::Integer(2 * pow10(2000)), -1};
+  EXPECT_EQ(lf.value.polynomial, poly);
+  EXPECT_LE(lf.value.hi - lf.value.lo, lf.value.lo / Rational(grasp::Integer(1) << 64));
+  const grasp::MuStar own = grasp::minimal_friction(T, lf.fingers);
+  expect_mu_star_brackets_closure(T, lf.fingers, own, "least-friction fingers");
+  EXPECT_GE(own.is_rational ? own.value : own.hi, lf.value.lo);
+  const std::vector<grasp::Finger> mids{{0, Rational(1, 2)}, {1, Rational(1, 2)}, {2, Rational(1, 2)}};
+  const grasp::MuStar m3 = grasp::minimal_friction(T, mids);
+  EXPECT_TRUE(m3.is_rational && sgn(m3.value) == 0 && !m3.attained);
+  EXPECT_TRUE(grasp::friction_force_closure(T, mids, pow10(-3000)));
+  const std::vector<grasp::Finger> skew{{0, Rational(1, 3)}, {1, Rational(1, 2)}, {2, Rational(3, 4)}};
+  expect_mu_star_brackets_closure(T, skew, grasp::minimal_friction(T, skew), "skew three fingers");
+
+  const Polygon W = Polygon::from_vertices({pt(0, 0), {pow10(10000), Rational(0)}, {Rational(0), pow10(-10000)}});
+  const std::vector<grasp::Finger> two{{0, Rational(1, 2)}, {2, Rational(1, 2)}};
+  const grasp::MuStar m2 = grasp::minimal_friction(W, two);
+  EXPECT_TRUE(m2.is_rational && m2.value == pow10(20000));
+  expect_mu_star_brackets_closure(W, two, m2, "10^10000 two fingers");
+
+  const std::string f = write_temp("tri1000.txt", "0 0\n1e1000 0\n0 1e-1000\n");
+  const CliResult r = run_cli("optimize " + shell_quote(f) + " --objective mustar --fingers 2");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("least mu* = about 5e-2001 (exact algebraic"), std::string::npos) << r.out;
+}

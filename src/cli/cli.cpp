@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <thread>
 #include <fstream>
@@ -74,6 +75,34 @@ std::string fmt_double(double d, int prec) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", prec, d);
   return buf;
+}
+
+std::string fmt_mu_float(const MuStar& m) {
+  if (m.infinite) return "inf";
+  const bool zero = m.is_rational && sgn(m.value) == 0;
+  if ((m.approx != 0 || zero) && std::isfinite(m.approx)) return fmt_double(m.approx);
+  // Past the doubles' range (a sliver of 10^10000, issue 10): 6 significant digits of the
+  // exact value (of its isolating interval's lower end, of relative width 2^-64, when
+  // irrational), rounded to nearest in exact arithmetic.
+  const Rational q = abs(m.is_rational ? m.value : m.lo);
+  const long bits = static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) -
+                    static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2));
+  long e = static_cast<long>(std::floor(static_cast<double>(bits) * 0.30102999566398120));  // near log10(q)
+  Integer ten_e;
+  mpz_ui_pow_ui(ten_e.get_mpz_t(), 10, static_cast<unsigned long>(std::labs(e - 5)));
+  Rational scaled = e - 5 >= 0 ? Rational(q / Rational(ten_e)) : Rational(q * Rational(ten_e));  // q 10^(5 - e)
+  Integer d;
+  for (;;) {
+    Rational r = scaled + Rational(1, 2);
+    mpz_fdiv_q(d.get_mpz_t(), r.get_num_mpz_t(), r.get_den_mpz_t());
+    if (d >= 1000000) scaled /= 10, ++e;
+    else if (d < 100000) scaled *= 10, --e;
+    else break;
+  }
+  std::string digits = d.get_str();
+  while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
+  const std::string mant = digits.substr(0, 1) + (digits.size() > 1 ? "." + digits.substr(1) : std::string());
+  return "about " + mant + "e" + (e < 0 ? "-" : "+") + std::to_string(std::labs(e));
 }
 
 std::string fmt_enclosure(const Interval& x, int digits) {

@@ -52,6 +52,9 @@ Polygon load(const std::string& path, bool quiet);
 
 // JSON number forms, points, polygons and atomic writes: grasp/output.hpp.
 std::string fmt_double(double d, int prec = 15);
+// A float of mu*: its double, or "about 5e-20001" from the exact value when that is past
+// the doubles' range.
+std::string fmt_mu_float(const MuStar& m);
 std::string fmt_enclosure(const Interval& x, int digits = 17);
 
 

@@ -50,7 +50,7 @@ std::string mu_star_text(const MuStar& m) {
   if (m.is_rational)
     s += to_string(m.value) + " (exact)";
   else {
-    s += fmt_double(m.approx) + ", the root in (" + to_string(m.lo) + ", " + to_string(m.hi) + ") of";
+    s += fmt_mu_float(m) + ", the root in (" + to_string(m.lo) + ", " + to_string(m.hi) + ") of";
     const int d = static_cast<int>(m.polynomial.size()) - 1;
     for (int k = 0; k <= d; ++k) s += " " + m.polynomial[k].get_str() + (d - k > 0 ? " x^" + std::to_string(d - k) + " +" : "");
     s += " (exact algebraic)";

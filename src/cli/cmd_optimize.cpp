@@ -108,7 +108,7 @@ int run_friction(const po::variables_map& vm) {
               << fmt_double(to_double(r.fingers[j].s), 10) << ")\n";
   const MuStar& m = q.mu_star;
   std::cout << "  this grasp needs mu* = "
-            << (m.infinite ? std::string("inf") : (m.is_rational ? to_string(m.value) : fmt_double(m.approx)))
+            << (m.infinite ? std::string("inf") : (m.is_rational ? to_string(m.value) : fmt_mu_float(m)))
             << (m.attained ? " (closure without friction)" : "") << "\n";
   if (r.certificate.written)
     std::cout << "  certificate " << fo.certificate_path << ": the optimum lies in [" << fmt_double(to_double(r.certificate.lo))
@@ -174,7 +174,7 @@ int run_mustar3(const po::variables_map& vm) {
     return 0;
   }
   std::cout << "  best grasp found: mu* = "
-            << (m.is_rational ? to_string(m.value) + " (exact)" : fmt_double(m.approx) + " (exact algebraic, --json)")
+            << (m.is_rational ? to_string(m.value) + " (exact)" : fmt_mu_float(m) + " (exact algebraic, --json)")
             << " (" << r.how << ")\n";
   for (std::size_t j = 0; j < r.fingers.size(); ++j)
     std::cout << "  finger " << j << ": edge " << r.fingers[j].edge << ", s = " << short_rational(r.fingers[j].s) << "\n";
@@ -238,14 +238,14 @@ int run_mustar(const po::variables_map& vm, int K) {
     std::cout << "  no pair of contacts closes for any mu (mu* = inf)\n";
     return 0;
   }
-  std::cout << "  least mu* = " << (m.is_rational ? to_string(m.value) + " (exact)" : fmt_double(m.approx) + " (exact algebraic, --json)")
+  std::cout << "  least mu* = " << (m.is_rational ? to_string(m.value) + " (exact)" : fmt_mu_float(m) + " (exact algebraic, --json)")
             << ", an infimum over grasps reached by the grasp below, which closes for every mu > it, not at it ("
             << (lf.squeeze ? "squeezing" : "pushing apart") << ")\n";
   for (std::size_t j = 0; j < lf.fingers.size(); ++j)
     std::cout << "  finger " << j << ": edge " << lf.fingers[j].edge << ", s = " << short_rational(lf.fingers[j].s) << "\n";
   if (!lf.fingers_exact)
     std::cout << "  (the optimal contact line has an irrational slope: these rational fingers need mu* = "
-              << fmt_double(own.approx) << ")\n";
+              << fmt_mu_float(own) << ")\n";
   return 0;
 }
 

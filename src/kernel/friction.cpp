@@ -229,27 +229,67 @@ Rational simplest_in(const Rational& a, const Rational& b) {
 
 namespace {
 
-// Refines an isolating interval (lo, hi) of a simple root of p (p(lo) p(hi) < 0) until
-// hi - lo <= width; returns true and sets *root when the midpoint hits the root.
-bool refine_root(const P& p, Rational& lo, Rational& hi, const Rational& width, Rational* root) {
+// 2^e, exactly.
+Rational pow2(long e) {
+  Rational r(1);
+  if (e >= 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(e));
+  else mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(-e));
+  return r;
+}
+
+// floor(log2 x) for x > 0.
+long floor_log2(const Rational& x) {
+  long e = static_cast<long>(mpz_sizeinbase(x.get_num_mpz_t(), 2)) - static_cast<long>(mpz_sizeinbase(x.get_den_mpz_t(), 2));
+  if (x < pow2(e)) --e;  // x is in (2^(e-1), 2^(e+1))
+  return e;
+}
+
+// A split point strictly inside (lo, hi), 0 < 4 lo < hi: the power of two halfway in
+// exponent, so that brackets spanning thousands of binary orders (coordinates of 10^10000,
+// issue 10) close in tens of steps instead of one step per order.
+Rational exponent_midpoint(const Rational& lo, const Rational& hi) {
+  const long a = floor_log2(lo), b = floor_log2(hi);  // b >= a + 2
+  const long s = a + b + 1;
+  return pow2(s >= 0 ? s / 2 : -((-s + 1) / 2));  // 2^floor(s / 2): a < floor(s / 2) < b
+}
+
+// The isolating interval reported for an irrational root (MuStar::lo, hi): (lo, hi),
+// 0 <= lo < hi, holds p's only root there (a sign change) and is shrunk until
+//   hi - lo <= 2^-64 min(1, lo) max(1, 2^-64 lo),
+// that is the absolute width 2^-64 for roots in [1, 2^64] (as before), and a relative width
+// of 2^-64 below 1 (a sliver's mu* of 1e-50 gets an interval with lo > 0, issue 10) and
+// 2^-128 above 2^64. Brackets far wider than the root are first closed in exponent (from
+// lo = 0 by doubling steps), so a root near 2^-66000 takes tens of steps. Returns true and
+// sets *root when a split point hits the root (never for an irreducible p of degree >= 2).
+bool isolate_for_output(const P& p, Rational& lo, Rational& hi, Rational* root) {
   const int slo = sgn(eval(p, lo));
-  while (hi - lo > width) {
-    Rational m = (lo + hi) / 2;
+  auto split = [&](const Rational& m) {
     const int sm = sgn(eval(p, m));
-    if (sm == 0) {
-      *root = m;
-      return true;
-    }
-    (sm == slo ? lo : hi) = m;
+    if (sm == 0) *root = m;
+    else (sm == slo ? lo : hi) = m;
+    return sm == 0;
+  };
+  const Rational tiny = pow2(-64);
+  if (hi - lo <= pow2(64))
+    while (hi - lo > tiny)
+      if (split((lo + hi) / 2)) return true;
+  for (long k = 1; sgn(lo) == 0; k *= 2)
+    if (split(pow2(floor_log2(hi) - k))) return true;
+  while (hi > 4 * lo)
+    if (split(exponent_midpoint(lo, hi))) return true;
+  for (;;) {
+    Rational target = tiny;
+    if (lo < 1) target *= lo;
+    else if (lo > pow2(64)) target *= lo * tiny;
+    if (hi - lo <= target) return false;
+    if (split((lo + hi) / 2)) return true;
   }
-  return false;
 }
 
 // A float near p's root in (lo, hi) (a sign change, p's only root there): the interval
 // bisected until its ends are the same or adjacent doubles, so within an ulp, whatever the
-// root's size. The isolation's 2^-64 is absolute: its midpoint is about 2^-65 however small
-// the root (a sliver's mu* of 1e-50 printed as 1.4e-20, issue 10). A root below the
-// doubles' range ends at 0 (both ends round to it), after about 1,100 bisections.
+// root's size. A root outside the doubles' range ends at 0 or infinity at once (both ends
+// round to it).
 double root_double(const P& p, Rational lo, Rational hi) {
   const int slo = sgn(eval(p, lo));
   for (;;) {
@@ -262,51 +302,146 @@ double root_double(const P& p, Rational lo, Rational hi) {
   }
 }
 
-// Is the simple root of squarefree p in (lo, hi) (sign change) rational? Then *r.
+// Narrows (lo, hi), which holds the only root x* of p there (a sign change), to a width of
+// at most 1 / t (t > 0 an integer), or finds x* = m / t for an integer m (returns true and
+// sets *root). With z = c p the primitive integer form, y = t x turns z into the integer
+// polynomial G(y) = t^d z(y / t) = sum z_i t^(d-i) y^i, with the root t x*, and the integer
+// bracket (L, U) around it is closed by Newton steps on integers, each followed by a probe
+// of the neighbouring integer and safeguarded by bisection: tens of steps for a root of
+// 66,000 bits (issue 10), where halving takes one step per bit.
+bool narrow(const P& p, const Integer& t, Rational& lo, Rational& hi, Rational* root) {
+  const std::vector<Integer> z = primitive_integer(p);
+  const std::size_t d = z.size() - 1;
+  std::vector<Integer> G(d + 1), dG(d);
+  Integer pw = 1;  // t^(d-i)
+  for (std::size_t i = d + 1; i-- > 0;) {
+    G[i] = z[i] * pw;
+    pw *= t;
+  }
+  for (std::size_t i = 1; i <= d; ++i) dG[i - 1] = G[i] * static_cast<unsigned long>(i);
+  auto ev = [](const std::vector<Integer>& c, const Integer& y) {
+    Integer v = 0;
+    for (std::size_t i = c.size(); i-- > 0;) v = v * y + c[i];
+    return v;
+  };
+  const int slo = sgn(eval(P(z.begin(), z.end()), lo));  // G's sign left of the root (t^d > 0)
+  const Rational tlo = Rational(t) * lo, thi = Rational(t) * hi;
+  Integer L, U;
+  mpz_cdiv_q(L.get_mpz_t(), tlo.get_num_mpz_t(), tlo.get_den_mpz_t());
+  mpz_fdiv_q(U.get_mpz_t(), thi.get_num_mpz_t(), thi.get_den_mpz_t());
+  auto at = [&](const Integer& m) {
+    Rational q = Rational(m) / Rational(t);
+    q.canonicalize();
+    return q;
+  };
+  auto hit = [&](const Integer& m) {
+    *root = at(m);
+    lo = hi = *root;
+    return true;
+  };
+  if (L > U) return false;  // no integer in (t lo, t hi): the width is at most 1 / t
+  const Integer gL = ev(G, L), gU = ev(G, U);
+  if (sgn(gL) == 0) return hit(L);
+  if (sgn(gU) == 0) return hit(U);
+  if (sgn(gL) != slo) {  // the root is in (t lo, L)
+    hi = at(L);
+    return false;
+  }
+  if (sgn(gU) == slo) {  // the root is in (U, t hi)
+    lo = at(U);
+    return false;
+  }
+  // G(L) and G(U) have opposite signs and the root is in (L, U).
+  Integer x = abs(gL) < abs(gU) ? L : U;
+  bool bisect = false, exact = false;
+  auto probe = [&](const Integer& m) {  // false: the root is m
+    const int s = sgn(ev(G, m));
+    if (s == 0) return false;
+    (s == slo ? L : U) = m;
+    return true;
+  };
+  while (U - L > 1 && !exact) {
+    const Integer w0 = U - L;
+    Integer m;
+    bool newton = false;
+    if (!bisect) {
+      const Integer dv = ev(dG, x);
+      if (sgn(dv) != 0) {
+        Integer q;
+        const Integer gv = ev(G, x);
+        mpz_fdiv_q(q.get_mpz_t(), gv.get_mpz_t(), dv.get_mpz_t());
+        m = x - q;
+        newton = L < m && m < U;
+      }
+    }
+    if (!newton) m = L + (U - L) / 2;
+    if (!probe(m)) return hit(m);
+    if (newton) {  // Newton lands next to the root: its neighbour may close the bracket
+      const Integer n = L == m ? Integer(m + 1) : Integer(m - 1);
+      if (L < n && n < U && !probe(n)) return hit(n);
+    }
+    x = m;
+    bisect = newton && 2 * (U - L) > w0;  // Newton did not halve the bracket: bisect next
+  }
+  lo = std::max(lo, at(L));
+  hi = std::min(hi, at(U));
+  return false;
+}
+
+// Is the simple root x* of squarefree p in (lo, hi) (a sign change) rational? Then *r.
+// Every rational root of p is m / a, a the leading coefficient of its primitive integer form
+// (rational root theorem), so narrowing (lo, hi) to a width of at most 1 / a decides it.
 bool rational_root_in(const P& p, Rational lo, Rational hi, Rational* r) {
   if (deg(p) == 1) {
     *r = -p[0] / p[1];
     return true;
   }
-  const std::vector<Integer> z = primitive_integer(p);
-  const Rational lead2 = Rational(z.back() * z.back());
-  if (refine_root(p, lo, hi, Rational(1) / (2 * lead2), r)) return true;
-  const Rational s = simplest_in(lo, hi);
-  if (sgn(eval(p, s)) == 0) {
-    *r = s;
-    return true;
-  }
-  return false;
+  return narrow(p, primitive_integer(p).back(), lo, hi, r);
 }
 
-// Isolating intervals (with sign change, or exact rational roots) of every real root.
+// Isolating intervals (with sign change, or exact rational roots) of every real root of a
+// squarefree p. The positive roots lie in (1 / C(rev p), C(p)) (Cauchy's bound of p and of
+// its reverse), the negative ones are those of p(-x); brackets are split in exponent while
+// they span more than a factor 4 (exponent_midpoint), then halved.
 struct RootBox {
   Rational lo, hi;
   bool exact = false;
 };
-std::vector<RootBox> real_root_boxes(const P& p) {
+void positive_root_boxes(const P& p, int sign, std::vector<RootBox>& out) {
+  P rev(p.rbegin(), p.rend());
   SturmSeq st(p);
-  const Rational B = cauchy_bound(p);
-  std::vector<RootBox> out;
-  std::vector<std::pair<Rational, Rational>> work{{-B, B}};
+  std::vector<std::pair<Rational, Rational>> work{{1 / cauchy_bound(rev), cauchy_bound(p)}};
   while (!work.empty()) {
     auto [a, b] = work.back();
     work.pop_back();
     const int n = st.count(a, b);
     if (n == 0) continue;
+    const Rational m = b > 4 * a ? exponent_midpoint(a, b) : (a + b) / 2;
     if (sgn(eval(p, b)) == 0) {
-      out.push_back({b, b, true});
-      if (n > 1) work.push_back({a, (a + b) / 2}), work.push_back({(a + b) / 2, b});
+      out.push_back({sign * b, sign * b, true});
+      if (n > 1) work.push_back({a, m}), work.push_back({m, b});
       continue;
     }
     if (n == 1 && sgn(eval(p, a)) != 0) {
-      out.push_back({a, b, false});
+      out.push_back(sign > 0 ? RootBox{a, b, false} : RootBox{-b, -a, false});
       continue;
     }
-    const Rational m = (a + b) / 2;
     work.push_back({a, m});
     work.push_back({m, b});
   }
+}
+std::vector<RootBox> real_root_boxes(const P& p) {
+  std::vector<RootBox> out;
+  P q = p;
+  if (sgn(q[0]) == 0) {  // squarefree: 0 is a simple root
+    out.push_back({Rational(0), Rational(0), true});
+    q.erase(q.begin());
+  }
+  if (deg(q) < 1) return out;
+  positive_root_boxes(q, +1, out);
+  P neg = q;
+  for (std::size_t i = 1; i < neg.size(); i += 2) neg[i] = -neg[i];
+  positive_root_boxes(neg, -1, out);
   // Exact roots found twice (as the right end of two boxes) are merged.
   std::vector<RootBox> r;
   for (auto& x : out) {
@@ -351,6 +486,45 @@ bool closure_at(const std::vector<SymRow>& sym, const Rational& mu) {
     for (std::size_t j = 0; j < sym.size(); j += 2) rows.push_back(sym[j].r0);
   } else {
     for (const auto& s : sym) rows.push_back(row_at(s, mu));
+  }
+  return positively_spanning(rows);
+}
+
+// The rows scaled to integers, r0 and e of a row by one positive factor (the lcm of their
+// denominators): positive spanning is unchanged, and at mu = p / q the row q r0 + sigma p e
+// costs no gcd. On coordinates of 10^10000 a closure test took 0.15 s in rationals (issue 10).
+struct IntSymRow {
+  std::array<Integer, 3> r0, e;
+  int sigma;
+};
+
+std::vector<IntSymRow> integer_rows(const std::vector<SymRow>& sym) {
+  std::vector<IntSymRow> out;
+  for (const auto& s : sym) {
+    Integer l = 1;
+    for (int k = 0; k < 3; ++k) {
+      mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), s.r0[k].get_den_mpz_t());
+      mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), s.e[k].get_den_mpz_t());
+    }
+    IntSymRow r;
+    r.sigma = s.sigma;
+    for (int k = 0; k < 3; ++k) {
+      r.r0[k] = s.r0[k].get_num() * (l / s.r0[k].get_den());
+      r.e[k] = s.e[k].get_num() * (l / s.e[k].get_den());
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+bool closure_at(const std::vector<IntSymRow>& sym, const Rational& mu) {
+  std::vector<Row> rows;
+  for (std::size_t j = 0; j < sym.size(); j += sgn(mu) == 0 ? 2 : 1) {
+    Row r;
+    for (int k = 0; k < 3; ++k)
+      r[k] = Rational(sgn(mu) == 0 ? sym[j].r0[k]
+                                   : Integer(mu.get_den() * sym[j].r0[k] + sym[j].sigma * mu.get_num() * sym[j].e[k]));
+    rows.push_back(std::move(r));
   }
   return positively_spanning(rows);
 }
@@ -532,11 +706,131 @@ bool friction_force_closure(const Polygon& poly, const std::vector<Finger>& fing
   return closure_at(symbolic_rows(poly, fingers), mu);
 }
 
+namespace {
+
+// Halvings of a bracket (within a factor 4) after which minimal_friction orders the candidate
+// roots exactly instead (resolve_by_roots). It decides only the route, never the value: both
+// routes are exact. Ordinary polygons separate their roots well within it.
+constexpr long kHalvingsBeforeOrdering = 64;
+
+// A root of one of minimal_friction's polynomials: exact (a == b is the root) or the only
+// root of that polynomial in (a, b), a sign change; k: the binary precision it was narrowed to.
+struct AlgRoot {
+  std::size_t poly;
+  Rational a, b;
+  bool exact = false;
+  long k = 0;
+};
+
+// Narrows r to a width of at most 2^-k' hi, k' = max(2k, 64) (hi: a power of two above every
+// root in play, hi = 2^e), by narrow() with t = 2^(k' - e).
+void refine(const P& p, AlgRoot& r, long e) {
+  r.k = std::max(2 * r.k, 64L);
+  if (r.exact) return;
+  Rational root;
+  Integer t = 1;
+  mpz_mul_2exp(t.get_mpz_t(), t.get_mpz_t(), static_cast<unsigned long>(std::max(1L, r.k - e)));
+  if (narrow(p, t, r.a, r.b, &root)) r.exact = true;
+}
+
+// Orders two roots exactly (-1, 0, 1), narrowing them until their intervals are disjoint or a
+// common factor of their polynomials has a root where they overlap (then they are equal).
+int compare_roots(const std::vector<P>& polys, AlgRoot& x, AlgRoot& y, long e) {
+  for (;;) {
+    if (x.exact && y.exact) return x.a < y.a ? -1 : (y.a < x.a ? 1 : 0);
+    if (x.b <= y.a) return -1;
+    if (y.b <= x.a) return 1;
+    if (x.exact || y.exact) {  // a point inside the other's interval: equal iff it is its root
+      const AlgRoot& pt = x.exact ? x : y;
+      const AlgRoot& iv = x.exact ? y : x;
+      if (sgn(eval(polys[iv.poly], pt.a)) == 0) return 0;
+    } else {
+      const P h = pgcd(polys[x.poly], polys[y.poly]);
+      if (deg(h) >= 1) {
+        const Rational A = std::max(x.a, y.a), B = std::min(x.b, y.b);
+        if (SturmSeq(h).count(A, B) - (sgn(eval(h, B)) == 0 ? 1 : 0) > 0) return 0;
+      }
+    }
+    refine(polys[x.poly], x, e);
+    refine(polys[y.poly], y, e);
+  }
+}
+
+// The roots of p in [lo, hi).
+void bracket_roots(const P& p, const SturmSeq& st, std::size_t idx, const Rational& lo, const Rational& hi,
+                   std::vector<AlgRoot>& out) {
+  if (sgn(eval(p, lo)) == 0) out.push_back({idx, lo, lo, true});
+  std::vector<std::pair<Rational, Rational>> work{{lo, hi}};
+  while (!work.empty()) {
+    auto [a, b] = work.back();
+    work.pop_back();
+    const int n = st.count(a, b) - (sgn(eval(p, b)) == 0 ? 1 : 0);  // roots in (a, b)
+    if (n == 0) continue;
+    if (n == 1 && sgn(eval(p, a)) != 0 && sgn(eval(p, b)) != 0) {
+      out.push_back({idx, a, b, false});
+      continue;
+    }
+    const Rational m = (a + b) / 2;
+    if (sgn(eval(p, m)) == 0) out.push_back({idx, m, m, true});
+    work.push_back({a, m});
+    work.push_back({m, b});
+  }
+}
+
+// mu* among the candidate roots in [lo, hi) when halving does not separate them: on the
+// 10^10000 triangle the determinants' roots differ by a relative 2^-66000 or so (issue 10),
+// one halving (an exact closure test) per bit. Instead: every candidate root in the bracket,
+// ordered exactly (compare_roots), and a binary search over them with closure tests at points
+// strictly between neighbours (closure is monotone in mu and constant between the roots).
+// Returns mu*'s root: exact, or with an interval where it is its polynomial's only root.
+AlgRoot resolve_by_roots(const std::vector<P>& polys, const std::vector<SturmSeq>& sturm,
+                         const std::vector<IntSymRow>& isym, const Rational& lo, const Rational& hi) {
+  const long e = floor_log2(hi) + 1;
+  std::vector<AlgRoot> all, cls;
+  for (std::size_t i = 0; i < polys.size(); ++i) bracket_roots(polys[i], sturm[i], i, lo, hi, all);
+  for (AlgRoot& r : all) {
+    std::size_t pos = 0;
+    bool merged = false;
+    for (; pos < cls.size(); ++pos) {
+      const int c = compare_roots(polys, r, cls[pos], e);
+      if (c == 0) {
+        if (r.exact && !cls[pos].exact) cls[pos] = r;
+        merged = true;
+        break;
+      }
+      if (c < 0) break;
+    }
+    if (!merged) cls.insert(cls.begin() + static_cast<long>(pos), r);
+  }
+  if (cls.empty()) throw std::logic_error("minimal_friction: no candidate root");
+  // A rational strictly between the roots of cls[j] and cls[j + 1].
+  auto between = [&](std::size_t j) {
+    AlgRoot &x = cls[j], &y = cls[j + 1];
+    for (;;) {
+      const Rational u = x.exact ? x.a : x.b, w = y.a;
+      if (u < w) return Rational((u + w) / 2);
+      if (u == w && !x.exact && !y.exact) return u;
+      if (!x.exact) refine(polys[x.poly], x, e);
+      else refine(polys[y.poly], y, e);
+    }
+  };
+  std::size_t a = 0, b = cls.size() - 1;  // mu* is cls[j] for the least j closing above it
+  while (a < b) {
+    const std::size_t j = (a + b) / 2;
+    if (closure_at(isym, between(j))) b = j;
+    else a = j + 1;
+  }
+  return cls[a];
+}
+
+}  // namespace
+
 MuStar minimal_friction(const Polygon& poly, const std::vector<Finger>& fingers) {
   check_fingers(fingers, Rational(0));
-  const std::vector<SymRow> sym = symbolic_rows(poly, fingers);
+  const std::vector<SymRow> sym0 = symbolic_rows(poly, fingers);
+  const std::vector<IntSymRow> isym = integer_rows(sym0);
   MuStar r;
-  if (closure_at(sym, Rational(0))) {
+  if (closure_at(isym, Rational(0))) {
     r.attained = true;
     r.is_rational = true;
     r.value = 0;
@@ -547,16 +841,16 @@ MuStar minimal_friction(const Polygon& poly, const std::vector<Finger>& fingers)
   // The determinants of three primitive rows as polynomials in mu (degree <= 3):
   // force closure is constant between their roots, and switches on at one of them.
   std::vector<P> polys;
-  const std::size_t m = sym.size();
+  const std::size_t m = sym0.size();
   auto d3 = [](const Row& a, const Row& b, const Row& c) { return det3(a, b, c); };
   for (std::size_t a = 0; a < m; ++a)
     for (std::size_t b = a + 1; b < m; ++b)
       for (std::size_t c = b + 1; c < m; ++c) {
-        const Row u[3] = {sym[a].r0, sym[b].r0, sym[c].r0};
+        const Row u[3] = {sym0[a].r0, sym0[b].r0, sym0[c].r0};
         Row v[3];
         const std::size_t idx[3] = {a, b, c};
         for (int i = 0; i < 3; ++i)
-          for (int k = 0; k < 3; ++k) v[i][k] = sym[idx[i]].sigma * sym[idx[i]].e[k];
+          for (int k = 0; k < 3; ++k) v[i][k] = sym0[idx[i]].sigma * sym0[idx[i]].e[k];
         P p(4);
         p[0] = d3(u[0], u[1], u[2]);
         p[1] = d3(v[0], u[1], u[2]) + d3(u[0], v[1], u[2]) + d3(u[0], u[1], v[2]);
@@ -570,7 +864,7 @@ MuStar minimal_friction(const Polygon& poly, const std::vector<Finger>& fingers)
   Rational B = 1;
   for (const auto& p : polys) B = std::max(B, cauchy_bound(p));
   B += 1;
-  if (!closure_at(sym, B)) {  // above every root: the verdict for every large mu
+  if (!closure_at(isym, B)) {  // above every root: the verdict for every large mu
     r.infinite = true;
     r.approx = std::numeric_limits<double>::infinity();
     return r;
@@ -583,6 +877,8 @@ MuStar minimal_friction(const Polygon& poly, const std::vector<Finger>& fingers)
     return (sgn(eval(polys[i], lo)) == 0 ? 1 : 0) + sturm[i].count(lo, hi) - (sgn(eval(polys[i], hi)) == 0 ? 1 : 0);
   };
   P g;
+  const Rational tiny = pow2(-64), huge = pow2(64);
+  long gallop = 1, halvings = 0;
   for (;;) {
     std::vector<std::size_t> cand;
     bool single = true;
@@ -601,8 +897,26 @@ MuStar minimal_friction(const Polygon& poly, const std::vector<Finger>& fingers)
         if (n == 1) break;  // every candidate's root here is the root of g: mu*
       }
     }
-    const Rational mid = (lo + hi) / 2;
-    (closure_at(sym, mid) ? hi : lo) = mid;
+    // Halving, as always for brackets of ordinary size; past 2^+-64 from lo = 0 doubling
+    // steps in exponent, then exponent midpoints (the 10^10000 triangle's mu* is near
+    // 2^-66440 under a Cauchy bound near 2^66440: about 132,000 halvings, issue 10).
+    // After 64 halvings of a bracket within a factor 4 the roots are ordered exactly instead.
+    Rational mid;
+    if (sgn(lo) == 0 && (hi < tiny || hi > huge)) {
+      mid = pow2(floor_log2(hi) - gallop);
+      gallop *= 2;
+    } else if (sgn(lo) > 0 && hi > 4 * lo) {
+      mid = exponent_midpoint(lo, hi);
+    } else if (sgn(lo) > 0 && ++halvings > kHalvingsBeforeOrdering) {
+      const AlgRoot root = resolve_by_roots(polys, sturm, isym, lo, hi);
+      g = polys[root.poly];
+      lo = root.a;
+      hi = root.exact ? Rational(root.a + 1) : root.b;
+      break;
+    } else {
+      mid = (lo + hi) / 2;
+    }
+    (closure_at(isym, mid) ? hi : lo) = mid;
   }
   // mu* is the unique root of g in [lo, hi).
   if (sgn(eval(g, lo)) == 0) {
@@ -639,8 +953,7 @@ MuStar minimal_friction(const Polygon& poly, const std::vector<Finger>& fingers)
         if (rat) f = pdiv(f, P{-q, Rational(1)});
       }
       Rational root2;
-      if (refine_root(f, a, b, Rational(1, 1) / Rational(Integer(1) << 64), &root2))
-        throw std::logic_error("minimal_friction: irrational root hit exactly");
+      if (isolate_for_output(f, a, b, &root2)) throw std::logic_error("minimal_friction: irrational root hit exactly");
       const std::vector<Integer> z = primitive_integer(f);
       r.polynomial.assign(z.rbegin(), z.rend());
       r.lo = a;
@@ -918,7 +1231,7 @@ LeastFriction least_friction_of(const std::vector<LfCand>& best) {
     // not a square); the other root is -1/v < 0.
     const P q{-b.z, -2 * b.x, b.z};
     Rational lo = 0, hi = cauchy_bound(q), hit;
-    if (refine_root(q, lo, hi, Rational(1) / Rational(Integer(1) << 64), &hit))
+    if (isolate_for_output(q, lo, hi, &hit))
       throw std::logic_error("least_friction_two_fingers: irrational root hit exactly");
     const std::vector<Integer> z = primitive_integer(q);
     m.polynomial.assign(z.rbegin(), z.rend());
