@@ -259,7 +259,7 @@ SearchFrame search_frame(const Polygon& poly, bool rotate) {
   if (thin < kLeastThinnessBits)
     throw InputError(ErrorCode::TooLarge, "polygon too thin for the float search: area / rho^2 is about 2^" +
                                               std::to_string(thin) + ", below 2^" + std::to_string(kLeastThinnessBits) +
-                                              " (the least double); info and eval (M_w, M_f) are exact and still work");
+                                              " (the least double); info, eval and --objective mustar --fingers 2 are exact and work");
   SearchFrame F;
   F.e = certify::size_exponent(poly.rho2());
   const Point& c = poly.centroid();
