@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <random>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -806,6 +807,8 @@ void expect_mu_star_brackets_closure(const Polygon& P, const std::vector<grasp::
     if (sgn(m.value) > 0) {
       EXPECT_TRUE(grasp::friction_force_closure(P, f, m.value * (1 + eps))) << what;
       EXPECT_FALSE(grasp::friction_force_closure(P, f, m.value * (1 - eps))) << what;
+    } else {
+      EXPECT_TRUE(grasp::friction_force_closure(P, f, eps * eps * eps)) << what;
     }
   } else {
     EXPECT_TRUE(sgn(m.lo) > 0 && m.lo < m.hi) << what;
@@ -858,4 +861,25 @@ TEST(Issue10Sweep, ExactFrictionOnTenThousandDigitCoordinates) {
   const CliResult r = run_cli("optimize " + shell_quote(f) + " --objective mustar --fingers 2");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("least mu* = about 5e-2001 (exact algebraic"), std::string::npos) << r.out;
+}
+
+// The same agreement with the exact closure predicate for random grasps (2..4 fingers) on
+// thin triangles, where determinant roots lie close together: about a fifth of these take
+// minimal_friction's exact root ordering (resolve_by_roots) rather than halving (measured
+// with a trace in the tenth session), the rest halve as before.
+TEST(Issue10Sweep, MuStarAgreesWithClosureOnThinTriangles) {
+  std::mt19937 rng(10);
+  for (int k : {20, 100}) {
+    const Polygon T = Polygon::from_vertices({pt(0, 0), pt(1, 0), {Rational(0), pow10(-k)}});
+    for (int t = 0; t < 25; ++t) {
+      std::vector<grasp::Finger> f(2 + rng() % 3);
+      for (auto& x : f) x = {rng() % 3, Rational(1 + long(rng() % 49), 50)};
+      const grasp::MuStar m = grasp::minimal_friction(T, f);
+      if (m.infinite) {
+        EXPECT_FALSE(grasp::friction_force_closure(T, f, pow10(k + 50))) << k << " " << t;
+        continue;
+      }
+      expect_mu_star_brackets_closure(T, f, m, "h = 1e-" + std::to_string(k) + ", grasp " + std::to_string(t));
+    }
+  }
 }
