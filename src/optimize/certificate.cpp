@@ -68,7 +68,9 @@ void append_compact(std::string& out, const Rational& q) {
   const __int128 t = static_cast<__int128>(num) * static_cast<__int128>(decimal ? 1000000000UL / den : 1);
   if (small && (!decimal || (t >= LLONG_MIN && t <= LLONG_MAX))) {  // else GMP below
     char pq[48], m[48];
-    char* e = std::to_chars(pq, pq + sizeof pq, num).ptr;
+    // At most 20 characters each: the numerator in the first 24 bytes, then "/" and the
+    // denominator (the bound also tells GCC that the "/" stays inside pq).
+    char* e = std::to_chars(pq, pq + 24, num).ptr;
     if (den != 1) {
       *e++ = '/';
       e = std::to_chars(e, pq + sizeof pq, den).ptr;
