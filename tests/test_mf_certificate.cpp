@@ -96,7 +96,13 @@ void check_certificate(const std::string& name, const Polygon& P) {
     EXPECT_LE(r.iso_hi, k) << name;  // the exact optimum lies below the refuted level
   }
   const cert2::File f = cert2::read(o.certificate_path);
-  EXPECT_EQ(cert2::q(f.header["quality"]["hi"]), hi);
+  // The claimed bounds: the kernel's, widened by 2^-96 hi where the polygon is not
+  // rational-normal, with epsilon narrowed by as much, so the level k stays.
+  const Rational chi = cert2::q(f.header["quality"]["hi"]), clo = cert2::q(f.header["quality"]["lo"]);
+  EXPECT_EQ(chi + cert2::q(f.header["epsilon"]), k) << name;
+  const Rational widen = P.rational_normal() ? Rational(0) : hi / Rational(grasp::Integer(1) << 96);
+  EXPECT_EQ(chi, hi + widen) << name;
+  EXPECT_EQ(clo, r.quality.mf.lower_rational() - widen) << name;
   const std::string why = cert2::coverage(P, false, f, [&](const cert2::json& rec) -> std::string {
     if (rec.contains("direction")) return cert2::direction_refutes(P, false, k, rec) ? "" : "direction record";
     Assignment A;

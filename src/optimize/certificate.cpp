@@ -55,6 +55,11 @@ struct HotRecords {
 // test, which may go on in MPFI).
 constexpr double kHotMargin = 1e-6;
 
+// May decide (certificate shape only, never a verdict): how far, relative to hi, the claimed
+// quality bounds of a polygon that is not rational-normal lie outside the kernel's
+// 128-bit enclosure (write_certificate_file). The certified gap grows by 2^-95 relative.
+constexpr unsigned long kClaimWideningBits = 96;
+
 // A rational as "Me-9" when 10^9 q is an integer (the short leaves) and that is shorter,
 // else "p/q"; quoted, as JSON. 10^9 q is an integer when q's denominator divides 10^9.
 // Proof data are mostly 64-bit numerators over 2^k or 2^a 5^b: those take a path
@@ -217,9 +222,20 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
 
   json fj = json::array();
   for (const Finger& f : fingers) fj.push_back(json{{"edge", f.edge}, {"s", exact_json(f.s)}});
+  // Not rational-normal: the claimed [lo, hi] are the kernel's 128-bit bounds, so tight that
+  // the checker's own 128-bit enclosure of the grasp's quality could not decide them and it
+  // built its fields again at 256 bits (a third of certify at n = 100, M_f). They are
+  // widened by 2^-kClaimWideningBits hi, epsilon narrowed by as much: the level
+  // k = hi + epsilon, and with it every bit and record, stays the same.
+  Rational clo = lo, chi = hi, ceps = epsilon;
+  if (!P.rational_normal()) {
+    Rational w = hi;
+    mpq_div_2exp(w.get_mpq_t(), w.get_mpq_t(), kClaimWideningBits);
+    if (sgn(w) > 0 && epsilon >= w && lo >= w) clo -= w, chi += w, ceps -= w;
+  }
   json header{{"format", "grasp-certificate-2"}, {"vertices", polygon_json(P)}, {"metric", metric_name(metric)},
-              {"fingers", fj}, {"quality", {{"lo", exact_json(lo)}, {"hi", exact_json(hi)}}},
-              {"epsilon", exact_json(epsilon)}};
+              {"fingers", fj}, {"quality", {{"lo", exact_json(clo)}, {"hi", exact_json(chi)}}},
+              {"epsilon", exact_json(ceps)}};
   if (!algebraic.is_null()) header["algebraic"] = algebraic;
   header["directions"] = dirs;
   const std::string tmp = path + ".tmp~";
