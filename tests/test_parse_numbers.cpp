@@ -1,4 +1,7 @@
 // Item 7 of issue 2: exact decimal and p/q parsing, in plain text and JSON polygon files.
+#include <algorithm>
+#include <random>
+
 #include "test_util.hpp"
 
 namespace {
@@ -166,3 +169,42 @@ TEST(ParseNumbers, JsonRejections) {
 }
 
 }  // namespace
+
+// Issue 11, tenth session: numbers of at most 18 digits (with a decimal exponent in
+// [-18, 0]) and p/q with p, q of at most 18 digits take a path without GMP's strings. Metamorphic:
+// zero padding past 18 digits sends the same value down the general path; both must agree
+// (canonical, so their strings too), over random short numbers of every form.
+TEST(ParseNumbers, Issue11ShortNumbersMatchTheGeneralPath) {
+  std::mt19937_64 rng(11);
+  auto digits = [&](std::size_t n) {
+    std::string d;
+    for (std::size_t k = 0; k < n; ++k) d += char('0' + rng() % 10);
+    return d;
+  };
+  const std::string pad(20, '0');
+  for (int t = 0; t < 4000; ++t) {
+    const std::string sign = std::vector<std::string>{"", "-", "+"}[rng() % 3];
+    std::string a, b;
+    if (t % 2) {
+      const std::string ip = digits(rng() % 10), fp = digits(rng() % 10);
+      const bool dot = !fp.empty() || rng() % 2;
+      if (ip.empty() && fp.empty()) continue;
+      std::string ex;
+      if (rng() % 2) ex = std::string(rng() % 2 ? "e" : "E") + (rng() % 2 ? "-" : "") + std::to_string(rng() % 10);
+      a = sign + ip + (dot ? "." + fp : "") + ex;
+      b = sign + pad + ip + (dot ? "." + fp : "") + ex;
+    } else {
+      const std::string p = digits(1 + rng() % 18), q = digits(1 + rng() % 18);
+      if (std::all_of(q.begin(), q.end(), [](char c) { return c == '0'; })) continue;
+      a = sign + p + "/" + q;
+      b = sign + pad + p + "/" + pad + q;
+    }
+    const Rational x = parse_rational(a), y = parse_rational(b);
+    EXPECT_EQ(x, y) << a << " vs " << b;
+    EXPECT_EQ(grasp::to_string(x), grasp::to_string(y)) << a;
+  }
+  EXPECT_EQ(parse_rational("999999999999999999/1000000000000000000"), q(999999999999999999LL, 1000000000000000000LL));
+  EXPECT_EQ(parse_rational("-123456789.123456789"), -q(123456789123456789LL, 1000000000LL));
+  EXPECT_EQ(parse_rational("5e-18"), q(5, 1000000000000000000LL));
+  EXPECT_THROW(parse_rational("1/000"), grasp::InputError);
+}

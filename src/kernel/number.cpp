@@ -1,7 +1,7 @@
 #include "grasp/number.hpp"
 
 #include <cctype>
-#include <cstdlib>
+#include <numeric>
 
 #include <mpfr.h>
 
@@ -24,33 +24,66 @@ bool all_digits(const std::string& s) {
   throw InputError(ErrorCode::BadNumber, "invalid " + what + " '" + echo(s) + "': " + why);
 }
 
+// Digits s[a, b) as an unsigned 64-bit value: at most kFastDigits of them, so no overflow.
+constexpr std::size_t kFastDigits = 18;
+unsigned long long digits_value(const std::string& s, std::size_t a, std::size_t b) {
+  unsigned long long v = 0;
+  for (std::size_t i = a; i < b; ++i) v = 10 * v + static_cast<unsigned long long>(s[i] - '0');
+  return v;
+}
+
+// num / den (den > 0) canonical, negated when neg: the short numbers of certificates
+// ("123e-9", "5/64") without GMP's string conversion (a sixth of certify's time, issue 11).
+Rational small_quotient(bool neg, unsigned long long num, unsigned long long den) {
+  const unsigned long long g = std::gcd(num, den);  // den > 0, so g > 0
+  Rational q;
+  mpz_set_ui(q.get_num_mpz_t(), num / g);
+  mpz_set_ui(q.get_den_mpz_t(), den / g);  // canonical: coprime, den > 0
+  return neg ? Rational(-q) : q;
+}
+
 Rational parse_decimal(const std::string& s, const std::string& what) {
   std::size_t i = 0;
   bool neg = false;
   if (i < s.size() && (s[i] == '+' || s[i] == '-')) neg = (s[i++] == '-');
-  std::string intpart, frac;
-  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) intpart += s[i++];
+  auto digits = [&] {
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+  };
+  const std::size_t int_a = i;
+  digits();
+  const std::size_t int_b = i;
+  std::size_t frac_a = i, frac_b = i;
   if (i < s.size() && s[i] == '.') {
-    ++i;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) frac += s[i++];
+    frac_a = ++i;
+    digits();
+    frac_b = i;
   }
-  if (intpart.empty() && frac.empty()) bad(s, what, "not a finite decimal or p/q");
+  const std::size_t n_int = int_b - int_a, n_frac = frac_b - frac_a;
+  if (n_int == 0 && n_frac == 0) bad(s, what, "not a finite decimal or p/q");
   long exp10 = 0;
   if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
     ++i;
     bool eneg = false;
     if (i < s.size() && (s[i] == '+' || s[i] == '-')) eneg = (s[i++] == '-');
-    std::string e;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) e += s[i++];
-    if (e.empty()) bad(s, what, "missing exponent digits");
-    if (e.size() > 6 || std::atol(e.c_str()) > kMaxExponent) bad(s, what, "exponent out of range");
-    exp10 = std::atol(e.c_str());
+    const std::size_t e_a = i;
+    digits();
+    if (i == e_a) bad(s, what, "missing exponent digits");
+    if (i - e_a > 6) bad(s, what, "exponent out of range");
+    exp10 = static_cast<long>(digits_value(s, e_a, i));
+    if (exp10 > kMaxExponent) bad(s, what, "exponent out of range");
     if (eneg) exp10 = -exp10;
   }
   if (i != s.size()) bad(s, what, "not a finite decimal or p/q");
-  if (intpart.size() + frac.size() > 100000) bad(s, what, "too many digits");
-  Integer num(intpart.empty() && frac.empty() ? std::string("0") : intpart + frac, 10);
-  exp10 -= static_cast<long>(frac.size());
+  if (n_int + n_frac > 100000) bad(s, what, "too many digits");
+  exp10 -= static_cast<long>(n_frac);
+  if (n_int + n_frac <= kFastDigits && exp10 >= -static_cast<long>(kFastDigits) && exp10 <= 0) {
+    unsigned long long num = digits_value(s, int_a, int_b), den = 1;
+    for (std::size_t k = 0; k < n_frac; ++k) num = 10 * num + static_cast<unsigned long long>(s[frac_a + k] - '0');
+    for (long k = 0; k < -exp10; ++k) den *= 10;
+    return small_quotient(neg, num, den);
+  }
+  const std::string intpart = s.substr(int_a, n_int), frac = s.substr(frac_a, n_frac);
+  Integer num(intpart + frac, 10);
   Integer p10;
   mpz_ui_pow_ui(p10.get_mpz_t(), 10, static_cast<unsigned long>(exp10 < 0 ? -exp10 : exp10));
   Rational q = exp10 >= 0 ? Rational(num * p10) : Rational(num, p10);
@@ -73,6 +106,11 @@ Rational parse_rational(const std::string& raw, const std::string& what) {
   }
   if (!all_digits(p) || !all_digits(q)) bad(raw, what, "p/q needs integers p and q");
   if (p.size() > 100000 || q.size() > 100000) bad(raw, what, "too many digits");
+  if (p.size() <= kFastDigits && q.size() <= kFastDigits) {
+    const unsigned long long den = digits_value(q, 0, q.size());
+    if (den == 0) bad(raw, what, "zero denominator");
+    return small_quotient(neg, digits_value(p, 0, p.size()), den);
+  }
   Integer den(q, 10);
   if (den == 0) bad(raw, what, "zero denominator");
   Rational r(Integer(p, 10), den);
