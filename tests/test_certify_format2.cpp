@@ -176,3 +176,30 @@ TEST(Issue11Format2, FormatOneIsStillJudged) {
   EXPECT_FALSE(r.certified);
   EXPECT_EQ(r.check, "coverage") << r.summary();
 }
+
+// Tenth session: on a polygon that is not rational-normal the checker decides the grasp's
+// M_f against [lo, hi] in double intervals first and sends only the comparisons they leave
+// open to MPFI. The writer's claim is the kernel's 128-bit enclosure [lo + w, hi - w] of
+// the quality widened by w = 2^-96 hi (certificate.cpp). Claims a few w off it (past the
+// doubles, decided at 128 bits) and the kernel's bounds themselves (decided at 256 bits)
+// must get the right verdict, each rejection by its own comparison.
+TEST(Issue11Format2, QualityClaimsNearTheTrueValue) {
+  const Rational lo = cert2::q(star_f().file.header["quality"]["lo"]);
+  const Rational hi = cert2::q(star_f().file.header["quality"]["hi"]);
+  const Rational eps = cert2::q(star_f().file.header["epsilon"]);
+  const Rational w = hi / Rational(grasp::Integer(1) << 96);
+  auto claim = [&](const Rational& l, const Rational& h) {
+    return tampered(star_f(), [&](cert2::File& f) {
+      f.header["quality"] = {{"lo", grasp::to_string(l)}, {"hi", grasp::to_string(h)}};
+      f.header["epsilon"] = grasp::to_string(hi + eps - h);  // the same level
+    });
+  };
+  EXPECT_TRUE(claim(lo + w, hi - w).certified);          // the kernel's bounds
+  EXPECT_TRUE(claim(lo - 4 * w, hi + 4 * w).certified);  // wider
+  const certify::Result above = claim(hi + 2 * w, hi + 6 * w);  // the whole claim above the quality
+  EXPECT_REJECTED_BY(above, "quality");
+  EXPECT_NE(above.summary().find("is below lo"), std::string::npos) << above.summary();
+  const certify::Result below = claim(lo - 5 * w, lo - w);  // the whole claim below it
+  EXPECT_REJECTED_BY(below, "quality");
+  EXPECT_NE(below.summary().find("is above hi"), std::string::npos) << below.summary();
+}

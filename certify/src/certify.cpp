@@ -18,12 +18,7 @@ namespace grasp::certify {
 namespace {
 
 std::string str(const Rational& q) { return q.get_str(); }
-std::string num(double d) {
-  std::ostringstream s;
-  s.precision(17);
-  s << d;
-  return s.str();
-}
+std::string num(double d) { std::ostringstream s; s.precision(17); s << d; return s.str(); }
 std::string edges_str(const Edges& e) {
   return "[" + std::to_string(e[0]) + "," + std::to_string(e[1]) + "," + std::to_string(e[2]) + "," +
          std::to_string(e[3]) + "]";
@@ -41,28 +36,34 @@ std::string encl(const T& x) {
 //   M_f >= q  iff  for all i, v:    sgn_i det_i L_v + q sgn_i K_i . r_v >= 0
 //   M_f <= q  iff  for some i, v:   ... <= 0
 // Returns, for (quality >= lo, quality <= hi), 1 (holds), 0 (fails) or -1 (undecided).
+// With `open`: an empty one is filled with the comparisons this pass leaves undecided, a
+// filled one restricts the pass to those (the others' verdicts stand, see check_grasp).
 template <class T>
 std::pair<int, int> quality_tests(const Field<T>& F, const Edges& ed, const std::array<Rational, 4>& s, bool mw,
-                                  int sigma, const Rational& lo, const Rational& hi) {
+                                  int sigma, const Rational& lo, const Rational& hi, std::vector<char>* open) {
   const Facets<T> fc = facets(F, ed, true);
   std::array<T, 4> st;
   for (int j = 0; j < 4; ++j) st[j] = F.of(s[j]);
   const T qlo = F.of(lo), qhi = F.of(hi);
-  bool lo_all = true, lo_fail = false, hi_some = false, hi_all_fail = true;
+  bool lo_all = true, lo_fail = false, hi_some = false, hi_all_fail = true, fill = open && open->empty();
+  std::size_t pair = 0;
+  auto skip = [&] { return open && !fill && !(*open)[pair++]; };
   auto judge = [&](const T& elo, const T& ehi) {
     lo_all = lo_all && ge0(elo);
     lo_fail = lo_fail || lt0(elo);
     hi_some = hi_some || le0(ehi);
     hi_all_fail = hi_all_fail && gt0(ehi);
+    if (fill) open->push_back(!(ge0(elo) || lt0(elo)) || !(le0(ehi) || gt0(ehi)));
   };
   for (int i = 0; i < 4; ++i) {
     const T d = at(fc.det[i], st), kx = at(fc.K[i][0], st), ky = at(fc.K[i][1], st), kz = at(fc.K[i][2], st);
     const T sg = F.of(facet_sign(sigma, i));
     if (mw) {
       const T n2 = kx * kx + ky * ky + F.rho2 * kz * kz;
-      judge(d * d - qlo * qlo * n2, d * d - qhi * qhi * n2);
+      if (!skip()) judge(d * d - qlo * qlo * n2, d * d - qhi * qhi * n2);
     } else {
       for (std::size_t v = 0; v < 2 * F.e.size(); ++v) {
+        if (skip()) continue;
         const auto& e = F.e[v / 2];
         const T Mv = (v % 2) ? T(e.m0 + e.len2) : e.m0;
         const T kr = sg * (kx * e.nx + ky * e.ny + kz * Mv), base = sg * d * e.L;
@@ -108,10 +109,7 @@ T leaf_max(const Field<T>& F, const Facets<T>& fc, int sigma, const Node& leaf, 
     }
   }
   std::array<T, 4> lo, hi;
-  for (int j = 0; j < 4; ++j) {
-    lo[j] = F.of(box.lo[j]);
-    hi[j] = F.of(box.hi[j]);
-  }
+  for (int j = 0; j < 4; ++j) lo[j] = F.of(box.lo[j]), hi[j] = F.of(box.hi[j]);
   return box_max(g, lo, hi);
 }
 
@@ -176,9 +174,7 @@ struct Prover {
 
 // ---- the algebraic claim: the checker's own Sturm sequences --------------------
 using Pol = std::vector<Rational>;  // lowest degree first, no trailing zeros
-void trim(Pol& p) {
-  while (!p.empty() && p.back() == 0) p.pop_back();
-}
+void trim(Pol& p) { while (!p.empty() && p.back() == 0) p.pop_back(); }
 Rational eval(const Pol& p, const Rational& x) {
   Rational v = 0;
   for (auto it = p.rbegin(); it != p.rend(); ++it) v = v * x + *it;
@@ -286,10 +282,14 @@ std::unique_ptr<Polygon> check_grasp(const Certificate& c) {
     if (c.epsilon < 0) reject("quality", "epsilon = " + str(c.epsilon) + " < 0");
     std::pair<int, int> t{-1, -1};
     if (P.rational_normal()) {
-      t = quality_tests(Field<Rational>(P, 0), ge, gs, mw, sigma, c.lo, c.hi);
-    } else {
-      for (int l = 0; l < kLevels && (t.first < 0 || t.second < 0); ++l)
-        t = quality_tests(Field<Interval>(P, 0, 128ul << l), ge, gs, mw, sigma, c.lo, c.hi);
+      t = quality_tests(Field<Rational>(P, 0), ge, gs, mw, sigma, c.lo, c.hi, nullptr);
+    } else {  // M_f: double intervals; MPFI (128 .. 4096 bits) only for the comparisons they leave open
+      std::vector<char> open;
+      const std::pair<int, int> d = t = mw ? t : quality_tests(Field<DI>(P, 0), ge, gs, mw, sigma, c.lo, c.hi, &open);
+      for (int l = 0; l < kLevels && (t.first < 0 || t.second < 0); ++l) {
+        t = quality_tests(Field<Interval>(P, 0, 128ul << l), ge, gs, mw, sigma, c.lo, c.hi, &open);
+        t = {d.first >= 0 ? d.first : t.first, d.second >= 0 ? d.second : t.second};
+      }
     }
     const std::string qt = std::string("the grasp's ") + (mw ? "M_w" : "M_f");
     if (t.first == 0) reject("quality", qt + " is below lo = " + str(c.lo));

@@ -353,14 +353,14 @@ bool narrow(const P& p, const Integer& t, Rational& lo, Rational& hi, Rational* 
   }
   // G(L) and G(U) have opposite signs and the root is in (L, U).
   Integer x = abs(gL) < abs(gU) ? L : U;
-  bool bisect = false, exact = false;
+  bool bisect = false;
   auto probe = [&](const Integer& m) {  // false: the root is m
     const int s = sgn(ev(G, m));
     if (s == 0) return false;
     (s == slo ? L : U) = m;
     return true;
   };
-  while (U - L > 1 && !exact) {
+  while (U - L > 1) {
     const Integer w0 = U - L;
     Integer m;
     bool newton = false;
