@@ -287,7 +287,7 @@ std::unique_ptr<Polygon> check_grasp(const Certificate& c) {
       std::vector<char> open;
       const std::pair<int, int> d = t = mw ? t : quality_tests(Field<DI>(P, 0), ge, gs, mw, sigma, c.lo, c.hi, &open);
       for (int l = 0; l < kLevels && (t.first < 0 || t.second < 0); ++l) {
-        t = quality_tests(Field<Interval>(P, 0, 128ul << l), ge, gs, mw, sigma, c.lo, c.hi, &open);
+        t = quality_tests(Field<Interval>(P, 0, 128ul << l), ge, gs, mw, sigma, c.lo, c.hi, mw ? nullptr : &open);
         t = {d.first >= 0 ? d.first : t.first, d.second >= 0 ? d.second : t.second};
       }
     }

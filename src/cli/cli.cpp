@@ -85,6 +85,7 @@ std::string fmt_mu_float(const MuStar& m) {
   // exact value (of its isolating interval's lower end, of relative width 2^-64, when
   // irrational), rounded to nearest in exact arithmetic.
   const Rational q = abs(m.is_rational ? m.value : m.lo);
+  if (sgn(q) == 0) return fmt_double(m.approx);
   const long bits = static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) -
                     static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2));
   long e = static_cast<long>(std::floor(static_cast<double>(bits) * 0.30102999566398120));  // near log10(q)
