@@ -224,7 +224,7 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
   for (const Finger& f : fingers) fj.push_back(json{{"edge", f.edge}, {"s", exact_json(f.s)}});
   // Not rational-normal: the claimed [lo, hi] are the kernel's 128-bit bounds, so tight that
   // the checker's own 128-bit enclosure of the grasp's quality could not decide them and it
-  // built its fields again at 256 bits (a third of certify at n = 100, M_f). They are
+  // built its fields again at 256 bits (an eighth of certify at n = 100, M_f). They are
   // widened by 2^-kClaimWideningBits hi, epsilon narrowed by as much: the level
   // k = hi + epsilon, and with it every bit and record, stays the same.
   Rational clo = lo, chi = hi, ceps = epsilon;
