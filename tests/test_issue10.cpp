@@ -864,9 +864,9 @@ TEST(Issue10Sweep, ExactFrictionOnTenThousandDigitCoordinates) {
 }
 
 // The same agreement with the exact closure predicate for random grasps (2..4 fingers) on
-// thin triangles, where determinant roots lie close together: about a fifth of these take
-// minimal_friction's exact root ordering (resolve_by_roots) rather than halving (measured
-// with a trace in the tenth session), the rest halve as before.
+// thin triangles, where determinant roots lie close together. Some take minimal_friction's
+// exact root ordering (resolve_by_roots) rather than halving: a fifth of 150 such random
+// grasps did in a traced run of the tenth session (not these exact ones).
 TEST(Issue10Sweep, MuStarAgreesWithClosureOnThinTriangles) {
   std::mt19937 rng(10);
   for (int k : {20, 100}) {

@@ -304,13 +304,12 @@ double root_double(const P& p, Rational lo, Rational hi) {
 
 // Narrows (lo, hi), which holds the only root x* of p there (a sign change), to a width of
 // at most 1 / t (t > 0 an integer), or finds x* = m / t for an integer m (returns true and
-// sets *root). With z = c p the primitive integer form, y = t x turns z into the integer
+// sets *root). With z = c p the primitive integer form (primitive_integer), y = t x turns z into the integer
 // polynomial G(y) = t^d z(y / t) = sum z_i t^(d-i) y^i, with the root t x*, and the integer
 // bracket (L, U) around it is closed by Newton steps on integers, each followed by a probe
 // of the neighbouring integer and safeguarded by bisection: tens of steps for a root of
 // 66,000 bits (issue 10), where halving takes one step per bit.
-bool narrow(const P& p, const Integer& t, Rational& lo, Rational& hi, Rational* root) {
-  const std::vector<Integer> z = primitive_integer(p);
+bool narrow(const std::vector<Integer>& z, const Integer& t, Rational& lo, Rational& hi, Rational* root) {
   const std::size_t d = z.size() - 1;
   std::vector<Integer> G(d + 1), dG(d);
   Integer pw = 1;  // t^(d-i)
@@ -396,40 +395,37 @@ bool rational_root_in(const P& p, Rational lo, Rational hi, Rational* r) {
     *r = -p[0] / p[1];
     return true;
   }
-  return narrow(p, primitive_integer(p).back(), lo, hi, r);
+  const std::vector<Integer> z = primitive_integer(p);
+  return narrow(z, z.back(), lo, hi, r);
 }
 
-// Isolating intervals (with sign change, or exact rational roots) of every real root of a
-// squarefree p. The positive roots lie in (1 / C(rev p), C(p)) (Cauchy's bound of p and of
-// its reverse), the negative ones are those of p(-x); brackets are split in exponent while
-// they span more than a factor 4 (exponent_midpoint), then halved.
+// Isolating intervals of p's roots in the open (a, b), 0 <= a < b, p squarefree with Sturm
+// sequence st: a sign-change box, or an exact root where a split point hits it. Brackets are
+// split in exponent while they span more than a factor 4 (exponent_midpoint), then halved.
 struct RootBox {
   Rational lo, hi;
   bool exact = false;
 };
-void positive_root_boxes(const P& p, int sign, std::vector<RootBox>& out) {
-  P rev(p.rbegin(), p.rend());
-  SturmSeq st(p);
-  std::vector<std::pair<Rational, Rational>> work{{1 / cauchy_bound(rev), cauchy_bound(p)}};
+void root_boxes_in(const P& p, const SturmSeq& st, const Rational& a0, const Rational& b0, std::vector<RootBox>& out) {
+  std::vector<std::pair<Rational, Rational>> work{{a0, b0}};
   while (!work.empty()) {
     auto [a, b] = work.back();
     work.pop_back();
-    const int n = st.count(a, b);
+    const int n = st.count(a, b) - (sgn(eval(p, b)) == 0 ? 1 : 0);  // roots in (a, b)
     if (n == 0) continue;
-    const Rational m = b > 4 * a ? exponent_midpoint(a, b) : (a + b) / 2;
-    if (sgn(eval(p, b)) == 0) {
-      out.push_back({sign * b, sign * b, true});
-      if (n > 1) work.push_back({a, m}), work.push_back({m, b});
+    if (n == 1 && sgn(eval(p, a)) != 0 && sgn(eval(p, b)) != 0) {
+      out.push_back({a, b, false});
       continue;
     }
-    if (n == 1 && sgn(eval(p, a)) != 0) {
-      out.push_back(sign > 0 ? RootBox{a, b, false} : RootBox{-b, -a, false});
-      continue;
-    }
+    const Rational m = sgn(a) > 0 && b > 4 * a ? exponent_midpoint(a, b) : (a + b) / 2;
+    if (sgn(eval(p, m)) == 0) out.push_back({m, m, true});
     work.push_back({a, m});
     work.push_back({m, b});
   }
 }
+
+// Every real root of a squarefree p: 0, the positive roots in (1 / C(rev p), C(p)) (Cauchy's
+// bound of p and of its reverse), and the negative ones as those of p(-x).
 std::vector<RootBox> real_root_boxes(const P& p) {
   std::vector<RootBox> out;
   P q = p;
@@ -438,19 +434,15 @@ std::vector<RootBox> real_root_boxes(const P& p) {
     q.erase(q.begin());
   }
   if (deg(q) < 1) return out;
-  positive_root_boxes(q, +1, out);
-  P neg = q;
-  for (std::size_t i = 1; i < neg.size(); i += 2) neg[i] = -neg[i];
-  positive_root_boxes(neg, -1, out);
-  // Exact roots found twice (as the right end of two boxes) are merged.
-  std::vector<RootBox> r;
-  for (auto& x : out) {
-    bool dup = false;
-    for (auto& y : r)
-      if (x.exact && y.exact && x.lo == y.lo) dup = true;
-    if (!dup) r.push_back(x);
+  for (int sign : {1, -1}) {
+    P h = q;
+    if (sign < 0)
+      for (std::size_t i = 1; i < h.size(); i += 2) h[i] = -h[i];
+    std::vector<RootBox> pos;
+    root_boxes_in(h, SturmSeq(h), 1 / cauchy_bound(P(h.rbegin(), h.rend())), cauchy_bound(h), pos);
+    for (const RootBox& r : pos) out.push_back(sign > 0 ? r : RootBox{-r.hi, -r.lo, r.exact});
   }
-  return r;
+  return out;
 }
 
 // Rows as polynomials in mu: r(mu) = r0 + sigma mu e.
@@ -480,19 +472,10 @@ Row row_at(const SymRow& s, const Rational& mu) {
   return r;
 }
 
-bool closure_at(const std::vector<SymRow>& sym, const Rational& mu) {
-  std::vector<Row> rows;
-  if (sgn(mu) == 0) {
-    for (std::size_t j = 0; j < sym.size(); j += 2) rows.push_back(sym[j].r0);
-  } else {
-    for (const auto& s : sym) rows.push_back(row_at(s, mu));
-  }
-  return positively_spanning(rows);
-}
-
-// The rows scaled to integers, r0 and e of a row by one positive factor (the lcm of their
-// denominators): positive spanning is unchanged, and at mu = p / q the row q r0 + sigma p e
-// costs no gcd. On coordinates of 10^10000 a closure test took 0.15 s in rationals (issue 10).
+// Every exact closure test runs on the rows scaled to integers, r0 and e of a row by one
+// positive factor (the lcm of their denominators): positive spanning is unchanged, and at
+// mu = p / q the row q r0 + sigma p e costs no gcd. On coordinates of 10^10000 a test took
+// 0.15 s in rationals (issue 10); minimal_friction converts the rows once for all its tests.
 struct IntSymRow {
   std::array<Integer, 3> r0, e;
   int sigma;
@@ -528,6 +511,8 @@ bool closure_at(const std::vector<IntSymRow>& sym, const Rational& mu) {
   }
   return positively_spanning(rows);
 }
+
+bool closure_at(const std::vector<SymRow>& sym, const Rational& mu) { return closure_at(integer_rows(sym), mu); }
 
 void check_fingers(const std::vector<Finger>& fingers, const Rational& mu) {
   if (fingers.size() < kMinFrictionFingers || fingers.size() > kMaxFrictionFingers)
@@ -730,7 +715,7 @@ void refine(const P& p, AlgRoot& r, long e) {
   Rational root;
   Integer t = 1;
   mpz_mul_2exp(t.get_mpz_t(), t.get_mpz_t(), static_cast<unsigned long>(std::max(1L, r.k - e)));
-  if (narrow(p, t, r.a, r.b, &root)) r.exact = true;
+  if (narrow(primitive_integer(p), t, r.a, r.b, &root)) r.exact = true;
 }
 
 // Orders two roots exactly (-1, 0, 1), narrowing them until their intervals are disjoint or a
@@ -760,21 +745,9 @@ int compare_roots(const std::vector<P>& polys, AlgRoot& x, AlgRoot& y, long e) {
 void bracket_roots(const P& p, const SturmSeq& st, std::size_t idx, const Rational& lo, const Rational& hi,
                    std::vector<AlgRoot>& out) {
   if (sgn(eval(p, lo)) == 0) out.push_back({idx, lo, lo, true});
-  std::vector<std::pair<Rational, Rational>> work{{lo, hi}};
-  while (!work.empty()) {
-    auto [a, b] = work.back();
-    work.pop_back();
-    const int n = st.count(a, b) - (sgn(eval(p, b)) == 0 ? 1 : 0);  // roots in (a, b)
-    if (n == 0) continue;
-    if (n == 1 && sgn(eval(p, a)) != 0 && sgn(eval(p, b)) != 0) {
-      out.push_back({idx, a, b, false});
-      continue;
-    }
-    const Rational m = (a + b) / 2;
-    if (sgn(eval(p, m)) == 0) out.push_back({idx, m, m, true});
-    work.push_back({a, m});
-    work.push_back({m, b});
-  }
+  std::vector<RootBox> boxes;
+  root_boxes_in(p, st, lo, hi, boxes);
+  for (const RootBox& r : boxes) out.push_back({idx, r.lo, r.hi, r.exact});
 }
 
 // mu* among the candidate roots in [lo, hi) when halving does not separate them: on the

@@ -24,10 +24,10 @@ bool all_digits(const std::string& s) {
   throw InputError(ErrorCode::BadNumber, "invalid " + what + " '" + echo(s) + "': " + why);
 }
 
-// Digits s[a, b) as an unsigned 64-bit value: at most kFastDigits of them, so no overflow.
+// v followed by the digits s[a, b), as an unsigned 64-bit value: at most kFastDigits digits
+// in all, so no overflow.
 constexpr std::size_t kFastDigits = 18;
-unsigned long long digits_value(const std::string& s, std::size_t a, std::size_t b) {
-  unsigned long long v = 0;
+unsigned long long digits_value(const std::string& s, std::size_t a, std::size_t b, unsigned long long v = 0) {
   for (std::size_t i = a; i < b; ++i) v = 10 * v + static_cast<unsigned long long>(s[i] - '0');
   return v;
 }
@@ -77,10 +77,9 @@ Rational parse_decimal(const std::string& s, const std::string& what) {
   if (n_int + n_frac > 100000) bad(s, what, "too many digits");
   exp10 -= static_cast<long>(n_frac);
   if (n_int + n_frac <= kFastDigits && exp10 >= -static_cast<long>(kFastDigits) && exp10 <= 0) {
-    unsigned long long num = digits_value(s, int_a, int_b), den = 1;
-    for (std::size_t k = 0; k < n_frac; ++k) num = 10 * num + static_cast<unsigned long long>(s[frac_a + k] - '0');
+    unsigned long long den = 1;
     for (long k = 0; k < -exp10; ++k) den *= 10;
-    return small_quotient(neg, num, den);
+    return small_quotient(neg, digits_value(s, frac_a, frac_b, digits_value(s, int_a, int_b)), den);
   }
   const std::string intpart = s.substr(int_a, n_int), frac = s.substr(frac_a, n_frac);
   Integer num(intpart + frac, 10);
