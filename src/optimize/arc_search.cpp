@@ -66,8 +66,12 @@ constexpr double kJumpMargin = 1e-9;
 // that the result does not depend on the number of threads).
 constexpr int kSubtreeDepth = 12;
 // A subtree prunes at the best value of the subtrees that precede it by this many (a
-// deterministic incumbent: every thread count sees the same).
-constexpr std::size_t kWave = 32;
+// deterministic incumbent: every thread count sees the same). Only the search's speed:
+// a longer lag makes the incumbent staler (star polygons, n = 30..200: 0-2 % more nodes
+// at 96 than at 32), a shorter one makes threads wait for a large subtree before it
+// (star(100), M_w, 2 threads: the last round's waits 0.3 ms of its 4.2 at 32, none at 96;
+// docs/PERFORMANCE.md, eleventh session).
+constexpr std::size_t kWave = 96;
 // A subtree whose inherited incumbent lies above the round's level prunes with masks at
 // a higher level: the round's level times (1 + kRemaskGain)^m, the largest such level
 // not above the incumbent's prune level, m <= kRemaskSteps (a fixed grid, so that the
@@ -792,10 +796,13 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
       for (std::size_t t; (t = next.fetch_add(1)) < T;) try {
         double inherited = 0;
         if (t >= kWave && !stop()) {
-          spin_until([&] { return prefix.load() > t - kWave || aborted.load(); });
-          std::unique_lock<std::mutex> lock(mu);
-          cv.wait(lock, [&] { return prefix > t - kWave || aborted.load(); });
-          inherited = prefix_best[t - kWave + 1];
+          // prefix_best[m] is written before prefix passes m, and never again: once prefix
+          // is seen past t - kWave, no lock is needed to read it
+          if (!spin_until([&] { return prefix.load(std::memory_order_acquire) > t - kWave || aborted.load(); })) {
+            std::unique_lock<std::mutex> lock(mu);
+            cv.wait(lock, [&] { return prefix > t - kWave || aborted.load(); });
+          }
+          if (prefix.load(std::memory_order_acquire) > t - kWave) inherited = prefix_best[t - kWave + 1];
         }
         SubtreeResult r;  // filled here, stored when done (neighbours in res are other threads')
         HotDirection hot;  // per subtree: its singles come in a fixed order
@@ -815,13 +822,15 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
           for (std::size_t q = before; q < r.findings.size(); ++q) r.best = std::max(r.best, r.findings[q].value);
           if (r.leaf.primal > hint) r.hint_at = e;
         });
-        nodes += r.nodes;
-        std::lock_guard<std::mutex> lock(mu);
-        res[t] = std::move(r);
-        finished[t] = 1;
-        while (prefix < T && finished[prefix]) {
-          prefix_best[prefix + 1] = std::max(prefix_best[prefix], res[prefix].best);
-          ++prefix;
+        nodes.fetch_add(r.nodes, std::memory_order_relaxed);
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          res[t] = std::move(r);
+          finished[t] = 1;
+          for (std::size_t m = prefix.load(std::memory_order_relaxed); m < T && finished[m];) {
+            prefix_best[m + 1] = std::max(prefix_best[m], res[m].best);
+            prefix.store(++m, std::memory_order_release);
+          }
         }
         cv.notify_all();
       } catch (...) {
