@@ -115,7 +115,9 @@ struct Mask {
 // searches use kMaskBits of them. certificate_direction_count(n): the table of an
 // n-gon's certificate: more directions refute more single assignments (fewer, shorter
 // records) but cost n * count to set up (in the writer and in the checker) and count
-// entries of the header: 256 up to 40 edges, 512 up to 64, 1024 up to 128, else 2048.
+// entries of the header: 256 up to 40 edges, 512 up to 64, 1024 up to 128, 2048 up to 256,
+// else 4096 (the checker's most; n = 300 / 500 M_w: certificates 10-11 % smaller than with
+// 2048, the same times).
 std::vector<W3> direction_table(std::size_t count = kMaskBits);
 std::size_t certificate_direction_count(std::size_t n);
 
