@@ -541,6 +541,10 @@ PrimitiveWrenches primitive_wrenches(const Polygon& poly, const std::vector<Fing
   return w;
 }
 
+// The precision of positively_spanning's filter for rows past the doubles' range. May
+// decide nothing: a sign it leaves open is computed exactly.
+constexpr unsigned long kWideFilterBits = 128;
+
 bool positively_spanning(const std::vector<Row>& rows) {
   // If the rows span R^3 but not positively, the (pointed) dual cone has an extreme ray
   // v = +-(a x b) for two independent rows a, b, and then det(a, b, w) has one sign
@@ -575,10 +579,25 @@ bool positively_spanning(const std::vector<Row>& rows) {
         }
     }
     if (!conv) {
+      // Past the doubles' range (10^+-10000 coordinates, issue 10): the filter in MPFR
+      // intervals of kWideFilterBits, whose exponents do not overflow; GMP decides what it
+      // leaves open (each exact determinant there is 9 products of 10^5-bit integers).
       undecided.clear();
+      std::vector<std::array<Interval, 3>> wide(m);
+      for (std::size_t i = 0; i < m; ++i)
+        for (int k = 0; k < 3; ++k) wide[i][k] = Interval(rows[i][k], kWideFilterBits);
       for (std::size_t a = 0; a < m; ++a)
-        for (std::size_t b = a + 1; b < m; ++b)
-          for (std::size_t c = b + 1; c < m; ++c) undecided.push_back({a, b, c});
+        for (std::size_t b = a + 1; b < m; ++b) {
+          const Interval c0 = wide[a][1] * wide[b][2] - wide[a][2] * wide[b][1],
+                         c1 = wide[a][2] * wide[b][0] - wide[a][0] * wide[b][2],
+                         c2 = wide[a][0] * wide[b][1] - wide[a][1] * wide[b][0];
+          for (std::size_t c = b + 1; c < m; ++c) {
+            const Interval d = c0 * wide[c][0] + c1 * wide[c][1] + c2 * wide[c][2];
+            if (d.positive()) at(a, b, c) = 1;
+            else if (d.negative()) at(a, b, c) = -1;
+            else undecided.push_back({a, b, c});
+          }
+        }
     }
     for (const auto& t : undecided) at(t[0], t[1], t[2]) = static_cast<signed char>(sgn(det3(rows[t[0]], rows[t[1]], rows[t[2]])));
   }
