@@ -5,7 +5,9 @@
 
 #include <cmath>
 
+#include "cli_util.hpp"
 #include "complex/mf_data.hpp"
+#include "grasp/certify.hpp"
 #include "grasp/optimize.hpp"
 #include "mf_test_polygons.hpp"
 #include "optimize/fast_eval.hpp"
@@ -191,4 +193,41 @@ TEST(MfGlobal, DiscreteIsALowerBoundWithCounts) {
   EXPECT_EQ(d.quality.mf_exact, Rational(1, 3));
   EXPECT_GT(d.evaluations, 0u);
   EXPECT_EQ(d.assignments, all_assignments(4).size());
+}
+
+// Found by a campaign of the eleventh session (issue 10: no silent wrong answer): on these
+// four rational-normal polygons (`grasp generate --pythagorean`, seeds 19, 22, 26, 57; 354
+// such polygons tried) the exact step of --method global took a root k <= 0 of an LP basis
+// for the optimum, and reported a grasp of M_f 0.2798 (seed 19) where one of 0.2966 exists
+// (the complex method's, checked exactly below); with a certificate the writer could not
+// refute the level and exited 3. Only a positive root is the optimum now
+// (complex::solve_parametric); on these four the exact step finds none and the (certified)
+// float optimum is reported.
+TEST(MfGlobal, Issue10CampaignOptimumIsNotBelowAKnownGrasp) {
+  const std::string dir = gt::source_path("tests/data/issue10_mf_campaign/");
+  {
+    const Polygon P = load_polygon(dir + "seed19_poly_005.txt");
+    const Grasp better{Finger{2, Rational(0)}, Finger{10, Rational(Integer("1041633772608513"), Integer("4503599627370496"))},
+                       Finger{13, Rational(0)}, Finger{14, Rational(Integer("2445137185214003"), Integer("4503599627370496"))}};
+    const GraspQuality q = evaluate_grasp(P, better);
+    ASSERT_TRUE(q.exact);
+    EXPECT_EQ(q.mf_exact, Rational(Integer("121410329738036074353000448"), Integer("409308693237460376537220163")));
+    const OptimizeResult g = run(P, "global");
+    ASSERT_TRUE(g.found);
+    EXPECT_GE(g.quality.mf.upper(), to_double(q.mf_exact) * (1 - OptimizeOptions{}.rel_accuracy)) << g.value;
+  }
+  for (const char* name : {"seed19_poly_005", "seed22_poly_004", "seed26_poly_005", "seed57_poly_004"}) {
+    const Polygon P = load_polygon(dir + name + ".txt");
+    OptimizeOptions o;
+    o.metric = Metric::F;
+    o.certificate_path = gt::temp_path(std::string(name) + ".cert");
+    const OptimizeResult g = optimize(P, o);
+    ASSERT_TRUE(g.found) << name;
+    EXPECT_TRUE(g.certificate.written) << name;
+    const certify::Result c = certify::certify_file(o.certificate_path, 1);
+    EXPECT_TRUE(c.certified) << name << ": " << c.summary();
+    const OptimizeResult x = run(P, "complex");
+    EXPECT_GE(g.quality.mf.upper(), x.quality.mf.lower() * (1 - o.rel_accuracy)) << name;
+    EXPECT_GE(x.quality.mf.upper(), g.quality.mf.lower() * (1 - o.rel_accuracy)) << name;
+  }
 }

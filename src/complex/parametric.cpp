@@ -146,15 +146,41 @@ Poly lin(const Rational& p, const Rational& q) { return Poly({p, q}); }
 
 }  // namespace
 
-ParamOutcome solve_parametric(const std::vector<ParamRow>& rows, const std::vector<Aff<Rational>>& positive,
+// Whether the algebraic number is > 0 (exactly). A root k of Z_B at which B is proven
+// optimal, with every A_i > 0 at s(k), is the program's optimum only for k > 0: then s(k)
+// is a grasp of value k, and a grasp s' of value k' > k would give F(k) > 0 (min_r f_r(s'; .)
+// is concave, positive at 0 and 0 at k'). For k <= 0 that argument fails, and an LP
+// verified optimal at a negative root was once taken for the optimum (issue 10's campaign:
+// a reported M_f of 0.2798 where a grasp of 0.2966 exists). (An A_i row tight at s(k)
+// would mean A_i = 0 there, which the positivity test rejects: outcomes have none.)
+namespace {
+bool positive_root(const Algebraic& a) {
+  if (a.is_rational) return sgn(a.value) > 0;
+  if (sgn(a.lo) >= 0) return true;
+  if (sgn(a.hi) <= 0) return false;
+  const int s0 = sgn(a.p.eval(Rational(0)));  // lo < 0 < hi: is the root in (0, hi)?
+  return s0 != 0 && s0 * sgn(a.p.eval(a.hi)) < 0;
+}
+}  // namespace
+
+ParamOutcome solve_parametric(const std::vector<ParamRow>& given, const std::vector<Aff<Rational>>& positive,
                               double guess, const std::array<int, 5>* hint) {
   ParamOutcome out;
-  const int m = static_cast<int>(rows.size());
+  // The numerators A_i as rows of their own (p = A_i, q = 0): then F(k) > 0 needs a point
+  // where every A_i > 0 (the program's domain), and F vanishes at k*. Without them the LP
+  // ranges over the whole box, where points outside the domain can keep F > 0 beyond k*
+  // (issue 10's campaign: F's first positive root on the box was 369.7, k* 0.2966). Their
+  // ids are given.size() .. + positive.size() - 1 here; the box's ids after them are
+  // translated to the caller's (m_given + 2j + side) in the hint and the outcome.
+  std::vector<ParamRow> rows = given;
+  for (const auto& g : positive) rows.push_back({g, Aff<Rational>{}});
+  const int m = static_cast<int>(rows.size()), m_given = static_cast<int>(given.size()), extra = m - m_given;
+  auto outer = [&](int q) { return q < m_given ? q : q - extra; };  // (no A_i row is tight at k*)
   Rational k(guess);
   std::array<int, 5> basis{};
   bool have = false;
   if (hint) {
-    basis = *hint;
+    for (int c = 0; c < 5; ++c) basis[c] = (*hint)[c] < m_given ? (*hint)[c] : (*hint)[c] + extra;
     have = true;
   }
   const std::array<Rational, 4> lo{0, 0, 0, 0}, hi{1, 1, 1, 1};
@@ -185,20 +211,21 @@ ParamOutcome solve_parametric(const std::vector<ParamRow>& rows, const std::vect
       out.note = "z vanishes identically on the basis";
       return out;
     }
+    // Only a positive root can be k* (see positive_root); the one nearest the level.
     std::vector<Algebraic> roots = real_roots(Z);
-    if (roots.empty()) {
-      out.note = "no real root";
-      return out;
-    }
     const double kd = to_double(k);
-    std::size_t best = 0;
+    std::size_t best = roots.size();
     double bd = 1e300;
     for (std::size_t i = 0; i < roots.size(); ++i) {
       double d = std::fabs(roots[i].to_double() - kd);
-      if (d < bd) {
+      if (positive_root(roots[i]) && d < bd) {
         bd = d;
         best = i;
       }
+    }
+    if (best == roots.size()) {
+      out.note = roots.empty() ? "no real root" : "no positive root";
+      return out;
     }
     Algebraic al = roots[best];
     al.refine(width);
@@ -240,8 +267,8 @@ ParamOutcome solve_parametric(const std::vector<ParamRow>& rows, const std::vect
       strip_rational_factors(al);
       out.ok = true;
       out.root = al;
-      out.basis = basis;
-      out.active = active;
+      for (int c = 0; c < 5; ++c) out.basis[c] = outer(basis[c]);
+      for (int q : active) out.active.push_back(outer(q));
       Rational kk = al.is_rational ? al.value : al.lo;
       Rational dk = bp.D.eval(kk);
       if (dk == 0) {
@@ -256,8 +283,9 @@ ParamOutcome solve_parametric(const std::vector<ParamRow>& rows, const std::vect
       }
       return out;
     }
-    // not optimal at the root: re-solve next to it
+    // not optimal at the root: re-solve next to it (at a positive level)
     Rational next = al.is_rational ? al.value - width : al.lo;
+    if (sgn(next) <= 0) next = al.is_rational ? al.value / 2 : al.hi / 2;
     if (basis == prev_basis) {
       if (tried_hi) {
         out.note = "basis at the root could not be certified";

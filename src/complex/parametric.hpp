@@ -4,7 +4,8 @@
 // The problem: the largest k such that some s in [0,1]^4 has f_r(s; k) >= 0 for all
 // rows, f_r(s; k) = p_r(s) + k q_r(s) affine in s and in k. Its LP at level k,
 //   F(k) = max { z : z <= f_r(s; k) for all r, s in the box },
-// is decreasing and the optimum k* is the root of F. Near k* one basis B (five
+// is positive on [0, k*) and k* is a root of F (roots k <= 0 prove nothing: the
+// rows' q_r may have either sign on the box). Near k* one basis B (five
 // tight constraints) stays optimal, and on it z = Z_B(k) / D_B(k) with Z_B, D_B
 // the Cramer determinants of B(k): polynomials of degree <= 5 in k with rational
 // coefficients. So k* is a root of Z_B. We find B by exact LPs at rational levels
@@ -12,7 +13,7 @@
 // every constraint and dual feasibility, as signs of polynomials at the algebraic
 // number, decided exactly), together with the positivity of the numerators A_i at
 // the optimal point. Then: F(k*) = 0 with s(k*) a grasp of value >= k*, and no
-// grasp exceeds k* (dual feasibility): k* is exactly the root.
+// grasp exceeds k* (dual feasibility; for a root k > 0 only): k* is exactly the root.
 #pragma once
 
 #include <array>
