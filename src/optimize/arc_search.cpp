@@ -65,13 +65,15 @@ constexpr double kJumpMargin = 1e-9;
 // Subtrees of the parallel traversal: the nodes at this split depth (a fixed set, so
 // that the result does not depend on the number of threads).
 constexpr int kSubtreeDepth = 12;
-// A subtree prunes at the best value of the subtrees that precede it by this many (a
-// deterministic incumbent: every thread count sees the same). Only the search's speed:
-// a longer lag makes the incumbent staler (star polygons, n = 30..200: 0-2 % more nodes
-// at 96 than at 32), a shorter one makes threads wait for a large subtree before it
-// (star(100), M_w, 2 threads: the last round's waits 0.3 ms of its 4.2 at 32, none at 96;
-// docs/PERFORMANCE.md, eleventh session).
-constexpr std::size_t kWave = 96;
+// A subtree prunes at the best value of the subtrees that precede it by a lag, the wave:
+// T / kWaveDivisor of a round's T subtrees, clamped to [kMinWave, kMaxWave] (a function of
+// T, so a deterministic incumbent: every thread count sees the same). Only the search's
+// speed: a longer lag makes the incumbent staler, a shorter one makes threads wait for a
+// large subtree before theirs (star(100), M_w, 2 threads: the last round's waits 0.3 ms of
+// its 4.2 at 32, none at 96; with 96 for every T, star(30) M_w on one thread took 12 %
+// longer, its few subtrees pruning without an incumbent; docs/PERFORMANCE.md, eleventh
+// session).
+constexpr std::size_t kWaveDivisor = 8, kMinWave = 32, kMaxWave = 96;
 // A subtree whose inherited incumbent lies above the round's level prunes with masks at
 // a higher level: the round's level times (1 + kRemaskGain)^m, the largest such level
 // not above the incumbent's prune level, m <= kRemaskSteps (a fixed grid, so that the
@@ -778,7 +780,8 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     const std::vector<ArcNode> tops = subtrees(masks, G);
     const std::size_t T = tops.size();
     std::vector<SubtreeResult> res(T);
-    // Subtree t prunes at the best value of the subtrees before t - kWave (or the level):
+    const std::size_t wave = std::clamp<std::size_t>(T / kWaveDivisor, kMinWave, kMaxWave);
+    // Subtree t prunes at the best value of the subtrees before t - wave (or the level):
     // known when it starts, the same for every number of threads.
     std::mutex mu;
     std::condition_variable cv;
@@ -795,14 +798,14 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
     auto work = [&] {
       for (std::size_t t; (t = next.fetch_add(1)) < T;) try {
         double inherited = 0;
-        if (t >= kWave && !stop()) {
+        if (t >= wave && !stop()) {
           // prefix_best[m] is written before prefix passes m, and never again: once prefix
-          // is seen past t - kWave, no lock is needed to read it
-          if (!spin_until([&] { return prefix.load(std::memory_order_acquire) > t - kWave || aborted.load(); })) {
+          // is seen past t - wave, no lock is needed to read it
+          if (!spin_until([&] { return prefix.load(std::memory_order_acquire) > t - wave || aborted.load(); })) {
             std::unique_lock<std::mutex> lock(mu);
-            cv.wait(lock, [&] { return prefix > t - kWave || aborted.load(); });
+            cv.wait(lock, [&] { return prefix > t - wave || aborted.load(); });
           }
-          if (prefix.load(std::memory_order_acquire) > t - kWave) inherited = prefix_best[t - kWave + 1];
+          if (prefix.load(std::memory_order_acquire) > t - wave) inherited = prefix_best[t - wave + 1];
         }
         SubtreeResult r;  // filled here, stored when done (neighbours in res are other threads')
         HotDirection hot;  // per subtree: its singles come in a fixed order
