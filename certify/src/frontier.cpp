@@ -71,7 +71,7 @@ void Frontier::range(std::size_t lo, std::size_t hi, const std::uint64_t** rows)
   rows[1] = &table_[l][(hi + 1 - (std::size_t(1) << l)) * words_];
 }
 
-__attribute__((target_clones("avx2", "default"))) std::size_t Frontier::for_each_survivor(const std::function<bool(const Edges&)>& f) const {
+std::size_t Frontier::for_each_survivor(const std::function<bool(const Edges&)>& f) const {
   struct Node {
     Edges lo, hi;
   };
@@ -87,12 +87,12 @@ __attribute__((target_clones("avx2", "default"))) std::size_t Frontier::for_each
     for (int j = 0; j < 4; ++j) empty = empty || a.lo[j] > a.hi[j], single = single && a.lo[j] == a.hi[j];
     if (empty || (single && (a.lo[0] == a.lo[2] || a.lo[1] == a.lo[3]))) continue;
     ++nodes;
-    std::uint64_t missed = 0;  // the table's bits that no arc covers (any refutes the node)
+    bool refuted = false;
     const std::uint64_t* p[8];
     for (int j = 0; j < 4; ++j) range(a.lo[j], a.hi[j], &p[2 * j]);
-    for (std::size_t w = 0; w < words_; ++w)  // (no early exit: the loop vectorizes)
-      missed |= full_[w] & ~(p[0][w] | p[1][w] | p[2][w] | p[3][w] | p[4][w] | p[5][w] | p[6][w] | p[7][w]);
-    if (missed) continue;
+    for (std::size_t w = 0; w < words_ && !refuted; ++w)
+      refuted = (p[0][w] | p[1][w] | p[2][w] | p[3][w] | p[4][w] | p[5][w] | p[6][w] | p[7][w]) != full_[w];
+    if (refuted) continue;
     if (single) {
       if (!f(a.lo)) break;
       continue;
