@@ -197,12 +197,12 @@ TEST(MfGlobal, DiscreteIsALowerBoundWithCounts) {
 
 // Found by a campaign of the eleventh session (issue 10: no silent wrong answer): on these
 // four rational-normal polygons (`grasp generate --pythagorean`, seeds 19, 22, 26, 57; 354
-// such polygons tried) the exact step of --method global took a root k <= 0 of an LP basis
-// for the optimum, and reported a grasp of M_f 0.2798 (seed 19) where one of 0.2966 exists
-// (the complex method's, checked exactly below); with a certificate the writer could not
-// refute the level and exited 3. Only a positive root is the optimum now
-// (complex::solve_parametric); on these four the exact step finds none and the (certified)
-// float optimum is reported.
+// such polygons tried) the exact step of --method global reported a grasp of M_f 0.2798
+// (seed 19) where one of 0.2966 exists (the complex method's, checked exactly below); with
+// a certificate the writer could not refute the level and exited 3. Two faults: real_roots
+// lost the root next to a rational root (MfPoly.Issue10RootsNextToARationalRootAreKept),
+// and the exact parametric solve then took a root k <= 0, which its optimality test cannot
+// vouch for (only positive roots qualify now). Now both methods find the same exact optimum.
 TEST(MfGlobal, Issue10CampaignOptimumIsNotBelowAKnownGrasp) {
   const std::string dir = gt::source_path("tests/data/issue10_mf_campaign/");
   {
@@ -227,7 +227,7 @@ TEST(MfGlobal, Issue10CampaignOptimumIsNotBelowAKnownGrasp) {
     const certify::Result c = certify::certify_file(o.certificate_path, 1);
     EXPECT_TRUE(c.certified) << name << ": " << c.summary();
     const OptimizeResult x = run(P, "complex");
-    EXPECT_GE(g.quality.mf.upper(), x.quality.mf.lower() * (1 - o.rel_accuracy)) << name;
-    EXPECT_GE(x.quality.mf.upper(), g.quality.mf.lower() * (1 - o.rel_accuracy)) << name;
+    ASSERT_TRUE(g.has_algebraic && x.has_algebraic) << name;
+    EXPECT_EQ(complex::compare(algebraic_of(g), algebraic_of(x)), 0) << name;
   }
 }

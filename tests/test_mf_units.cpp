@@ -64,6 +64,32 @@ TEST(MfPoly, RootsAndSigns) {
   EXPECT_EQ(half.value, Rational(1, 2));
 }
 
+// Issue 10's campaign (eleventh session): a root just above a rational root that ends an
+// interval of the bisection, or just below one that ends it, was lost. The bisection of
+// (-B, B] splits at 0; for x (x - 1/4)(x + 300) (B = 300.75) the half (0, B] holds 1/4 and
+// starts at the root 0, whose open end was moved up by B / 1024 = 0.29, past 1/4; for
+// x (x + 1/10)(x - 300) the half (-B, 0] ends at the root 0 and the rest of it was cut to
+// (-B, -B / 1024], without -1/10. Each root must be found, with an interval that holds it.
+TEST(MfPoly, Issue10RootsNextToARationalRootAreKept) {
+  const Poly x({Rational(0), Rational(1)});
+  const std::vector<std::vector<Rational>> cases = {{Rational(-300), Rational(0), Rational(1, 4)},
+                                                    {Rational(-1, 10), Rational(0), Rational(300)},
+                                                    {Rational(-1, 100000), Rational(0), Rational(1, 100000)}};
+  for (const auto& want : cases) {
+    Poly p({Rational(1)});
+    for (const Rational& r : want) p = p * Poly({-r, Rational(1)});
+    const std::vector<Algebraic> roots = real_roots(p);
+    ASSERT_EQ(roots.size(), want.size());
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      Algebraic r = roots[i];
+      r.refine(Rational(1, 1000000000));
+      EXPECT_TRUE(r.is_rational ? r.value == want[i] : (r.lo < want[i] && want[i] < r.hi))
+          << "root " << i << " of " << want.size() << ": [" << r.lo << ", " << r.hi << "], want " << want[i];
+      EXPECT_EQ(r.sign_at(Poly({-want[i], Rational(1)})), 0) << i;
+    }
+  }
+}
+
 TEST(MfPoly, SimplestRationalAndInterpolation) {
   EXPECT_EQ(simplest_rational(Rational(3, 10), Rational(4, 10)), Rational(1, 3));
   EXPECT_EQ(simplest_rational(Rational(-7, 3), Rational(-2)), Rational(-2));

@@ -279,40 +279,42 @@ std::vector<Algebraic> real_roots(const Poly& p0) {
     Rational a, b;
   };
   std::vector<Iv> stack{{-B, B}};
+  // The open lower end of (a, b], which holds one root, none at b: a itself unless a is a
+  // root (a rational root of a neighbouring interval), else a point above a and below the
+  // root, found by halving the step until the root is still above it (a fixed step of
+  // (b - a) / 1024 once jumped past it: from the interval (0, 370.7], a root at 0.2966 was
+  // given the isolating interval (0.362, 370.7), and the exact M_f step missed its optimum).
+  auto open_end = [&](const Rational& a, const Rational& b) {
+    if (p.eval(a) != 0) return a;
+    for (Rational step = (b - a) / 2;; step /= 2) {
+      const Rational x = a + step;
+      if (p.eval(x) != 0 && st.count(x, b) == 1) return x;
+    }
+  };
   while (!stack.empty()) {
     Iv iv = stack.back();
     stack.pop_back();
     int c = st.count(iv.a, iv.b);  // roots in (a, b]
     if (c == 0) continue;
-    if (p.eval(iv.b) == 0) {
-      Algebraic r;
+    if (c == 1 && p.eval(iv.b) == 0) {  // (with more roots in (a, b], halved like the others:
+      Algebraic r;                       // dropping (b - (b - a) / 1024, b) could lose one)
       r.p = Poly({-iv.b, Rational(1)});
       r.is_rational = true;
       r.value = r.lo = r.hi = iv.b;
       out.push_back(r);
-      if (c > 1) stack.push_back({iv.a, iv.b - (iv.b - iv.a) / 1024});  // the others lie strictly left
       continue;
     }
     if (c == 1) {
       Algebraic r;
       r.p = p;
-      r.lo = iv.a;
+      r.lo = open_end(iv.a, iv.b);
       r.hi = iv.b;
-      if (p.eval(iv.a) == 0) {  // cannot happen: roots are in (a, b] and a root at a is counted elsewhere
-        r.lo = iv.a + (iv.b - iv.a) / 1024;
-      }
       out.push_back(r);
       continue;
     }
     Rational m = (iv.a + iv.b) / 2;
     stack.push_back({iv.a, m});
     stack.push_back({m, iv.b});
-  }
-  // an interval (a, b] may have a root at a only if a is a root counted in the
-  // neighbouring interval; shrink open ends away from rational roots
-  for (auto& r : out) {
-    if (r.is_rational) continue;
-    while (r.p.eval(r.lo) == 0) r.lo += (r.hi - r.lo) / 1024;
   }
   std::sort(out.begin(), out.end(),
             [](const Algebraic& x, const Algebraic& y) { return x.lo + x.hi < y.lo + y.hi; });
