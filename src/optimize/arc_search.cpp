@@ -118,7 +118,9 @@ std::vector<W3> direction_table(std::size_t count) {
   return d;
 }
 
-std::size_t certificate_direction_count(std::size_t n) { return n <= 40 ? 256 : n <= 64 ? 512 : n <= 128 ? 1024 : n <= 256 ? 2048 : 4096; }
+std::size_t certificate_direction_count(std::size_t n) {
+  return n <= 40 ? 256 : n <= 64 ? 512 : n <= 128 ? 1024 : n <= 256 ? 2048 : 4096;
+}
 
 namespace {
 
