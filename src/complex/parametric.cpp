@@ -167,11 +167,12 @@ ParamOutcome solve_parametric(const std::vector<ParamRow>& given, const std::vec
                               double guess, const std::array<int, 5>* hint) {
   ParamOutcome out;
   // The numerators A_i as rows of their own (p = A_i, q = 0): then F(k) > 0 needs a point
-  // where every A_i > 0 (the program's domain), and F vanishes at k*. Without them the LP
-  // ranges over the whole box, where points outside the domain can keep F > 0 beyond k*
-  // (issue 10's campaign: F's first positive root on the box was 369.7, k* 0.2966). Their
-  // ids are given.size() .. + positive.size() - 1 here; the box's ids after them are
-  // translated to the caller's (m_given + 2j + side) in the hint and the outcome.
+  // where every A_i > 0 (the program's domain), so F vanishes at k* by construction, not
+  // only where the rows A_i + k g_iv already force A_i > 0. (In issue 10's campaign the
+  // missed optima came from real_roots, not from points outside the domain: with these
+  // rows or without, the 570 M_f outputs compared were the same.) Their ids are
+  // given.size() .. + positive.size() - 1 here; the box's ids after them are translated to
+  // the caller's (m_given + 2j + side) in the hint and the outcome.
   std::vector<ParamRow> rows = given;
   for (const auto& g : positive) rows.push_back({g, Aff<Rational>{}});
   const int m = static_cast<int>(rows.size()), m_given = static_cast<int>(given.size()), extra = m - m_given;

@@ -551,8 +551,9 @@ bool positively_spanning(const std::vector<Row>& rows) {
   // (or 0) for every row w. So: positive spanning iff some pair is independent and
   // for every pair the determinants det(a, b, w) take both strict signs or all vanish
   // with a x b = 0.
-  // The signs of all triple determinants are computed once: a certified double interval
-  // filter on rows converted once, then exact GMP for the undecided ones.
+  // The signs of all triple determinants are computed once: a certified interval filter
+  // on rows converted once (doubles, or MPFR past the doubles' range), then exact GMP for
+  // the undecided ones.
   const std::size_t m = rows.size();
   if (m < 4) return false;  // fewer than 4 vectors never positively span R^3
   std::vector<std::array<I, 3>> iv(m);
@@ -563,41 +564,31 @@ bool positively_spanning(const std::vector<Row>& rows) {
   auto at = [&](std::size_t a, std::size_t b, std::size_t c) -> signed char& { return sg[(a * m + b) * m + c]; };
   {
     std::vector<std::array<std::size_t, 3>> undecided;
-    {
-      CGAL::Protect_FPU_rounding<true> guard;
+    // The triple determinants from interval rows v; sign(d) is 1 or -1 where the enclosure
+    // d decides it, else 0, and GMP decides those below.
+    auto filter = [&](const auto& v, auto sign) {
       for (std::size_t a = 0; a < m; ++a)
         for (std::size_t b = a + 1; b < m; ++b) {
-          if (!conv) break;
-          const I c0 = iv[a][1] * iv[b][2] - iv[a][2] * iv[b][1], c1 = iv[a][2] * iv[b][0] - iv[a][0] * iv[b][2],
-                  c2 = iv[a][0] * iv[b][1] - iv[a][1] * iv[b][0];
+          const auto c0 = v[a][1] * v[b][2] - v[a][2] * v[b][1], c1 = v[a][2] * v[b][0] - v[a][0] * v[b][2],
+                     c2 = v[a][0] * v[b][1] - v[a][1] * v[b][0];
           for (std::size_t c = b + 1; c < m; ++c) {
-            const I d = c0 * iv[c][0] + c1 * iv[c][1] + c2 * iv[c][2];
-            if (d.inf() > 0) at(a, b, c) = 1;
-            else if (d.sup() < 0) at(a, b, c) = -1;
+            const int s = sign(c0 * v[c][0] + c1 * v[c][1] + c2 * v[c][2]);
+            if (s != 0) at(a, b, c) = static_cast<signed char>(s);
             else undecided.push_back({a, b, c});
           }
         }
-    }
-    if (!conv) {
-      // Past the doubles' range (10^+-10000 coordinates, issue 10): the filter in MPFR
-      // intervals of kWideFilterBits, whose exponents do not overflow; GMP decides what it
-      // leaves open (each exact determinant there is 9 products of 10^5-bit integers).
-      undecided.clear();
+    };
+    if (conv) {
+      CGAL::Protect_FPU_rounding<true> guard;
+      filter(iv, [](const I& d) { return d.inf() > 0 ? 1 : d.sup() < 0 ? -1 : 0; });
+    } else {
+      // Past the doubles' range (10^+-10000 coordinates, issue 10): MPFR intervals of
+      // kWideFilterBits, whose exponents do not overflow (each exact determinant there is 9
+      // products of 10^5-bit integers).
       std::vector<std::array<Interval, 3>> wide(m);
       for (std::size_t i = 0; i < m; ++i)
         for (int k = 0; k < 3; ++k) wide[i][k] = Interval(rows[i][k], kWideFilterBits);
-      for (std::size_t a = 0; a < m; ++a)
-        for (std::size_t b = a + 1; b < m; ++b) {
-          const Interval c0 = wide[a][1] * wide[b][2] - wide[a][2] * wide[b][1],
-                         c1 = wide[a][2] * wide[b][0] - wide[a][0] * wide[b][2],
-                         c2 = wide[a][0] * wide[b][1] - wide[a][1] * wide[b][0];
-          for (std::size_t c = b + 1; c < m; ++c) {
-            const Interval d = c0 * wide[c][0] + c1 * wide[c][1] + c2 * wide[c][2];
-            if (d.positive()) at(a, b, c) = 1;
-            else if (d.negative()) at(a, b, c) = -1;
-            else undecided.push_back({a, b, c});
-          }
-        }
+      filter(wide, [](const Interval& d) { return d.positive() ? 1 : d.negative() ? -1 : 0; });
     }
     for (const auto& t : undecided) at(t[0], t[1], t[2]) = static_cast<signed char>(sgn(det3(rows[t[0]], rows[t[1]], rows[t[2]])));
   }
