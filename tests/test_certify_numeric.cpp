@@ -111,3 +111,56 @@ TEST(CertifyNumeric, Issue11ProductBySignsIsTheFourProductMinMax) {
   }
   for (int c : patterns) EXPECT_GT(c, 1000);
 }
+
+// Issue 11 (twelfth session): the direction table's branch-free upper ends of d . w_u
+// (grasp::DIDotColumns, vectorized) are bit for bit those of operator* and operator+ on every
+// sign pattern, zeros of either sign, tiny and denormal endpoints, point intervals; past
+// kBound (or at inf) it declines, and the caller uses the operators.
+TEST(CertifyNumeric, Issue11BranchFreeDotUpperEndsAreTheOperators) {
+  const double t = std::numeric_limits<double>::denorm_min();
+  const std::vector<double> special{0.0, -0.0, t, -t, 3 * t, 1e-310, -1e-310, 1e-300, -1e-300, 0.5, -0.5, 1, -1, 3, -7,
+                                    0x1p399, -0x1p399};
+  std::mt19937 rng(2026);
+  std::uniform_int_distribution<std::size_t> pick(0, special.size() - 1);
+  std::uniform_real_distribution<double> u(-4, 4);
+  std::bernoulli_distribution use_special(0.4), point(0.2);
+  auto value = [&] { return use_special(rng) ? special[pick(rng)] : u(rng); };
+  auto interval = [&] {
+    double a = value(), b = point(rng) ? a : value();
+    if (a > b) std::swap(a, b);
+    return DI{a, b};
+  };
+  std::size_t compared = 0, straddling = 0;
+  for (int round = 0; round < 300; ++round) {
+    std::vector<std::array<DI, 3>> w(1 + rng() % 37);  // lengths around the vector width
+    for (auto& x : w) x = {interval(), interval(), interval()};
+    const grasp::DIDotColumns cols(w);
+    for (int r = 0; r < 20; ++r) {
+      const std::array<DI, 3> d{interval(), interval(), interval()};
+      std::vector<double> out(w.size(), 12345);
+      ASSERT_TRUE(cols.upper(d, out.data()));
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        const double ref = (d[0] * w[k][0] + d[1] * w[k][1] + d[2] * w[k][2]).hi;
+        ASSERT_EQ(std::memcmp(&ref, &out[k], sizeof ref), 0) << round << " " << r << " " << k << ": " << out[k] << " vs " << ref;
+        ++compared;
+        straddling += d[0].lo < 0 && d[0].hi > 0;
+      }
+    }
+  }
+  EXPECT_GT(compared, 50000u);
+  EXPECT_GT(straddling, 5000u);
+  // beyond the bound, in d or in some w_u: declined, the output untouched
+  const DI big{-0x1p401, 1}, inf{0, grasp::kInf};
+  std::vector<double> out(2, 7);
+  const grasp::DIDotColumns fine({{DI{1, 2}, DI{-1, 0}, DI{0, 0}}, {DI{0, 0}, DI{0, 0}, DI{3, 3}}});
+  EXPECT_FALSE(fine.upper({big, DI{1, 1}, DI{1, 1}}, out.data()));
+  EXPECT_FALSE(fine.upper({DI{1, 1}, DI{1, 1}, inf}, out.data()));
+  EXPECT_TRUE(fine.upper({DI{1, 1}, DI{1, 1}, DI{1, 1}}, out.data()));
+  // by hand: the products' upper ends up(0) = denorm_min, denorm_min and up(3); the sums
+  // up(2 denorm_min) = 3 denorm_min, then up(3 denorm_min + up(3)) = up(up(3))
+  EXPECT_EQ(out[1], grasp::up(grasp::up(3)));
+  const grasp::DIDotColumns wide({{DI{1, 2}, big, DI{0, 0}}});
+  out.assign(1, 7);
+  EXPECT_FALSE(wide.upper({DI{1, 1}, DI{1, 1}, DI{1, 1}}, out.data()));
+  EXPECT_EQ(out[0], 7);
+}

@@ -35,17 +35,21 @@ Frontier::Frontier(const Polygon& P, char metric, const Rational& k, const std::
     : mw_(metric == 'w'), k_(k), n_(P.size()), words_((table.size() + 63) / 64),
       fs_(std::make_shared<Fields>(P, k)) {
   if (table.empty() || table.size() > 4096) invalid_ = "the table has " + std::to_string(table.size()) + " directions (1..4096)";
-  for (std::size_t i = 0; i < table.size() && invalid_.empty(); ++i)
-    if (mw_ && table[i][0] * table[i][0] + table[i][1] * table[i][1] + table[i][2] * table[i][2] < 1)
+  for (std::size_t i = 0; i < table.size() && invalid_.empty() && mw_; ++i) {  // double intervals, then exactly
+    const std::array<DI, 3> d{make_di(table[i][0]), make_di(table[i][1]), make_di(table[i][2])};
+    if (!(dot3(d, d).lo >= 1) && table[i][0] * table[i][0] + table[i][1] * table[i][1] + table[i][2] * table[i][2] < 1)
       invalid_ = "direction " + std::to_string(i) + " is shorter than 1";
+  }
   if (!invalid_.empty()) return;
   const Field<DI>& F = fs_->di;
   std::vector<std::uint64_t> base(n_ * words_, 0);
   const std::vector<std::array<DI, 3>>& w = fs_->ends;
   std::vector<double> dw(2 * n_);  // the upper ends of d . w_u for the d at hand (all a bit needs)
+  const DIDotColumns cols(w);      // the same upper ends, branch-free (the kernel's)
   for (std::size_t i = 0; i < table.size(); ++i) {
     const std::array<DI, 3> d{F.of(table[i][0]), F.of(table[i][1]), F.of(table[i][2])};
-    for (std::size_t u = 0; u < 2 * n_; ++u) dw[u] = (d[0] * w[u][0] + d[1] * w[u][1] + d[2] * w[u][2]).hi;
+    if (!cols.upper(d, dw.data()))
+      for (std::size_t u = 0; u < 2 * n_; ++u) dw[u] = (d[0] * w[u][0] + d[1] * w[u][1] + d[2] * w[u][2]).hi;
     std::size_t v = 0;  // M_f: the (first) v with the largest lower bound of -d . w_v
     for (std::size_t u = 1; u < 2 * n_ && !mw_; ++u) v = -dw[u] > -dw[v] ? u : v;
     const DI thr = mw_ ? F.k : -(F.k * dot3(d, w[v]));  // M_w: k; M_f: -k d . w_v
@@ -65,7 +69,7 @@ Frontier::Frontier(const Polygon& P, char metric, const Rational& k, const std::
   }
 }
 
-void Frontier::range(std::size_t lo, std::size_t hi, const std::uint64_t** rows) const {
+inline void Frontier::range(std::size_t lo, std::size_t hi, const std::uint64_t** rows) const {
   const int l = 63 - __builtin_clzll(hi - lo + 1);
   rows[0] = &table_[l][lo * words_];
   rows[1] = &table_[l][(hi + 1 - (std::size_t(1) << l)) * words_];
@@ -100,8 +104,9 @@ std::size_t Frontier::for_each_survivor(const std::function<bool(const Edges&)>&
     // split the finger whose arc covers the most bits no other arc covers, then the
     // widest, then the lowest index; at the middle, the lower half first
     int best = -1;
-    std::size_t best_unique = 0, best_width = 0;
-    const std::array<std::size_t, 4> uniques = unique_bits(p, words_);
+    std::size_t best_unique = 0, best_width = 0;  // (the counts matter only with two arcs to choose from)
+    const bool choice = (a.lo[0] != a.hi[0]) + (a.lo[1] != a.hi[1]) + (a.lo[2] != a.hi[2]) + (a.lo[3] != a.hi[3]) > 1;
+    const std::array<std::size_t, 4> uniques = choice ? unique_bits(p, words_) : std::array<std::size_t, 4>{};
     for (int j = 0; j < 4; ++j) {
       if (a.lo[j] == a.hi[j]) continue;
       const std::size_t unique = uniques[j];

@@ -27,17 +27,10 @@
 namespace grasp::certify {
 
 // ---- double intervals: the kernel's grasp/double_interval.hpp ---------------
-using grasp::DI;
-using grasp::dn;
-using grasp::kInf;
-using grasp::make_di;
-using grasp::up;
+using grasp::DI, grasp::DIDotColumns, grasp::dn, grasp::kInf, grasp::make_di, grasp::up;
 
 // ---- certain signs (false when undecided) -----------------------------------
-using grasp::ge0;
-using grasp::gt0;
-using grasp::le0;
-using grasp::lt0;
+using grasp::ge0, grasp::gt0, grasp::le0, grasp::lt0;
 inline bool lt0(const Interval& x) { return x.negative(); }
 inline bool le0(const Interval& x) { return x.upper() <= 0; }
 inline bool gt0(const Interval& x) { return x.positive(); }

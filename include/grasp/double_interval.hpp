@@ -8,10 +8,12 @@
 #include <mpfr.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include "grasp/number.hpp"
 
@@ -97,6 +99,25 @@ inline DI operator/(DI a, DI b) {  // only positive divisors occur (edge lengths
 inline DI sqrt(DI a) { return {dn(std::sqrt(std::max(a.lo, 0.0))), up(std::sqrt(a.hi))}; }
 inline DI max(DI a, DI b) { return {std::max(a.lo, b.lo), std::max(a.hi, b.hi)}; }
 inline DI min(DI a, DI b) { return {std::min(a.lo, b.lo), std::min(a.hi, b.hi)}; }
+
+// The upper ends of the double intervals d . w_u = (d[0] * w_u[0] + d[1] * w_u[1]) + d[2] *
+// w_u[2] for many w_u, bit for bit as operator* and operator+ give them, but without their
+// sign branches (unpredictable where the w_u's signs vary) and vectorized (AVX2 where the
+// CPU has it): a product's upper end is its largest endpoint product, which operator*
+// picks by the signs (rounding is monotone: the same double). The certificate checker's
+// direction table (certify/src/frontier.cpp) is its user.
+class DIDotColumns {
+ public:
+  explicit DIDotColumns(const std::vector<std::array<DI, 3>>& w);
+  // out[u] = upper end of d . w_u; false (out untouched) when an endpoint of d or of some
+  // w_u is beyond kBound in magnitude (then use the operators: they handle overflow and inf).
+  bool upper(const std::array<DI, 3>& d, double* out) const;
+  static constexpr double kBound = 0x1p400;  // no product or sum of three overflows
+
+ private:
+  std::array<std::vector<double>, 6> c_;  // c_[2m], c_[2m + 1]: the w_u's lower, upper ends of component m
+  bool bounded_ = true;
+};
 
 // certain signs (false when undecided)
 inline bool lt0(const DI& x) { return x.hi < 0; }

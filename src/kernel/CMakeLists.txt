@@ -4,6 +4,7 @@
 add_library(grasp_kernel STATIC
   number.cpp
   interval.cpp
+  double_interval.cpp
   polygon.cpp
   polygon_io.cpp
   simple_cgal.cpp
