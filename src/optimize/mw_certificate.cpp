@@ -151,7 +151,8 @@ LeafEdges::LeafEdges(const Polygon& P) {
   for (std::size_t i = 0; i < P.size(); ++i) {
     const Edge& d = P.edge(i);
     const Interval L = P.length(i, 64);
-    e.push_back({make_di(d.nx), make_di(d.ny), make_di(d.m0), make_di(d.len2), DI{L.lower(), L.upper()}});
+    e.push_back({make_di(d.nx), make_di(d.ny), make_di(d.m0), make_di(d.len2), DI{L.lower(), L.upper()},
+                 to_double(d.m0) / d.L, d.L});
   }
   const Interval r = P.rho(64);
   rho = {r.lower(), r.upper()};
@@ -194,22 +195,17 @@ void facet_algebra(const std::array<Num, 4>& nx, const std::array<Num, 4>& ny, c
     for (auto& comp : K[i])
       for (auto& x : comp) x = zero;
     auto add_cross = [&](int p, int q, const T& w) {
-      std::array<std::array<Num, 5>, 3> cr;
-      for (auto& row : cr)
-        for (auto& x : row) x = nzero;
-      cr[0][0] = ny[p] * m0[q] - m0[p] * ny[q];
-      cr[0][1 + q] = ny[p] * l2[q];
-      cr[0][1 + p] = -(l2[p] * ny[q]);
-      cr[1][0] = m0[p] * nx[q] - nx[p] * m0[q];
-      cr[1][1 + p] = l2[p] * nx[q];
-      cr[1][1 + q] = -(nx[p] * l2[q]);
-      cr[2][0] = nx[p] * ny[q] - ny[p] * nx[q];
-      for (int c = 0; c < 3; ++c)
-        for (int t = 0; t < 5; ++t) {
-          if constexpr (std::is_same_v<Num, Rational>)
-            if (sgn(cr[c][t]) == 0) continue;  // most entries: skip the conversion
-          K[i][c][t] = K[i][c][t] + w * conv(cr[c][t]);
-        }
+      // the cross product's 7 entries that are not identically 0 (component c, term t)
+      const std::array<std::pair<int, int>, 7> at{{{0, 0}, {0, 1 + q}, {0, 1 + p}, {1, 0}, {1, 1 + p}, {1, 1 + q}, {2, 0}}};
+      const std::array<Num, 7> cr{ny[p] * m0[q] - m0[p] * ny[q], ny[p] * l2[q], -(l2[p] * ny[q]),
+                                  m0[p] * nx[q] - nx[p] * m0[q], l2[p] * nx[q], -(nx[p] * l2[q]),
+                                  nx[p] * ny[q] - ny[p] * nx[q]};
+      for (int x = 0; x < 7; ++x) {
+        if constexpr (std::is_same_v<Num, Rational>)
+          if (sgn(cr[x]) == 0) continue;  // skip the conversion
+        T& k = K[i][at[x].first][at[x].second];
+        k = k + w * conv(cr[x]);
+      }
     };
     add_cross(A, B, L[C]);
     add_cross(B, C, L[A]);
@@ -238,9 +234,8 @@ LeafChecker::LeafChecker(const Polygon& P, const LeafEdges& E, const Assignment&
     facet_scale_[i] = P.rho_double() * P.edge(a.edges[A]).L * P.edge(a.edges[B]).L * P.edge(a.edges[C]).L;
   }
   for (int j = 0; j < 4; ++j) {
-    const Edge& e = P.edge(a.edges[j]);
-    tau0_[j] = to_double(e.m0) / e.L;
-    tauL_[j] = e.L;
+    tau0_[j] = E.e[a.edges[j]].tau0;
+    tauL_[j] = E.e[a.edges[j]].length;
   }
   for (int i = 0; i < 4; ++i)
     for (int j = i + 1; j < 4; ++j)  // parallel normals pointing the same way
@@ -501,13 +496,13 @@ constexpr double kPolishRelTol = 1e-14;
 struct Prover {
   const Problem& p;
   const LeafChecker& chk;
-  Interval K;
+  const Interval& K;
   double Kd;
   ProveStats& st;
   Vec4* better;
   const Polygon* poly;
   double margin;
-  Rational Klevel;  // K exactly (the polished leaves' level)
+  const Rational& Klevel;  // K exactly (the polished leaves' level)
   bool found_better = false;
 
   // Whether a float value above the level is a grasp above it (the kernel decides).
@@ -672,7 +667,12 @@ struct Prover {
 
 std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, double Kd, int max_depth,
                                  ProveStats& st, Vec4* better, const Polygon* poly, double margin) {
-  Prover pr{p, chk, Interval(K, std::max<unsigned long>(256, chk.precision())), Kd, st, better, poly, margin, K};
+  // K as an MPFI interval, built once per thread and level (it is the same for every call)
+  const unsigned long prec = std::max<unsigned long>(256, chk.precision());
+  thread_local std::unique_ptr<std::pair<Rational, Interval>> kk;
+  if (!kk || kk->first != K || kk->second.precision() != prec)
+    kk = std::make_unique<std::pair<Rational, Interval>>(K, Interval(K, prec));
+  Prover pr{p, chk, kk->second, Kd, st, better, poly, margin, K};
   std::array<Rational, 4> lo, hi;
   for (int j = 0; j < 4; ++j) {
     lo[j] = 0;

@@ -30,6 +30,7 @@ const Grasp& better_grasp(const Polygon& P, const Grasp& a, const Grasp& b, unsi
 struct LeafEdges {
   struct E {
     DI nx, ny, m0, l2, L;
+    double tau0, length;  // m0 / L and L in doubles (LeafChecker's torques)
   };
   explicit LeafEdges(const Polygon& P);
   std::vector<E> e;
