@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <thread>
 
@@ -39,14 +40,17 @@ struct HotRecord {
 // (neighbouring survivors share edges, so often a direction); the oldest drops out.
 constexpr int kHotRecords = 4;
 struct HotRecords {
-  std::array<HotRecord, kHotRecords> r;
+  std::array<HotRecord, kHotRecords> r;  // in place; at(i) is the i-th most recent
+  std::array<int, kHotRecords> order;
   int count = 0;
+  HotRecords() { std::iota(order.begin(), order.end(), 0); }
+  const HotRecord& at(int i) const { return r[std::size_t(order[std::size_t(i)])]; }
   void touch(int i) {  // record i refuted again: it moves to the front
-    std::rotate(r.begin(), r.begin() + i, r.begin() + i + 1);
+    std::rotate(order.begin(), order.begin() + i, order.begin() + i + 1);
   }
-  void push(HotRecord h) {
+  void push(HotRecord h) {  // into the oldest's place
     count = std::min(count + 1, kHotRecords);
-    r[std::size_t(count - 1)] = std::move(h);
+    r[std::size_t(order[std::size_t(count - 1)])] = std::move(h);
     touch(count - 1);
   }
 };
@@ -72,25 +76,31 @@ void append_compact(std::string& out, const Rational& q) {
   const bool decimal = den != 1 && 1000000000UL % den == 0;
   const __int128 t = static_cast<__int128>(num) * static_cast<__int128>(decimal ? 1000000000UL / den : 1);
   if (small && (!decimal || (t >= LLONG_MIN && t <= LLONG_MAX))) {  // else GMP below
-    char pq[48], m[48];
-    // At most 20 characters each: the numerator in the first 24 bytes, then "/" and the
-    // denominator (the bound also tells GCC that the "/" stays inside pq).
-    char* e = std::to_chars(pq, pq + 24, num).ptr;
-    if (den != 1) {
-      *e++ = '/';
-      e = std::to_chars(e, pq + sizeof pq, den).ptr;
+    // the two forms' lengths from digit counts, then only the shorter one formatted
+    auto digits = [](unsigned long long x) {
+      int d = 1;
+      for (; x >= 10; x /= 10) ++d;
+      return std::size_t(d);
+    };
+    auto magnitude = [](long long x) { return x < 0 ? 0ULL - static_cast<unsigned long long>(x) : static_cast<unsigned long long>(x); };
+    const std::size_t pq_len = (num < 0) + digits(magnitude(num)) + (den != 1 ? 1 + digits(den) : 0);
+    const std::size_t m_len = decimal ? (t < 0) + digits(magnitude(static_cast<long long>(t))) + 3 : 0;
+    char buf[48];
+    char* e = buf;
+    if (m_len && m_len < pq_len) {
+      e = std::to_chars(buf, buf + 24, static_cast<long long>(t)).ptr;
+      std::memcpy(e, "e-9", 3);
+      e += 3;
+    } else {
+      // At most 20 characters each: the numerator in the first 24 bytes, then "/" and the
+      // denominator (the bound also tells GCC that the "/" stays inside buf).
+      e = std::to_chars(buf, buf + 24, num).ptr;
+      if (den != 1) {
+        *e++ = '/';
+        e = std::to_chars(e, buf + sizeof buf, den).ptr;
+      }
     }
-    const std::size_t pq_len = static_cast<std::size_t>(e - pq);
-    std::size_t m_len = 0;
-    if (decimal) {
-      char* f = std::to_chars(m, m + sizeof m, static_cast<long long>(t)).ptr;
-      std::memcpy(f, "e-9", 3);
-      m_len = static_cast<std::size_t>(f + 3 - m);
-    }
-    if (m_len && m_len < pq_len)
-      out.append(m, m_len);
-    else
-      out.append(pq, pq_len);
+    out.append(buf, static_cast<std::size_t>(e - buf));
     out += '"';
     return;
   }
@@ -268,10 +278,10 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
   auto record = [&](const std::array<std::size_t, 4>& e, std::string* fail, bool* better, bool* direction,
                     HotRecords& hot) {
     for (int i = 0; i < hot.count; ++i)
-      if (float_refutes(e, hot.r[i].df, hot.r[i].vertex) && fr.refutes(e, hot.r[i].d, hot.r[i].vertex)) {
+      if (float_refutes(e, hot.at(i).df, hot.at(i).vertex) && fr.refutes(e, hot.at(i).d, hot.at(i).vertex)) {
         hot.touch(i);
         *direction = true;
-        return direction_line(e, hot.r[0].dj, hot.r[0].vertex);
+        return direction_line(e, hot.at(0).dj, hot.at(0).vertex);
       }
     const HullDirection h = hull_direction(G, e, kd);
     if (h.found)
@@ -287,7 +297,7 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
         if (!refuted) continue;
         *direction = true;
         hot.push({d, dj.dump(), vertex, {to_double(d[0]), to_double(d[1]), to_double(d[2])}});
-        return direction_line(e, hot.r[0].dj, vertex);
+        return direction_line(e, hot.at(0).dj, vertex);
       }
     std::array<std::shared_ptr<ProofNode>, 2> proofs;
     if (!prover(Assignment{e}, proofs, better)) {

@@ -425,7 +425,7 @@ ProofNode LeafChecker::with_flat_pair(const ProofNode& leaf, const Pair& q, cons
   return n;
 }
 
-ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
+std::shared_ptr<ProofNode> LeafChecker::make_leaf(const Dual& d, bool coarse) const {
   // coarse: 9 decimals (short certificate lines; enough away from the optimum);
   // else multiples of 2^-60. v_i is rounded toward zero after scaling it to length
   // <= 1, then shrunk until v_i . v_i <= 1 holds exactly. Every numerator is at most
@@ -433,9 +433,8 @@ ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
   const long long unit = coarse ? 1000000000LL : 1LL << 60;
   // m / unit in lowest terms: unit = 2^60 or 2^9 5^9, so only common factors 2 (and 5)
   // are removed, without a gcd.
-  auto exact = [&](long long m) {
-    Rational q;
-    if (m == 0) return q;
+  auto exact = [&](long long m, Rational& q) {  // q is 0 (a new node's)
+    if (m == 0) return;
     int twos = coarse ? 9 : 60, fives = coarse ? 9 : 0;
     const int z = std::min(twos, __builtin_ctzll(static_cast<unsigned long long>(m)));
     m /= 1LL << z;
@@ -444,7 +443,6 @@ ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
     unsigned long den = 1UL << twos;
     for (int i = 0; i < fives; ++i) den *= 5;
     mpq_set_si(q.get_mpq_t(), m, den);  // canonical: m has no factor of den
-    return q;
   };
   // x * unit rounded (|x| <= 1 + rounding here; anything else, NaN included, is 0: a
   // weight of 0 and the zero vector are valid leaf data)
@@ -454,7 +452,8 @@ ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
     return static_cast<long long>(toward_zero ? std::trunc(y) : std::nearbyint(y));
   };
   const unsigned __int128 unit2 = static_cast<unsigned __int128>(unit) * static_cast<unsigned __int128>(unit);
-  ProofNode n;
+  auto node = std::make_shared<ProofNode>();  // built in place: its 16 rationals start at 0
+  ProofNode& n = *node;
   double mu[4], mx = 0;
   for (int i = 0; i < 4; ++i) {
     mu[i] = d.lambda[i] > 0 ? d.lambda[i] / facet_scale_[i] : 0.0;
@@ -462,7 +461,7 @@ ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
   }
   for (int i = 0; i < 4; ++i) {
     const long long m = mx > 0 ? numerator(mu[i] / mx, false) : 0;
-    n.mu[i] = m > 0 ? exact(m) : Rational(0);
+    if (m > 0) exact(m, n.mu[i]);
     const double len = std::sqrt(d.v[i][0] * d.v[i][0] + d.v[i][1] * d.v[i][1] + d.v[i][2] * d.v[i][2]);
     double f = len > 1 ? 1 / len : 1.0;
     // v = m / unit: v . v <= 1 exactly iff m . m <= unit^2 (integers)
@@ -477,10 +476,10 @@ ProofNode LeafChecker::make_leaf(const Dual& d, bool coarse) const {
       }
       inside = sq <= unit2;
     }
-    n.v[i] = inside ? std::array<Rational, 3>{exact(v[0]), exact(v[1]), exact(v[2])}
-                    : std::array<Rational, 3>{Rational(0), Rational(0), Rational(0)};  // still valid
+    if (inside)  // else the zero vector: still valid
+      for (int c = 0; c < 3; ++c) exact(v[c], n.v[i][c]);
   }
-  return n;
+  return node;
 }
 
 namespace {
@@ -560,7 +559,7 @@ struct Prover {
       if (!r.pruned) continue;
       // the short leaf first, the 2^-60 one where it is not enough
       for (const bool coarse : {true, false}) {
-        auto leaf = std::make_shared<ProofNode>(chk.make_leaf(r.dual, coarse));
+        auto leaf = chk.make_leaf(r.dual, coarse);
         if (chk.refutes(*leaf, lo, hi, K, margin * chk.scale(*leaf, Kd))) {
           ++st.leaves;
           return leaf;
@@ -576,7 +575,7 @@ struct Prover {
       Dual d;
       if (lp_dual(p, fb, c, Kd, &d) < 0)
         for (const bool coarse : {true, false}) {
-          auto leaf = std::make_shared<ProofNode>(chk.make_leaf(d, coarse));
+          auto leaf = chk.make_leaf(d, coarse);
           if (chk.refutes(*leaf, lo, hi, K, margin * chk.scale(*leaf, Kd))) {
             ++st.leaves;
             return leaf;
