@@ -259,3 +259,29 @@ TEST(Issue10CellComplex, InteriorPointDecidesEmptinessExactly) {
   EXPECT_GT(depth, 0);
   for (const auto& f : thin) EXPECT_GT(f(pt), 0);
 }
+
+// Issue 10 (twelfth session): an arc end point whose k is a rational root of its
+// polynomial is the rational itself, not an isolating interval around it. On paper30's
+// poly_017 (the M_f optimum's assignment 1, 3, 4, 6, pattern -) one end point is
+// k = 137/2551, before printed as the interval (17535/326528, 280581/5224448).
+TEST(Issue10Curve, RationalEndPointsAreRecognised) {
+  const Polygon P = Polygon::from_vertices(read_vertices(std::string(GRASP_SOURCE_DIR) + "/datasets/paper30/poly_017.txt"));
+  const MfPolygon MP = make_mf_polygon(P);
+  const Curve C = trace_equal_ratio_set(MP, build_complex(MP, Assignment{{1, 3, 4, 6}}, -1), 6, 0.3);
+  int found = 0, rational = 0;
+  for (const CurveArc& a : C.arcs)
+    for (const Algebraic* k : {&a.k_lo, &a.k_hi}) {
+      rational += k->is_rational;
+      if (k->is_rational && k->value == Rational(137, 2551)) {
+        ++found;
+        EXPECT_EQ(k->p.degree(), 1);
+        EXPECT_TRUE(k->lo == k->value && k->hi == k->value);
+      }
+      if (!k->is_rational) {  // an interval that holds a root of p and no simple rational root
+        EXPECT_LT(k->lo, k->hi);
+        EXPECT_NE(k->p.eval(simplest_rational(k->lo, k->hi)), 0);
+      }
+    }
+  EXPECT_GE(found, 1);
+  EXPECT_GE(rational, found);
+}

@@ -407,6 +407,10 @@ std::vector<Cond> cell_conditions(const Cell& c, const CramerPolys& C) {
   return conds;
 }
 
+// Critical values are tested for a rational root at an interval width of 2^-this (a
+// presentation choice: a root not recognised stays an exact isolating interval).
+constexpr unsigned kRationalEndBits = 64;
+
 // The critical values k > 0: the distinct positive real roots of D and of every
 // condition, sorted, with pairwise disjoint isolating intervals. Exact (root isolation,
 // exact comparison of algebraic numbers).
@@ -415,6 +419,10 @@ std::vector<Algebraic> critical_values(const Poly& D, const std::vector<Cond>& c
   auto add_roots = [&](const Poly& p) {
     for (auto& r : real_roots(p)) {
       if (r.is_rational ? r.value <= 0 : r.hi <= 0) continue;
+      // a rational root with a denominator below 2^32 is recognised (it is the simplest
+      // rational of its interval at width 2^-64; exact test): end points are then printed
+      // as that rational, not as an interval around it
+      if (Algebraic t = r; t.detect_rational(kRationalEndBits)) r = t;  // else r keeps its interval
       // shrink an interval straddling 0 until its sign is known (0 is not an
       // irrational root)
       while (!r.is_rational && r.lo < 0 && r.hi > 0) r.refine((r.hi - r.lo) / 2);
