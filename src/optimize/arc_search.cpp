@@ -91,6 +91,14 @@ constexpr int kPolishCalls = 512;
 // helpers' last subtrees, a subtree for its wave's incumbent) spins before it blocks
 // (speed only: every wait still ends on its own condition).
 constexpr int kSpinMicros = 200;
+// A helper between jobs spins longer: the serial steps between two rounds (the masks, the
+// subtree list, the polish: up to ~0.7 ms at n = 100) outlast kSpinMicros, and a helper
+// that blocked there was seen to wake up to 2 ms late, its round run on one thread.
+constexpr int kIdleSpinMicros = 2000;
+// A round whose previous round visited fewer nodes than this runs on the calling thread
+// alone (speed only: the rounds' results do not depend on the number of threads). At
+// n = 100 such rounds take under 0.15 ms, less than handing them out costs.
+constexpr std::size_t kSerialRoundNodes = 600;
 
 }  // namespace
 
@@ -584,9 +592,9 @@ namespace {
 // (or a caller waiting for a helper's last subtree) within kSpinMicros picks it up at
 // once. Only then do the waits block.
 template <class Pred>
-bool spin_until(Pred pred) {
+bool spin_until(Pred pred, int micros = kSpinMicros) {
   if (pred()) return true;
-  const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(kSpinMicros);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(micros);
   for (;;) {
     for (int j = 0; j < 64; ++j) {
       if (pred()) return true;
@@ -670,7 +678,8 @@ class Pool {
     std::size_t seen = 0;
     for (;;) {
       const std::function<void()>* job;
-      spin_until([&] { return quit_.load(std::memory_order_acquire) || generation_.load(std::memory_order_acquire) != seen; });
+      spin_until([&] { return quit_.load(std::memory_order_acquire) || generation_.load(std::memory_order_acquire) != seen; },
+                 kIdleSpinMicros);
       {
         std::unique_lock<std::mutex> lock(mu_);
         cv_.wait(lock, [&] { return quit_ || generation_ != seen; });
@@ -860,6 +869,8 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
       };
       watch();
       pool.wait_all(watch, std::chrono::milliseconds(250));  // wakes when the round ends, not on the next tick
+    } else if (prev_nodes < kSerialRoundNodes) {
+      work();  // a small round (the previous one was): this thread alone, no helper's wake-up
     } else {
       pool.share(job, [&] { next.store(T); });  // helpers are done with the round's data before it goes
     }
