@@ -82,7 +82,10 @@ void append_compact(std::string& out, const Rational& q) {
       for (; x >= 10; x /= 10) ++d;
       return std::size_t(d);
     };
-    auto magnitude = [](long long x) { return x < 0 ? 0ULL - static_cast<unsigned long long>(x) : static_cast<unsigned long long>(x); };
+    auto magnitude = [](long long x) {
+      const auto u = static_cast<unsigned long long>(x);
+      return x < 0 ? 0ULL - u : u;
+    };
     const std::size_t pq_len = (num < 0) + digits(magnitude(num)) + (den != 1 ? 1 + digits(den) : 0);
     const std::size_t m_len = decimal ? (t < 0) + digits(magnitude(static_cast<long long>(t))) + 3 : 0;
     char buf[48];
