@@ -193,6 +193,7 @@ Polygon Polygon::from_vertices(std::vector<Point> v) {
 
   P.rational_normal_ = true;
   P.e_.resize(n);
+  const Interval rho = P.rho(128);
   for (std::size_t i = 0; i < n; ++i) {
     Edge& e = P.e_[i];
     e.a = P.v_[i];
@@ -209,7 +210,6 @@ Polygon Polygon::from_vertices(std::vector<Point> v) {
     }
     e.m0 = cross(e.a.x - P.c_.x, e.a.y - P.c_.y, e.nx, e.ny);
     const Interval L = P.length(i, 128);
-    Interval rho = P.rho(128);
     e.L = L.mid();
     e.unx = (Interval(e.nx, 128) / L).mid();
     e.uny = (Interval(e.ny, 128) / L).mid();
