@@ -268,10 +268,9 @@ TEST(Issue10Curve, RationalEndPointsAreRecognised) {
   const Polygon P = Polygon::from_vertices(read_vertices(std::string(GRASP_SOURCE_DIR) + "/datasets/paper30/poly_017.txt"));
   const MfPolygon MP = make_mf_polygon(P);
   const Curve C = trace_equal_ratio_set(MP, build_complex(MP, Assignment{{1, 3, 4, 6}}, -1), 6, 0.3);
-  int found = 0, rational = 0;
+  int found = 0;
   for (const CurveArc& a : C.arcs)
     for (const Algebraic* k : {&a.k_lo, &a.k_hi}) {
-      rational += k->is_rational;
       if (k->is_rational && k->value == Rational(137, 2551)) {
         ++found;
         EXPECT_EQ(k->p.degree(), 1);
@@ -283,5 +282,4 @@ TEST(Issue10Curve, RationalEndPointsAreRecognised) {
       }
     }
   EXPECT_GE(found, 1);
-  EXPECT_GE(rational, found);
 }
