@@ -255,6 +255,26 @@ TEST(Issue10Sweep, ThinTriangleCertifiesAtAWiderGap) {
   EXPECT_EQ(noted, c.r.cert_gap > 1e-14);
 }
 
+// (3b) Twelfth session: an L of two arms of thickness h (six axis-parallel edges, two of
+// length h). At h = 1e-11 .. 1e-18 M_w with a certificate ended in exit 3 ("could not
+// refute the level optimum * (1 + 0.001) on assignment [0, 1, 2, 5]"), the search's optimum
+// being right. make_leaf shrank a 2^-60 leaf's v by the factor 1 - 4 / 2^60 per retry,
+// which is 1.0 in doubles: a unit v whose rounded squares summed just above 1 became the
+// zero vector, and neither leaf refuted the level. Certified now, at a gap that widens as
+// h shrinks (the float duals carry the O(h) facet values to about 1e-16 / h).
+TEST(Issue10Sweep, LShapeWithThinArmsCertifies) {
+  std::vector<double> values;
+  for (const std::string h : {"1e-12", "1e-14"}) {
+    const Polygon P = Polygon::from_vertices(grasp::read_vertices(
+        write_temp("thin_L.txt", "0 0\n1 0\n1 " + h + "\n" + h + " " + h + "\n" + h + " 1\n0 1\n")));
+    const Certified c = optimize_certified(P, Metric::W);
+    ASSERT_TRUE(c.c.certified) << h << ": " << c.c.summary();
+    EXPECT_LE(c.r.cert_gap, 1.01e-3) << h;
+    values.push_back(c.r.value);
+  }
+  EXPECT_NEAR(values[0], values[1], 1e-11);  // the optimum moves by O(h)
+}
+
 // (4) Eighth session: seed 7's sweep (thinness 1e-9 .. 1e-20) ended in exit 3 for 8 M_w and
 // 1 M_f certificates ("could not refute the level optimum * (1 + 0.001)"), and 20 of seed 1's
 // 38 frictional certificates at mu 0 with 4 fingers in "the split tree did not close".

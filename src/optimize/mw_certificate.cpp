@@ -425,6 +425,10 @@ ProofNode LeafChecker::with_flat_pair(const ProofNode& leaf, const Pair& q, cons
   return n;
 }
 
+// May decide (certificate data only; every leaf is verified): the least relative shrink of
+// a leaf's v per retry in make_leaf.
+constexpr double kLeafShrink = 0x1p-50;
+
 std::shared_ptr<ProofNode> LeafChecker::make_leaf(const Dual& d, bool coarse) const {
   // coarse: 9 decimals (short certificate lines; enough away from the optimum);
   // else multiples of 2^-60. v_i is rounded toward zero after scaling it to length
@@ -467,7 +471,10 @@ std::shared_ptr<ProofNode> LeafChecker::make_leaf(const Dual& d, bool coarse) co
     // v = m / unit: v . v <= 1 exactly iff m . m <= unit^2 (integers)
     std::array<long long, 3> v{};
     bool inside = false;
-    for (int it = 0; it < 8 && !inside; ++it, f *= 1 - 4 / static_cast<double>(unit)) {
+    // Each retry shrinks v by 4 units, but by at least 2^-50 relative: 1 - 4 / 2^60 is 1.0
+    // in doubles, so the 2^-60 leaves' retries used not to shrink at all, and a v of
+    // length 1 whose rounded squares summed just above 1 became the zero vector.
+    for (int it = 0; it < 8 && !inside; ++it, f *= 1 - std::max(4 / static_cast<double>(unit), kLeafShrink)) {
       unsigned __int128 sq = 0;
       for (int c = 0; c < 3; ++c) {
         v[c] = numerator(d.v[i][c] * f, true);
