@@ -260,8 +260,9 @@ TEST(Issue10Sweep, ThinTriangleCertifiesAtAWiderGap) {
 // refute the level optimum * (1 + 0.001) on assignment [0, 1, 2, 5]"), the search's optimum
 // being right. make_leaf shrank a 2^-60 leaf's v by the factor 1 - 4 / 2^60 per retry,
 // which is 1.0 in doubles: a unit v whose rounded squares summed just above 1 became the
-// zero vector, and neither leaf refuted the level. Certified now, at a gap that widens as
-// h shrinks (the float duals carry the O(h) facet values to about 1e-16 / h).
+// zero vector, and neither leaf refuted the level. Certified now from 1e-11 to 1e-16 (and
+// at 1e-20), at a gap that widens as h shrinks (the float duals carry the O(h) facet values
+// to about 1e-16 / h); 1e-18 still ends in exit 3 (docs/ROBUSTNESS.md, "Not resolved").
 TEST(Issue10Sweep, LShapeWithThinArmsCertifies) {
   std::vector<double> values;
   for (const std::string h : {"1e-12", "1e-14"}) {
