@@ -258,22 +258,24 @@ TEST(Issue10Sweep, ThinTriangleCertifiesAtAWiderGap) {
 // (3b) Twelfth session: an L of two arms of thickness h (six axis-parallel edges, two of
 // length h). At h = 1e-11 .. 1e-18 M_w with a certificate ended in exit 3 ("could not
 // refute the level optimum * (1 + 0.001) on assignment [0, 1, 2, 5]"), the search's optimum
-// being right. make_leaf shrank a 2^-60 leaf's v by the factor 1 - 4 / 2^60 per retry,
-// which is 1.0 in doubles: a unit v whose rounded squares summed just above 1 became the
-// zero vector, and neither leaf refuted the level. Certified now from 1e-11 to 1e-16 (and
-// at 1e-20), at a gap that widens as h shrinks (the float duals carry the O(h) facet values
-// to about 1e-16 / h); 1e-18 still ends in exit 3 (docs/ROBUSTNESS.md, "Not resolved").
+// being right. Two faults of make_leaf's 2^-60 leaves: it shrank v by the factor
+// 1 - 4 / 2^60 per retry, which is 1.0 in doubles, so a unit v whose rounded squares
+// summed just above 1 became the zero vector; and the weight of the facet without the
+// h-long edge, about h times the largest in raw units, was a multiple of 2^-60 (at 1e-18
+// one unit). Now every h certifies at a gap of at most 1e-11 (the default 1e-15 is not
+// proved here: the float duals carry the O(h) facet values to about 1e-16 / h).
 TEST(Issue10Sweep, LShapeWithThinArmsCertifies) {
   std::vector<double> values;
-  for (const std::string h : {"1e-12", "1e-14"}) {
+  for (const std::string h : {"1e-12", "1e-14", "1e-18"}) {
     const Polygon P = Polygon::from_vertices(grasp::read_vertices(
         write_temp("thin_L.txt", "0 0\n1 0\n1 " + h + "\n" + h + " " + h + "\n" + h + " 1\n0 1\n")));
     const Certified c = optimize_certified(P, Metric::W);
     ASSERT_TRUE(c.c.certified) << h << ": " << c.c.summary();
-    EXPECT_LE(c.r.cert_gap, 1.01e-3) << h;
+    EXPECT_LE(c.r.cert_gap, 1e-11) << h;
     values.push_back(c.r.value);
   }
   EXPECT_NEAR(values[0], values[1], 1e-11);  // the optimum moves by O(h)
+  EXPECT_NEAR(values[0], values[2], 1e-11);
 }
 
 // (4) Eighth session: seed 7's sweep (thinness 1e-9 .. 1e-20) ended in exit 3 for 8 M_w and

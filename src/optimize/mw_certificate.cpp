@@ -426,8 +426,10 @@ ProofNode LeafChecker::with_flat_pair(const ProofNode& leaf, const Pair& q, cons
 }
 
 // May decide (certificate data only; every leaf is verified): the least relative shrink of
-// a leaf's v per retry in make_leaf.
+// a leaf's v per retry in make_leaf, and below which relative size (2^-this) a 2^-60
+// leaf's weight gets 60 significant bits of its own.
 constexpr double kLeafShrink = 0x1p-50;
+constexpr int kLeafWeightBits = 20;
 
 std::shared_ptr<ProofNode> LeafChecker::make_leaf(const Dual& d, bool coarse) const {
   // coarse: 9 decimals (short certificate lines; enough away from the optimum);
@@ -465,7 +467,17 @@ std::shared_ptr<ProofNode> LeafChecker::make_leaf(const Dual& d, bool coarse) co
   }
   for (int i = 0; i < 4; ++i) {
     const long long m = mx > 0 ? numerator(mu[i] / mx, false) : 0;
-    if (m > 0) exact(m, n.mu[i]);
+    int ex = 0;
+    const double fr = !coarse && mx > 0 && mu[i] > 0 ? std::frexp(mu[i] / mx, &ex) : 0.0;
+    if (ex < -kLeafWeightBits) {
+      // a weight below 2^-20 of the largest (a facet 1e12 times larger than the others in
+      // raw units, next to an edge of length 1e-12): 60 significant bits of its own, not
+      // multiples of 2^-60, which leave one or two digits at 1e-18
+      mpq_set_si(n.mu[i].get_mpq_t(), std::llround(std::ldexp(fr, 60)), 1);
+      mpq_div_2exp(n.mu[i].get_mpq_t(), n.mu[i].get_mpq_t(), static_cast<mp_bitcnt_t>(60 - ex));
+    } else if (m > 0) {
+      exact(m, n.mu[i]);
+    }
     const double len = std::sqrt(d.v[i][0] * d.v[i][0] + d.v[i][1] * d.v[i][1] + d.v[i][2] * d.v[i][2]);
     double f = len > 1 ? 1 / len : 1.0;
     // v = m / unit: v . v <= 1 exactly iff m . m <= unit^2 (integers)
