@@ -263,7 +263,8 @@ TEST(Issue10Sweep, ThinTriangleCertifiesAtAWiderGap) {
 // summed just above 1 became the zero vector; and the weight of the facet without the
 // h-long edge, about h times the largest in raw units, was a multiple of 2^-60 (at 1e-18
 // one unit). Now every h certifies at a gap of at most 1e-11 (the default 1e-15 is not
-// proved here: the float duals carry the O(h) facet values to about 1e-16 / h).
+// proved here: below 1e-11 the proofs need polished KKT multipliers, and this assignment's
+// maximum is a ridge, where the KKT system is singular; docs/ROBUSTNESS.md).
 TEST(Issue10Sweep, LShapeWithThinArmsCertifies) {
   std::vector<double> values;
   for (const std::string h : {"1e-12", "1e-14", "1e-18"}) {
