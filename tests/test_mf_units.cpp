@@ -71,7 +71,6 @@ TEST(MfPoly, RootsAndSigns) {
 // x (x + 1/10)(x - 300) the half (-B, 0] ends at the root 0 and the rest of it was cut to
 // (-B, -B / 1024], without -1/10. Each root must be found, with an interval that holds it.
 TEST(MfPoly, Issue10RootsNextToARationalRootAreKept) {
-  const Poly x({Rational(0), Rational(1)});
   const std::vector<std::vector<Rational>> cases = {{Rational(-300), Rational(0), Rational(1, 4)},
                                                     {Rational(-1, 10), Rational(0), Rational(300)},
                                                     {Rational(-1, 100000), Rational(0), Rational(1, 100000)}};

@@ -466,9 +466,9 @@ std::shared_ptr<ProofNode> LeafChecker::make_leaf(const Dual& d, bool coarse) co
     mx = std::max(mx, mu[i]);
   }
   for (int i = 0; i < 4; ++i) {
-    const long long m = mx > 0 ? numerator(mu[i] / mx, false) : 0;
     int ex = 0;
     const double fr = !coarse && mx > 0 && mu[i] > 0 ? std::frexp(mu[i] / mx, &ex) : 0.0;
+    const long long m = mx > 0 && ex >= -kLeafWeightBits ? numerator(mu[i] / mx, false) : 0;
     if (ex < -kLeafWeightBits) {
       // a weight below 2^-20 of the largest (a facet 1e12 times larger than the others in
       // raw units, next to an edge of length 1e-12): 60 significant bits of its own, not
@@ -683,14 +683,10 @@ struct Prover {
 
 }  // namespace
 
-std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, double Kd, int max_depth,
-                                 ProveStats& st, Vec4* better, const Polygon* poly, double margin) {
-  // K as an MPFI interval, built once per thread and level (it is the same for every call)
-  const unsigned long prec = std::max<unsigned long>(256, chk.precision());
-  thread_local std::unique_ptr<std::pair<Rational, Interval>> kk;
-  if (!kk || kk->first != K || kk->second.precision() != prec)
-    kk = std::make_unique<std::pair<Rational, Interval>>(K, Interval(K, prec));
-  Prover pr{p, chk, kk->second, Kd, st, better, poly, margin, K};
+std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, const Interval& Ki,
+                                 double Kd, int max_depth, ProveStats& st, Vec4* better, const Polygon* poly,
+                                 double margin) {
+  Prover pr{p, chk, Ki, Kd, st, better, poly, margin, K};
   std::array<Rational, 4> lo, hi;
   for (int j = 0; j < 4; ++j) {
     lo[j] = 0;
@@ -756,6 +752,7 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
     // tight levels need leaf checks beyond 128 bits and polished multipliers
     const bool tight = relative < kTightGap;
     const unsigned long prec = tight ? std::max<unsigned long>(o.precision, 448) : o.precision;
+    const Interval Ki(K, std::max<unsigned long>(256, prec));  // the leaves' level (every proof's)
     const double margin = std::min(0x1p-44, relative * 0x1p-24);
     std::atomic<std::size_t> leaves{0}, precise{0}, splits{0};
     std::mutex better_mu;
@@ -767,7 +764,7 @@ void mw_certificate_gap(const Polygon& poly, const OptimizeOptions& o, const Fas
         const int sigma = pi ? -1 : 1;
         ProveStats st;
         Vec4 b{-1, -1, -1, -1};
-        out[pi] = prove(make_problem(F, a, sigma), pi ? minus : plus, K, Kd,
+        out[pi] = prove(make_problem(F, a, sigma), pi ? minus : plus, K, Ki, Kd,
                         tight ? kTightDepth : 10, st, &b, tight ? &poly : nullptr, margin);
         leaves += st.leaves;
         precise += st.precise;

@@ -130,9 +130,11 @@ constexpr std::size_t kProofNodeBudget = 6000;
 // A float value above K counts as a better grasp only when the kernel's enclosure of that
 // grasp's M_w (on chk's polygon) lies above K: near a degenerate diagonal a float quality
 // can be off by more than its rounding (issue 10's slivers); otherwise the box goes on.
-std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, double Kd,
-                                 int max_depth, ProveStats& st, Vec4* better = nullptr, const Polygon* poly = nullptr,
-                                 double margin = 0x1p-44);
+// Ki: K as an MPFI interval of at least 256 bits and chk.precision() (the caller builds it
+// once per level).
+std::shared_ptr<ProofNode> prove(const Problem& p, const LeafChecker& chk, const Rational& K, const Interval& Ki,
+                                 double Kd, int max_depth, ProveStats& st, Vec4* better = nullptr,
+                                 const Polygon* poly = nullptr, double margin = 0x1p-44);
 
 struct MwFinish;
 // The certificate of --method global (issues 11, 13), written to
