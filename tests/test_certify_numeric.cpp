@@ -164,3 +164,52 @@ TEST(CertifyNumeric, Issue11BranchFreeDotUpperEndsAreTheOperators) {
   EXPECT_FALSE(wide.upper({DI{1, 1}, DI{1, 1}, DI{1, 1}}, out.data()));
   EXPECT_EQ(out[0], 7);
 }
+
+// Issue 11: the facet algebra skips the entries its formulas make 0 (the M_p's have only a
+// constant and an s_p term; facet i has no s_i; K_z is constant). Exactly (T = Rational, a
+// polygon of rational edge lengths), at random parameters, every facet's det'_i(s) and
+// K_i(s) are the determinant and cross products of the rows r_j = (N_j, m0_j + s_j L_j^2)
+// computed here directly, so a wrongly skipped entry fails.
+TEST(CertifyNumeric, Issue11SparseFacetAlgebraIsExact) {
+  using grasp::Point;
+  using R3 = std::array<Rational, 3>;
+  const auto P = grasp::Polygon::from_vertices(
+      {Point{Rational(0), Rational(0)}, Point{Rational(4), Rational(0)}, Point{Rational(8), Rational(3)},
+       Point{Rational(0), Rational(3)}});
+  const grasp::certify::Field<Rational> F(P, Rational(1, 7));
+  auto cross = [](const R3& a, const R3& b) -> R3 {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  std::mt19937 rng(11);
+  std::size_t checked = 0;
+  for (const grasp::certify::Edges ed : {grasp::certify::Edges{0, 1, 2, 3}, {0, 0, 1, 2}, {1, 2, 3, 3}, {0, 1, 1, 3}}) {
+    const auto fc = grasp::certify::facets(F, ed, true);
+    for (int i = 0; i < 4; ++i) {  // the entries leaf_max skips
+      EXPECT_EQ(fc.det[i][1 + i], 0);
+      EXPECT_EQ(fc.K[i][0][1 + i], 0);
+      EXPECT_EQ(fc.K[i][1][1 + i], 0);
+      for (int t = 1; t < 5; ++t) EXPECT_EQ(fc.K[i][2][t], 0);
+    }
+    for (int trial = 0; trial < 20; ++trial) {
+      std::array<Rational, 4> s;
+      std::array<R3, 4> r;
+      for (int j = 0; j < 4; ++j) {
+        s[j] = Rational(long(rng() % 1001), 1000);
+        s[j].canonicalize();
+        const auto& e = F.e[ed[j]];
+        r[j] = {e.nx, e.ny, e.m0 + s[j] * e.len2};
+      }
+      for (int i = 0; i < 4; ++i) {
+        const int a = grasp::certify::kOthers[i][0], b = grasp::certify::kOthers[i][1], c = grasp::certify::kOthers[i][2];
+        const R3 bc = cross(r[b], r[c]), ab = cross(r[a], r[b]), ca = cross(r[c], r[a]);
+        EXPECT_EQ(grasp::certify::at(fc.det[i], s), r[a][0] * bc[0] + r[a][1] * bc[1] + r[a][2] * bc[2]) << i;
+        for (int x = 0; x < 3; ++x) {
+          const Rational k = F.e[ed[c]].L * ab[x] + F.e[ed[a]].L * bc[x] + F.e[ed[b]].L * ca[x];
+          EXPECT_EQ(grasp::certify::at(fc.K[i][x], s), k) << i << " " << x;
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(checked, 4u * 20u * 4u * 3u);
+}

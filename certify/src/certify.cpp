@@ -92,20 +92,20 @@ T leaf_max(const Field<T>& F, const Facets<T>& fc, int sigma, const Node& leaf, 
     for (int i = 0; i < 4; ++i) {
       const T mu = F.of(leaf.mu[i]);
       const T b = -(F.k * mu);
-      axpy(g, F.of(facet_sign(sigma, i)) * mu, fc.det[i]);
-      axpy(g, b * F.of(leaf.v[i][0]), fc.K[i][0]);
-      axpy(g, b * F.of(leaf.v[i][1]), fc.K[i][1]);
-      axpy(g, b * F.rho * F.of(leaf.v[i][2]), fc.K[i][2]);
+      axpy(g, F.of(facet_sign(sigma, i)) * mu, fc.det[i], 31u & ~(2u << i));  // (facet i has no s_i)
+      axpy(g, b * F.of(leaf.v[i][0]), fc.K[i][0], 31u & ~(2u << i));
+      axpy(g, b * F.of(leaf.v[i][1]), fc.K[i][1], 31u & ~(2u << i));
+      axpy(g, b * F.rho * F.of(leaf.v[i][2]), fc.K[i][2], 1);
     }
   } else {
     for (const Lambda& l : leaf.lambda) {
       const auto& e = F.e[l.vertex / 2];
       const T c = F.of(facet_sign(sigma, int(l.facet))) * F.of(l.weight);
       const T ck = c * F.k / e.L;
-      axpy(g, c, fc.det[l.facet]);
-      axpy(g, ck * e.nx, fc.K[l.facet][0]);
-      axpy(g, ck * e.ny, fc.K[l.facet][1]);
-      axpy(g, ck * ((l.vertex % 2) ? T(e.m0 + e.len2) : e.m0), fc.K[l.facet][2]);
+      axpy(g, c, fc.det[l.facet], 31u & ~(2u << l.facet));
+      axpy(g, ck * e.nx, fc.K[l.facet][0], 31u & ~(2u << l.facet));
+      axpy(g, ck * e.ny, fc.K[l.facet][1], 31u & ~(2u << l.facet));
+      axpy(g, ck * ((l.vertex % 2) ? T(e.m0 + e.len2) : e.m0), fc.K[l.facet][2], 1);
     }
   }
   std::array<T, 4> lo, hi;
@@ -140,25 +140,25 @@ struct Prover {
       return why;
     }
     if (nd.mw_leaf != mw) return std::string("an ") + (mw ? "M_f" : "M_w") + " leaf in an " + (mw ? "M_w" : "M_f") + " certificate";
-    const std::string where = "leaf on box " + box.str() + ": ";
+    auto where = [&] { return "leaf on box " + box.str() + ": "; };  // (only on failure)
     if (mw) {
       for (int i = 0; i < 4; ++i) {
-        if (nd.mu[i] < 0) return where + "mu[" + std::to_string(i) + "] = " + str(nd.mu[i]) + " < 0";
+        if (nd.mu[i] < 0) return where() + "mu[" + std::to_string(i) + "] = " + str(nd.mu[i]) + " < 0";
         const auto& v = nd.v[i];
-        if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 1) return where + "|v[" + std::to_string(i) + "]| > 1";
+        if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 1) return where() + "|v[" + std::to_string(i) + "]| > 1";
       }
     } else {
       for (const Lambda& l : nd.lambda) {
         if (l.facet > 3 || l.vertex >= nvert)
-          return where + "lambda (facet " + std::to_string(l.facet) + ", vertex " + std::to_string(l.vertex) +
+          return where() + "lambda (facet " + std::to_string(l.facet) + ", vertex " + std::to_string(l.vertex) +
                  ") out of range";
-        if (l.weight < 0) return where + "weight " + str(l.weight) + " < 0";
+        if (l.weight < 0) return where() + "weight " + str(l.weight) + " < 0";
       }
     }
     ++r.leaves;
     const DI d = leaf_max(fs.di, fd, sigma, nd, box);
     if (lt0(d)) return "";
-    if (ge0(d)) return where + "max of g in " + encl(d) + " is not < 0";
+    if (ge0(d)) return where() + "max of g in " + encl(d) + " is not < 0";
     ++r.interval_fallbacks;
     std::string last;
     for (int l = 0; l < kLevels; ++l) {
@@ -168,7 +168,7 @@ struct Prover {
       last = encl(x);
       if (ge0(x)) break;
     }
-    return where + "max of g in " + last + " is not < 0";
+    return where() + "max of g in " + last + " is not < 0";
   }
 };
 

@@ -134,9 +134,11 @@ using Edges = std::array<std::size_t, 4>;
 constexpr int kOthers[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
 
 template <class T>
-void axpy(Aff<T>& y, const typename Aff<T>::value_type& a, const Aff<T>& x) {  // y += a x
-  for (int j = 0; j < 5; ++j) y[j] = y[j] + a * x[j];
+void axpy(Aff<T>& y, const typename Aff<T>::value_type& a, const Aff<T>& x, unsigned m = 31) {  // y += a x, entries in m
+  for (int j = 0; j < 5; ++j)  // (the others are 0 by the formulas: skipped, exactly)
+    if (m >> j & 1) y[j] = y[j] + a * x[j];
 }
+inline unsigned on(int p) { return 1u | 2u << p; }  // the entries of M_p, r_p's third column
 
 template <class T>
 struct Facets {
@@ -161,25 +163,25 @@ Facets<T> facets(const Field<T>& F, const Edges& ed, bool with_K) {
   auto cross = [&](int p, int q) {
     const auto &P = F.e[ed[p]], &Q = F.e[ed[q]];
     std::array<Aff<T>, 3> r;
-    axpy(r[0], P.ny, M[q]);
-    axpy(r[0], -Q.ny, M[p]);
-    axpy(r[1], Q.nx, M[p]);
-    axpy(r[1], -P.nx, M[q]);
+    axpy(r[0], P.ny, M[q], on(q));
+    axpy(r[0], -Q.ny, M[p], on(p));
+    axpy(r[1], Q.nx, M[p], on(p));
+    axpy(r[1], -P.nx, M[q], on(q));
     r[2][0] = cr(p, q);
     return r;
   };
   Facets<T> f;
   for (int i = 0; i < 4; ++i) {
     const int a = kOthers[i][0], b = kOthers[i][1], c = kOthers[i][2];
-    axpy(f.det[i], cr(b, c), M[a]);
-    axpy(f.det[i], cr(c, a), M[b]);
-    axpy(f.det[i], cr(a, b), M[c]);
+    axpy(f.det[i], cr(b, c), M[a], on(a));
+    axpy(f.det[i], cr(c, a), M[b], on(b));
+    axpy(f.det[i], cr(a, b), M[c], on(c));
     if (!with_K) continue;
     const auto ab = cross(a, b), bc = cross(b, c), ca = cross(c, a);
     for (int x = 0; x < 3; ++x) {
-      axpy(f.K[i][x], F.e[ed[c]].L, ab[x]);
-      axpy(f.K[i][x], F.e[ed[a]].L, bc[x]);
-      axpy(f.K[i][x], F.e[ed[b]].L, ca[x]);
+      axpy(f.K[i][x], F.e[ed[c]].L, ab[x], x < 2 ? on(a) | on(b) : 1);
+      axpy(f.K[i][x], F.e[ed[a]].L, bc[x], x < 2 ? on(b) | on(c) : 1);
+      axpy(f.K[i][x], F.e[ed[b]].L, ca[x], x < 2 ? on(c) | on(a) : 1);
     }
   }
   return f;
