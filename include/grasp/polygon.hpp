@@ -45,6 +45,9 @@ class Polygon {
   // Consecutive collinear vertices are merged (each merge adds a warning);
   // clockwise input is reversed (reversed() tells, and a warning says so).
   static Polygon from_vertices(std::vector<Point> vertices);
+  // The same polygon (every field equal) by the rational formulas alone, without the
+  // common-denominator integers from_vertices uses where it can: for tests.
+  static Polygon from_vertices_rational(std::vector<Point> vertices);
 
   std::size_t size() const { return v_.size(); }
   const std::vector<Point>& vertices() const { return v_; }
@@ -70,6 +73,7 @@ class Polygon {
   Point point(std::size_t edge, const Rational& s) const;
 
  private:
+  static Polygon build(std::vector<Point> vertices, bool integers);
   std::vector<Point> v_;
   std::vector<Edge> e_;
   std::vector<std::string> warnings_;

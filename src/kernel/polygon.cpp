@@ -6,6 +6,7 @@
 #include <map>
 
 #include "grasp/error.hpp"
+#include "kernel/simple.hpp"
 
 namespace grasp {
 
@@ -67,7 +68,55 @@ std::string cut_line(const std::string& s, std::size_t max) {
   return r.substr(0, keep) + "...";
 }
 
-Polygon Polygon::from_vertices(std::vector<Point> v) {
+namespace {
+
+// The vertices over one common denominator D > 0: x_i = X[i] / D, y_i = Y[i] / D. The
+// validation's signs and the exact data below are then integer arithmetic, without a gcd
+// per operation (from_vertices at n = 100: 1.55 -> see docs/PERFORMANCE.md). Used only when
+// D has at most twice the bits of the longest denominator plus kCommonSlackBits: the lcm
+// of many unrelated denominators is their product, far longer than any input number
+// (then the rational formulas, whose numbers stay as long as the input's).
+struct Common {
+  Integer D;
+  std::vector<Integer> X, Y;
+};
+constexpr std::size_t kCommonSlackBits = 64;
+
+bool common_denominator(const std::vector<Point>& v, Common* c) {
+  Integer D = 1;
+  std::size_t longest = 1;
+  for (const Point& p : v)
+    for (const Rational* q : {&p.x, &p.y}) {
+      longest = std::max(longest, mpz_sizeinbase(q->get_den_mpz_t(), 2));
+      if (mpz_divisible_p(D.get_mpz_t(), q->get_den_mpz_t())) continue;
+      mpz_lcm(D.get_mpz_t(), D.get_mpz_t(), q->get_den_mpz_t());
+      if (mpz_sizeinbase(D.get_mpz_t(), 2) > 2 * longest + kCommonSlackBits) return false;
+    }
+  c->D = D;
+  c->X.resize(v.size());
+  c->Y.resize(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int k = 0; k < 2; ++k) {
+      const Rational& q = k ? v[i].y : v[i].x;
+      Integer& out = k ? c->Y[i] : c->X[i];
+      mpz_divexact(out.get_mpz_t(), D.get_mpz_t(), q.get_den_mpz_t());
+      out *= q.get_num();
+    }
+  return true;
+}
+
+Rational over(const Integer& num, const Integer& den) {  // num / den in lowest terms (den > 0)
+  Rational q(num, den);
+  q.canonicalize();
+  return q;
+}
+
+}  // namespace
+
+Polygon Polygon::from_vertices(std::vector<Point> v) { return build(std::move(v), true); }
+Polygon Polygon::from_vertices_rational(std::vector<Point> v) { return build(std::move(v), false); }
+
+Polygon Polygon::build(std::vector<Point> v, bool integers) {
   Polygon P;
   const std::size_t n0 = v.size();
   if (n0 == 0) throw InputError(ErrorCode::EmptyInput, "polygon has no vertices");
@@ -82,12 +131,29 @@ Polygon Polygon::from_vertices(std::vector<Point> v) {
                            (j == 0 ? " (do not repeat the first vertex at the end)" : ""),
                        {i, j});
   }
+  Common com;
+  const bool ints = integers && common_denominator(v, &com);
+  // The signs the validation needs, exactly: on the integers when there are, else on the
+  // rationals (the same signs: D > 0 scales every coordinate alike).
+  auto orient = [&](std::size_t o, std::size_t a, std::size_t b) {
+    if (!ints) return sgn(cross3(v[o], v[a], v[b]));
+    const auto &X = com.X, &Y = com.Y;
+    return sgn(Integer((X[a] - X[o]) * (Y[b] - Y[o]) - (Y[a] - Y[o]) * (X[b] - X[o])));
+  };
+  auto forward = [&](std::size_t a, std::size_t b, std::size_t c) {  // sign of (b - a) . (c - b)
+    if (!ints) return sgn(Rational((v[b].x - v[a].x) * (v[c].x - v[b].x) + (v[b].y - v[a].y) * (v[c].y - v[b].y)));
+    const auto &X = com.X, &Y = com.Y;
+    return sgn(Integer((X[b] - X[a]) * (X[c] - X[b]) + (Y[b] - Y[a]) * (Y[c] - Y[b])));
+  };
+  auto less = [&](std::size_t a, std::size_t b) {
+    if (!ints) return v[a].x < v[b].x || (v[a].x == v[b].x && (v[a].y < v[b].y || (v[a].y == v[b].y && a < b)));
+    const int cx = cmp(com.X[a], com.X[b]), cy = cmp(com.Y[a], com.Y[b]);
+    return cx < 0 || (cx == 0 && (cy < 0 || (cy == 0 && a < b)));
+  };
   {
     std::vector<std::size_t> idx(n0);
     for (std::size_t i = 0; i < n0; ++i) idx[i] = i;
-    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
-      return v[a].x < v[b].x || (v[a].x == v[b].x && (v[a].y < v[b].y || (v[a].y == v[b].y && a < b)));
-    });
+    std::sort(idx.begin(), idx.end(), less);
     for (std::size_t k = 0; k + 1 < n0; ++k)
       if (v[idx[k]] == v[idx[k + 1]])
         throw InputError(ErrorCode::RepeatedVertex,
@@ -97,7 +163,7 @@ Polygon Polygon::from_vertices(std::vector<Point> v) {
   {
     bool all_collinear = true;
     for (std::size_t i = 2; i < n0 && all_collinear; ++i)
-      if (cross3(v[0], v[1], v[i]) != 0) all_collinear = false;
+      if (orient(0, 1, i) != 0) all_collinear = false;
     if (all_collinear) throw InputError(ErrorCode::ZeroArea, "polygon has zero area: all vertices are collinear");
   }
   std::vector<std::size_t> orig;  // input index of each kept vertex
@@ -108,9 +174,8 @@ Polygon Polygon::from_vertices(std::vector<Point> v) {
   {
     std::vector<std::size_t> merged;  // input indices, in the order merged
     auto middle_merges = [&](std::size_t a, std::size_t b, std::size_t c) {
-      if (cross3(v[a], v[b], v[c]) != 0) return false;
-      const Rational dot = (v[b].x - v[a].x) * (v[c].x - v[b].x) + (v[b].y - v[a].y) * (v[c].y - v[b].y);
-      if (dot < 0)
+      if (orient(a, b, c) != 0) return false;
+      if (forward(a, b, c) < 0)
         throw InputError(ErrorCode::OverlappingEdges, "overlapping edges: the polygon folds back at " + vtx(b), {b});
       merged.push_back(b);
       return true;
@@ -147,46 +212,69 @@ Polygon Polygon::from_vertices(std::vector<Point> v) {
     std::vector<Point> kept;
     kept.reserve(st.size());
     for (std::size_t i : st) kept.push_back(v[i]);
+    if (ints && st.size() < n0) {
+      std::vector<Integer> X, Y;
+      for (std::size_t i : st) X.push_back(com.X[i]), Y.push_back(com.Y[i]);
+      com.X = std::move(X);
+      com.Y = std::move(Y);
+    }
     orig.assign(st.begin(), st.end());
     v = std::move(kept);
   }
   if (v.size() < 3)
     throw InputError(ErrorCode::TooFewVertices, "fewer than 3 vertices remain after merging collinear ones");
-  if (!is_simple_exact(v))
+  if (!(ints ? detail::is_simple_integer(com.X, com.Y) : is_simple_exact(v)))
     throw InputError(ErrorCode::SelfIntersection, "polygon is not simple: two of its edges cross or touch");
 
   const std::size_t n = v.size();
-  Rational a2 = 0;
+  // Mass properties (MATH.md §1), exact. With integers, cr_i = C_i / D^2,
+  // C_i = X_p Y_q - X_q Y_p: 2A = S / D^2, c = (SX, SY) / (3 D S), J = SJ / (12 D^4).
+  Rational A2 = 0, cx = 0, cy = 0, J = 0;
+  Integer S = 0, SX = 0, SY = 0, SJ = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Point& p = v[i];
-    const Point& q = v[(i + 1) % n];
-    a2 += cross(p.x, p.y, q.x, q.y);
+    const std::size_t q = (i + 1) % n;
+    if (ints) {
+      const Integer &Xp = com.X[i], &Yp = com.Y[i], &Xq = com.X[q], &Yq = com.Y[q];
+      const Integer C = Xp * Yq - Xq * Yp;
+      S += C;
+      SX += (Xp + Xq) * C;
+      SY += (Yp + Yq) * C;
+      SJ += C * (Xp * Xp + Xp * Xq + Xq * Xq + Yp * Yp + Yp * Yq + Yq * Yq);
+      continue;
+    }
+    const Point &a = v[i], &b = v[q];
+    const Rational cr = cross(a.x, a.y, b.x, b.y);
+    A2 += cr;
+    cx += (a.x + b.x) * cr;
+    cy += (a.y + b.y) * cr;
+    J += cr * (a.x * a.x + a.x * b.x + b.x * b.x + a.y * a.y + a.y * b.y + b.y * b.y);
   }
-  if (a2 == 0) throw InputError(ErrorCode::ZeroArea, "polygon has zero area");
-  if (a2 < 0) {
+  if (ints ? S == 0 : A2 == 0) throw InputError(ErrorCode::ZeroArea, "polygon has zero area");
+  if (ints ? S < 0 : A2 < 0) {
+    // the reversed order negates every term (each cross product; the rest is symmetric)
     std::reverse(v.begin(), v.end());
     std::reverse(orig.begin(), orig.end());
+    std::reverse(com.X.begin(), com.X.end());
+    std::reverse(com.Y.begin(), com.Y.end());
+    S = -S, SX = -SX, SY = -SY, SJ = -SJ;
+    A2 = -A2, cx = -cx, cy = -cy, J = -J;
     P.reversed_ = true;
     P.warnings_.push_back("input is clockwise; vertices reversed to counter-clockwise order");
   }
   P.v_ = std::move(v);
   P.input_index_ = std::move(orig);
-
-  // Mass properties (MATH.md §1), exact.
-  Rational A2 = 0, cx = 0, cy = 0, J = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point& p = P.v_[i];
-    const Point& q = P.v_[(i + 1) % n];
-    Rational cr = cross(p.x, p.y, q.x, q.y);
-    A2 += cr;
-    cx += (p.x + q.x) * cr;
-    cy += (p.y + q.y) * cr;
-    J += cr * (p.x * p.x + p.x * q.x + q.x * q.x + p.y * p.y + p.y * q.y + q.y * q.y);
+  const Integer D2 = com.D * com.D, S3 = 3 * S;
+  if (ints) {
+    P.area_ = over(S, 2 * D2);
+    P.c_.x = over(SX, com.D * S3);
+    P.c_.y = over(SY, com.D * S3);
+    J = over(SJ, 12 * D2 * D2);
+  } else {
+    P.area_ = A2 / 2;
+    P.c_.x = cx / (3 * A2);
+    P.c_.y = cy / (3 * A2);
+    J /= 12;
   }
-  P.area_ = A2 / 2;
-  P.c_.x = cx / (3 * A2);
-  P.c_.y = cy / (3 * A2);
-  J /= 12;
   P.j_ = J - P.area_ * (P.c_.x * P.c_.x + P.c_.y * P.c_.y);
   P.rho2_ = P.j_ / P.area_;
   P.rho_d_ = P.rho(128).mid();
@@ -196,19 +284,36 @@ Polygon Polygon::from_vertices(std::vector<Point> v) {
   const Interval rho = P.rho(128);
   for (std::size_t i = 0; i < n; ++i) {
     Edge& e = P.e_[i];
+    const std::size_t j = (i + 1) % n;
     e.a = P.v_[i];
-    e.b = P.v_[(i + 1) % n];
-    e.dx = e.b.x - e.a.x;
-    e.dy = e.b.y - e.a.y;
+    e.b = P.v_[j];
+    if (ints) {
+      // d = (dX, dY) / D; m0 = cross(a - c, N) = (UX dX + UY dY) / (3 S D^2) with
+      // a - c = (UX, UY) / (3 D S); L^2 = (dX^2 + dY^2) / D^2, rational iff the sum is a square.
+      const Integer dX = com.X[j] - com.X[i], dY = com.Y[j] - com.Y[i], s2 = dX * dX + dY * dY;
+      e.dx = over(dX, com.D);
+      e.dy = over(dY, com.D);
+      e.len2 = over(s2, D2);
+      e.rational_length = mpz_perfect_square_p(s2.get_mpz_t()) != 0;
+      if (e.rational_length) {
+        Integer r;
+        mpz_sqrt(r.get_mpz_t(), s2.get_mpz_t());
+        e.len = over(r, com.D);
+      }
+      e.m0 = over(Integer((S3 * com.X[i] - SX) * dX + (S3 * com.Y[i] - SY) * dY), S3 * D2);
+    } else {
+      e.dx = e.b.x - e.a.x;
+      e.dy = e.b.y - e.a.y;
+      e.len2 = e.dx * e.dx + e.dy * e.dy;
+      e.rational_length = rational_sqrt(e.len2, &e.len);
+    }
     e.nx = -e.dy;
     e.ny = e.dx;
-    e.len2 = e.dx * e.dx + e.dy * e.dy;
-    e.rational_length = rational_sqrt(e.len2, &e.len);
     if (!e.rational_length) {
       e.len = 0;
       P.rational_normal_ = false;
     }
-    e.m0 = cross(e.a.x - P.c_.x, e.a.y - P.c_.y, e.nx, e.ny);
+    if (!ints) e.m0 = cross(e.a.x - P.c_.x, e.a.y - P.c_.y, e.nx, e.ny);
     const Interval L = P.length(i, 128);
     e.L = L.mid();
     e.unx = (Interval(e.nx, 128) / L).mid();
