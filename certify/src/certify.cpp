@@ -249,7 +249,6 @@ std::unique_ptr<Polygon> check_grasp(const Certificate& c) {
 
   if (c.metric != "w" && c.metric != "f") reject("metric", "unknown metric '" + c.metric + "' (w or f)");
   const bool mw = c.metric == "w";
-
   if (c.fingers.size() != 4) reject("fingers", std::to_string(c.fingers.size()) + " fingers, 4 needed");
   Edges ge;
   std::array<Rational, 4> gs;
@@ -282,7 +281,7 @@ std::unique_ptr<Polygon> check_grasp(const Certificate& c) {
     if (c.epsilon < 0) reject("quality", "epsilon = " + str(c.epsilon) + " < 0");
     std::pair<int, int> t{-1, -1};
     if (P.rational_normal()) {
-      t = quality_tests(Field<Rational>(P, 0), ge, gs, mw, sigma, c.lo, c.hi, nullptr);
+      t = quality_tests(X, ge, gs, mw, sigma, c.lo, c.hi, nullptr);
     } else {  // M_f: double intervals; MPFI (128 .. 4096 bits) only for the comparisons they leave open
       std::vector<char> open;
       const std::pair<int, int> d = t = mw ? t : quality_tests(Field<DI>(P, 0), ge, gs, mw, sigma, c.lo, c.hi, &open);
@@ -352,7 +351,7 @@ void check_format2(std::istream& in, const Certificate& c, const Polygon& P, Res
   const Rational k = c.hi + c.epsilon;
   const Frontier fr(P, mw ? 'w' : 'f', k, c.directions);
   if (!fr.invalid().empty()) reject("directions", fr.invalid());
-  const Fields fs(P, k);
+  const Fields& fs = fr.fields();
   auto verify = [&](const Edges& ed, const std::string& line, std::size_t index, Result& part) {
     const std::string w = "record " + std::to_string(index);
     Record rec;

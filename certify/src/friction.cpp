@@ -63,7 +63,7 @@ void check_friction(std::istream& in, const Certificate& c, const Polygon& P, Re
       reject("fingers", "finger " + std::to_string(j) + ": not a point of the boundary (edge < n, 0 <= s <= 1)");
   if (c.lo <= 0 || c.lo > c.hi || c.epsilon < 0) reject("quality", "needs 0 < lo <= hi and epsilon >= 0");
   const Rational k = c.hi + c.epsilon;
-  const Fields fs(P, k);
+  const Fields fs(P, k, true);
   auto test = [&](const auto& F) {
     std::vector<std::array<std::decay_t<decltype(F.k)>, 3>> w;
     for (std::size_t j = 0; j < K; ++j)

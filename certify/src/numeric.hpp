@@ -43,7 +43,7 @@ inline bool ge0(const Rational& x) { return sgn(x) >= 0; }
 // ---- the polygon's numbers in one arithmetic --------------------------------
 template <class T>
 struct EdgeNums {
-  T nx, ny, m0, len2, L, d0;  // N = (nx, ny), M(s) = m0 + s len2, L = |N|, d0 = (a - c) . N
+  T nx, ny, m0, len2, L, d0;  // N = (nx, ny), M(s) = m0 + s len2, L = |N|, d0 = (a - c) . N (friction; else 0)
 };
 
 template <class T>
@@ -59,7 +59,7 @@ struct Field {
   }
   // For T = Rational, L is meaningful only for edges of rational length.
   // The numbers of P scaled by 2^-size_exponent (certify.hpp): lengths by 2^-x, areas by 4^-x.
-  Field(const Polygon& P, const Rational& level, unsigned long precision = 0) : prec(precision) {
+  Field(const Polygon& P, const Rational& level, unsigned long precision = 0, bool d0s = false) : prec(precision) {
     const long x = size_exponent(P.rho2());
     auto sc = [&](const Rational& q, long deg) {
       Rational r;
@@ -71,7 +71,7 @@ struct Field {
       T L = sc(d.len, 1);
       if constexpr (!std::is_same_v<T, Rational>)
         if (!d.rational_length) L = sqrt(sc(d.len2, 2));
-      const Rational d0 = (d.a.x - P.centroid().x) * d.nx + (d.a.y - P.centroid().y) * d.ny;
+      const Rational d0 = d0s ? (d.a.x - P.centroid().x) * d.nx + (d.a.y - P.centroid().y) * d.ny : Rational(0);
       e.push_back({sc(d.nx, 1), sc(d.ny, 1), sc(d.m0, 2), sc(d.len2, 2), L, sc(d0, 2)});
     }
     rho2 = sc(P.rho2(), 2);
@@ -103,11 +103,12 @@ struct Fields {
   std::vector<std::array<DI, 3>> ends;
   mutable std::array<std::unique_ptr<Field<Interval>>, kLevels> mp;
   mutable std::array<std::once_flag, kLevels> once;  // built on first use, by one thread
-  Fields(const Polygon& poly, const Rational& level) : P(poly), k(level), di(poly, level) {
+  const bool d0s;  // with the d0's (frictional certificates)
+  Fields(const Polygon& poly, const Rational& level, bool d = false) : P(poly), k(level), di(poly, level, 0, d), d0s(d) {
     for (std::size_t u = 0; u < 2 * poly.size(); ++u) ends.push_back(wrench(di, u / 2, int(u % 2)));
   }
   const Field<Interval>& mpfi(int level) const {
-    std::call_once(once[level], [&] { mp[level] = std::make_unique<Field<Interval>>(P, k, 128ul << level); });
+    std::call_once(once[level], [&] { mp[level] = std::make_unique<Field<Interval>>(P, k, 128ul << level, d0s); });
     return *mp[level];
   }
 };

@@ -25,7 +25,7 @@ const json& member(const json& o, const char* key, const std::string& where) {
 Rational rat(const json& j, const std::string& where) {
   if (!j.is_string()) bad(where, "expected a rational as a string \"p/q\"");
   try {
-    return parse_rational(j.get<std::string>(), where);
+    return parse_rational(j.get_ref<const std::string&>(), where);
   } catch (const InputError& e) {
     throw InputError(ErrorCode::BadNumber, std::string("certificate: ") + e.what());
   }

@@ -1,7 +1,6 @@
-// grasp_certify: the independent checker of `grasp-certificate-1` files
-// (docs/CERTIFICATE.md). It trusts only the kernel's Polygon/Rational/Interval types,
-// GMP, MPFR/MPFI and its own code in certify/; it never calls the kernel's grasp
-// evaluation nor any optimizer.
+// grasp_certify: the independent checker of certificates (docs/CERTIFICATE.md). It trusts
+// only the kernel's Polygon and number types, GMP, MPFR/MPFI and its own code in
+// certify/; it never calls the kernel's grasp evaluation nor any optimizer.
 #pragma once
 
 #include <array>
@@ -79,6 +78,7 @@ class Frontier {
   // A direction record: d (M_w: d . d >= 1, vertex -1; M_f: with the adversary vertex
   // v = 2j + e) refutes level k on these edges (proved in interval arithmetic).
   bool refutes(const std::array<std::size_t, 4>& edges, const Direction& d, long vertex) const;
+  const struct Fields& fields() const { return *fs_; }  // the polygon's numbers at level k
 
  private:
   void range(std::size_t lo, std::size_t hi, const std::uint64_t** rows) const;  // two rows whose OR is the mask
@@ -88,7 +88,7 @@ class Frontier {
   std::string invalid_;
   std::vector<std::uint64_t> full_;
   std::vector<std::vector<std::uint64_t>> table_;  // table_[l][e * words + w]: OR of edges e .. e + 2^l - 1
-  std::shared_ptr<const struct Fields> fs_;        // the polygon's numbers at level k
+  std::shared_ptr<const struct Fields> fs_;
 };
 
 // The checker's numbers are those of the polygon scaled by 2^-e, e = size_exponent(rho^2)
