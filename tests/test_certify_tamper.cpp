@@ -180,7 +180,7 @@ TEST(CertifyTamper, HugeCoordinatesCertifyAsTheUnitSquare) {
   // The square scaled by 10^100: det' and K scale by 10^400 on every term, so the same
   // weights refute the same levels. The double filter used to overflow here (2 leaves
   // went to MPFI); since issue 10 the checker's numbers are scaled by 2^-e
-  // (certify::size_exponent), so the filter decides exactly as for the unit square.
+  // (size_exponent), so the filter decides exactly as for the unit square.
   const Result r = tampered([](json& j) {
     for (auto& v : j["vertices"])
       for (auto& x : v) x = x == "1" ? std::string("1") + std::string(100, '0') : std::string("0");
@@ -190,13 +190,13 @@ TEST(CertifyTamper, HugeCoordinatesCertifyAsTheUnitSquare) {
   ASSERT_TRUE(plain.certified) << plain.summary();
   EXPECT_EQ(r.interval_fallbacks, plain.interval_fallbacks);
   EXPECT_EQ(r.leaves, plain.leaves);
-  EXPECT_EQ(grasp::certify::size_exponent(grasp::Rational(4)), 1);   // rho^2 in [4, 8): rho in [2, 2.83)
-  EXPECT_EQ(grasp::certify::size_exponent(grasp::Rational(1, 4)), -1);
+  EXPECT_EQ(grasp::size_exponent(grasp::Rational(4)), 1);   // rho^2 in [4, 8): rho in [2, 2.83)
+  EXPECT_EQ(grasp::size_exponent(grasp::Rational(1, 4)), -1);
   for (long k : {-3000L, -1L, 0L, 7L, 5000L}) {  // equivariant: rho^2 4^k -> e + k
     grasp::Rational q(7, 3), f = 1;
     if (k >= 0) mpq_mul_2exp(f.get_mpq_t(), f.get_mpq_t(), 2 * k);
     else mpq_div_2exp(f.get_mpq_t(), f.get_mpq_t(), -2 * k);
-    EXPECT_EQ(grasp::certify::size_exponent(q * f), grasp::certify::size_exponent(q) + k);
+    EXPECT_EQ(grasp::size_exponent(q * f), grasp::size_exponent(q) + k);
   }
 }
 

@@ -362,8 +362,8 @@ void check_format2(std::istream& in, const Certificate& c, const Polygon& P, Res
       ++part.direction_records;
       return;
     }
-    for (int p = 0; p < 2; ++p) {
-      Prover pr{fs, mw, 2 * P.size(), ed, p ? -1 : 1, facets(fs.di, ed, true), part};
+    Prover pr{fs, mw, 2 * P.size(), ed, 1, facets(fs.di, ed, true), part};  // the facets serve both patterns
+    for (int p = 0; p < 2; ++p, pr.sigma = -1) {
       Box box;
       const std::string why = pr.verify(rec.proof[p], box);
       if (!why.empty()) reject("proof", w + " " + edges_str(ed) + " pattern " + (p ? "-" : "+") + ": " + why);

@@ -58,7 +58,7 @@ struct Field {
     else return q;
   }
   // For T = Rational, L is meaningful only for edges of rational length.
-  // The numbers of P scaled by 2^-size_exponent (certify.hpp): lengths by 2^-x, areas by 4^-x.
+  // The numbers of P scaled by 2^-size_exponent (number.hpp): lengths by 2^-x, areas by 4^-x.
   Field(const Polygon& P, const Rational& level, unsigned long precision = 0, bool d0s = false) : prec(precision) {
     const long x = size_exponent(P.rho2());
     auto sc = [&](const Rational& q, long deg) {

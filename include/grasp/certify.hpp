@@ -91,16 +91,6 @@ class Frontier {
   std::shared_ptr<const struct Fields> fs_;
 };
 
-// The checker's numbers are those of the polygon scaled by 2^-e, e = size_exponent(rho^2)
-// (so rho is in [1, 2)): each check is homogeneous in the size, so its sign is unchanged,
-// and doubles neither overflow nor underflow at any input scale. Exact and equivariant:
-// size_exponent(rho^2 4^k) = size_exponent(rho^2) + k.
-inline long size_exponent(const Rational& rho2) {
-  const long E = static_cast<long>(mpz_sizeinbase(rho2.get_num_mpz_t(), 2)) -
-                 static_cast<long>(mpz_sizeinbase(rho2.get_den_mpz_t(), 2));
-  return E >= 0 ? E / 2 : -((1 - E) / 2);  // floor(E / 2)
-}
-
 // Every canonical assignment (non-decreasing edges, none more than twice), one at a time.
 void for_each_canonical(std::size_t n, const std::function<void(const std::array<std::size_t, 4>&)>& f);
 

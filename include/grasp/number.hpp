@@ -24,6 +24,18 @@ double to_double(const Rational& q);
 // True when q = r^2 for a rational r; then r (>= 0) is stored in *root.
 bool rational_sqrt(const Rational& q, Rational* root);
 
+// The exponent e by which the checker (and the float search's frame) scales a polygon:
+// its numbers times 2^-e, e = size_exponent(rho^2), put rho in [1, 2). Each check is
+// homogeneous in the size, so its sign is unchanged, and doubles neither overflow nor
+// underflow at any input scale. Exact and equivariant: size_exponent(rho^2 4^k) =
+// size_exponent(rho^2) + k. (Estimated from the bit lengths: floor(E / 2) for E their
+// difference.)
+inline long size_exponent(const Rational& rho2) {
+  const long E = static_cast<long>(mpz_sizeinbase(rho2.get_num_mpz_t(), 2)) -
+                 static_cast<long>(mpz_sizeinbase(rho2.get_den_mpz_t(), 2));
+  return E >= 0 ? E / 2 : -((1 - E) / 2);  // floor(E / 2)
+}
+
 // Sign as -1, 0, +1.
 inline int sign(const Rational& q) { return sgn(q); }
 

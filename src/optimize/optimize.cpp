@@ -261,7 +261,7 @@ SearchFrame search_frame(const Polygon& poly, bool rotate) {
                                               std::to_string(thin) + ", below 2^" + std::to_string(kLeastThinnessBits) +
                                               " (the least double); info, eval and --objective mustar --fingers 2 are exact and work");
   SearchFrame F;
-  F.e = certify::size_exponent(poly.rho2());
+  F.e = size_exponent(poly.rho2());
   const Point& c = poly.centroid();
   const bool far = (sgn(c.x) != 0 && log2_floor_estimate(c.x) > F.e + kFloatSafeExponent) ||
                    (sgn(c.y) != 0 && log2_floor_estimate(c.y) > F.e + kFloatSafeExponent);
