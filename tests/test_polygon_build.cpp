@@ -1,7 +1,8 @@
 // Issue 11 (certify's and every command's set-up): Polygon::from_vertices computes its
 // exact data over one common denominator in integers, and tests simplicity in doubles
 // where the scaled coordinates are exact doubles. Every field must equal the rational
-// formulas' (from_vertices_rational), and every bad input must fail alike.
+// formulas' (from_vertices_rational), and every bad input must fail alike; the checker's
+// build without floats has the same exact data.
 #include <dirent.h>
 
 #include <algorithm>
@@ -17,7 +18,7 @@ using grasp::Point;
 using grasp::Polygon;
 using grasp::Rational;
 
-void expect_same(const Polygon& a, const Polygon& b, const std::string& what) {
+void expect_same(const Polygon& a, const Polygon& b, const std::string& what, bool floats = true) {
   SCOPED_TRACE(what);
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(a.vertices(), b.vertices());
@@ -28,7 +29,8 @@ void expect_same(const Polygon& a, const Polygon& b, const std::string& what) {
   EXPECT_EQ(a.centroid(), b.centroid());
   EXPECT_EQ(a.polar_moment(), b.polar_moment());
   EXPECT_EQ(a.rho2(), b.rho2());
-  EXPECT_EQ(a.rho_double(), b.rho_double());
+  if (floats) EXPECT_EQ(a.rho_double(), b.rho_double());
+  else EXPECT_TRUE(std::isnan(a.rho_double()));
   EXPECT_EQ(a.rational_normal(), b.rational_normal());
   for (std::size_t i = 0; i < a.size(); ++i) {
     const grasp::Edge &x = a.edge(i), &y = b.edge(i);
@@ -41,6 +43,10 @@ void expect_same(const Polygon& a, const Polygon& b, const std::string& what) {
       Rational c = *q;
       c.canonicalize();
       EXPECT_TRUE(c.get_num() == q->get_num() && c.get_den() == q->get_den()) << "edge " << i;
+    }
+    if (!floats) {  // a polygon built without its floats has none
+      EXPECT_TRUE(std::isnan(x.L) && std::isnan(x.unx) && std::isnan(x.uny) && std::isnan(x.l) && std::isnan(x.u));
+      continue;
     }
     EXPECT_EQ(x.L, y.L);
     EXPECT_EQ(x.unx, y.unx);
@@ -68,6 +74,7 @@ void compare(const std::vector<Point>& v, const std::string& what, std::size_t* 
   ASSERT_EQ(bool(a), bool(b)) << what;
   if (a) {
     expect_same(*a, *b, what);
+    expect_same(Polygon::from_vertices(v, false), *b, what + " (exact data only)", false);
     ++*built;
   } else {
     ++*refused;

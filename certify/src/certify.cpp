@@ -41,9 +41,12 @@ std::string encl(const T& x) {
 template <class T>
 std::pair<int, int> quality_tests(const Field<T>& F, const Edges& ed, const std::array<Rational, 4>& s, bool mw,
                                   int sigma, const Rational& lo, const Rational& hi, std::vector<char>* open) {
-  const Facets<T> fc = facets(F, ed, true);
-  std::array<T, 4> st;
-  for (int j = 0; j < 4; ++j) st[j] = F.of(s[j]);
+  using V = std::array<T, 3>;  // at the fingers: rows r_j = (N_j, m0_j + s_j L_j^2), facets by MATH.md §3-4
+  std::array<V, 4> r;
+  for (int j = 0; j < 4; ++j) r[j] = {F.e[ed[j]].nx, F.e[ed[j]].ny, T(F.e[ed[j]].m0 + F.of(s[j]) * F.e[ed[j]].len2)};
+  auto cross = [](const V& a, const V& b) -> V {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
   const T qlo = F.of(lo), qhi = F.of(hi);
   bool lo_all = true, lo_fail = false, hi_some = false, hi_all_fail = true, fill = open && open->empty();
   std::size_t pair = 0;
@@ -56,7 +59,11 @@ std::pair<int, int> quality_tests(const Field<T>& F, const Edges& ed, const std:
     if (fill) open->push_back(!(ge0(elo) || lt0(elo)) || !(le0(ehi) || gt0(ehi)));
   };
   for (int i = 0; i < 4; ++i) {
-    const T d = at(fc.det[i], st), kx = at(fc.K[i][0], st), ky = at(fc.K[i][1], st), kz = at(fc.K[i][2], st);
+    const int a = kOthers[i][0], b = kOthers[i][1], c = kOthers[i][2];  // det'_i = det(r_a, r_b, r_c)
+    const V ab = cross(r[a], r[b]), bc = cross(r[b], r[c]), ca = cross(r[c], r[a]);
+    const T d = dot3(r[a], bc), La = F.e[ed[a]].L, Lb = F.e[ed[b]].L, Lc = F.e[ed[c]].L;
+    auto K = [&](int x) -> T { return Lc * ab[x] + La * bc[x] + Lb * ca[x]; };  // K_i = L_c r_a x r_b + ...
+    const T kx = K(0), ky = K(1), kz = K(2);
     const T sg = F.of(facet_sign(sigma, i));
     if (mw) {
       const T n2 = kx * kx + ky * ky + F.rho2 * kz * kz;
@@ -229,7 +236,7 @@ void check_algebraic(const Certificate& c, const Rational& k) {
 std::unique_ptr<Polygon> check_polygon(const Certificate& c) {
   std::unique_ptr<Polygon> poly;
   try {
-    poly = std::make_unique<Polygon>(Polygon::from_vertices(c.vertices));
+    poly = std::make_unique<Polygon>(Polygon::from_vertices(c.vertices, false));  // exact data only
   } catch (const InputError& e) {
     reject("polygon", e.what());
   }

@@ -42,7 +42,7 @@ class Interval {
   Rational lower_rational() const;
   Rational upper_rational() const;
 
-  Interval& operator+=(const Interval& o);
+  Interval& operator+=(const Interval& o);  // at the larger precision of the two
   Interval& operator-=(const Interval& o);
   Interval& operator*=(const Interval& o);
   Interval& operator/=(const Interval& o);
@@ -63,6 +63,7 @@ class Interval {
   mpfi_ptr raw() { return v_; }
 
  private:
+  void widen_to(const Interval& o);  // raises the precision to o's when that is larger (exact)
   mpfi_t v_;
 };
 

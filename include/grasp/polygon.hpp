@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ inline Rational cross(const Rational& ax, const Rational& ay, const Rational& bx
 // normal N = (-d.y, d.x) (so n = N / L), the rational moment of a finger at
 // p = v_i + s d is M(s) = cross(p - c, N) = m0 + s * L^2, and its torque is
 // t(s) = M(s) / (L rho), increasing in s from l to u = l + L / rho.
+// The float fields of a polygon built without them (Polygon::from_vertices(v, false)).
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 struct Edge {
   Point a, b;           // v_i, v_{i+1}
   Rational dx, dy;      // d = b - a
@@ -35,8 +39,8 @@ struct Edge {
   Rational len;         // L when rational_length, else 0
   Rational m0;          // cross(a - c, N), exact
   // Floats (for optimizer fast paths; never for a sign decision).
-  double L, unx, uny;   // L and the unit inward normal n
-  double l, u;          // torque range [l, u]
+  double L = kNaN, unx = kNaN, uny = kNaN;  // L and the unit inward normal n
+  double l = kNaN, u = kNaN;                // torque range [l, u]
 };
 
 class Polygon {
@@ -44,7 +48,9 @@ class Polygon {
   // Validates and builds. Throws InputError (see error.hpp) on any invalid input.
   // Consecutive collinear vertices are merged (each merge adds a warning);
   // clockwise input is reversed (reversed() tells, and a warning says so).
-  static Polygon from_vertices(std::vector<Point> vertices);
+  // floats = false: only the exact data; the edges' float fields and rho_double() are NaN
+  // (for the checker, which reads only exact data: a third of the work at n = 30).
+  static Polygon from_vertices(std::vector<Point> vertices, bool floats = true);
   // The same polygon (every field equal) by the rational formulas alone, without the
   // common-denominator integers from_vertices uses where it can: for tests.
   static Polygon from_vertices_rational(std::vector<Point> vertices);
@@ -73,7 +79,7 @@ class Polygon {
   Point point(std::size_t edge, const Rational& s) const;
 
  private:
-  static Polygon build(std::vector<Point> vertices, bool integers);
+  static Polygon build(std::vector<Point> vertices, bool integers, bool floats);
   std::vector<Point> v_;
   std::vector<Edge> e_;
   std::vector<std::string> warnings_;
@@ -81,7 +87,7 @@ class Polygon {
   bool reversed_ = false;
   Rational area_, j_, rho2_;
   Point c_;
-  double rho_d_ = 0;
+  double rho_d_ = kNaN;
   bool rational_normal_ = false;
 };
 

@@ -108,25 +108,31 @@ static unsigned long pmax(const Interval& a, const Interval& b) {
   return std::max(a.precision(), b.precision());
 }
 
+// The compound operators compute at the larger of the two precisions, as the binary ones
+// always did: a lower precision is raised first, which is exact.
+void Interval::widen_to(const Interval& o) {
+  if (o.precision() > precision()) mpfi_round_prec(v_, static_cast<mpfr_prec_t>(o.precision()));
+}
+
 Interval& Interval::operator+=(const Interval& o) {
-  Interval r(pmax(*this, o));
-  mpfi_add(r.v_, v_, o.v_);
-  return *this = std::move(r);
+  widen_to(o);
+  mpfi_add(v_, v_, o.v_);  // in place (MPFI allows it): the same bits as into a new interval
+  return *this;
 }
 Interval& Interval::operator-=(const Interval& o) {
-  Interval r(pmax(*this, o));
-  mpfi_sub(r.v_, v_, o.v_);
-  return *this = std::move(r);
+  widen_to(o);
+  mpfi_sub(v_, v_, o.v_);  // in place (MPFI allows it): the same bits as into a new interval
+  return *this;
 }
 Interval& Interval::operator*=(const Interval& o) {
-  Interval r(pmax(*this, o));
-  mpfi_mul(r.v_, v_, o.v_);
-  return *this = std::move(r);
+  widen_to(o);
+  mpfi_mul(v_, v_, o.v_);  // in place (MPFI allows it): the same bits as into a new interval
+  return *this;
 }
 Interval& Interval::operator/=(const Interval& o) {
-  Interval r(pmax(*this, o));
-  mpfi_div(r.v_, v_, o.v_);
-  return *this = std::move(r);
+  widen_to(o);
+  mpfi_div(v_, v_, o.v_);  // in place (MPFI allows it): the same bits as into a new interval
+  return *this;
 }
 Interval Interval::operator-() const {
   Interval r(precision());

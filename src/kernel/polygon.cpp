@@ -113,10 +113,10 @@ Rational over(const Integer& num, const Integer& den) {  // num / den in lowest 
 
 }  // namespace
 
-Polygon Polygon::from_vertices(std::vector<Point> v) { return build(std::move(v), true); }
-Polygon Polygon::from_vertices_rational(std::vector<Point> v) { return build(std::move(v), false); }
+Polygon Polygon::from_vertices(std::vector<Point> v, bool floats) { return build(std::move(v), true, floats); }
+Polygon Polygon::from_vertices_rational(std::vector<Point> v) { return build(std::move(v), false, true); }
 
-Polygon Polygon::build(std::vector<Point> v, bool integers) {
+Polygon Polygon::build(std::vector<Point> v, bool integers, bool floats) {
   Polygon P;
   const std::size_t n0 = v.size();
   if (n0 == 0) throw InputError(ErrorCode::EmptyInput, "polygon has no vertices");
@@ -277,11 +277,11 @@ Polygon Polygon::build(std::vector<Point> v, bool integers) {
   }
   P.j_ = J - P.area_ * (P.c_.x * P.c_.x + P.c_.y * P.c_.y);
   P.rho2_ = P.j_ / P.area_;
-  P.rho_d_ = P.rho(128).mid();
+  if (floats) P.rho_d_ = P.rho(128).mid();
 
   P.rational_normal_ = true;
   P.e_.resize(n);
-  const Interval rho = P.rho(128);
+  const Interval rho = floats ? P.rho(128) : Interval(0L, 2);
   for (std::size_t i = 0; i < n; ++i) {
     Edge& e = P.e_[i];
     const std::size_t j = (i + 1) % n;
@@ -314,6 +314,7 @@ Polygon Polygon::build(std::vector<Point> v, bool integers) {
       P.rational_normal_ = false;
     }
     if (!ints) e.m0 = cross(e.a.x - P.c_.x, e.a.y - P.c_.y, e.nx, e.ny);
+    if (!floats) continue;
     const Interval L = P.length(i, 128);
     e.L = L.mid();
     e.unx = (Interval(e.nx, 128) / L).mid();
