@@ -203,3 +203,44 @@ TEST(Issue11Format2, QualityClaimsNearTheTrueValue) {
   EXPECT_REJECTED_BY(below, "quality");
   EXPECT_NE(below.summary().find("is above hi"), std::string::npos) << below.summary();
 }
+
+// Issue 11 (certificate size): proof leaves are written with 4 decimals and direction
+// records with 5 where that refutes, each number in its shortest "Me-K" form (the least K,
+// so M has no trailing zero); the certificate still certifies.
+TEST(Issue11Format2, ShortNumbersWhereTheySuffice) {
+  const Case c = make(grasp::testing::star_polygon(40, 3), Metric::W);
+  std::size_t numbers = 0, short_leaf = 0, leaf = 0, short_dir = 0, dirs = 0;
+  std::function<void(const json&, bool)> scan = [&](const json& j, bool in_leaf) {
+    if (j.is_string()) {
+      const std::string s = j.get<std::string>();
+      const auto e = s.find("e-");
+      if (e != std::string::npos) {
+        ++numbers;
+        const std::string m = s.substr(0, e);
+        EXPECT_TRUE(m == "0" || m.back() != '0' || std::stoi(s.substr(e + 2)) == 0) << s;  // least K
+      }
+      if (in_leaf) {
+        ++leaf;
+        if (e != std::string::npos && std::stoi(s.substr(e + 2)) <= 4) ++short_leaf;
+      }
+      return;
+    }
+    if (j.is_object() || j.is_array())
+      for (const auto& x : j) scan(x, in_leaf);
+  };
+  for (const json& r : c.file.records) {
+    if (r.contains("direction")) {
+      ++dirs;
+      const std::string x = r["direction"][0].get<std::string>();
+      if (x.size() > 3 && x.substr(x.size() - 3) == "e-5") ++short_dir;
+      continue;
+    }
+    for (const char* p : {"+", "-"}) scan(r["proofs"][p], true);
+  }
+  EXPECT_GT(numbers, 100u);
+  EXPECT_GT(leaf, 100u);
+  EXPECT_GT(dirs, 20u);
+  EXPECT_GE(2 * short_leaf, leaf) << short_leaf << " of " << leaf << " leaf numbers with at most 4 decimals";
+  EXPECT_GE(2 * short_dir, dirs) << short_dir << " of " << dirs << " directions to 5 decimals";
+  EXPECT_TRUE(check(c.file).certified);
+}

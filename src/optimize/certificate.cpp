@@ -64,17 +64,26 @@ constexpr double kHotMargin = 1e-6;
 // 128-bit enclosure (write_certificate_file). The certified gap grows by 2^-95 relative.
 constexpr unsigned long kClaimWideningBits = 96;
 
-// A rational as "Me-9" when 10^9 q is an integer (the short leaves) and that is shorter,
-// else "p/q"; quoted, as JSON. 10^9 q is an integer when q's denominator divides 10^9.
-// Proof data are mostly 64-bit numerators over 2^k or 2^a 5^b: those take a path
-// without GMP's strings (the same characters).
+// A rational as "Me-K" when 10^K q is an integer for some K <= 18 (the short leaves; K the
+// least) and that is shorter, else "p/q"; quoted, as JSON. 10^K q is an integer when q's
+// denominator is 2^a 5^b, K = max(a, b). Proof data are mostly 64-bit numerators over 2^k
+// or 2^a 5^b: those take a path without GMP's strings (the same characters).
 void append_compact(std::string& out, const Rational& q) {
   out += '"';
   const bool small = mpz_fits_slong_p(q.get_num_mpz_t()) && mpz_fits_ulong_p(q.get_den_mpz_t());
   const long num = small ? mpz_get_si(q.get_num_mpz_t()) : 0;
   const unsigned long den = small ? mpz_get_ui(q.get_den_mpz_t()) : 1;
-  const bool decimal = den != 1 && 1000000000UL % den == 0;
-  const __int128 t = static_cast<__int128>(num) * static_cast<__int128>(decimal ? 1000000000UL / den : 1);
+  int K = 0;  // den = 2^a 5^b (it divides 10^18): K = max(a, b)
+  if (den != 1 && 1000000000000000000UL % den == 0) {
+    const int a = __builtin_ctzl(den);
+    int b = 0;
+    for (unsigned long r = den >> a; r % 5 == 0; r /= 5) ++b;
+    K = std::max(a, b);
+  }
+  const bool decimal = K > 0;
+  unsigned long p10 = 1;
+  for (int i = 0; i < K; ++i) p10 *= 10;
+  const __int128 t = static_cast<__int128>(num) * static_cast<__int128>(p10 / den);
   if (small && (!decimal || (t >= LLONG_MIN && t <= LLONG_MAX))) {  // else GMP below
     // the two forms' lengths from digit counts, then only the shorter one formatted
     auto digits = [](unsigned long long x) {
@@ -87,13 +96,14 @@ void append_compact(std::string& out, const Rational& q) {
       return x < 0 ? 0ULL - u : u;
     };
     const std::size_t pq_len = (num < 0) + digits(magnitude(num)) + (den != 1 ? 1 + digits(den) : 0);
-    const std::size_t m_len = decimal ? (t < 0) + digits(magnitude(static_cast<long long>(t))) + 3 : 0;
+    const std::size_t m_len = decimal ? (t < 0) + digits(magnitude(static_cast<long long>(t))) + 2 + digits(unsigned(K)) : 0;
     char buf[48];
     char* e = buf;
     if (m_len && m_len < pq_len) {
       e = std::to_chars(buf, buf + 24, static_cast<long long>(t)).ptr;
-      std::memcpy(e, "e-9", 3);
-      e += 3;
+      *e++ = 'e';
+      *e++ = '-';
+      e = std::to_chars(e, buf + sizeof buf, K).ptr;
     } else {
       // At most 20 characters each: the numerator in the first 24 bytes, then "/" and the
       // denominator (the bound also tells GCC that the "/" stays inside buf).
@@ -190,9 +200,10 @@ std::pair<Rational, std::string> decimal(double x, int digits) {
 // A direction rounded to decimals; for M_w first lengthened by `grow` so that it stays
 // at least 1 long (the checker tests d . d >= 1 exactly).
 // How much an M_w direction is lengthened before rounding (table directions to 6
-// digits, hull directions to 9 or 16): enough that rounding keeps |d| >= 1. Decides
+// digits, hull directions to 5, 9 or 16): enough that rounding keeps |d| >= 1. Decides
 // nothing: the checker tests every rounded direction exactly.
 constexpr double kGrowTableDirection = 1e-5;
+constexpr double kGrowShortDirection = 1e-5;  // hull directions to 5 digits, tried first
 constexpr double kGrowHullDirection = 1e-8;
 
 // digits < 0: the doubles themselves, exactly (a sliver's direction has components of
@@ -288,8 +299,8 @@ CertificateOutcome write_certificate_file(const std::string& path, const Polygon
       }
     const HullDirection h = hull_direction(G, e, kd);
     if (h.found)
-      for (int digits : {9, 16, -1}) {
-        auto [d, dj] = rounded(h.d, digits, mw ? 1 + kGrowHullDirection : 1);
+      for (int digits : {5, 9, 16, -1}) {
+        auto [d, dj] = rounded(h.d, digits, mw ? 1 + (digits == 5 ? kGrowShortDirection : kGrowHullDirection) : 1);
         long vertex = h.vertex;
         bool refuted = fr.refutes(e, d, vertex);
         // M_f: the float choice of the adversary vertex may not survive the rounding of d (a

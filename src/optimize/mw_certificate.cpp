@@ -430,18 +430,26 @@ ProofNode LeafChecker::with_flat_pair(const ProofNode& leaf, const Pair& q, cons
 // leaf's weight gets 60 significant bits of its own.
 constexpr double kLeafShrink = 0x1p-50;
 constexpr int kLeafWeightBits = 20;
+// May decide (certificate size only; every leaf is verified): the leaves' roundings tried
+// in turn, 4 and 9 decimals (short lines), then multiples of 2^-60 (0).
+constexpr std::array<int, 3> kLeafDecimals{4, 9, 0};
 
-std::shared_ptr<ProofNode> LeafChecker::make_leaf(const Dual& d, bool coarse) const {
-  // coarse: 9 decimals (short certificate lines; enough away from the optimum);
-  // else multiples of 2^-60. v_i is rounded toward zero after scaling it to length
+std::shared_ptr<ProofNode> LeafChecker::make_leaf(const Dual& d, int decimals) const {
+  // decimals > 0: multiples of 10^-decimals (short certificate lines; enough away from the
+  // optimum); 0: multiples of 2^-60. v_i is rounded toward zero after scaling it to length
   // <= 1, then shrunk until v_i . v_i <= 1 holds exactly. Every numerator is at most
   // unit <= 2^60 in size: 64-bit integers hold them, and 128-bit ones their squares.
-  const long long unit = coarse ? 1000000000LL : 1LL << 60;
-  // m / unit in lowest terms: unit = 2^60 or 2^9 5^9, so only common factors 2 (and 5)
+  const bool coarse = decimals > 0;
+  long long unit = 1LL << 60;
+  if (coarse) {
+    unit = 1;
+    for (int i = 0; i < decimals; ++i) unit *= 10;
+  }
+  // m / unit in lowest terms: unit = 2^60 or 2^k 5^k, so only common factors 2 (and 5)
   // are removed, without a gcd.
   auto exact = [&](long long m, Rational& q) {  // q is 0 (a new node's)
     if (m == 0) return;
-    int twos = coarse ? 9 : 60, fives = coarse ? 9 : 0;
+    int twos = coarse ? decimals : 60, fives = coarse ? decimals : 0;
     const int z = std::min(twos, __builtin_ctzll(static_cast<unsigned long long>(m)));
     m /= 1LL << z;
     twos -= z;
@@ -576,9 +584,9 @@ struct Prover {
         r.pruned = false;  // float noise: this attempt neither refutes nor finds a grasp
       }
       if (!r.pruned) continue;
-      // the short leaf first, the 2^-60 one where it is not enough
-      for (const bool coarse : {true, false}) {
-        auto leaf = chk.make_leaf(r.dual, coarse);
+      // the short leaves first, the 2^-60 one where they are not enough
+      for (const int decimals : kLeafDecimals) {
+        auto leaf = chk.make_leaf(r.dual, decimals);
         if (chk.refutes(*leaf, lo, hi, K, margin * chk.scale(*leaf, Kd))) {
           ++st.leaves;
           return leaf;
@@ -593,8 +601,8 @@ struct Prover {
       for (int j = 0; j < 4; ++j) c[j] = 0.5 * (fb.lo[j] + fb.hi[j]);
       Dual d;
       if (lp_dual(p, fb, c, Kd, &d) < 0)
-        for (const bool coarse : {true, false}) {
-          auto leaf = chk.make_leaf(d, coarse);
+        for (const int decimals : kLeafDecimals) {
+          auto leaf = chk.make_leaf(d, decimals);
           if (chk.refutes(*leaf, lo, hi, K, margin * chk.scale(*leaf, Kd))) {
             ++st.leaves;
             return leaf;

@@ -57,8 +57,8 @@ class LeafChecker {
   double scale(const ProofNode& leaf, double k) const;
   // Converts float multipliers in wrench space (mw_problem.hpp) to a leaf: mu_i is
   // lambda_i / (rho L_a L_b L_c), v_i rounded to rationals with v_i . v_i <= 1 exactly;
-  // coarse: to 9 decimals (short), else to multiples of 2^-60.
-  std::shared_ptr<ProofNode> make_leaf(const Dual& d, bool coarse = false) const;
+  // decimals > 0: to multiples of 10^-decimals (short), 0: to multiples of 2^-60.
+  std::shared_ptr<ProofNode> make_leaf(const Dual& d, int decimals = 0) const;
   // Flat pairs (issue 13): fingers a < b on edges with the same outward normal (one
   // edge, or two parallel ones). Their wrench segments lie on one line parallel to the
   // torque axis, and so does every edge's: the facets through both fingers have a
