@@ -72,7 +72,7 @@ namespace {
 
 // The vertices over one common denominator D > 0: x_i = X[i] / D, y_i = Y[i] / D. The
 // validation's signs and the exact data below are then integer arithmetic, without a gcd
-// per operation (from_vertices at n = 100: 1.55 -> see docs/PERFORMANCE.md). Used only when
+// per operation (from_vertices of star(100): 1.55 -> 0.46 ms, docs/PERFORMANCE.md). Used only when
 // D has at most twice the bits of the longest denominator plus kCommonSlackBits: the lcm
 // of many unrelated denominators is their product, far longer than any input number
 // (then the rational formulas, whose numbers stay as long as the input's).
