@@ -23,13 +23,13 @@ inline Rational cross(const Rational& ax, const Rational& ay, const Rational& bx
   return ax * by - ay * bx;
 }
 
+// The float fields of a polygon built without them (Polygon::from_vertices(v, false)).
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 // Edge i runs from v_i to v_{i+1}. With d = v_{i+1} - v_i and the unnormalised inward
 // normal N = (-d.y, d.x) (so n = N / L), the rational moment of a finger at
 // p = v_i + s d is M(s) = cross(p - c, N) = m0 + s * L^2, and its torque is
 // t(s) = M(s) / (L rho), increasing in s from l to u = l + L / rho.
-// The float fields of a polygon built without them (Polygon::from_vertices(v, false)).
-inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 struct Edge {
   Point a, b;           // v_i, v_{i+1}
   Rational dx, dy;      // d = b - a
