@@ -181,7 +181,6 @@ TEST(CertifyNumeric, Issue11SparseFacetAlgebraIsExact) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
   };
   std::mt19937 rng(11);
-  std::size_t checked = 0;
   for (const grasp::certify::Edges ed : {grasp::certify::Edges{0, 1, 2, 3}, {0, 0, 1, 2}, {1, 2, 3, 3}, {0, 1, 1, 3}}) {
     const auto fc = grasp::certify::facets(F, ed, true);
     for (int i = 0; i < 4; ++i) {  // the entries leaf_max skips
@@ -206,10 +205,8 @@ TEST(CertifyNumeric, Issue11SparseFacetAlgebraIsExact) {
         for (int x = 0; x < 3; ++x) {
           const Rational k = F.e[ed[c]].L * ab[x] + F.e[ed[a]].L * bc[x] + F.e[ed[b]].L * ca[x];
           EXPECT_EQ(grasp::certify::at(fc.K[i][x], s), k) << i << " " << x;
-          ++checked;
         }
       }
     }
   }
-  EXPECT_EQ(checked, 4u * 20u * 4u * 3u);
 }

@@ -277,11 +277,9 @@ Polygon Polygon::build(std::vector<Point> v, bool integers, bool floats) {
   }
   P.j_ = J - P.area_ * (P.c_.x * P.c_.x + P.c_.y * P.c_.y);
   P.rho2_ = P.j_ / P.area_;
-  if (floats) P.rho_d_ = P.rho(128).mid();
 
   P.rational_normal_ = true;
   P.e_.resize(n);
-  const Interval rho = floats ? P.rho(128) : Interval(0L, 2);
   for (std::size_t i = 0; i < n; ++i) {
     Edge& e = P.e_[i];
     const std::size_t j = (i + 1) % n;
@@ -314,7 +312,12 @@ Polygon Polygon::build(std::vector<Point> v, bool integers, bool floats) {
       P.rational_normal_ = false;
     }
     if (!ints) e.m0 = cross(e.a.x - P.c_.x, e.a.y - P.c_.y, e.nx, e.ny);
-    if (!floats) continue;
+  }
+  if (!floats) return P;
+  const Interval rho = P.rho(128);
+  P.rho_d_ = rho.mid();
+  for (std::size_t i = 0; i < n; ++i) {  // the floats (optimizer fast paths)
+    Edge& e = P.e_[i];
     const Interval L = P.length(i, 128);
     e.L = L.mid();
     e.unx = (Interval(e.nx, 128) / L).mid();

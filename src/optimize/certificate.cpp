@@ -67,7 +67,9 @@ constexpr unsigned long kClaimWideningBits = 96;
 // A rational as "Me-K" when 10^K q is an integer for some K <= 18 (the short leaves; K the
 // least) and that is shorter, else "p/q"; quoted, as JSON. 10^K q is an integer when q's
 // denominator is 2^a 5^b, K = max(a, b). Proof data are mostly 64-bit numerators over 2^k
-// or 2^a 5^b: those take a path without GMP's strings (the same characters).
+// or 2^a 5^b: those take a path without GMP's strings. The GMP path (a numerator or
+// 10^K q past 64 bits, which no leaf or direction has) keeps the older "Me-9" form, for
+// denominators dividing 10^9.
 void append_compact(std::string& out, const Rational& q) {
   out += '"';
   const bool small = mpz_fits_slong_p(q.get_num_mpz_t()) && mpz_fits_ulong_p(q.get_den_mpz_t());
