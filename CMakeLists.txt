@@ -28,9 +28,11 @@ endif()
 set(GRASP_CGAL_MIN 5.5)
 set(GRASP_BOOST_MIN 1.74)
 set(GRASP_JSON_MIN 3.10)
+set(GRASP_SIMDJSON_MIN 3.0)  # the checker's reader (certify/src/parse.cpp)
 find_package(CGAL ${GRASP_CGAL_MIN} REQUIRED)
 find_package(Boost ${GRASP_BOOST_MIN} REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json ${GRASP_JSON_MIN} REQUIRED)
+find_package(simdjson ${GRASP_SIMDJSON_MIN} REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 # CGAL's assertions stay on in Release unless NDEBUG-style flags say otherwise.

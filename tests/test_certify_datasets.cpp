@@ -53,7 +53,7 @@ TEST(CertifyDatasets, CheckerUsesOnlyKernelTypes) {
   const std::regex include("#include\\s*[<\"]([^>\"]+)[>\"]");
   const std::vector<std::string> allowed = {"grasp/number.hpp", "grasp/interval.hpp", "grasp/double_interval.hpp", "grasp/polygon.hpp",
                                             "grasp/error.hpp",  "grasp/certify.hpp",  "certificate.hpp",
-                                            "numeric.hpp",      "nlohmann/json.hpp",  "mpfr.h"};
+                                            "numeric.hpp",      "nlohmann/json.hpp",  "simdjson.h",  "mpfr.h"};
   for (const auto& e : fs::recursive_directory_iterator(fs::path(GRASP_SOURCE_DIR) / "certify")) {
     if (!e.is_regular_file() || e.path().filename() == "CMakeLists.txt") continue;
     std::ifstream in(e.path());

@@ -5,11 +5,14 @@
 // nodes), a wrong claimed level, a table direction too short, a truncated file.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <functional>
 
+#include "../certify/src/certificate.hpp"
 #include "cert2_testutil.hpp"
 #include "cli_util.hpp"
 #include "grasp/certify.hpp"
+#include "grasp/error.hpp"
 #include "grasp/optimize.hpp"
 #include "polygons.hpp"
 
@@ -243,4 +246,135 @@ TEST(Issue11Format2, ShortNumbersWhereTheySuffice) {
   EXPECT_GE(2 * short_leaf, leaf) << short_leaf << " of " << leaf << " leaf numbers with at most 4 decimals";
   EXPECT_GE(2 * short_dir, dirs) << short_dir << " of " << dirs << " directions to 5 decimals";
   EXPECT_TRUE(check(c.file).certified);
+}
+
+// ---- the reader (fourteenth session: simdjson, records parsed into a reused Record) ----
+namespace {
+// The indices of the records with `key`, in order.
+std::vector<std::size_t> all_with(const cert2::File& f, const char* key) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < f.records.size(); ++i)
+    if (f.records[i].contains(key)) out.push_back(i);
+  return out;
+}
+// A leaf of the tree at *n (the high side of every split).
+json* some_leaf(json* n) {
+  while (n->contains("split")) n = &(*n)["high"];
+  return n;
+}
+}  // namespace
+
+// Each thread parses its records into one Record that it reuses. Nothing of an earlier
+// record may survive into a later one: each tampering below would be accepted if it did.
+TEST(Issue11Format2, ReusedRecordsCarryNothingOver) {
+  // M_f: a direction record without its adversary vertex, after one with a vertex.
+  const std::vector<std::size_t> dirs = all_with(star_f().file, "direction");
+  ASSERT_GE(dirs.size(), 2u);
+  EXPECT_REJECTED_BY(tampered(star_f(), [&](cert2::File& f) { f.records[dirs[1]].erase("vertex"); }), "record");
+  // M_f: an empty lambda (which never refutes) after a proof record with weights.
+  const std::vector<std::size_t> fproofs = all_with(star_f().file, "proofs");
+  ASSERT_GE(fproofs.size(), 2u);
+  EXPECT_REJECTED_BY(tampered(star_f(),
+                              [&](cert2::File& f) {
+                                (*some_leaf(&f.records[fproofs[1]]["proofs"]["+"]))["lambda"] = json::array();
+                              }),
+                     "proof");
+  // M_w: a wrong leaf (mu = 0: g = 0 is never < 0) after a record whose tree has a split.
+  // The split (finger 0 at 1/2, the same leaf on both sides) is valid: the leaf refutes
+  // on the whole box.
+  const std::vector<std::size_t> wproofs = all_with(star_w().file, "proofs");
+  ASSERT_GE(wproofs.size(), 2u);
+  auto split_first = [&](cert2::File& f) {
+    json& t = f.records[wproofs[0]]["proofs"]["+"];
+    t = json{{"split", {{"finger", 0}, {"at", "1/2"}}}, {"low", t}, {"high", t}};
+  };
+  const certify::Result with_split = tampered(star_w(), split_first);
+  EXPECT_TRUE(with_split.certified) << with_split.summary();
+  EXPECT_REJECTED_BY(tampered(star_w(),
+                              [&](cert2::File& f) {
+                                split_first(f);
+                                (*some_leaf(&f.records[wproofs[1]]["proofs"]["+"]))["mu"] = {"0", "0", "0", "0"};
+                              }),
+                     "proof");
+}
+
+// Strict JSON inside records too: a key twice in any object of a record is malformed.
+TEST(Issue11Format2, DuplicateKeysInRecordsAreMalformed) {
+  const cert2::File& f = star_w().file;
+  const std::size_t d = cert2::first_with(f, "direction"), p = cert2::first_with(f, "proofs");
+  auto write_with = [&](std::size_t i, const std::string& after, const std::string& insert) {
+    const std::string path = gt::temp_path("issue11-dup.cert");
+    std::ofstream out(path);
+    out << f.header.dump() << "\n";
+    for (std::size_t r = 0; r < f.records.size(); ++r) {
+      std::string line = f.records[r].dump();
+      if (r == i) {
+        const std::size_t at = line.find(after);
+        EXPECT_NE(at, std::string::npos) << line;
+        line.insert(at + after.size(), insert);
+      }
+      out << line << "\n";
+    }
+    out << f.end.dump() << "\n";
+    return path;
+  };
+  for (const std::string& path : {write_with(d, "{", "\"edges\":[0,0,0,0],"), write_with(p, "\"proofs\":{", "\"-\":{},")}) {
+    try {
+      certify::certify_file(path);
+      ADD_FAILURE() << "a duplicate key was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("duplicate key"), std::string::npos) << e.what();
+    }
+  }
+  // the same lines without the duplicates certify (the edit itself is not what fails)
+  const certify::Result r = check(f);
+  EXPECT_TRUE(r.certified) << r.summary();
+}
+
+// The same, one level down: parse_record into one Record, reused over lines of every kind
+// in turn, gives what a fresh Record gets, field by field.
+namespace {
+bool same(const certify::Node& a, const certify::Node& b) {
+  if (a.split != b.split || a.mw_leaf != b.mw_leaf) return false;
+  if (a.split) return a.finger == b.finger && a.at == b.at && same(*a.low, *b.low) && same(*a.high, *b.high);
+  if (a.mw_leaf) return a.mu == b.mu && a.v == b.v;
+  if (a.lambda.size() != b.lambda.size()) return false;
+  for (std::size_t i = 0; i < a.lambda.size(); ++i)
+    if (a.lambda[i].facet != b.lambda[i].facet || a.lambda[i].vertex != b.lambda[i].vertex || a.lambda[i].weight != b.lambda[i].weight)
+      return false;
+  return true;
+}
+bool same(const certify::Record& a, const certify::Record& b) {
+  if (a.edges != b.edges || a.direction != b.direction) return false;
+  if (a.direction) return a.d == b.d && a.vertex == b.vertex;
+  return same(a.proof[0], b.proof[0]) && same(a.proof[1], b.proof[1]);
+}
+}  // namespace
+
+TEST(Issue11Format2, ParseRecordIntoAReusedRecordEqualsAFreshOne) {
+  const std::string lambda2 = R"({"edges":[0,1,2,3],"proofs":{"+":{"lambda":[{"facet":0,"vertex":1,"weight":"1/2"},{"facet":2,"vertex":5,"weight":"3"}]},"-":{"lambda":[{"facet":1,"vertex":0,"weight":"1"}]}}})";
+  const std::string lambda0 = R"({"edges":[0,1,2,4],"proofs":{"+":{"lambda":[]},"-":{"lambda":[{"facet":3,"vertex":2,"weight":"-2e-3"}]}}})";
+  const std::string leaf = R"({"edges":[0,1,2,5],"proofs":{"+":{"mu":["1","2","3","4"],"v":[["1","0","0"],["0","1","0"],["0","0","1"],["-1/2","0","0"]]},"-":{"mu":["0","0","0","0"],"v":[["0","0","0"],["0","0","0"],["0","0","0"],["0","0","0"]]}}})";
+  const std::string split = R"({"edges":[0,1,2,6],"proofs":{"+":{"split":{"finger":2,"at":"1/3"},"low":{"lambda":[]},"high":{"mu":["1","1","1","1"],"v":[["0","0","0"],["0","0","0"],["0","0","0"],["0","0","0"]]}},"-":{"lambda":[]}}})";
+  const std::string with_vertex = R"({"edges":[1,1,2,3],"direction":["1","-2","3/7"],"vertex":7})";
+  const std::string without_vertex = R"({"edges":[1,1,2,4],"direction":["5","6","7"]})";
+  const std::vector<std::string> lines = {lambda2, lambda0, split, leaf, with_vertex, without_vertex, split, lambda2,
+                                          leaf, lambda0, with_vertex, leaf, without_vertex, lambda2};
+  certify::Record reused;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    certify::Record fresh;
+    certify::parse_record(lines[i], "line", &fresh);
+    certify::parse_record(lines[i], "line", &reused);
+    EXPECT_TRUE(same(fresh, reused)) << "line " << i << ": " << lines[i];
+  }
+  // and the fields mean what the lines say
+  certify::Record r;
+  certify::parse_record(without_vertex, "line", &r);
+  EXPECT_TRUE(r.direction);
+  EXPECT_EQ(r.vertex, -1);
+  certify::parse_record(lambda0, "line", &r);
+  EXPECT_FALSE(r.direction);
+  EXPECT_TRUE(r.proof[0].lambda.empty());
+  EXPECT_EQ(r.proof[1].lambda.size(), 1u);
+  EXPECT_EQ(r.proof[1].lambda[0].weight, Rational(-1, 500));
 }

@@ -208,3 +208,27 @@ TEST(ParseNumbers, Issue11ShortNumbersMatchTheGeneralPath) {
   EXPECT_EQ(parse_rational("5e-18"), q(5, 1000000000000000000LL));
   EXPECT_THROW(parse_rational("1/000"), grasp::InputError);
 }
+
+// The in-place form (the checker's, fourteenth session) gives the value form's number,
+// canonical, whatever the target held before (short, long, negative), and the same errors.
+TEST(ParseNumbers, Issue11InPlaceParseEqualsTheValue) {
+  const std::vector<std::string> texts = {"0", "-0", "7", "-7/3", "+5/10", "93097e-5", "-9079e-4", "1.25", "-0.000",
+                                          "123456789012345678901234567890/7", "-1e-40", "3e40", "18/12",
+                                          "999999999999999999/1000000000000000000", "-0/5", "1e-18", "0.5e1"};
+  Rational reused(grasp::Integer("-123456789012345678901234567890123456789"), grasp::Integer(7));
+  std::mt19937_64 rng(14);
+  for (int t = 0; t < 200; ++t) {
+    const std::string& s = texts[rng() % texts.size()];
+    grasp::parse_rational(s, "x", reused);
+    const Rational fresh = parse_rational(s, "x");
+    EXPECT_EQ(reused, fresh) << s;
+    EXPECT_EQ(grasp::to_string(reused), grasp::to_string(fresh)) << s;  // canonical
+  }
+  for (const char* bad : {"", "1/0", "x", "1e", "1/-2", "--1", "1e10001", "/3", "-/3", "3/"}) {
+    std::string value_error, place_error;
+    try { parse_rational(bad, "x"); } catch (const grasp::InputError& e) { value_error = e.what(); }
+    try { grasp::parse_rational(bad, "x", reused); } catch (const grasp::InputError& e) { place_error = e.what(); }
+    EXPECT_FALSE(value_error.empty()) << bad;
+    EXPECT_EQ(value_error, place_error) << bad;
+  }
+}

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ make cmake pkg-config libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev
-          libboost-program-options-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+          libboost-program-options-dev nlohmann-json3-dev libsimdjson-dev libgtest-dev libbenchmark-dev
           python3-dev python3-pybind11 python3-numpy python3-pytest python3-distributed
           libqhull-dev clang libfplll-dev)
 missing=()

@@ -66,6 +66,7 @@ constexpr const char* kFormat2 = "grasp-certificate-2";
 constexpr const char* kFormat3 = "grasp-friction-certificate-1";
 constexpr int kMaxDepth = 200;  // proof trees deeper than this are rejected
 
+bool is_json(const std::string& text);  // one JSON value (a header line: formats 2 and 3)
 // A whole format-1 document, or a format-2 header line. Returns false (and sets
 // *format) when the "format" member is neither format.
 bool parse_certificate(const std::string& text, Certificate* c, std::string* format);

@@ -151,8 +151,9 @@ struct Prover {
     if (mw) {
       for (int i = 0; i < 4; ++i) {
         if (nd.mu[i] < 0) return where() + "mu[" + std::to_string(i) + "] = " + str(nd.mu[i]) + " < 0";
-        const auto& v = nd.v[i];
-        if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 1) return where() + "|v[" + std::to_string(i) + "]| > 1";
+        const auto& v = nd.v[i];  // |v|^2 <= 1: double intervals first, then exactly
+        const DI x = fs.di.of(v[0]), y = fs.di.of(v[1]), z = fs.di.of(v[2]);
+        if (!((x * x + y * y + z * z).hi <= 1) && v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 1) return where() + "|v[" + std::to_string(i) + "]| > 1";
       }
     } else {
       for (const Lambda& l : nd.lambda) {
@@ -271,16 +272,15 @@ std::unique_ptr<Polygon> check_grasp(const Certificate& c) {
     const Field<Rational> X(P, 0);
     const Facets<Rational> fc = facets(X, ge, false);
     std::string signs;
-    int s0 = 0;
+    int sigma = 0;  // the common sign: the grasp's pattern
     bool fc_ok = true;
     for (int i = 0; i < 4; ++i) {
       const int si = facet_sign(1, i) * sgn(at(fc.det[i], gs));
       signs += si > 0 ? '+' : (si < 0 ? '-' : '0');
-      if (i == 0) s0 = si;
-      fc_ok = fc_ok && si != 0 && si == s0;
+      if (i == 0) sigma = si;
+      fc_ok = fc_ok && si != 0 && si == sigma;
     }
     if (!fc_ok) reject("force-closure", "signs of (-1)^i det'_i are " + signs);
-    const int sigma = s0;
 
     // quality
     if (c.lo < 0) reject("quality", "lo = " + str(c.lo) + " < 0");
@@ -361,7 +361,7 @@ void check_format2(std::istream& in, const Certificate& c, const Polygon& P, Res
   const Fields& fs = fr.fields();
   auto verify = [&](const Edges& ed, const std::string& line, std::size_t index, Result& part) {
     const std::string w = "record " + std::to_string(index);
-    Record rec;
+    thread_local Record rec;  // reused: its numbers keep their memory
     parse_record(line, w, &rec);
     if (rec.edges != ed) reject("coverage", w + " is for " + edges_str(rec.edges) + ", the traversal needs " + edges_str(ed));
     if (rec.direction) {
@@ -396,12 +396,8 @@ void check_format2(std::istream& in, const Certificate& c, const Polygon& P, Res
     for (auto& th : pool) th.join();
     for (const auto& e : err)
       if (e) std::rethrow_exception(e);
-    for (const Result& p : parts) {
-      r.direction_records += p.direction_records;
-      r.refuted_by_proof += p.refuted_by_proof;
-      r.leaves += p.leaves;
-      r.interval_fallbacks += p.interval_fallbacks;
-    }
+    for (const Result& p : parts)  // the counters of the threads' parts
+      r.direction_records += p.direction_records, r.refuted_by_proof += p.refuted_by_proof, r.leaves += p.leaves, r.interval_fallbacks += p.interval_fallbacks;
     chunk.clear();
   };
   std::string line;
@@ -431,7 +427,7 @@ Result certify_stream(std::istream& in, unsigned threads) {
     // Format 2 is JSON Lines with the header on the first line; anything else is
     // one JSON document (format 1).
     std::getline(in, text);
-    const bool header = nlohmann::json::accept(text);
+    const bool header = is_json(text);
     if (!header) {
       std::ostringstream rest;
       rest << in.rdbuf();

@@ -97,7 +97,7 @@ void check_friction(std::istream& in, const Certificate& c, const Polygon& P, Re
     const std::string w = "line " + std::to_string(count + 2);
     if (!std::getline(in, line) || parse_end(line) >= 0) reject("coverage", w + ": the tree ends where a node needs a line");
     ++count;
-    TreeLine tl;
+    thread_local TreeLine tl;  // reused: its numbers keep their memory
     parse_tree_line(line, w, &tl);
     if (tl.split) {
       const std::size_t j = tl.finger;

@@ -1,6 +1,6 @@
-// grasp_certify: the independent checker of certificates (docs/CERTIFICATE.md). It trusts
-// only the kernel's Polygon and number types, GMP, MPFR/MPFI and its own code in
-// certify/; it never calls the kernel's grasp evaluation nor any optimizer.
+// grasp_certify: the independent checker of certificates (docs/CERTIFICATE.md). It trusts only
+// the kernel's Polygon and number types, GMP, MPFR/MPFI, simdjson (reading), nlohmann (--json
+// output) and its own code in certify/; it never calls the kernel's grasp evaluation nor any optimizer.
 #pragma once
 
 #include <array>
@@ -27,8 +27,7 @@ struct Result {
   std::size_t assignments_checked = 0;  // (assignment, pattern) pairs examined
   std::size_t refuted_by_cheap_bound = 0, refuted_by_proof = 0;  // format 1; format 2: proof records
   std::size_t direction_records = 0, nodes = 0;  // format 2: direction records, arc nodes traversed
-  std::size_t leaves = 0;              // proof leaves evaluated
-  std::size_t interval_fallbacks = 0;  // leaves the double filter left to MPFI
+  std::size_t leaves = 0, interval_fallbacks = 0;  // proof leaves evaluated; those the double filter left to MPFI
   double seconds = 0;
 
   std::string summary() const;  // "CERTIFIED [lo, hi+epsilon) gap epsilon" or "REJECTED: check: data"

@@ -14,6 +14,9 @@ using Integer = mpz_class;
 // Parses s exactly; throws InputError(BadNumber) naming `what` on failure
 // (empty, garbage, "inf", "nan", zero denominator).
 Rational parse_rational(const std::string& s, const std::string& what = "number");
+// The same into `out`, whose memory is reused (no allocation for the short numbers of
+// certificates); on failure `out` is unspecified.
+void parse_rational(const std::string& s, const std::string& what, Rational& out);
 
 // "p/q" or "p" (canonical form).
 std::string to_string(const Rational& q);

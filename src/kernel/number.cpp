@@ -32,17 +32,17 @@ unsigned long long digits_value(const std::string& s, std::size_t a, std::size_t
   return v;
 }
 
-// num / den (den > 0) canonical, negated when neg: the short numbers of certificates
-// ("123e-9", "5/64") without GMP's string conversion (a sixth of certify's time, issue 11).
-Rational small_quotient(bool neg, unsigned long long num, unsigned long long den) {
+// out = num / den (den > 0) canonical, negated when neg: the short numbers of certificates
+// ("123e-9", "5/64") without GMP's string conversion (a sixth of certify's time, issue 11),
+// in out's own limbs.
+void small_quotient(bool neg, unsigned long long num, unsigned long long den, Rational& out) {
   const unsigned long long g = std::gcd(num, den);  // den > 0, so g > 0
-  Rational q;
-  mpz_set_ui(q.get_num_mpz_t(), num / g);
-  mpz_set_ui(q.get_den_mpz_t(), den / g);  // canonical: coprime, den > 0
-  return neg ? Rational(-q) : q;
+  mpz_set_ui(out.get_num_mpz_t(), num / g);
+  mpz_set_ui(out.get_den_mpz_t(), den / g);  // canonical: coprime, den > 0
+  if (neg) mpz_neg(out.get_num_mpz_t(), out.get_num_mpz_t());
 }
 
-Rational parse_decimal(const std::string& s, const std::string& what) {
+void parse_decimal(const std::string& s, const std::string& what, Rational& out) {
   std::size_t i = 0;
   bool neg = false;
   if (i < s.size() && (s[i] == '+' || s[i] == '-')) neg = (s[i++] == '-');
@@ -79,42 +79,44 @@ Rational parse_decimal(const std::string& s, const std::string& what) {
   if (n_int + n_frac <= kFastDigits && exp10 >= -static_cast<long>(kFastDigits) && exp10 <= 0) {
     unsigned long long den = 1;
     for (long k = 0; k < -exp10; ++k) den *= 10;
-    return small_quotient(neg, digits_value(s, frac_a, frac_b, digits_value(s, int_a, int_b)), den);
+    return small_quotient(neg, digits_value(s, frac_a, frac_b, digits_value(s, int_a, int_b)), den, out);
   }
   const std::string intpart = s.substr(int_a, n_int), frac = s.substr(frac_a, n_frac);
   Integer num(intpart + frac, 10);
   Integer p10;
   mpz_ui_pow_ui(p10.get_mpz_t(), 10, static_cast<unsigned long>(exp10 < 0 ? -exp10 : exp10));
-  Rational q = exp10 >= 0 ? Rational(num * p10) : Rational(num, p10);
-  q.canonicalize();
-  return neg ? Rational(-q) : q;
+  out = exp10 >= 0 ? Rational(num * p10) : Rational(num, p10);
+  out.canonicalize();
+  if (neg) out = -out;
 }
 
 }  // namespace
 
-Rational parse_rational(const std::string& raw, const std::string& what) {
-  std::string s = raw;
-  if (s.empty()) bad(raw, what, "empty");
-  auto slash = s.find('/');
-  if (slash == std::string::npos) return parse_decimal(s, what);
-  std::string p = s.substr(0, slash), q = s.substr(slash + 1);
-  bool neg = false;
-  if (!p.empty() && (p[0] == '+' || p[0] == '-')) {
-    neg = p[0] == '-';
-    p = p.substr(1);
-  }
-  if (!all_digits(p) || !all_digits(q)) bad(raw, what, "p/q needs integers p and q");
-  if (p.size() > 100000 || q.size() > 100000) bad(raw, what, "too many digits");
+void parse_rational(const std::string& s, const std::string& what, Rational& out) {
+  if (s.empty()) bad(s, what, "empty");
+  const auto slash = s.find('/');
+  if (slash == std::string::npos) return parse_decimal(s, what, out);
+  const bool neg = s[0] == '-';
+  const std::size_t p_a = (s[0] == '+' || s[0] == '-') ? 1 : 0;
+  const std::string p = s.substr(p_a, slash - p_a), q = s.substr(slash + 1);
+  if (!all_digits(p) || !all_digits(q)) bad(s, what, "p/q needs integers p and q");
+  if (p.size() > 100000 || q.size() > 100000) bad(s, what, "too many digits");
   if (p.size() <= kFastDigits && q.size() <= kFastDigits) {
     const unsigned long long den = digits_value(q, 0, q.size());
-    if (den == 0) bad(raw, what, "zero denominator");
-    return small_quotient(neg, digits_value(p, 0, p.size()), den);
+    if (den == 0) bad(s, what, "zero denominator");
+    return small_quotient(neg, digits_value(p, 0, p.size()), den, out);
   }
   Integer den(q, 10);
-  if (den == 0) bad(raw, what, "zero denominator");
-  Rational r(Integer(p, 10), den);
-  r.canonicalize();
-  return neg ? Rational(-r) : r;
+  if (den == 0) bad(s, what, "zero denominator");
+  out = Rational(Integer(p, 10), den);
+  out.canonicalize();
+  if (neg) out = -out;
+}
+
+Rational parse_rational(const std::string& s, const std::string& what) {
+  Rational q;
+  parse_rational(s, what, q);
+  return q;
 }
 
 std::string to_string(const Rational& q) { return q.get_str(10); }
