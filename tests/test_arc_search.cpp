@@ -3,7 +3,11 @@
 // search found before it; its results do not depend on the number of threads.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -180,6 +184,36 @@ TEST(Issue11Determinism, ThreadsDoNotChangeResultsOrCertificates) {
       }
     }
   }
+}
+
+// Pools are kept between searches (fourteenth session, arc_search.cpp's PoolLease): a
+// search on a reused pool gives the same result, and a forked child, whose copy of the
+// cache names threads that do not exist there, searches and exits without hanging (it
+// would hang joining them at exit if the cache were not dropped in the child).
+TEST(Issue11Determinism, ReusedPoolsAndAForkedChild) {
+  const Polygon P = grasp::testing::star_polygon(40, 7);
+  OptimizeOptions o;
+  o.metric = Metric::W;
+  o.threads = 2;
+  const std::string first = without_seconds(P, optimize(P, o));  // leaves its pool in the cache
+  EXPECT_EQ(without_seconds(P, optimize(P, o)), first);           // on the same pool
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const bool same = without_seconds(P, optimize(P, o)) == first;
+    std::exit(same ? 0 : 1);  // static destructors run here
+  }
+  int status = 0;
+  pid_t done = 0;
+  for (int i = 0; i < 600 && (done = waitpid(pid, &status, WNOHANG)) == 0; ++i) usleep(100000);
+  if (done == 0) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    FAIL() << "the forked child hung";
+  }
+  ASSERT_EQ(done, pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "the child's search differs from the parent's";
 }
 
 namespace {

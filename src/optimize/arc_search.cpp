@@ -2,6 +2,7 @@
 
 #include "grasp/error.hpp"
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -729,6 +730,62 @@ class Pool {
   std::exception_ptr error_;
 };
 
+// Idle pools are kept for the next search (fourteenth session). A new thread first runs
+// 0.45 - 1.3 ms after it is started on the 2-core VM of docs/PERFORMANCE.md (once more
+// than 2 ms), as long as the serial first rounds at n = 100 last: the helper then missed
+// the first parallel rounds, and two threads gave 1.45x (bimodal, 8.3 or 9.0 ms). A search
+// leases a cached pool with exactly its number of helpers, or starts one, and gives it
+// back when it ends; idle helpers block (after kIdleSpinMicros), using no CPU. At most
+// kCachedPools pools are kept. A forked child drops the parent's pools (their threads do
+// not exist there) without joining them.
+constexpr std::size_t kCachedPools = 4;
+class PoolLease {
+ public:
+  explicit PoolLease(unsigned helpers) {
+    std::call_once(fork_handler_, [] { pthread_atfork(&lock_cache, &unlock_cache, &forget_cache); });
+    {
+      std::lock_guard<std::mutex> lock(cache_mu());
+      auto& c = cache();
+      for (auto it = c.begin(); it != c.end(); ++it)
+        if ((*it)->helpers() == helpers) {
+          pool_ = std::move(*it);
+          c.erase(it);
+          break;
+        }
+    }
+    if (!pool_) pool_ = std::make_unique<Pool>(helpers);
+  }
+  ~PoolLease() {
+    std::unique_ptr<Pool> drop;  // joined outside the lock
+    std::lock_guard<std::mutex> lock(cache_mu());
+    if (cache().size() < kCachedPools) cache().push_back(std::move(pool_));
+    else drop = std::move(pool_);
+  }
+  PoolLease(const PoolLease&) = delete;
+  PoolLease& operator=(const PoolLease&) = delete;
+  Pool& operator*() { return *pool_; }
+  Pool* operator->() { return pool_.get(); }
+
+ private:
+  static std::mutex& cache_mu() {
+    static std::mutex m;
+    return m;
+  }
+  static std::vector<std::unique_ptr<Pool>>& cache() {
+    static std::vector<std::unique_ptr<Pool>> c;
+    return c;
+  }
+  static void lock_cache() { cache_mu().lock(); }
+  static void unlock_cache() { cache_mu().unlock(); }
+  static void forget_cache() {
+    for (auto& p : cache()) (void)p.release();  // leaked: joining threads of the parent would hang
+    cache().clear();
+    cache_mu().unlock();
+  }
+  static inline std::once_flag fork_handler_;
+  std::unique_ptr<Pool> pool_;
+};
+
 class Progress {
  public:
   Progress(bool on, std::string label) : on_(on && isatty(2)), label_(std::move(label)) {}
@@ -761,10 +818,18 @@ void for_each_surviving_single(const ArcMasks& masks, const ArcGeometry& G,
   traverse(masks, G, root_node(G), [&](const ArcNode& a) { f(Assignment{edges_of(a)}); });
 }
 
+namespace {
+// The helper threads of a search with `threads` threads (0: every core): all but the
+// calling thread, or all of them with progress, where the calling thread only watches.
+unsigned search_helpers(unsigned threads, bool progress) {
+  const unsigned t = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+  return progress ? t : t - 1;
+}
+}  // namespace
+
 ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSearchOptions& o) {
   ArcSearchResult out;
   if (G.points.size() < 2) return out;
-  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   Progress progress(o.progress, o.label);
   const double U = union_bound(G);
   if (!(U > 0)) return out;
@@ -772,7 +837,8 @@ ArcSearchResult arc_search(const ArcGeometry& G, const LeafFn& leaf, const ArcSe
   int jumps = 0;                            // jumps to `lower` in a row, this round's included
   double prev_level = 0;                    // the previous round's level and nodes (the cost model)
   std::size_t prev_nodes = 0;
-  Pool pool(o.progress ? threads : threads - 1);  // with progress the calling thread only watches
+  PoolLease lease(search_helpers(o.threads, o.progress));
+  Pool& pool = *lease;
   for (;;) {
     ++out.rounds;
     const ArcMasks masks(G, level);
