@@ -15,6 +15,7 @@
 
 #include "cli_util.hpp"
 #include "grasp/certify.hpp"
+#include "grasp/error.hpp"
 #include "grasp/optimize.hpp"
 #include "grasp/result_json.hpp"
 #include "complex/glfp.hpp"
@@ -197,6 +198,11 @@ TEST(Issue11Determinism, ReusedPoolsAndAForkedChild) {
   o.threads = 2;
   const std::string first = without_seconds(P, optimize(P, o));  // leaves its pool in the cache
   EXPECT_EQ(without_seconds(P, optimize(P, o)), first);           // on the same pool
+  const std::atomic<bool> cancel{true};  // a search that ends by an exception drops its pool
+  OptimizeOptions c = o;
+  c.cancel = &cancel;
+  EXPECT_THROW(optimize(P, c), grasp::Cancelled);
+  EXPECT_EQ(without_seconds(P, optimize(P, o)), first);
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {

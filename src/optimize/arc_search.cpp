@@ -755,10 +755,12 @@ class PoolLease {
     }
     if (!pool_) pool_ = std::make_unique<Pool>(helpers);
   }
+  // A search that ends by an exception does not give its pool back (its helpers are
+  // joined here, as before the cache): only pools of finished searches are reused.
   ~PoolLease() {
     std::unique_ptr<Pool> drop;  // joined outside the lock
     std::lock_guard<std::mutex> lock(cache_mu());
-    if (cache().size() < kCachedPools) cache().push_back(std::move(pool_));
+    if (std::uncaught_exceptions() == exceptions_ && cache().size() < kCachedPools) cache().push_back(std::move(pool_));
     else drop = std::move(pool_);
   }
   PoolLease(const PoolLease&) = delete;
@@ -784,6 +786,7 @@ class PoolLease {
   }
   static inline std::once_flag fork_handler_;
   std::unique_ptr<Pool> pool_;
+  const int exceptions_ = std::uncaught_exceptions();
 };
 
 class Progress {
