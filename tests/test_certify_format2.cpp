@@ -358,8 +358,12 @@ TEST(Issue11Format2, ParseRecordIntoAReusedRecordEqualsAFreshOne) {
   const std::string split = R"({"edges":[0,1,2,6],"proofs":{"+":{"split":{"finger":2,"at":"1/3"},"low":{"lambda":[]},"high":{"mu":["1","1","1","1"],"v":[["0","0","0"],["0","0","0"],["0","0","0"],["0","0","0"]]}},"-":{"lambda":[]}}})";
   const std::string with_vertex = R"({"edges":[1,1,2,3],"direction":["1","-2","3/7"],"vertex":7})";
   const std::string without_vertex = R"({"edges":[1,1,2,4],"direction":["5","6","7"]})";
-  const std::vector<std::string> lines = {lambda2, lambda0, split, leaf, with_vertex, without_vertex, split, lambda2,
-                                          leaf, lambda0, with_vertex, leaf, without_vertex, lambda2};
+  std::string long_lambda = R"({"edges":[0,1,2,7],"proofs":{"-":{"lambda":[]},"+":{"lambda":[)";  // past 64 KB: its own parser
+  for (int t = 0; t < 2000; ++t) long_lambda += std::string(t ? "," : "") + R"({"facet":1,"vertex":3,"weight":")" + std::to_string(t) + "/7\"}";
+  long_lambda += "]}}}";
+  ASSERT_GT(long_lambda.size(), 65536u);
+  const std::vector<std::string> lines = {lambda2, lambda0, split, leaf, with_vertex, without_vertex, split, lambda2, long_lambda,
+                                          leaf, lambda0, with_vertex, long_lambda, leaf, without_vertex, lambda2};
   certify::Record reused;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     certify::Record fresh;
@@ -377,4 +381,8 @@ TEST(Issue11Format2, ParseRecordIntoAReusedRecordEqualsAFreshOne) {
   EXPECT_TRUE(r.proof[0].lambda.empty());
   EXPECT_EQ(r.proof[1].lambda.size(), 1u);
   EXPECT_EQ(r.proof[1].lambda[0].weight, Rational(-1, 500));
+  certify::parse_record(long_lambda, "line", &r);
+  ASSERT_EQ(r.proof[0].lambda.size(), 2000u);
+  EXPECT_EQ(r.proof[0].lambda[1999].weight, Rational(1999, 7));
+  EXPECT_TRUE(r.proof[1].lambda.empty());
 }

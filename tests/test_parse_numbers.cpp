@@ -224,6 +224,15 @@ TEST(ParseNumbers, Issue11InPlaceParseEqualsTheValue) {
     EXPECT_EQ(reused, fresh) << s;
     EXPECT_EQ(grasp::to_string(reused), grasp::to_string(fresh)) << s;  // canonical
   }
+  // and the values themselves, by hand
+  const std::vector<std::pair<std::string, Rational>> hand = {
+      {"93097e-5", q(93097, 100000)}, {"-9079e-4", -q(9079, 10000)}, {"-7/3", -q(7, 3)}, {"+5/10", q(1, 2)},
+      {"18/12", q(3, 2)}, {"-0.000", q(0, 1)}, {"-0/5", q(0, 1)}, {"0.5e1", q(5, 1)}, {"1.25", q(5, 4)}};
+  for (const auto& [text, value] : hand) {
+    grasp::parse_rational(text, "x", reused);
+    EXPECT_EQ(reused, value) << text;
+    EXPECT_EQ(reused.get_den(), value.get_den()) << text;  // canonical: the reduced denominator
+  }
   for (const char* bad : {"", "1/0", "x", "1e", "1/-2", "--1", "1e10001", "/3", "-/3", "3/"}) {
     std::string value_error, place_error;
     try { parse_rational(bad, "x"); } catch (const grasp::InputError& e) { value_error = e.what(); }

@@ -169,7 +169,8 @@ bool parse_certificate(const std::string& text, Certificate* c, std::string* for
 }
 
 void parse_record(const std::string& line, const std::string& where, Record* r) {
-  const E j = parse_json(line_parser, line, where.c_str());
+  simdjson::dom::parser own;  // a line past 64 KB gets a parser of its own, freed here: the thread's keeps little memory
+  const E j = parse_json(line.size() > (1u << 16) ? own : line_parser, line, where.c_str());
   const std::vector<E> e = array(member(j, "edges", where), 4, where + ".edges");
   for (int k = 0; k < 4; ++k) r->edges[k] = index(e[k], where + ".edges");
   if ((r->direction = has(j, "direction"))) {  // (*r may be reused)
