@@ -83,7 +83,7 @@ configure_package_config_file(cmake/graspConfig.cmake.in ${CMAKE_CURRENT_BINARY_
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/graspConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/graspConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/graspConfigVersion.cmake
-        DESTINATION ${GRASP_CMAKE_DIR})
+              cmake/grasp_fplll.cmake DESTINATION ${GRASP_CMAKE_DIR})
 
 # ---- the Python module (python/): default ON when pybind11 is found ---------------
 # The Debian interpreter, whose python3-numpy/-pytest/-distributed tools/setup.sh installs.

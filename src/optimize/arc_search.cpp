@@ -766,7 +766,6 @@ class PoolLease {
   PoolLease(const PoolLease&) = delete;
   PoolLease& operator=(const PoolLease&) = delete;
   Pool& operator*() { return *pool_; }
-  Pool* operator->() { return pool_.get(); }
 
  private:
   static std::mutex& cache_mu() {
