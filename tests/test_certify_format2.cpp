@@ -356,6 +356,7 @@ TEST(Issue11Format2, ParseRecordIntoAReusedRecordEqualsAFreshOne) {
   const std::string lambda0 = R"({"edges":[0,1,2,4],"proofs":{"+":{"lambda":[]},"-":{"lambda":[{"facet":3,"vertex":2,"weight":"-2e-3"}]}}})";
   const std::string leaf = R"({"edges":[0,1,2,5],"proofs":{"+":{"mu":["1","2","3","4"],"v":[["1","0","0"],["0","1","0"],["0","0","1"],["-1/2","0","0"]]},"-":{"mu":["0","0","0","0"],"v":[["0","0","0"],["0","0","0"],["0","0","0"],["0","0","0"]]}}})";
   const std::string split = R"({"edges":[0,1,2,6],"proofs":{"+":{"split":{"finger":2,"at":"1/3"},"low":{"lambda":[]},"high":{"mu":["1","1","1","1"],"v":[["0","0","0"],["0","0","0"],["0","0","0"],["0","0","0"]]}},"-":{"lambda":[]}}})";
+  const std::string nested = R"({"edges":[0,1,3,6],"proofs":{"+":{"split":{"finger":0,"at":"1/2"},"low":{"split":{"finger":1,"at":"1/4"},"low":{"lambda":[]},"high":{"mu":["1","2","3","4"],"v":[["1","0","0"],["0","1","0"],["0","0","1"],["-1/2","0","0"]]}},"high":{"lambda":[{"facet":1,"vertex":2,"weight":"5"}]}},"-":{"split":{"finger":3,"at":"2/3"},"low":{"lambda":[]},"high":{"lambda":[]}}}})";
   const std::string with_vertex = R"({"edges":[1,1,2,3],"direction":["1","-2","3/7"],"vertex":7})";
   const std::string without_vertex = R"({"edges":[1,1,2,4],"direction":["5","6","7"]})";
   std::string long_lambda = R"({"edges":[0,1,2,7],"proofs":{"-":{"lambda":[]},"+":{"lambda":[)";  // past 64 KB: its own parser
@@ -363,7 +364,8 @@ TEST(Issue11Format2, ParseRecordIntoAReusedRecordEqualsAFreshOne) {
   long_lambda += "]}}}";
   ASSERT_GT(long_lambda.size(), 65536u);
   const std::vector<std::string> lines = {lambda2, lambda0, split, leaf, with_vertex, without_vertex, split, lambda2, long_lambda,
-                                          leaf, lambda0, with_vertex, long_lambda, leaf, without_vertex, lambda2};
+                                          leaf, lambda0, with_vertex, long_lambda, leaf, without_vertex, lambda2,
+                                          nested, split, nested, leaf, nested, lambda0, split};  // (trees reuse their nodes)
   certify::Record reused;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     certify::Record fresh;
@@ -385,4 +387,83 @@ TEST(Issue11Format2, ParseRecordIntoAReusedRecordEqualsAFreshOne) {
   ASSERT_EQ(r.proof[0].lambda.size(), 2000u);
   EXPECT_EQ(r.proof[0].lambda[1999].weight, Rational(1999, 7));
   EXPECT_TRUE(r.proof[1].lambda.empty());
+}
+
+// Fifteenth session: the reader names places lazily (a chain of keys and indices spelled out
+// only for an error). Each malformed line names the same place the eager names did.
+TEST(Issue11Format2, MalformedRecordsNameThePlace) {
+  const std::string v4 = R"([["1","0","0"],["0","1","0"],["0","0","1"],["0","0","0"]])";
+  const std::string leaf = R"({"mu":["1","1","1","1"],"v":)" + v4 + "}";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"edges":[0,1,2],"direction":["1","0","0"]})", "rec 7.edges: expected an array of 4"},
+      {R"({"edges":[0,1,2,"3"],"direction":["1","0","0"]})", "rec 7.edges: expected a non-negative integer"},
+      {R"({"direction":["1","0","0"]})", "rec 7: missing \"edges\""},
+      {R"({"edges":[0,1,2,3],"direction":["1","0"]})", "rec 7.direction: expected an array of 3"},
+      {R"({"edges":[0,1,2,3],"direction":["1","1/0","0"]})", "invalid rec 7.direction '1/0': zero denominator"},
+      {R"({"edges":[0,1,2,3],"direction":["1","0","0"],"vertex":-1})", "rec 7.vertex: expected a non-negative integer"},
+      {R"({"edges":[0,1,2,3],"proofs":{"+":)" + leaf + "}}", "rec 7.proofs: missing \"-\""},
+      {R"({"edges":[0,1,2,3],"proofs":{"+":{"mu":["1","1","x","1"],"v":)" + v4 + R"(},"-":)" + leaf + "}}",
+       "invalid rec 7.proofs.+.mu[2] 'x': not a finite decimal or p/q"},
+      {R"({"edges":[0,1,2,3],"proofs":{"+":)" + leaf + R"(,"-":{"mu":["1","1","1","1"],"v":[["1","0","0"],["0","1"],["0","0","1"],["0","0","0"]]}}})",
+       "rec 7.proofs.-.v[1]: expected an array of 3"},
+      {R"({"edges":[0,1,2,3],"proofs":{"+":)" + leaf + R"(,"-":{"mu":["1","1","1","1"],"v":[["1","0","0"],["0","1","0"],["0","0","1"],["0","1e","0"]]}}})",
+       "invalid rec 7.proofs.-.v[3] '1e': missing exponent digits"},
+      {R"({"edges":[0,1,2,3],"proofs":{"+":{"split":{"finger":1,"at":"1/2"},"low":)" + leaf + R"(,"high":{"split":{"finger":"a","at":"1"},"low":)" +
+           leaf + R"(,"high":)" + leaf + R"(}},"-":)" + leaf + "}}",
+       "rec 7.proofs.+.high.split.finger: expected a non-negative integer"},
+      {R"({"edges":[0,1,2,3],"proofs":{"+":{"split":{"finger":1,"at":"1//2"},"low":)" + leaf + R"(,"high":)" + leaf + R"(},"-":)" + leaf + "}}",
+       "invalid rec 7.proofs.+.split.at '1//2': p/q needs integers p and q"},
+      {R"({"edges":[0,1,2,3],"proofs":{"+":{"split":{"finger":1,"at":"1/2"},"high":)" + leaf + R"(},"-":)" + leaf + "}}",
+       "rec 7.proofs.+: missing \"low\""},
+      {R"({"edges":[0,1,2,3],"proofs":{"+":{"split":{"finger":1,"at":"1/2"},"low":{"mu":["0","0","0","-"],"v":)" + v4 + R"(},"high":)" + leaf +
+           R"(},"-":)" + leaf + "}}",
+       "invalid rec 7.proofs.+.low.mu[3] '-': not a finite decimal or p/q"},
+      {R"({"edges":[0,1,2,3],"proofs":{"+":{"lambda":[]},"-":{"lambda":[{"facet":0,"vertex":1,"weight":"1"},{"facet":0,"vertex":1,"weight":"w"}]}}})",
+       "invalid rec 7.proofs.-.lambda[1].weight 'w': not a finite decimal or p/q"},
+      {R"({"edges":[0,1,2,3],"proofs":{"+":{"lambda":[]},"-":{"lambda":[{"vertex":1,"weight":"1"}]}}})", "rec 7.proofs.-.lambda[0]: missing \"facet\""},
+      {R"({"edges":[0,1,2,3],"proofs":{"+":{"lambda":[],"mu":["1","1","1","1"]},"-":{"lambda":[]}}})",
+       "rec 7.proofs.+: a node has exactly one of \"split\", \"mu\", \"lambda\""},
+      {R"({"edges":[0,1,2,3],"proofs":{"+":{"lambda":{}},"-":{"lambda":[]}}})", "rec 7.proofs.+.lambda: expected an array"}};
+  for (const auto& [line, message] : cases) {
+    certify::Record r;
+    try {
+      certify::parse_record(line, "rec 7", &r);
+      ADD_FAILURE() << line << " parsed";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), "certificate: " + message) << line;
+    }
+  }
+  // the header's places too (format 2, then format 1's assignments)
+  json h = star_w().file.header;
+  auto header_error = [](const json& j) {
+    try {
+      certify::Certificate c;
+      std::string format;
+      certify::parse_certificate(j.dump(), &c, &format);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("parsed");
+  };
+  json bad = h;
+  bad["vertices"][1][0] = "1/0";
+  EXPECT_EQ(header_error(bad), "certificate: invalid vertices[1] '1/0': zero denominator");
+  bad = h;
+  bad["fingers"][2]["edge"] = "2";
+  EXPECT_EQ(header_error(bad), "certificate: fingers[2].edge: expected a non-negative integer");
+  bad = h;
+  bad["directions"][5] = json::array({"1", "0"});
+  EXPECT_EQ(header_error(bad), "certificate: directions[5]: expected an array of 3");
+  bad = h;
+  bad["algebraic"] = {{"polynomial", {"1", "-1"}}, {"isolating_interval", {"0"}}};
+  EXPECT_EQ(header_error(bad), "certificate: algebraic.isolating_interval: expected an array of 2");
+  bad = h;
+  bad["format"] = "grasp-certificate-1";
+  bad.erase("directions");
+  bad["assignments"] = json::array({{{"edges", {0, 1, 2, 3}}, {"pattern", "+"}, {"proof", {{"lambda", json::array()}}}},
+                                    {{"edges", {0, 1, 2, 4}}, {"pattern", "*"}, {"proof", {{"lambda", json::array()}}}}});
+  EXPECT_EQ(header_error(bad), "certificate: assignments[1].pattern: expected \"+\" or \"-\"");
+  bad["assignments"][1]["pattern"] = "-";
+  bad["assignments"][1]["edges"] = {0, 1, 2};
+  EXPECT_EQ(header_error(bad), "certificate: assignments[1].edges: expected an array of 4");
 }

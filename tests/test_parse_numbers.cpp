@@ -241,3 +241,39 @@ TEST(ParseNumbers, Issue11InPlaceParseEqualsTheValue) {
     EXPECT_EQ(value_error, place_error) << bad;
   }
 }
+
+// read_rational (fifteenth session: the checker's reader, no exception and no message
+// built): the throwing forms' numbers and their reasons, by hand, on string_views that are
+// not NUL-terminated where they end.
+TEST(ParseNumbers, Issue11ReadRationalGivesTheValueOrTheReason) {
+  const std::vector<std::pair<std::string, Rational>> good = {
+      {"93097e-5", q(93097, 100000)}, {"-9079e-4", -q(9079, 10000)}, {"-7/3", -q(7, 3)}, {"+5/10", q(1, 2)},
+      {"18/12", q(3, 2)},             {"-0.000", q(0, 1)},           {"0.5e1", q(5, 1)}, {"1.25", q(5, 4)},
+      {"123456789012345678901234567891/7", Rational(grasp::Integer("123456789012345678901234567891"), grasp::Integer(7))},  // (coprime)
+      {"-1e-40", -Rational(grasp::Integer(1), grasp::Integer("10000000000000000000000000000000000000000"))}};
+  Rational out(-5, 3);
+  for (const auto& [text, value] : good) {
+    const std::string padded = text + "9/x";  // the view stops before the padding
+    const char* why = grasp::read_rational(std::string_view(padded).substr(0, text.size()), out);
+    EXPECT_EQ(why, nullptr) << text;
+    EXPECT_EQ(out, value) << text;
+    EXPECT_EQ(out.get_den(), value.get_den()) << text;  // canonical
+    EXPECT_EQ(out, parse_rational(text)) << text;
+  }
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"", "empty"}, {"1/0", "zero denominator"}, {"x", "not a finite decimal or p/q"}, {"1e", "missing exponent digits"},
+      {"1/-2", "p/q needs integers p and q"}, {"1e10001", "exponent out of range"}, {"1e1234567", "exponent out of range"},
+      {"3/", "p/q needs integers p and q"}, {"1.5x", "not a finite decimal or p/q"}, {"\xd9\xa3", "not a finite decimal or p/q"}};
+  for (const auto& [text, reason] : bad) {
+    const char* why = grasp::read_rational(text, out);
+    ASSERT_NE(why, nullptr) << text;
+    EXPECT_EQ(std::string(why), reason) << text;
+    try {
+      parse_rational(text, "x");
+      ADD_FAILURE() << text << " parsed";
+    } catch (const grasp::InputError& e) {  // the throwing form: the same reason, at the end of its one line
+      const std::string m = e.what();
+      EXPECT_EQ(m.substr(m.size() - reason.size()), reason) << m;
+    }
+  }
+}

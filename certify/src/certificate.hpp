@@ -14,10 +14,7 @@
 
 namespace grasp::certify {
 
-struct Lambda {
-  std::size_t facet, vertex;
-  Rational weight;
-};
+struct Lambda { std::size_t facet, vertex; Rational weight; };
 
 struct Node {
   bool split = false;

@@ -475,26 +475,17 @@ std::string Result::summary() const {
 }
 
 std::string Result::json() const {
-  nlohmann::ordered_json j;
-  j["verdict"] = certified ? "CERTIFIED" : "REJECTED";
-  j["check"] = certified ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(check);
+  using J = nlohmann::ordered_json;
+  J j{{"verdict", certified ? "CERTIFIED" : "REJECTED"}, {"check", certified ? J(nullptr) : J(check)}};
   if (!certified) j["data"] = data;
-  if (have_interval) {
-    j["interval"] = {{"lo", str(lo)}, {"hi", str(Rational(hi + epsilon))}};
-    j["interval_decimal"] = {{"lo", Interval(lo, 128).lower_string(17)},
-                             {"hi", Interval(Rational(hi + epsilon), 128).upper_string(17)}};
-    j["epsilon"] = str(epsilon);
-  } else {
-    j["interval"] = nullptr;
-    j["epsilon"] = nullptr;
-  }
-  j["assignments_checked"] = assignments_checked;
-  j["refuted_by_cheap_bound"] = refuted_by_cheap_bound;
-  j["refuted_by_proof"] = refuted_by_proof;
-  j["direction_records"] = direction_records;
-  j["nodes"] = nodes;
-  j["leaves"] = leaves;
-  j["interval_fallbacks"] = interval_fallbacks;
+  const Rational top = hi + epsilon;
+  j["interval"] = have_interval ? J{{"lo", str(lo)}, {"hi", str(top)}} : J(nullptr);
+  if (have_interval)
+    j["interval_decimal"] = {{"lo", Interval(lo, 128).lower_string(17)}, {"hi", Interval(top, 128).upper_string(17)}};
+  j["epsilon"] = have_interval ? J(str(epsilon)) : J(nullptr);
+  const std::pair<const char*, std::size_t> counts[] = {{"assignments_checked", assignments_checked}, {"refuted_by_cheap_bound", refuted_by_cheap_bound},
+      {"refuted_by_proof", refuted_by_proof}, {"direction_records", direction_records}, {"nodes", nodes}, {"leaves", leaves}, {"interval_fallbacks", interval_fallbacks}};
+  for (const auto& [key, count] : counts) j[key] = count;
   j["seconds"] = seconds;
   return j.dump(2);
 }

@@ -5,6 +5,7 @@
 #include <gmpxx.h>
 
 #include <string>
+#include <string_view>
 
 namespace grasp {
 
@@ -17,6 +18,9 @@ Rational parse_rational(const std::string& s, const std::string& what = "number"
 // The same into `out`, whose memory is reused (no allocation for the short numbers of
 // certificates); on failure `out` is unspecified.
 void parse_rational(const std::string& s, const std::string& what, Rational& out);
+// The same without an exception or an allocation for the message: nullptr on success,
+// else why s is not a number (a static string, e.g. "zero denominator").
+const char* read_rational(std::string_view s, Rational& out);
 
 // "p/q" or "p" (canonical form).
 std::string to_string(const Rational& q);

@@ -1,6 +1,5 @@
 #include "grasp/number.hpp"
 
-#include <cctype>
 #include <numeric>
 
 #include <mpfr.h>
@@ -13,21 +12,19 @@ namespace {
 
 constexpr long kMaxExponent = 10000;  // |e| in "1e<e>": bounds the work per number
 
-bool all_digits(const std::string& s) {
+bool digit(char c) { return c >= '0' && c <= '9'; }  // (std::isdigit's set, without its table)
+
+bool all_digits(std::string_view s) {
   if (s.empty()) return false;
   for (char c : s)
-    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+    if (!digit(c)) return false;
   return true;
-}
-
-[[noreturn]] void bad(const std::string& s, const std::string& what, const char* why) {
-  throw InputError(ErrorCode::BadNumber, "invalid " + what + " '" + echo(s) + "': " + why);
 }
 
 // v followed by the digits s[a, b), as an unsigned 64-bit value: at most kFastDigits digits
 // in all, so no overflow.
 constexpr std::size_t kFastDigits = 18;
-unsigned long long digits_value(const std::string& s, std::size_t a, std::size_t b, unsigned long long v = 0) {
+unsigned long long digits_value(std::string_view s, std::size_t a, std::size_t b, unsigned long long v = 0) {
   for (std::size_t i = a; i < b; ++i) v = 10 * v + static_cast<unsigned long long>(s[i] - '0');
   return v;
 }
@@ -42,12 +39,12 @@ void small_quotient(bool neg, unsigned long long num, unsigned long long den, Ra
   if (neg) mpz_neg(out.get_num_mpz_t(), out.get_num_mpz_t());
 }
 
-void parse_decimal(const std::string& s, const std::string& what, Rational& out) {
+const char* read_decimal(std::string_view s, Rational& out) {
   std::size_t i = 0;
   bool neg = false;
   if (i < s.size() && (s[i] == '+' || s[i] == '-')) neg = (s[i++] == '-');
   auto digits = [&] {
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    while (i < s.size() && digit(s[i])) ++i;
   };
   const std::size_t int_a = i;
   digits();
@@ -59,7 +56,7 @@ void parse_decimal(const std::string& s, const std::string& what, Rational& out)
     frac_b = i;
   }
   const std::size_t n_int = int_b - int_a, n_frac = frac_b - frac_a;
-  if (n_int == 0 && n_frac == 0) bad(s, what, "not a finite decimal or p/q");
+  if (n_int == 0 && n_frac == 0) return "not a finite decimal or p/q";
   long exp10 = 0;
   if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
     ++i;
@@ -67,50 +64,60 @@ void parse_decimal(const std::string& s, const std::string& what, Rational& out)
     if (i < s.size() && (s[i] == '+' || s[i] == '-')) eneg = (s[i++] == '-');
     const std::size_t e_a = i;
     digits();
-    if (i == e_a) bad(s, what, "missing exponent digits");
-    if (i - e_a > 6) bad(s, what, "exponent out of range");
+    if (i == e_a) return "missing exponent digits";
+    if (i - e_a > 6) return "exponent out of range";
     exp10 = static_cast<long>(digits_value(s, e_a, i));
-    if (exp10 > kMaxExponent) bad(s, what, "exponent out of range");
+    if (exp10 > kMaxExponent) return "exponent out of range";
     if (eneg) exp10 = -exp10;
   }
-  if (i != s.size()) bad(s, what, "not a finite decimal or p/q");
-  if (n_int + n_frac > 100000) bad(s, what, "too many digits");
+  if (i != s.size()) return "not a finite decimal or p/q";
+  if (n_int + n_frac > 100000) return "too many digits";
   exp10 -= static_cast<long>(n_frac);
   if (n_int + n_frac <= kFastDigits && exp10 >= -static_cast<long>(kFastDigits) && exp10 <= 0) {
     unsigned long long den = 1;
     for (long k = 0; k < -exp10; ++k) den *= 10;
-    return small_quotient(neg, digits_value(s, frac_a, frac_b, digits_value(s, int_a, int_b)), den, out);
+    small_quotient(neg, digits_value(s, frac_a, frac_b, digits_value(s, int_a, int_b)), den, out);
+    return nullptr;
   }
-  const std::string intpart = s.substr(int_a, n_int), frac = s.substr(frac_a, n_frac);
-  Integer num(intpart + frac, 10);
+  std::string digits_text(s.substr(int_a, n_int));
+  digits_text += s.substr(frac_a, n_frac);
+  Integer num(digits_text, 10);
   Integer p10;
   mpz_ui_pow_ui(p10.get_mpz_t(), 10, static_cast<unsigned long>(exp10 < 0 ? -exp10 : exp10));
   out = exp10 >= 0 ? Rational(num * p10) : Rational(num, p10);
   out.canonicalize();
   if (neg) out = -out;
+  return nullptr;
 }
 
 }  // namespace
 
-void parse_rational(const std::string& s, const std::string& what, Rational& out) {
-  if (s.empty()) bad(s, what, "empty");
+const char* read_rational(std::string_view s, Rational& out) {
+  if (s.empty()) return "empty";
   const auto slash = s.find('/');
-  if (slash == std::string::npos) return parse_decimal(s, what, out);
+  if (slash == std::string_view::npos) return read_decimal(s, out);
   const bool neg = s[0] == '-';
   const std::size_t p_a = (s[0] == '+' || s[0] == '-') ? 1 : 0;
-  const std::string p = s.substr(p_a, slash - p_a), q = s.substr(slash + 1);
-  if (!all_digits(p) || !all_digits(q)) bad(s, what, "p/q needs integers p and q");
-  if (p.size() > 100000 || q.size() > 100000) bad(s, what, "too many digits");
+  const std::string_view p = s.substr(p_a, slash - p_a), q = s.substr(slash + 1);
+  if (!all_digits(p) || !all_digits(q)) return "p/q needs integers p and q";
+  if (p.size() > 100000 || q.size() > 100000) return "too many digits";
   if (p.size() <= kFastDigits && q.size() <= kFastDigits) {
     const unsigned long long den = digits_value(q, 0, q.size());
-    if (den == 0) bad(s, what, "zero denominator");
-    return small_quotient(neg, digits_value(p, 0, p.size()), den, out);
+    if (den == 0) return "zero denominator";
+    small_quotient(neg, digits_value(p, 0, p.size()), den, out);
+    return nullptr;
   }
-  Integer den(q, 10);
-  if (den == 0) bad(s, what, "zero denominator");
-  out = Rational(Integer(p, 10), den);
+  Integer den(std::string(q), 10);
+  if (den == 0) return "zero denominator";
+  out = Rational(Integer(std::string(p), 10), den);
   out.canonicalize();
   if (neg) out = -out;
+  return nullptr;
+}
+
+void parse_rational(const std::string& s, const std::string& what, Rational& out) {
+  if (const char* why = read_rational(s, out))
+    throw InputError(ErrorCode::BadNumber, "invalid " + what + " '" + echo(s) + "': " + why);
 }
 
 Rational parse_rational(const std::string& s, const std::string& what) {
