@@ -260,6 +260,23 @@ TEST(ParseNumbers, Issue11ReadRationalGivesTheValueOrTheReason) {
     EXPECT_EQ(out.get_den(), value.get_den()) << text;  // canonical
     EXPECT_EQ(out, parse_rational(text)) << text;
   }
+  // the short decimals' own reduction (powers of 2 and 5 divided out) against GMP's
+  std::mt19937_64 rng(15);
+  for (int t = 0; t < 3000; ++t) {
+    std::string digits;
+    const int n = 1 + int(rng() % 18), point = int(rng() % (n + 1));
+    for (int i = 0; i < n; ++i) digits += char('0' + (i == 0 && t % 3 == 0 ? (rng() % 2) * 5 : rng() % 10));
+    const int e = -int(rng() % (19 - n));  // within the short path: n digits and 10^-(n - point - e) <= 10^-18
+    const std::string text = (t % 2 ? "-" : "") + digits.substr(0, point) + "." + digits.substr(point) + "e" + std::to_string(e);
+    grasp::Integer den;
+    mpz_ui_pow_ui(den.get_mpz_t(), 10, static_cast<unsigned long>(n - point - e));
+    Rational expect(grasp::Integer(digits, 10), den);
+    expect.canonicalize();
+    if (t % 2) expect = -expect;
+    ASSERT_EQ(grasp::read_rational(text, out), nullptr) << text;
+    EXPECT_EQ(out, expect) << text;
+    EXPECT_EQ(out.get_den(), expect.get_den()) << text;
+  }
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"", "empty"}, {"1/0", "zero denominator"}, {"x", "not a finite decimal or p/q"}, {"1e", "missing exponent digits"},
       {"1/-2", "p/q needs integers p and q"}, {"1e10001", "exponent out of range"}, {"1e1234567", "exponent out of range"},

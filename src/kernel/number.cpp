@@ -32,8 +32,8 @@ unsigned long long digits_value(std::string_view s, std::size_t a, std::size_t b
 // out = num / den (den > 0) canonical, negated when neg: the short numbers of certificates
 // ("123e-9", "5/64") without GMP's string conversion (a sixth of certify's time, issue 11),
 // in out's own limbs.
-void small_quotient(bool neg, unsigned long long num, unsigned long long den, Rational& out) {
-  const unsigned long long g = std::gcd(num, den);  // den > 0, so g > 0
+void small_quotient(bool neg, unsigned long long num, unsigned long long den, Rational& out, bool coprime = false) {
+  const unsigned long long g = coprime ? 1 : std::gcd(num, den);  // den > 0, so g > 0
   mpz_set_ui(out.get_num_mpz_t(), num / g);
   mpz_set_ui(out.get_den_mpz_t(), den / g);  // canonical: coprime, den > 0
   if (neg) mpz_neg(out.get_num_mpz_t(), out.get_num_mpz_t());
@@ -74,9 +74,15 @@ const char* read_decimal(std::string_view s, Rational& out) {
   if (n_int + n_frac > 100000) return "too many digits";
   exp10 -= static_cast<long>(n_frac);
   if (n_int + n_frac <= kFastDigits && exp10 >= -static_cast<long>(kFastDigits) && exp10 <= 0) {
-    unsigned long long den = 1;
-    for (long k = 0; k < -exp10; ++k) den *= 10;
-    small_quotient(neg, digits_value(s, frac_a, frac_b, digits_value(s, int_a, int_b)), den, out);
+    // num / 10^k: the gcd is 2^a 5^b, so divide those out (cheaper than Euclid's gcd, which
+    // took half of this function's time on certificates' "9981e-4")
+    unsigned long long num = digits_value(s, frac_a, frac_b, digits_value(s, int_a, int_b)), den = 1;
+    long twos = -exp10, fives = -exp10;
+    for (; twos > 0 && num % 2 == 0; --twos) num /= 2;
+    for (; fives > 0 && num % 5 == 0; --fives) num /= 5;
+    for (; twos > 0; --twos) den *= 2;
+    for (; fives > 0; --fives) den *= 5;
+    small_quotient(neg, num, den, out, true);
     return nullptr;
   }
   std::string digits_text(s.substr(int_a, n_int));
