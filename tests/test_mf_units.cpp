@@ -2,6 +2,8 @@
 // power diagrams. Expected values derived by hand in the comments.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "grasp/mf.hpp"
 #include "complex/small_lp.hpp"
 #include "grasp/algebraic.hpp"
@@ -95,6 +97,68 @@ TEST(MfPoly, SimplestRationalAndInterpolation) {
   // through (0, 1), (1, 2), (2, 5): x^2 + 1
   Poly q = interpolate({0, 1, 2}, {1, 2, 5});
   EXPECT_EQ(q, Poly({Rational(1), Rational(0), Rational(1)}));
+}
+
+// Fifteenth session: simplest_rational walks the shared continued fraction on integers.
+// Against two independent methods: the smallest denominator found by counting (small
+// answers), and the recursive form on rationals it replaced (128-bit ends, as the M_f data
+// and the exact M_w finish use it). Hand values first.
+namespace {
+Rational simplest_by_recursion(const Rational& a, const Rational& b) {  // the former code
+  if (a <= 0 && b >= 0) return Rational(0);
+  if (b < 0) return -simplest_by_recursion(-b, -a);
+  Integer fa;
+  mpz_fdiv_q(fa.get_mpz_t(), a.get_num_mpz_t(), a.get_den_mpz_t());
+  if (Rational(fa) == a) return a;
+  if (Rational(fa + 1) <= b) return Rational(fa + 1);
+  const Rational k(fa);
+  return k + 1 / simplest_by_recursion(1 / (b - k), 1 / (a - k));
+}
+Rational simplest_by_counting(const Rational& a, const Rational& b) {  // 0 < a <= b
+  for (long q = 1;; ++q) {
+    Integer p;
+    const Rational aq = a * q;
+    mpz_cdiv_q(p.get_mpz_t(), aq.get_num_mpz_t(), aq.get_den_mpz_t());  // ceil(a q)
+    if (Rational(p) <= b * q) {
+      Rational r(p, q);
+      r.canonicalize();
+      return r;
+    }
+  }
+}
+}  // namespace
+
+TEST(MfPoly, Issue11SimplestRationalByIntegerContinuedFraction) {
+  EXPECT_EQ(simplest_rational(Rational(3, 10), Rational(4, 10)), Rational(1, 3));
+  EXPECT_EQ(simplest_rational(Rational(1, 3), Rational(1, 3)), Rational(1, 3));
+  EXPECT_EQ(simplest_rational(Rational(31, 10), Rational(32, 10)), Rational(16, 5));  // 3.2 = [3; 5]
+  EXPECT_EQ(simplest_rational(Rational(7, 2), Rational(4)), Rational(4));  // an integer end
+  EXPECT_EQ(simplest_rational(Rational(-1, 2), Rational(1, 3)), Rational(0));
+  EXPECT_EQ(simplest_rational(Rational(-22, 7), Rational(-3)), Rational(-3));
+  EXPECT_EQ(simplest_rational(Rational(314, 100), Rational(3143, 1000)), Rational(22, 7));  // 22/7 = 3.1428...
+  EXPECT_EQ(simplest_rational(Rational(314, 100), Rational(3142, 1000)), Rational(157, 50));  // (22/7 is outside)
+  std::mt19937_64 rng(15);
+  for (int t = 0; t < 4000; ++t) {
+    const long d1 = 1 + long(rng() % 5000), d2 = 1 + long(rng() % 5000);
+    Rational a(long(rng() % 20000) - 10000, d1), b(long(rng() % 20000) - 10000, d2);
+    a.canonicalize(), b.canonicalize();
+    if (a > b) std::swap(a, b);
+    const Rational s = simplest_rational(a, b);
+    EXPECT_EQ(s, simplest_by_recursion(a, b)) << a << " " << b;
+    EXPECT_EQ(s.get_den(), Rational(s).get_den()) << s;
+    if (a > 0) EXPECT_EQ(s, simplest_by_counting(a, b)) << a << " " << b;
+    EXPECT_TRUE(a <= s && s <= b) << a << " " << s << " " << b;
+  }
+  gmp_randclass big(gmp_randinit_default);
+  big.seed(15);
+  for (int t = 0; t < 300; ++t) {  // 128-bit ends a relative 2^-50 apart
+    const Integer x = big.get_z_bits(128), w = big.get_z_bits(78);
+    const Rational lo(x + 1, Integer(1) << 127), hi(x + 1 + w, Integer(1) << 127);
+    Rational l = lo, h = hi;
+    l.canonicalize(), h.canonicalize();
+    EXPECT_EQ(simplest_rational(l, h), simplest_by_recursion(l, h)) << l << " " << h;
+    EXPECT_EQ(simplest_rational(-h, -l), -simplest_by_recursion(l, h));
+  }
 }
 
 TEST(MfPowerDiagram, HiddenAndDuplicateSites) {

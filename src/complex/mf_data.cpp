@@ -14,6 +14,7 @@ MfPolygon make_mf_polygon(const Polygon& P, const Point* origin) {
   M.n = P.size();
   M.rational_normal = P.rational_normal();
   const Point c = P.centroid();
+  M.R.reserve(M.n), M.len2.reserve(M.n), M.L.reserve(M.n), M.vrow.reserve(2 * M.n), M.w.reserve(2 * M.n);  // (no copies of rationals)
   for (std::size_t j = 0; j < M.n; ++j) {
     const Edge& e = P.edge(j);
     Rational m0 = e.m0;

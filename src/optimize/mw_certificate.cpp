@@ -7,38 +7,19 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "grasp/algebraic.hpp"
 #include "grasp/output.hpp"
 #include "optimize/certificate.hpp"
 #include "optimize/mw_exact.hpp"
 
 namespace grasp::optimizer::mw {
-namespace {
-
-Rational floor_q(const Rational& q) {
-  Integer f;
-  mpz_fdiv_q(f.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
-  return Rational(f);
-}
-
-// The rational with the smallest denominator in [a, b], 0 <= a <= b.
-Rational simplest_in(const Rational& a, const Rational& b, int depth = 0) {
-  const Rational fl = floor_q(a);
-  if (fl == a) return a;
-  if (fl + 1 <= b || depth > 200) return fl + 1;
-  Rational inner = simplest_in(1 / (b - fl), 1 / (a - fl), depth + 1);
-  return fl + 1 / inner;
-}
-
-}  // namespace
 
 Rational rational_s(double s, int bits) {
   if (!(s > 0)) return Rational(0);
   if (!(s < 1)) return Rational(1);
   const double tol = std::ldexp(1.0, -bits);
   Rational lo(std::max(0.0, s - tol)), hi(std::min(1.0, s + tol));
-  Rational q = simplest_in(lo, hi);
-  q.canonicalize();
-  return q;
+  return complex::simplest_rational(lo, hi);  // (0 <= lo <= hi: the smallest denominator)
 }
 
 namespace {

@@ -136,7 +136,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
     ties = most_tied_candidate(F, near, best, o.rel_accuracy, ties, &tied_s, &tied_a);
   }
   const Grasp plain = rational_grasp(poly, best_a, best_s, o.precision);
-  const Grasp tied = rational_grasp(poly, tied_a, tied_s, o.precision);
+  const Grasp tied = tied_a == best_a && tied_s == best_s ? plain : rational_grasp(poly, tied_a, tied_s, o.precision);  // (the same inputs: the same grasp)
   const Grasp float_grasp = better_grasp(poly, tied, plain, o.precision);
   {
     std::ostringstream os;
