@@ -210,3 +210,33 @@ TEST(CertifyNumeric, Issue11SparseFacetAlgebraIsExact) {
     }
   }
 }
+
+// Fifteenth session: make_di reads one-limb numerators and denominators inline. Every path
+// (one limb up to 2^53, past it, many limbs, negative, zero) gives the outward-rounded
+// enclosure of the exact number, one ulp each side of the nearest double: checked exactly.
+TEST(CertifyNumeric, Issue11MakeDiEnclosesOnEveryPath) {
+  using grasp::Integer;
+  const Integer p53 = Integer(1) << 53;
+  std::vector<std::pair<Integer, Integer>> nd = {{0, 1}, {1, 1}, {-1, 1}, {9981, 10000}, {-9079, 10000}, {p53, 1}, {p53 + 1, 1},
+                                                 {-p53, 3}, {-(p53 + 1), 3}, {1, p53}, {1, p53 + 1}, {p53 - 1, p53 + 1},
+                                                 {Integer(1) << 64, 7}, {Integer(1) << 63, 1}, {3, Integer(1) << 200},
+                                                 {Integer("123456789012345678901234567891"), Integer(1) << 70}};
+  std::mt19937_64 rng(15);
+  for (int t = 0; t < 20000; ++t) {
+    const int bits = 1 + int(rng() % 70), dbits = 1 + int(rng() % 60);
+    Integer n = Integer(rng() >> (64 - std::min(bits, 64))) << std::max(0, bits - 64), d = Integer(1 + (rng() >> (64 - dbits)));
+    if (rng() % 2) n = -n;
+    nd.push_back({n, d});
+  }
+  for (const auto& [n, d] : nd) {
+    Rational q(n, d);
+    q.canonicalize();
+    const DI x = grasp::certify::make_di(q);
+    ASSERT_TRUE(Rational(x.lo) <= q && q <= Rational(x.hi)) << q;
+    // tight: the nearest double of q, widened by one ulp each side (at most 2 ulps apart)
+    const double near = q.get_d();  // (truncates: within one ulp of q)
+    EXPECT_LE(x.lo, near) << q;
+    EXPECT_GE(x.hi, near) << q;
+    EXPECT_LE(x.hi, std::nextafter(std::nextafter(std::nextafter(x.lo, grasp::kInf), grasp::kInf), grasp::kInf)) << q;
+  }
+}

@@ -36,8 +36,15 @@ inline double up(double x) {
 inline double dn(double x) { return -up(-x); }
 inline DI make_di(const Rational& q) {  // outward bounds of q
   // Numerator and denominator exact as doubles: one correctly rounded division, so q
-  // lies within one ulp of the quotient.
-  if (mpz_sizeinbase(q.get_num_mpz_t(), 2) <= 53 && mpz_sizeinbase(q.get_den_mpz_t(), 2) <= 53) {
+  // lies within one ulp of the quotient. First for one-limb numbers, read inline (GMP's
+  // inline mpz_size / mpz_getlimbn: the certificates' short numbers, no call into GMP).
+  const mpz_srcptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
+  constexpr mp_limb_t k53 = mp_limb_t(1) << 53;
+  if (mpz_size(num) <= 1 && mpz_size(den) == 1 && mpz_getlimbn(num, 0) <= k53 && mpz_getlimbn(den, 0) <= k53) {
+    const double x = double(mpz_getlimbn(num, 0)) / double(mpz_getlimbn(den, 0));
+    return mpz_sgn(num) < 0 ? DI{dn(-x), up(-x)} : DI{dn(x), up(x)};
+  }
+  if (mpz_sizeinbase(num, 2) <= 53 && mpz_sizeinbase(den, 2) <= 53) {
     const double x = mpz_get_d(q.get_num_mpz_t()) / mpz_get_d(q.get_den_mpz_t());
     return {dn(x), up(x)};
   }
