@@ -638,3 +638,59 @@ TEST(Issue11ArcBounds, SupportTableIsEachEdgesLargestDotProduct) {
     EXPECT_THROW(union_bound(bare), std::logic_error);
   }
 }
+
+// Fifteenth session: each adversary block's bound (with room for rounding) only skips
+// blocks without a column above t. The verdict is a scan's, to the last bit: at t equal to
+// the largest column value (strictly above: none), one ulp below it (one), and around it.
+TEST(Issue11ArcBounds, AdversaryBlockBoundsKeepTheScansVerdict) {
+  std::mt19937_64 rng(15);
+  std::normal_distribution<double> g(0, 1);
+  int checked = 0, skipped_blocks_possible = 0;
+  for (std::size_t n : {5u, 16u, 40u, 97u, 200u}) {
+    const FastPolygon F(grasp::testing::star_polygon(n, 7));
+    const ArcGeometry G = mf_geometry(F);
+    const ArcGeometry::Columns& c = G.adversary_columns;
+    ASSERT_EQ(c.block.size() * ArcGeometry::Columns::kBlock, c.x.size());
+    std::size_t hot = 0;
+    for (int t = 0; t < 400; ++t) {
+      W3 N{g(rng), g(rng), g(rng)};
+      if (t % 4 == 1) N[2] *= 1e-9;  // nearly horizontal normals, and tiny or huge ones
+      if (t % 4 == 2) N = {N[0] * 1e-150, N[1] * 1e-150, N[2] * 1e-150};
+      if (t % 4 == 3) N = {N[0] * 1e150, N[1] * 1e150, N[2]};
+      const double* z = N[2] >= 0 ? c.zmax.data() : c.zmin.data();
+      double top = -std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < c.x.size(); ++j) top = std::max(top, N[0] * c.x[j] + N[1] * c.y[j] + N[2] * z[j]);
+      if (!(top > 0)) continue;
+      for (const double at : {top, std::nextafter(top, 0.0), std::nextafter(top, std::numeric_limits<double>::infinity()), top * (1 - 1e-12), top * 0.5, top * 0.999}) {
+        bool scan = false;
+        for (std::size_t j = 0; j < c.x.size(); ++j) scan = scan || N[0] * c.x[j] + N[1] * c.y[j] + N[2] * z[j] > at;
+        hot = rng() % (c.block.size() + 1);  // any block first (past the end: from 0)
+        EXPECT_EQ(some_column_above(c, N, at, hot), scan) << "n " << n << " t " << at << " top " << top;
+        ++checked;
+      }
+      skipped_blocks_possible += c.block.size() > 1;
+    }
+  }
+  EXPECT_GT(checked, 5000);
+  EXPECT_GT(skipped_blocks_possible, 1000);
+  // Blocks of one column repeated: the bound is the column's own value, to the bit, so a
+  // bound without its room (or with room of the wrong sign) would skip at t one ulp below.
+  for (int t = 0; t < 2000; ++t) {
+    ArcGeometry::Columns c;
+    for (int b = 0; b < 2; ++b) {
+      const double x = g(rng), y = g(rng), z0 = g(rng), z1 = z0 + std::fabs(g(rng));
+      for (std::size_t j = 0; j < ArcGeometry::Columns::kBlock; ++j) c.x.push_back(x), c.y.push_back(y), c.zmin.push_back(z0), c.zmax.push_back(z1);
+      c.block.push_back({x, x, y, y, z0, z1, std::fabs(x), std::fabs(y), std::max(std::fabs(z0), std::fabs(z1))});
+    }
+    c.count = c.x.size();
+    const W3 N{g(rng), g(rng), g(rng)};
+    const double* z = N[2] >= 0 ? c.zmax.data() : c.zmin.data();
+    const double top = std::max(N[0] * c.x[0] + N[1] * c.y[0] + N[2] * z[0], N[0] * c.x[16] + N[1] * c.y[16] + N[2] * z[16]);
+    if (!(top > 0)) continue;
+    std::size_t hot = t % 2;
+    EXPECT_TRUE(some_column_above(c, N, std::nextafter(top, 0.0), hot)) << top;
+    EXPECT_FALSE(some_column_above(c, N, top, hot)) << top;
+    ++checked;
+  }
+  EXPECT_GT(checked, 5800);
+}

@@ -139,12 +139,15 @@ struct ArcGeometry {
   // x and y (an edge's two end wrenches) are one column with the larger and the smaller
   // z, so that max_v N . w_v is a max over columns of N0 x + N1 y + N2 z, z the larger or
   // the smaller as N2 >= 0 or < 0 (rounding is monotone: the same doubles as over every
-  // point). Padded with zero columns to a multiple of kBlock.
+  // point). Padded with zero columns to a multiple of kBlock. Per block, the ranges of its
+  // x, y and z and the largest magnitudes (for a bound of N . w over the block, with room
+  // for its rounding: a block whose bound is not above t is skipped, the same verdict).
   struct Columns {
     static constexpr std::size_t kBlock = 16;
     std::vector<double> x, y, zmax, zmin;
     std::vector<std::size_t> vmax, vmin;  // the adversary index of zmax, zmin (the first on ties)
     std::size_t count = 0;                 // columns before the padding
+    std::vector<std::array<double, 9>> block;  // xlo, xhi, ylo, yhi, zlo, zhi, |x|, |y|, |z| maxima
   } adversary_columns;
 };
 // Fills G.support from G.points and G.dirs (every geometry builder calls it last).
@@ -185,6 +188,10 @@ struct HotDirection {
 };
 bool single_refutes(const ArcGeometry& G, const std::array<std::size_t, 4>& edges, double level,
                     HotDirection* hot = nullptr);
+// M_f's adversary test of single_refutes: some column with N . w > t (t > 0), in doubles,
+// the verdict of a scan of every column (each block's bound, with room for rounding, only
+// skips blocks that cannot have one); `hot`, the block tried first, becomes the one found.
+bool some_column_above(const ArcGeometry::Columns& c, const W3& N, double t, std::size_t& hot);
 
 // The hull direction of a single assignment at level k (floats): the outward normal d
 // of a facet of the hull of its wrench points that refutes k (M_w: the facet nearest
