@@ -589,7 +589,7 @@ complex::LevelTest level_feasible_full_scan(const complex::AssignData<double>& D
 TEST(Issue11Search, LevelTestWithRowsOnDemandIsTheFullScan) {
   std::mt19937 rng(1110);
   std::array<int, 2> verdicts{};  // refuted, feasible
-  for (std::size_t n : {6u, 9u, 30u, 77u}) {  // 2n <= 16 rows per facet and more
+  for (std::size_t n : {6u, 9u, 30u, 77u, 200u}) {  // 2n <= 16 rows per facet and more (blocks of 16 since the fifteenth session)
     const Polygon P = grasp::testing::star_polygon(n, 8);
     const complex::MfPolygon M = complex::make_mf_polygon(P, nullptr);
     for (const auto& e : random_assignments(rng, n, 60)) {
@@ -601,7 +601,7 @@ TEST(Issue11Search, LevelTestWithRowsOnDemandIsTheFullScan) {
       for (int sigma : {1, -1})
         for (double k : {0.0, 0.05, 0.2, 0.3, 0.45}) {
           const complex::S4 hint{0.5, 0.5, 0.5, 0.5};
-          const complex::LevelTest a = complex::level_feasible(lean, M.wd, sigma, k, hint);
+          const complex::LevelTest a = complex::level_feasible(lean, M, sigma, k, hint);
           const complex::LevelTest b = level_feasible_full_scan(D, sigma, k, hint);
           ASSERT_EQ(a.feasible, b.feasible) << "n " << n << " k " << k;
           if (n > 8) {  // the row-generation path: the same point and value to the bit
@@ -693,4 +693,51 @@ TEST(Issue11ArcBounds, AdversaryBlockBoundsKeepTheScansVerdict) {
     ++checked;
   }
   EXPECT_GT(checked, 5800);
+}
+
+// Fifteenth session: level_feasible's scans compute u . w block by block and leave out a
+// block only when its bound (with room for rounding) is below the best so far less the
+// margin. Against computing every value: the same largest value to the bit, the same
+// values where computed, and every value of a block left out below best - margin; with
+// the largest point repeated in other blocks (they must be computed) and margins of 0.
+TEST(Issue11Search, BlockValuesLeaveOutOnlyBlocksBelowTheCut) {
+  std::mt19937_64 rng(16);
+  std::normal_distribution<double> g(0, 1);
+  int left_out = 0, ties = 0;
+  for (int t = 0; t < 3000; ++t) {
+    const std::size_t n = 1 + rng() % 120;
+    std::vector<std::array<double, 3>> w(n);
+    for (auto& x : w) x = {g(rng), g(rng), g(rng) * (t % 3 ? 1 : 1e-9)};
+    const std::size_t B = complex::MfPolygon::kWdBlock;
+    if (t % 7 == 0)  // whole blocks of one point: a block's bound is then its value, to the bit
+      for (std::size_t v = 0; v < n; ++v) w[v] = w[v / B * B];
+    const std::array<double, 3> u{g(rng), g(rng), t % 5 ? g(rng) : 0.0};
+    std::vector<double> ref(n);
+    double top = -std::numeric_limits<double>::infinity();
+    std::size_t at = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+      ref[v] = u[0] * w[v][0] + u[1] * w[v][1] + u[2] * w[v][2];
+      if (ref[v] > top) top = ref[v], at = v;
+    }
+    if (t % 2 && t % 7 == 0)  // whole blocks of the largest point
+      for (std::size_t b = rng() % 3; b * B < n; b += 1 + rng() % 3)
+        for (std::size_t v = b * B; v < std::min(n, b * B + B); ++v) w[v] = w[at], ref[v] = top, ++ties;
+    else if (t % 2)  // the largest point again, in other blocks
+      for (std::size_t v = 0; v < n; v += 1 + rng() % 40) w[v] = w[at], ref[v] = top, ++ties;
+    const double margin = t % 4 == 0 ? 0.0 : std::fabs(top) * std::pow(10.0, -double(rng() % 14));
+    std::vector<double> val;
+    std::vector<char> done;
+    const double best = complex::block_values(u, w, complex::wd_block_bounds(w), margin, val, done);
+    ASSERT_EQ(best, *std::max_element(ref.begin(), ref.end())) << t;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (done[v / complex::MfPolygon::kWdBlock]) {
+        EXPECT_EQ(val[v], ref[v]) << t << " " << v;
+      } else {
+        EXPECT_LT(ref[v], best - margin) << t << " " << v;
+        ++left_out;
+      }
+    }
+  }
+  EXPECT_GT(left_out, 20000);  // (blocks were left out)
+  EXPECT_GT(ties, 1000);
 }

@@ -146,7 +146,9 @@ TEST(MfPoly, Issue11SimplestRationalByIntegerContinuedFraction) {
     const Rational s = simplest_rational(a, b);
     EXPECT_EQ(s, simplest_by_recursion(a, b)) << a << " " << b;
     EXPECT_EQ(s.get_den(), Rational(s).get_den()) << s;
-    if (a > 0) EXPECT_EQ(s, simplest_by_counting(a, b)) << a << " " << b;
+    if (a > 0) {
+      EXPECT_EQ(s, simplest_by_counting(a, b)) << a << " " << b;
+    }
     EXPECT_TRUE(a <= s && s <= b) << a << " " << s << " " << b;
   }
   gmp_randclass big(gmp_randinit_default);

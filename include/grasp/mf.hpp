@@ -125,6 +125,10 @@ struct MfPolygon {
   std::vector<std::array<double, 3>> Rd;
   std::vector<double> len2d, Ld, ux, uy;  // L^2, L, unit normal
   std::vector<std::array<double, 3>> wd;  // r_v / L_v
+  // per kWdBlock of wd (the last block may be short): the ranges of x, y, z and the largest
+  // |x|, |y|, |z|, for bounds of u . wd over a block (level_feasible's scans skip blocks)
+  static constexpr std::size_t kWdBlock = 16;
+  std::vector<std::array<double, 9>> wd_blocks;
   std::vector<double> tau_lo, tau_hi;     // M/L at s = 0 and s = 1 (= rho t: torque times rho)
   double tau_plus = 0, tau_minus = 0;     // max_j tau_hi, -min_j tau_lo (both > 0)
   std::vector<double> adv_angle;          // sorted angles of the adversary forces -n_j
@@ -133,6 +137,8 @@ struct MfPolygon {
 
 // origin: the torque origin (nullptr: the centroid). Any origin gives the same M_f.
 MfPolygon make_mf_polygon(const Polygon& P, const Point* origin = nullptr);
+// MfPolygon::wd_blocks of these points (per kWdBlock: x, y, z ranges, |x|, |y|, |z| maxima).
+std::vector<std::array<double, 9>> wd_block_bounds(const std::vector<std::array<double, 3>>& w);
 
 
 // ---- power diagrams ----------------------------------------------------------------

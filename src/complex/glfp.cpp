@@ -105,15 +105,18 @@ namespace {
 // doubles is a candidate, so the extremum, and the first row attaining it, are those of
 // a scan of every row.
 constexpr double kCandidateSlack = 1e-12;
+// Room for the rounding of a block bound of u . w and of each value (within 3 ulps of its
+// sum of magnitudes; 32 ulps allowed): decides only which blocks are computed.
+constexpr double kBlockSlack = 0x1p-48;
 
 // The rows f_iv(s; k) / c_i of one assignment and pattern, built on demand from det_i,
 // K_i and the adversary wrenches w_v (the same doubles as build_double's Kw and
 // level_rows), with the extrema over v of a facet found through K_i(s) . w_v.
 class LazyRows {
  public:
-  LazyRows(const AssignData<double>& D, const std::vector<std::array<double, 3>>& w, int sigma, double k)
-      : D_(D), w_(w), sigma_(sigma), k_(k) {
-    for (const auto& x : w)
+  LazyRows(const AssignData<double>& D, const MfPolygon& M, int sigma, double k)
+      : D_(D), w_(M.wd), blocks_(M.wd_blocks), sigma_(sigma), k_(k) {
+    for (const auto& x : w_)
       for (int m = 0; m < 3; ++m) wmax_[m] = std::max(wmax_[m], std::fabs(x[m]));
   }
   std::size_t nv() const { return w_.size(); }
@@ -157,21 +160,18 @@ class LazyRows {
     // the terms' size: det_i's, and K_i . w's times k (the rows) or times 1 (the scales)
     double size = std::fabs(d.c[4]) + (1 + std::fabs(k_)) * (a[0] * wmax_[0] + a[1] * wmax_[1] + a[2] * wmax_[2]);
     for (int j = 0; j < 4; ++j) size += std::fabs(d.c[j] * s[j]);
-    double best = -std::numeric_limits<double>::infinity();
     thread_local std::vector<double> val;
-    val.resize(w_.size());
-    for (std::size_t v = 0; v < w_.size(); ++v) {
-      const auto& x = w_[v];
-      val[v] = u[0] * x[0] + u[1] * x[1] + u[2] * x[2];
-      best = std::max(best, val[v]);
-    }
-    const double cut = best - 2 * kCandidateSlack * size;
+    thread_local std::vector<char> done;
+    const double margin = 2 * kCandidateSlack * size;
+    const double best = block_values(u, w_, blocks_, margin, val, done);
+    const double cut = best - margin;
     const bool all = !std::isfinite(best) || !std::isfinite(cut) || dir == 0;
     for (std::size_t v = 0; v < w_.size(); ++v)
-      if (all || !(val[v] < cut)) visit(v);
+      if (all || (done[v / MfPolygon::kWdBlock] && !(val[v] < cut))) visit(v);
   }
   const AssignData<double>& D_;
   const std::vector<std::array<double, 3>>& w_;
+  const std::vector<std::array<double, 9>>& blocks_;
   int sigma_;
   double k_;
   std::array<double, 3> wmax_{};
@@ -180,10 +180,40 @@ class LazyRows {
 
 }  // namespace
 
-LevelTest level_feasible(const AssignData<double>& D, const std::vector<std::array<double, 3>>& w, int sigma, double k,
-                         const S4& hint) {
+double block_values(const std::array<double, 3>& u, const std::vector<std::array<double, 3>>& w,
+                    const std::vector<std::array<double, 9>>& blocks, double margin, std::vector<double>& val,
+                    std::vector<char>& done) {
+  // A block is computed unless its bound (at least every value of the block as computed:
+  // kBlockSlack is its room for rounding) is below the best so far less the margin, so below
+  // the final best less the margin. The block of the largest bound first.
+  const std::size_t B = MfPolygon::kWdBlock, nb = blocks.size();
+  thread_local std::vector<double> ub;
+  val.resize(w.size()), ub.resize(nb), done.assign(nb, 0);
+  std::size_t first = 0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const std::array<double, 9>& k = blocks[b];
+    ub[b] = u[0] * (u[0] >= 0 ? k[1] : k[0]) + u[1] * (u[1] >= 0 ? k[3] : k[2]) + u[2] * (u[2] >= 0 ? k[5] : k[4]) +
+            kBlockSlack * (std::fabs(u[0]) * k[6] + std::fabs(u[1]) * k[7] + std::fabs(u[2]) * k[8]);
+    if (ub[b] > ub[first]) first = b;
+  }
+  double best = -std::numeric_limits<double>::infinity();
+  auto compute = [&](std::size_t b) {
+    for (std::size_t v = b * B; v < std::min(w.size(), (b + 1) * B); ++v) {
+      const auto& x = w[v];
+      val[v] = u[0] * x[0] + u[1] * x[1] + u[2] * x[2];
+      best = std::max(best, val[v]);
+    }
+    done[b] = 1;
+  };
+  if (nb) compute(first);
+  for (std::size_t b = 0; b < nb; ++b)
+    if (!done[b] && !(ub[b] < best - margin)) compute(b);
+  return best;
+}
+
+LevelTest level_feasible(const AssignData<double>& D, const MfPolygon& M, int sigma, double k, const S4& hint) {
   LevelTest t;
-  LazyRows L(D, w, sigma, k);
+  LazyRows L(D, M, sigma, k);
   L.set_scales(hint);
   const std::size_t nv = L.nv();
   if (nv > 16) {

@@ -28,12 +28,18 @@ struct LevelTest {
   LpResult<double> lp;
 };
 // Is there s with M_f(s) > k on this assignment and pattern? (Stops at the first
-// strictly feasible vertex.) Uses D.det and D.K with the adversary wrenches w (MfPolygon's
-// wd), never D.Kw: the rows it needs are built on demand, the same doubles as
-// level_rows(D, ...) with facet_scales(D, sigma, hint), so D may come from
-// build_double(..., false).
-LevelTest level_feasible(const AssignData<double>& D, const std::vector<std::array<double, 3>>& w, int sigma, double k,
-                         const S4& hint);
+// strictly feasible vertex.) Uses D.det and D.K with the adversary wrenches M.wd (and
+// their block bounds, M.wd_blocks), never D.Kw: the rows it needs are built on demand,
+// the same doubles as level_rows(D, ...) with facet_scales(D, sigma, hint), so D may come
+// from build_double(..., false).
+LevelTest level_feasible(const AssignData<double>& D, const MfPolygon& M, int sigma, double k, const S4& hint);
+// The scans' values u . w_v, by blocks of MfPolygon::kWdBlock with bounds `blocks` (as
+// MfPolygon::wd_blocks): every v of a block marked in `done` gets val[v]; a block left
+// out has every value below (the largest value) - margin. Returns the largest value, the
+// same double as over every v (NaN values are passed over, as std::max does).
+double block_values(const std::array<double, 3>& u, const std::vector<std::array<double, 3>>& w,
+                    const std::vector<std::array<double, 9>>& blocks, double margin, std::vector<double>& val,
+                    std::vector<char>& done);
 
 struct GlfpResult {
   bool found = false;

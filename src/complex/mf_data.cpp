@@ -9,6 +9,19 @@
 
 namespace grasp::complex {
 
+std::vector<std::array<double, 9>> wd_block_bounds(const std::vector<std::array<double, 3>>& w) {
+  std::vector<std::array<double, 9>> out;
+  for (std::size_t lo = 0; lo < w.size(); lo += MfPolygon::kWdBlock) {
+    const double inf = std::numeric_limits<double>::infinity();
+    std::array<double, 9> b{inf, -inf, inf, -inf, inf, -inf, 0, 0, 0};
+    for (std::size_t v = lo; v < std::min(w.size(), lo + MfPolygon::kWdBlock); ++v)
+      for (int m = 0; m < 3; ++m)
+        b[2 * m] = std::min(b[2 * m], w[v][m]), b[2 * m + 1] = std::max(b[2 * m + 1], w[v][m]), b[6 + m] = std::max(b[6 + m], std::fabs(w[v][m]));
+    out.push_back(b);
+  }
+  return out;
+}
+
 MfPolygon make_mf_polygon(const Polygon& P, const Point* origin) {
   MfPolygon M;
   M.n = P.size();
@@ -46,6 +59,7 @@ MfPolygon make_mf_polygon(const Polygon& P, const Point* origin) {
     const double Lj = M.Ld[j];
     M.wd.push_back({M.ux[j], M.uy[j], to_double(r[2]) / Lj});
   }
+  M.wd_blocks = wd_block_bounds(M.wd);
   M.dir_class = normal_direction_classes(P);  // same unit normal iff N_a, N_b are positive multiples
   M.tau_plus = -std::numeric_limits<double>::infinity();
   M.tau_minus = -std::numeric_limits<double>::infinity();

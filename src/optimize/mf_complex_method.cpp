@@ -78,7 +78,7 @@ OptimizeResult optimize_mf_complex(const Polygon& P, const OptimizeOptions& o) {
     for (int sigma : complex::search_patterns(A)) {
       if (want_hint(c, level)) c.primal = std::max(c.primal, complex::mf_corner_best(D, sigma));
       ++c.solves;
-      if (!complex::level_feasible(D, M.wd, sigma, level, center).feasible) {
+      if (!complex::level_feasible(D, M, sigma, level, center).feasible) {
         ++c.refuted;
         continue;
       }

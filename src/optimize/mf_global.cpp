@@ -133,7 +133,7 @@ MfGlobalDetail mf_global_detail(const Polygon& P, const OptimizeOptions& o, cons
         need_kw();
         c.primal = std::max(c.primal, complex::mf_corner_best(D, sigma));
       }
-      complex::LevelTest t = complex::level_feasible(Ds, M.wd, sigma, slevel, center);
+      complex::LevelTest t = complex::level_feasible(Ds, M, sigma, slevel, center);
       ++c.solves;
       if (!t.feasible) {
         ++c.refuted;

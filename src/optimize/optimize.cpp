@@ -389,7 +389,7 @@ AssignmentOptimum optimize_assignment(const Polygon& poly, Metric metric, const 
   }
   const complex::MfPolygon M = complex::make_mf_polygon(poly);
   const auto D = complex::build_double(M, a);
-  const auto t = complex::level_feasible(D, M.wd, sigma, 0.0, {0.5, 0.5, 0.5, 0.5});
+  const auto t = complex::level_feasible(D, M, sigma, 0.0, {0.5, 0.5, 0.5, 0.5});
   if (!t.feasible) return out;
   const auto g = complex::solve_glfp(D, sigma, t.s, kAssignmentGlfpTol);
   out.found = g.found;
