@@ -467,3 +467,40 @@ TEST(Issue11Format2, MalformedRecordsNameThePlace) {
   bad["assignments"][1]["edges"] = {0, 1, 2};
   EXPECT_EQ(header_error(bad), "certificate: assignments[1].edges: expected an array of 4");
 }
+
+// Fifteenth session: a proof record on a line past 64 KB (here padded with JSON
+// whitespace) gets a parser of its own and its proof tree is not kept for the next record;
+// records after it reuse the thread's record as before. Long lines among short ones, in
+// every position of a chunk, certify on one and two threads, and a tampered one is still
+// rejected.
+TEST(Issue11Format2, LongProofLinesAmongShortOnesCertify) {
+  const cert2::File& f = star_w().file;
+  std::vector<std::size_t> proofs;
+  for (std::size_t i = 0; i < f.records.size(); ++i)
+    if (f.records[i].contains("proofs")) proofs.push_back(i);
+  ASSERT_GE(proofs.size(), 3u);
+  auto write_padded = [&](const std::vector<std::size_t>& longs, bool tamper) {
+    const std::string path = gt::temp_path("issue11-long.cert");
+    std::ofstream out(path);
+    out << f.header.dump() << "\n";
+    for (std::size_t r = 0; r < f.records.size(); ++r) {
+      json rec = f.records[r];
+      const bool is_long = std::find(longs.begin(), longs.end(), r) != longs.end();
+      if (is_long && tamper) rec["proofs"]["+"] = {{"lambda", json::array()}};  // an empty leaf proves nothing
+      std::string line = rec.dump();
+      if (is_long) line.insert(1, std::string(70000, ' '));
+      out << line << "\n";
+    }
+    out << f.end.dump() << "\n";
+    return path;
+  };
+  const std::vector<std::size_t> longs = {proofs.front(), proofs[1], proofs.back()};
+  for (unsigned threads : {1u, 2u}) {
+    const certify::Result r = certify::certify_file(write_padded(longs, false), threads);
+    EXPECT_TRUE(r.certified) << r.summary();
+    EXPECT_EQ(r.refuted_by_proof, proofs.size());
+    const certify::Result bad = certify::certify_file(write_padded({proofs[1]}, true), threads);
+    EXPECT_FALSE(bad.certified);
+    EXPECT_EQ(bad.check, "proof") << bad.summary();
+  }
+}

@@ -375,7 +375,7 @@ void check_format2(std::istream& in, const Certificate& c, const Polygon& P, Res
       const std::string why = pr.verify(rec.proof[p], box);
       if (!why.empty()) reject("proof", w + " " + edges_str(ed) + " pattern " + (p ? "-" : "+") + ": " + why);
     }
-    ++part.refuted_by_proof;
+    if (++part.refuted_by_proof, line.size() > (1u << 16)) rec = Record();  // (a long line's proof tree is not kept)
   };
   std::vector<std::pair<Edges, std::string>> chunk;
   std::size_t count = 0;

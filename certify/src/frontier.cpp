@@ -29,6 +29,61 @@ T excess(const Field<T>& F, const std::array<T, 3>& d, std::size_t e, int t, lon
   return v < 0 ? x - F.k : x + F.k * dot3(d, wrench(F, std::size_t(v) / 2, int(v % 2)));
 }
 
+// Frontier::for_each_survivor's traversal over `table`, the ORs of 2^l of the n edges'
+// masks (a free function: clang's target_clones do not apply to members; AVX2 for the ORs).
+__attribute__((target_clones("avx2", "default"))) std::size_t traverse(const std::vector<std::vector<std::uint64_t>>& table,
+    const std::vector<std::uint64_t>& full, std::size_t n, const std::function<bool(const Edges&)>& f) {
+  const std::size_t words = full.size();
+  auto range = [&](std::size_t lo, std::size_t hi, const std::uint64_t** rows) {  // two rows whose OR is the mask
+    const int l = 63 - __builtin_clzll(hi - lo + 1);
+    rows[0] = &table[l][lo * words], rows[1] = &table[l][(hi + 1 - (std::size_t(1) << l)) * words];
+  };
+  struct Node { Edges lo, hi; };
+  std::size_t nodes = 0;
+  std::vector<Node> stack{{{0, 0, 0, 0}, {n - 1, n - 1, n - 1, n - 1}}};
+  while (!stack.empty()) {
+    Node a = stack.back();
+    stack.pop_back();
+    for (;;) {  // the node, then its lower half, and so on; the upper halves wait on the stack
+      // the canonical tuples of the node: e_0 <= e_1 <= e_2 <= e_3, no edge three times
+      for (int j = 1; j < 4; ++j) a.lo[j] = std::max(a.lo[j], a.lo[j - 1]);
+      for (int j = 2; j >= 0; --j) a.hi[j] = std::min(a.hi[j], a.hi[j + 1]);
+      bool empty = false, single = true;
+      for (int j = 0; j < 4; ++j) empty = empty || a.lo[j] > a.hi[j], single = single && a.lo[j] == a.hi[j];
+      if (empty || (single && (a.lo[0] == a.lo[2] || a.lo[1] == a.lo[3]))) break;
+      ++nodes;
+      const std::uint64_t* p[8];
+      for (int j = 0; j < 4; ++j) range(a.lo[j], a.hi[j], &p[2 * j]);
+      std::uint64_t missing = 0;  // (branch-free: vectorized)
+      for (std::size_t w = 0; w < words; ++w)
+        missing |= full[w] & ~(p[0][w] | p[1][w] | p[2][w] | p[3][w] | p[4][w] | p[5][w] | p[6][w] | p[7][w]);
+      if (missing) break;  // refuted
+      if (single) {
+        if (!f(a.lo)) return nodes;
+        break;
+      }
+      // split the finger whose arc covers the most bits no other arc covers, then the
+      // widest, then the lowest index; at the middle, the lower half first
+      int best = -1;
+      std::size_t best_unique = 0, best_width = 0;  // (the counts matter only with two arcs to choose from)
+      const bool choice = (a.lo[0] != a.hi[0]) + (a.lo[1] != a.hi[1]) + (a.lo[2] != a.hi[2]) + (a.lo[3] != a.hi[3]) > 1;
+      const std::array<std::size_t, 4> uniques = choice ? unique_bits(p, words) : std::array<std::size_t, 4>{};
+      for (int j = 0; j < 4; ++j) {
+        if (a.lo[j] == a.hi[j]) continue;
+        const std::size_t unique = uniques[j];
+        const std::size_t width = a.hi[j] - a.lo[j];
+        if (best < 0 || unique > best_unique || (unique == best_unique && width > best_width))
+          best = j, best_unique = unique, best_width = width;
+      }
+      Node high = a;
+      a.hi[best] = a.lo[best] + (a.hi[best] - a.lo[best]) / 2;
+      high.lo[best] = a.hi[best] + 1;
+      stack.push_back(high);
+    }
+  }
+  return nodes;
+}
+
 }  // namespace
 
 Frontier::Frontier(const Polygon& P, char metric, const Rational& k, const std::vector<Direction>& table)
@@ -69,61 +124,7 @@ Frontier::Frontier(const Polygon& P, char metric, const Rational& k, const std::
   }
 }
 
-inline void Frontier::range(std::size_t lo, std::size_t hi, const std::uint64_t** rows) const {
-  const int l = 63 - __builtin_clzll(hi - lo + 1);
-  rows[0] = &table_[l][lo * words_];
-  rows[1] = &table_[l][(hi + 1 - (std::size_t(1) << l)) * words_];
-}
-
-__attribute__((target_clones("avx2", "default")))  // (the masks' OR in 256-bit words where the CPU has them)
-std::size_t Frontier::for_each_survivor(const std::function<bool(const Edges&)>& f) const {
-  struct Node {
-    Edges lo, hi;
-  };
-  std::size_t nodes = 0;
-  std::vector<Node> stack{{{0, 0, 0, 0}, {n_ - 1, n_ - 1, n_ - 1, n_ - 1}}};
-  while (!stack.empty()) {
-    Node a = stack.back();
-    stack.pop_back();
-    for (;;) {  // the node, then its lower half, and so on; the upper halves wait on the stack
-      // the canonical tuples of the node: e_0 <= e_1 <= e_2 <= e_3, no edge three times
-      for (int j = 1; j < 4; ++j) a.lo[j] = std::max(a.lo[j], a.lo[j - 1]);
-      for (int j = 2; j >= 0; --j) a.hi[j] = std::min(a.hi[j], a.hi[j + 1]);
-      bool empty = false, single = true;
-      for (int j = 0; j < 4; ++j) empty = empty || a.lo[j] > a.hi[j], single = single && a.lo[j] == a.hi[j];
-      if (empty || (single && (a.lo[0] == a.lo[2] || a.lo[1] == a.lo[3]))) break;
-      ++nodes;
-      const std::uint64_t* p[8];
-      for (int j = 0; j < 4; ++j) range(a.lo[j], a.hi[j], &p[2 * j]);
-      std::uint64_t missing = 0;  // (branch-free: vectorized)
-      for (std::size_t w = 0; w < words_; ++w)
-        missing |= full_[w] & ~(p[0][w] | p[1][w] | p[2][w] | p[3][w] | p[4][w] | p[5][w] | p[6][w] | p[7][w]);
-      if (missing) break;  // refuted
-      if (single) {
-        if (!f(a.lo)) return nodes;
-        break;
-      }
-      // split the finger whose arc covers the most bits no other arc covers, then the
-      // widest, then the lowest index; at the middle, the lower half first
-      int best = -1;
-      std::size_t best_unique = 0, best_width = 0;  // (the counts matter only with two arcs to choose from)
-      const bool choice = (a.lo[0] != a.hi[0]) + (a.lo[1] != a.hi[1]) + (a.lo[2] != a.hi[2]) + (a.lo[3] != a.hi[3]) > 1;
-      const std::array<std::size_t, 4> uniques = choice ? unique_bits(p, words_) : std::array<std::size_t, 4>{};
-      for (int j = 0; j < 4; ++j) {
-        if (a.lo[j] == a.hi[j]) continue;
-        const std::size_t unique = uniques[j];
-        const std::size_t width = a.hi[j] - a.lo[j];
-        if (best < 0 || unique > best_unique || (unique == best_unique && width > best_width))
-          best = j, best_unique = unique, best_width = width;
-      }
-      Node high = a;
-      a.hi[best] = a.lo[best] + (a.hi[best] - a.lo[best]) / 2;
-      high.lo[best] = a.hi[best] + 1;
-      stack.push_back(high);
-    }
-  }
-  return nodes;
-}
+std::size_t Frontier::for_each_survivor(const std::function<bool(const Edges&)>& f) const { return traverse(table_, full_, n_, f); }
 
 bool Frontier::refutes(const Edges& ed, const Direction& d, long vertex) const {
   const Fields& fs = *fs_;

@@ -80,7 +80,6 @@ class Frontier {
   const struct Fields& fields() const { return *fs_; }  // the polygon's numbers at level k
 
  private:
-  void range(std::size_t lo, std::size_t hi, const std::uint64_t** rows) const;  // two rows whose OR is the mask
   bool mw_;
   Rational k_;
   std::size_t n_, words_;

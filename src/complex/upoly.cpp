@@ -228,7 +228,7 @@ Rational simplest_rational(const Rational& a, const Rational& b) {
   if (b < 0) return -simplest_rational(-b, -a);
   // 0 < a <= b: the continued fraction they share, then the first term that fits, on the
   // integers of a = pa / qa and b = pb / qb, in place (no gcd and no allocation per step:
-  // a fifth of the recursive form's time on 128-bit ends). With t = floor(a): a integer ->
+  // a quarter of the recursive form's instructions on 128-bit ends). With t = floor(a): a integer ->
   // t; t + 1 <= b -> t + 1; else the rest is the simplest in [1 / (b - t), 1 / (a - t)].
   Integer pa = a.get_num(), qa = a.get_den(), pb = b.get_num(), qb = b.get_den();
   Integer h1 = 1, h2 = 0, k1 = 0, k2 = 1, t, ra, rest;  // h1 / k1: the convergent of the terms so far
