@@ -145,7 +145,9 @@ TEST(MfPoly, Issue11SimplestRationalByIntegerContinuedFraction) {
     if (a > b) std::swap(a, b);
     const Rational s = simplest_rational(a, b);
     EXPECT_EQ(s, simplest_by_recursion(a, b)) << a << " " << b;
-    EXPECT_EQ(s.get_den(), Rational(s).get_den()) << s;
+    Rational reduced = s;
+    reduced.canonicalize();
+    EXPECT_TRUE(s.get_num() == reduced.get_num() && s.get_den() == reduced.get_den()) << s;  // in lowest terms
     if (a > 0) {
       EXPECT_EQ(s, simplest_by_counting(a, b)) << a << " " << b;
     }

@@ -35,8 +35,7 @@ E member(E o, const char* key, const Where& where) {
 void rat(E j, const Where& where, Rational& out) {  // in place: out's memory is reused
   if (!j.is_string()) bad(where, "expected a rational as a string \"p/q\"");
   const std::string_view s = j.get_string().value_unsafe();
-  if (const char* why = read_rational(s, out))  // (the kernel's parse_rational message)
-    throw InputError(ErrorCode::BadNumber, "certificate: invalid " + where.str() + " '" + echo(std::string(s)) + "': " + why);
+  if (const char* why = read_rational(s, out)) throw_bad_number(s, where.str(), why, "certificate: ");  // (parse_rational's message)
 }
 Rational rat(E j, const Where& where) { Rational q; rat(j, where, q); return q; }
 

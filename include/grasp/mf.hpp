@@ -6,8 +6,11 @@
 // members are labelled as such.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cassert>
+#include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <cstddef>
 #include <string>
@@ -128,7 +131,7 @@ struct MfPolygon {
   // per kWdBlock of wd (the last block may be short): the ranges of x, y, z and the largest
   // |x|, |y|, |z|, for bounds of u . wd over a block (level_feasible's scans skip blocks)
   static constexpr std::size_t kWdBlock = 16;
-  std::vector<std::array<double, 9>> wd_blocks;
+  std::vector<std::array<double, 9>> wd_blocks;  // (PointBox, below)
   std::vector<double> tau_lo, tau_hi;     // M/L at s = 0 and s = 1 (= rho t: torque times rho)
   double tau_plus = 0, tau_minus = 0;     // max_j tau_hi, -min_j tau_lo (both > 0)
   std::vector<double> adv_angle;          // sorted angles of the adversary forces -n_j
@@ -139,6 +142,27 @@ struct MfPolygon {
 MfPolygon make_mf_polygon(const Polygon& P, const Point* origin = nullptr);
 // MfPolygon::wd_blocks of these points (per kWdBlock: x, y, z ranges, |x|, |y|, |z| maxima).
 std::vector<std::array<double, 9>> wd_block_bounds(const std::vector<std::array<double, 3>>& w);
+
+// The box of a block of points (both M_f scans over the adversary wrenches skip blocks by
+// it: this module's level test and the arc search's single test; docs/SEARCH.md, "Adversary
+// blocks"): xlo, xhi, ylo, yhi, zlo, zhi and the largest |x|, |y|, |z|.
+using PointBox = std::array<double, 9>;
+constexpr PointBox kEmptyBox{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 0, 0, 0};
+inline void box_add(PointBox& b, const std::array<double, 3>& p) {
+  for (int m = 0; m < 3; ++m)
+    b[2 * m] = std::min(b[2 * m], p[m]), b[2 * m + 1] = std::max(b[2 * m + 1], p[m]), b[6 + m] = std::max(b[6 + m], std::fabs(p[m]));
+}
+// Room for the rounding of a box's bound and of each point's u . w as the scans compute it
+// (each within 3 ulps of its sum of magnitudes; 32 ulps, 2^-53 each, allowed): decides only
+// which blocks are computed, never a value.
+constexpr double kBoxBoundRoom = 0x1p-48;
+// At least u . w (as ((u0 w0 + u1 w1) + u2 w2) in doubles) for every point w of the box.
+inline double box_bound(const PointBox& k, const std::array<double, 3>& u) {
+  return u[0] * (u[0] >= 0 ? k[1] : k[0]) + u[1] * (u[1] >= 0 ? k[3] : k[2]) + u[2] * (u[2] >= 0 ? k[5] : k[4]) +
+         kBoxBoundRoom * (std::fabs(u[0]) * k[6] + std::fabs(u[1]) * k[7] + std::fabs(u[2]) * k[8]);
+}
 
 
 // ---- power diagrams ----------------------------------------------------------------

@@ -21,6 +21,9 @@ void parse_rational(const std::string& s, const std::string& what, Rational& out
 // The same without an exception or an allocation for the message: nullptr on success,
 // else why s is not a number (a static string, e.g. "zero denominator").
 const char* read_rational(std::string_view s, Rational& out);
+// parse_rational's InputError for s, named `what`, with read_rational's reason `why`, its
+// message after `prefix` (the checker's "certificate: ").
+[[noreturn]] void throw_bad_number(std::string_view s, const std::string& what, const char* why, const char* prefix = "");
 
 // "p/q" or "p" (canonical form).
 std::string to_string(const Rational& q);

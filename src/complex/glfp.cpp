@@ -105,9 +105,6 @@ namespace {
 // doubles is a candidate, so the extremum, and the first row attaining it, are those of
 // a scan of every row.
 constexpr double kCandidateSlack = 1e-12;
-// Room for the rounding of a block bound of u . w and of each value (within 3 ulps of its
-// sum of magnitudes; 32 ulps allowed): decides only which blocks are computed.
-constexpr double kBlockSlack = 0x1p-48;
 
 // The rows f_iv(s; k) / c_i of one assignment and pattern, built on demand from det_i,
 // K_i and the adversary wrenches w_v (the same doubles as build_double's Kw and
@@ -183,17 +180,15 @@ class LazyRows {
 double block_values(const std::array<double, 3>& u, const std::vector<std::array<double, 3>>& w,
                     const std::vector<std::array<double, 9>>& blocks, double margin, std::vector<double>& val,
                     std::vector<char>& done) {
-  // A block is computed unless its bound (at least every value of the block as computed:
-  // kBlockSlack is its room for rounding) is below the best so far less the margin, so below
-  // the final best less the margin. The block of the largest bound first.
+  // A block is computed unless its bound (box_bound: at least every value of the block as
+  // computed) is below the best so far less the margin, so below the final best less the
+  // margin. The block of the largest bound first.
   const std::size_t B = MfPolygon::kWdBlock, nb = blocks.size();
   thread_local std::vector<double> ub;
   val.resize(w.size()), ub.resize(nb), done.assign(nb, 0);
   std::size_t first = 0;
   for (std::size_t b = 0; b < nb; ++b) {
-    const std::array<double, 9>& k = blocks[b];
-    ub[b] = u[0] * (u[0] >= 0 ? k[1] : k[0]) + u[1] * (u[1] >= 0 ? k[3] : k[2]) + u[2] * (u[2] >= 0 ? k[5] : k[4]) +
-            kBlockSlack * (std::fabs(u[0]) * k[6] + std::fabs(u[1]) * k[7] + std::fabs(u[2]) * k[8]);
+    ub[b] = box_bound(blocks[b], u);
     if (ub[b] > ub[first]) first = b;
   }
   double best = -std::numeric_limits<double>::infinity();

@@ -10,14 +10,10 @@
 namespace grasp::complex {
 
 std::vector<std::array<double, 9>> wd_block_bounds(const std::vector<std::array<double, 3>>& w) {
-  std::vector<std::array<double, 9>> out;
+  std::vector<PointBox> out;
   for (std::size_t lo = 0; lo < w.size(); lo += MfPolygon::kWdBlock) {
-    const double inf = std::numeric_limits<double>::infinity();
-    std::array<double, 9> b{inf, -inf, inf, -inf, inf, -inf, 0, 0, 0};
-    for (std::size_t v = lo; v < std::min(w.size(), lo + MfPolygon::kWdBlock); ++v)
-      for (int m = 0; m < 3; ++m)
-        b[2 * m] = std::min(b[2 * m], w[v][m]), b[2 * m + 1] = std::max(b[2 * m + 1], w[v][m]), b[6 + m] = std::max(b[6 + m], std::fabs(w[v][m]));
-    out.push_back(b);
+    PointBox& b = out.emplace_back(kEmptyBox);
+    for (std::size_t v = lo; v < std::min(w.size(), lo + MfPolygon::kWdBlock); ++v) box_add(b, w[v]);
   }
   return out;
 }

@@ -121,9 +121,12 @@ const char* read_rational(std::string_view s, Rational& out) {
   return nullptr;
 }
 
+void throw_bad_number(std::string_view s, const std::string& what, const char* why, const char* prefix) {
+  throw InputError(ErrorCode::BadNumber, prefix + ("invalid " + what + " '" + echo(std::string(s)) + "': ") + why);
+}
+
 void parse_rational(const std::string& s, const std::string& what, Rational& out) {
-  if (const char* why = read_rational(s, out))
-    throw InputError(ErrorCode::BadNumber, "invalid " + what + " '" + echo(s) + "': " + why);
+  if (const char* why = read_rational(s, out)) throw_bad_number(s, what, why);
 }
 
 Rational parse_rational(const std::string& s, const std::string& what) {

@@ -1,6 +1,7 @@
 #include "optimize/arc_search.hpp"
 
 #include "grasp/error.hpp"
+#include "grasp/mf.hpp"
 
 #include <pthread.h>
 #include <unistd.h>
@@ -198,14 +199,9 @@ ArcGeometry mf_geometry(const FastPolygon& F) {
     c.zmin.push_back(0);
   }
   for (std::size_t lo = 0; lo < c.x.size(); lo += ArcGeometry::Columns::kBlock) {
-    std::array<double, 9> b{kInf, -kInf, kInf, -kInf, kInf, -kInf, 0, 0, 0};
-    for (std::size_t j = lo; j < lo + ArcGeometry::Columns::kBlock; ++j) {
-      b[0] = std::min(b[0], c.x[j]), b[1] = std::max(b[1], c.x[j]), b[2] = std::min(b[2], c.y[j]), b[3] = std::max(b[3], c.y[j]);
-      b[4] = std::min(b[4], c.zmin[j]), b[5] = std::max(b[5], c.zmax[j]);
-      b[6] = std::max(b[6], std::fabs(c.x[j])), b[7] = std::max(b[7], std::fabs(c.y[j]));
-      b[8] = std::max({b[8], std::fabs(c.zmin[j]), std::fabs(c.zmax[j])});
-    }
-    c.block.push_back(b);
+    complex::PointBox& b = c.block.emplace_back(complex::kEmptyBox);
+    for (std::size_t j = lo; j < lo + ArcGeometry::Columns::kBlock; ++j)  // a column: its two end points
+      complex::box_add(b, {c.x[j], c.y[j], c.zmin[j]}), complex::box_add(b, {c.x[j], c.y[j], c.zmax[j]});
   }
   fill_support(G);
   return G;
@@ -232,12 +228,6 @@ double single_bound(const ArcGeometry& G, const std::array<std::size_t, 4>& edge
   return any ? best : 0.0;
 }
 
-namespace {
-// Room for the rounding of a block bound and of a column's value (each within 3 ulps of its
-// sum of magnitudes; 32 ulps, 2^-53 each, allowed): decides only which blocks are scanned.
-constexpr double kBlockBoundSlack = 0x1p-48;
-}  // namespace
-
 // Whether some adversary column has N . w > t (ArcGeometry::Columns, padded with zero
 // columns to whole blocks: t > 0 here, so a zero column is never above it), block by
 // block from block `hot` on (speed only: the block that refuted last is likeliest to
@@ -253,12 +243,8 @@ __attribute__((target_clones("avx2", "default"))) bool some_column_above(const A
   const double n0 = N[0], n1 = N[1], n2 = N[2];
   for (std::size_t b0 = 0; b0 < nb; ++b0) {
     const std::size_t b = hot + b0 < nb ? hot + b0 : hot + b0 - nb, lo = b * B;
-    // The block's bound: at most N . w over its columns in exact arithmetic; each column's
-    // value and the bound are within 3 ulps of their sums of magnitudes (kBlockBoundSlack
-    // covers both): not above t, then no column's computed value is, and the block is skipped.
-    const std::array<double, 9>& k = c.block[b];
-    const double bound = n0 * (n0 >= 0 ? k[1] : k[0]) + n1 * (n1 >= 0 ? k[3] : k[2]) + n2 * (n2 >= 0 ? k[5] : k[4]);
-    if (bound + kBlockBoundSlack * (std::fabs(n0) * k[6] + std::fabs(n1) * k[7] + std::fabs(n2) * k[8]) <= t) continue;
+    // the block's bound (at least every column's value as computed) not above t: no column is
+    if (complex::box_bound(c.block[b], N) <= t) continue;
     int above = 0;
     for (std::size_t j = 0; j < B; ++j) above |= n0 * x[lo + j] + n1 * y[lo + j] + n2 * z[lo + j] > t;
     if (above) return hot = b, true;

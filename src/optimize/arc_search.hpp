@@ -147,7 +147,7 @@ struct ArcGeometry {
     std::vector<double> x, y, zmax, zmin;
     std::vector<std::size_t> vmax, vmin;  // the adversary index of zmax, zmin (the first on ties)
     std::size_t count = 0;                 // columns before the padding
-    std::vector<std::array<double, 9>> block;  // xlo, xhi, ylo, yhi, zlo, zhi, |x|, |y|, |z| maxima
+    std::vector<std::array<double, 9>> block;  // per block: the box of its columns' end points (complex::PointBox, grasp/mf.hpp)
   } adversary_columns;
 };
 // Fills G.support from G.points and G.dirs (every geometry builder calls it last).

@@ -127,6 +127,13 @@ const Grasp& better_grasp(const Polygon& P, const Grasp& a, const Grasp& b, unsi
   return mw_better(mw_value(P, b, prec), mw_value(P, a, prec)) ? b : a;
 }
 
+Grasp float_optimum_grasp(const Polygon& P, const Assignment& best_a, const Vec4& best_s, const Assignment& tied_a,
+                          const Vec4& tied_s, unsigned long prec) {
+  const Grasp plain = rational_grasp(P, best_a, best_s, prec);
+  if (tied_a == best_a && tied_s == best_s) return plain;  // (the same inputs: the same grasp)
+  return better_grasp(P, rational_grasp(P, tied_a, tied_s, prec), plain, prec);
+}
+
 LeafEdges::LeafEdges(const Polygon& P) {
   e.reserve(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) {

@@ -24,6 +24,10 @@ Grasp rational_grasp(const Polygon& P, const Assignment& a, const Vec4& s, unsig
 
 // The better of two grasps by exact M_w (the kernel decides); `a` on ties.
 const Grasp& better_grasp(const Polygon& P, const Grasp& a, const Grasp& b, unsigned long prec);
+// The rational grasps of the search's best optimum and of its most tied candidate, the
+// better by exact M_w (the tied one on exact ties); made once when the two are one.
+Grasp float_optimum_grasp(const Polygon& P, const Assignment& best_a, const Vec4& best_s, const Assignment& tied_a,
+                          const Vec4& tied_s, unsigned long prec);
 
 // The polygon's edge data as double intervals, built once per certificate: the
 // leaf checks' cheap filter (grasp/double_interval.hpp).

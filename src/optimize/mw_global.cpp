@@ -135,9 +135,7 @@ OptimizeResult optimize_mw_global(const Polygon& poly, const OptimizeOptions& o)
     for (int i = 0; i < 4; ++i) ties += facet_value(p, i, best_s) <= best * (1 + kMwTieRelative);
     ties = most_tied_candidate(F, near, best, o.rel_accuracy, ties, &tied_s, &tied_a);
   }
-  const Grasp plain = rational_grasp(poly, best_a, best_s, o.precision);
-  const Grasp tied = tied_a == best_a && tied_s == best_s ? plain : rational_grasp(poly, tied_a, tied_s, o.precision);  // (the same inputs: the same grasp)
-  const Grasp float_grasp = better_grasp(poly, tied, plain, o.precision);
+  const Grasp float_grasp = float_optimum_grasp(poly, best_a, best_s, tied_a, tied_s, o.precision);
   {
     std::ostringstream os;
     os << "per-pattern problems: " << refuted << " refuted by a Lagrangian bound, " << optimised << " optimised";

@@ -558,9 +558,7 @@ OptimizeResult optimize_mw_paper(const Polygon& poly, const OptimizeOptions& o) 
     r.found = false;
     r.notes.push_back("no hypothesis verified");
   } else {
-    const Grasp plain = rational_grasp(poly, best_a, best_s, o.precision);
-    const Grasp tied = tied_a == best_a && tied_s == best_s ? plain : rational_grasp(poly, tied_a, tied_s, o.precision);  // (the same inputs: the same grasp)
-    r.fingers = better_grasp(poly, tied, plain, o.precision);
+    r.fingers = float_optimum_grasp(poly, best_a, best_s, tied_a, tied_s, o.precision);
     finish_result(poly, o, r);
     r.type = std::max(r.type, ties);
     std::ostringstream os;
